@@ -1,0 +1,88 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the bed-impact DEM workflow (config/config.yaml).
+type: object
+additionalProperties: false
+$defs:
+  material:
+    type: object
+    additionalProperties: false
+    required: [E, nu, sigma_y, rho, gamma, mu]
+    properties:
+      E: {type: number, description: "Young's modulus [Pa], > 0"}
+      nu: {type: number, description: "Poisson ratio [-], -1 < nu < 0.5"}
+      sigma_y: {type: number, description: "yield stress [Pa], > 0; y = 1.59 sigma_y"}
+      rho: {type: number, description: "density [kg/m^3], > 0"}
+      gamma: {type: number, description: "surface free energy [J/m^2], >= 0; Gamma = 2 sqrt(gamma_i gamma_j)"}
+      mu: {type: number, description: "friction coefficient [-], >= 0"}
+      d:
+        type: [number, "null"]
+        description: "particle diameter [m], > 0; null for a wall-only material"
+        default: null
+  pair:
+    type: string
+    pattern: "^[A-Za-z][A-Za-z0-9_]*-[A-Za-z][A-Za-z0-9_]*$"
+    description: "two material names joined by '-', e.g. steel-nylon"
+properties:
+  materials:
+    type: object
+    description: "material name -> properties (thesis Appendix C); names are letters, digits and '_'"
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/material"}
+    default: {}
+  laws:
+    type: array
+    description: "contact laws to run: gaebler (the thesis law) and/or stock hertz"
+    items: {type: string, enum: [gaebler, hertz]}
+    default: [gaebler, hertz]
+  stock_restitution:
+    type: number
+    description: "coefficient of restitution given to stock laws, 0 < e <= 1"
+    default: 1.0
+  friction_rule:
+    type: string
+    enum: [min]
+    description: "friction coefficient of a pair when friction_pairs does not name it: the lower of the two"
+    default: min
+  friction_pairs:
+    type: object
+    description: "per-pair friction coefficient overrides, 'a-b' -> mu"
+    additionalProperties: {type: number}
+    default: {}
+  spin:
+    type: boolean
+    description: "integrate particle rotation (false reproduces the thesis, which had none)"
+    default: false
+  dt_fraction:
+    type: number
+    description: "time step as a fraction of the Hertz contact time at the impact speed (eq 4.4); at most 0.05"
+    default: 0.002
+  collisions:
+    type: object
+    description: "single collisions behind Figs 4.1, 4.4, 4.5 and the restitution figure"
+    additionalProperties: false
+    default: {}
+    properties:
+      contact_time_pairs:
+        type: array
+        items: {$ref: "#/$defs/pair"}
+        description: "pairs of Fig 4.1 (contact time vs speed)"
+        default: [steel-nylon, nylon-nylon, steel_100Cr6-steel_100Cr6]
+      restitution_pairs:
+        type: array
+        items: {$ref: "#/$defs/pair"}
+        description: "pairs of the restitution-vs-speed figure"
+        default: [steel-nylon, nylon-nylon]
+      speeds:
+        type: array
+        items: {type: number}
+        description: "impact speeds [m/s] of Fig 4.1 and the restitution figure"
+        default: [0.5, 1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+      energy_pair:
+        $ref: "#/$defs/pair"
+        description: "pair of Figs 4.4 and 4.5"
+        default: nylon-nylon
+      energy_speeds:
+        type: array
+        items: {type: number}
+        description: "speeds [m/s] of Figs 4.4 and 4.5 (one elastic, one elastic-plastic)"
+        default: [1.5, 10]

@@ -1,0 +1,239 @@
+/* ----------------------------------------------------------------------
+   Normal contact model `gaebler` for LIGGGHTS 3.8.0 (bed-impact-dem).
+
+   The elastic-plastic-adhesive contact of J. Gaebler, "Bed dynamics due to
+   a particle impact", MSc thesis, TU Eindhoven 2007, section 4.1.1
+   (eqs 4.8-4.19), as fixed by the project's SPEC section 1:
+
+     loading, delta <= delta_el   F = k delta^(3/2)                    (4.9)
+     loading, delta >  delta_el   F = F_el + pi y R* (delta - delta_el) (4.13)
+     unloading / reloading        F = (4/3) E* sqrt(R_c) (delta - delta_p)^(3/2)
+                                  with R_c, delta_p fixed at the end of the
+                                  approach (4.15, 4.16); elastic curve if the
+                                  contact never yielded
+     adhesion while overlapping   F_adh = -(3/2) pi R_c Gamma          (4.17, 4.19)
+
+   sidata.Fn carries the net normal force F_cn + F_adh, on which a tangential
+   model (e.g. `kinetic_coulomb`) bases its Coulomb limit (eq 4.18).
+
+   Deck syntax:   pair_style gran model gaebler tangential kinetic_coulomb
+                  fix ... wall/gran model gaebler tangential kinetic_coulomb ...
+   Properties (fix property/global):
+     youngsModulus       peratomtype  E      [Pa]
+     poissonsRatio       peratomtype  nu     [-]
+     yieldStress         peratomtype  sigma_y [Pa]; pair: the lower of the two
+     surfaceFreeEnergy   peratomtype  gamma  [J/m^2]; pair: Gamma = 2 sqrt(gamma_i gamma_j)
+   History (one slot per quantity): gaebler_delta_max, gaebler_delta_p,
+   gaebler_R_c (R_c = 0 while the contact has not yielded).
+
+   Written in the manner of LAMMPS's GRANULAR sub-models: one small pure
+   function per equation; per-type-pair constants resolved once.
+------------------------------------------------------------------------- */
+
+#ifdef NORMAL_MODEL
+
+NORMAL_MODEL(GAEBLER,gaebler,20)
+
+#else
+
+#ifndef NORMAL_MODEL_GAEBLER_H_
+#define NORMAL_MODEL_GAEBLER_H_
+
+#include "contact_models.h"
+#include "normal_model_base.h"
+#include "global_properties.h"
+#include "fix_property_global.h"
+#include "error.h"
+#include <cmath>
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+namespace Gaebler {
+
+  // y = 1.59 sigma_y: the limiting contact pressure at first yield (thesis 4.1.1,
+  // after Thornton & Ning 1998)
+  static const double YIELD_PRESSURE_FACTOR = 1.59;
+  // F_adh = ADHESION_FACTOR * pi * R_c * Gamma (eq 4.17)
+  static const double ADHESION_FACTOR = 1.5;
+
+  // k = (4/3) E* sqrt(R)                                              (eq 4.12)
+  inline double hertz_stiffness(double Estar, double R)
+  { return 4.0/3.0 * Estar * std::sqrt(R); }
+
+  // delta_el = (pi y / (2 E*))^2 R*; elastic_limit_coeff = (pi y/(2E*))^2 (eq 4.8)
+  inline double elastic_limit_overlap(double elastic_limit_coeff, double Rstar)
+  { return elastic_limit_coeff * Rstar; }
+
+  // F = k delta^(3/2)                                                  (eq 4.9, 4.14)
+  inline double hertz_force(double k, double delta)
+  { return k * delta * std::sqrt(delta); }
+
+  // F = F_el + pi y R* (delta - delta_el)                             (eq 4.13)
+  inline double plastic_loading_force(double F_el, double y, double Rstar,
+                                      double delta, double delta_el)
+  { return F_el + M_PI * y * Rstar * (delta - delta_el); }
+
+  // R_c = 4 E* a^3 / (3 F_max),  a = sqrt(R* delta_max)               (eq 4.16)
+  inline double unloading_radius(double Estar, double Rstar, double delta_max, double F_max)
+  {
+    const double a = std::sqrt(Rstar * delta_max);
+    return 4.0 * Estar * a * a * a / (3.0 * F_max);
+  }
+
+  // F_max = (4/3) E* sqrt(R_c) (delta_max - delta_p)^(3/2) solved for delta_p (eq 4.15)
+  inline double plastic_overlap(double Estar, double R_c, double delta_max, double F_max)
+  { return delta_max - std::cbrt(std::pow(F_max / hertz_stiffness(Estar, R_c), 2)); }
+
+  // F = (4/3) E* sqrt(R_c) (delta - delta_p)^(3/2) for delta > delta_p, else 0 (eq 4.15)
+  inline double unloading_force(double Estar, double R_c, double delta, double delta_p)
+  { return delta > delta_p ? hertz_force(hertz_stiffness(Estar, R_c), delta - delta_p) : 0.0; }
+
+  // F_adh = (3/2) pi R_c Gamma, attractive while overlapping         (eq 4.17, 4.19)
+  inline double adhesion_force(double R_c, double Gamma)
+  { return ADHESION_FACTOR * M_PI * R_c * Gamma; }
+
+} // namespace Gaebler
+
+template<>
+class NormalModel<GAEBLER> : public NormalModelBase
+{
+public:
+  NormalModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase *) :
+    NormalModelBase(lmp, hsetup, 0),
+    Yeff(NULL), yieldPressure(NULL), elasticLimitCoeff(NULL), workOfAdhesion(NULL)
+  {
+    // "0": a scalar of the contact, the same seen from i or from j
+    delta_max_offset = hsetup->add_history_value("gaebler_delta_max", "0");
+    delta_p_offset   = hsetup->add_history_value("gaebler_delta_p", "0");
+    R_c_offset       = hsetup->add_history_value("gaebler_R_c", "0");
+  }
+
+  void registerSettings(Settings &) {}
+  void postSettings(IContactHistorySetup *, ContactModelBase *) {}
+
+  void connectToProperties(PropertyRegistry & registry)
+  {
+    registry.registerProperty("Yeff", &MODEL_PARAMS::createYeff, "model gaebler");
+    registry.registerProperty("gaeblerYieldPressure", &createYieldPressure, "model gaebler");
+    registry.registerProperty("gaeblerWorkOfAdhesion", &createWorkOfAdhesion, "model gaebler");
+    registry.connect("Yeff", Yeff, "model gaebler");
+    registry.connect("gaeblerYieldPressure", yieldPressure, "model gaebler");
+    registry.connect("gaeblerWorkOfAdhesion", workOfAdhesion, "model gaebler");
+
+    const int n = registry.max_type();
+    memory->destroy(elasticLimitCoeff);
+    memory->create(elasticLimitCoeff, n+1, n+1, "gaebler:elasticLimitCoeff");
+    for (int i = 1; i <= n; i++)
+      for (int j = 1; j <= n; j++) {
+        const double r = M_PI * yieldPressure[i][j] / (2.0 * Yeff[i][j]);
+        elasticLimitCoeff[i][j] = r * r;
+      }
+  }
+
+  ~NormalModel() { memory->destroy(elasticLimitCoeff); }
+
+  inline double stressStrainExponent() { return 1.5; }
+
+  inline void surfacesIntersect(SurfacesIntersectData & sidata, ForceData & i_forces, ForceData & j_forces)
+  {
+    using namespace Gaebler;
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
+    const int it = sidata.itype, jt = sidata.jtype;
+    const double Rstar = sidata.is_wall ? sidata.radi : sidata.radi*sidata.radj/(sidata.radi+sidata.radj);
+    const double Estar = Yeff[it][jt];
+    const double delta = sidata.deltan;
+    double * const hist = sidata.contact_history;
+    const bool update_history = sidata.computeflag && sidata.shearupdate;
+
+    double F_cn;
+    double R_c = hist[R_c_offset] > 0.0 ? hist[R_c_offset] : Rstar;
+    if (delta >= hist[delta_max_offset]) {
+      F_cn = loading_force(Estar, yieldPressure[it][jt], Rstar,
+                           elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar), delta);
+      if (update_history) {
+        hist[delta_max_offset] = delta;
+        if (delta > elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar)) {
+          // yielded: the unloading curve through (delta_max, F_max), eq 4.15-4.16
+          R_c = unloading_radius(Estar, Rstar, delta, F_cn);
+          hist[R_c_offset] = R_c;
+          hist[delta_p_offset] = plastic_overlap(Estar, R_c, delta, F_cn);
+        }
+      }
+    } else {
+      F_cn = unloading_force(Estar, R_c, delta, hist[delta_p_offset]);
+    }
+    const double Fn = F_cn - adhesion_force(R_c, workOfAdhesion[it][jt]);
+    sidata.Fn = Fn;
+
+    const double Fn_ = sidata.is_wall ? Fn * sidata.area_ratio : Fn;
+    i_forces.delta_F[0] += Fn_ * sidata.en[0];
+    i_forces.delta_F[1] += Fn_ * sidata.en[1];
+    i_forces.delta_F[2] += Fn_ * sidata.en[2];
+    if (!sidata.is_wall) {
+      j_forces.delta_F[0] -= Fn_ * sidata.en[0];
+      j_forces.delta_F[1] -= Fn_ * sidata.en[1];
+      j_forces.delta_F[2] -= Fn_ * sidata.en[2];
+    }
+  }
+
+  void surfacesClose(SurfacesCloseData & scdata, ForceData &, ForceData &)
+  {
+    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
+  }
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+  // ---- property creators (one address across translation units: static members)
+
+  // y_ij = 1.59 min(sigma_y,i, sigma_y,j): the softer body yields first (SPEC decision)
+  static MatrixProperty * createYieldPressure(PropertyRegistry & registry, const char * caller, bool)
+  {
+    const int n = registry.max_type();
+    FixPropertyGlobal * p = registry.getGlobalProperty("yieldStress", "property/global", "peratomtype", n, 0, caller);
+    MatrixProperty * m = new MatrixProperty(n+1, n+1);
+    for (int i = 1; i <= n; i++) {
+      const double si = p->compute_vector(i-1);
+      if (!(si > 0.0)) registry.getLAMMPS()->error->all(FLERR, "model gaebler: yieldStress must be > 0 for every atom type");
+      for (int j = 1; j <= n; j++)
+        m->data[i][j] = Gaebler::YIELD_PRESSURE_FACTOR * std::min(si, p->compute_vector(j-1));
+    }
+    return m;
+  }
+
+  // Gamma_ij = 2 sqrt(gamma_i gamma_j): the work of adhesion (thesis Appendix A, after A.3)
+  static MatrixProperty * createWorkOfAdhesion(PropertyRegistry & registry, const char * caller, bool)
+  {
+    const int n = registry.max_type();
+    FixPropertyGlobal * p = registry.getGlobalProperty("surfaceFreeEnergy", "property/global", "peratomtype", n, 0, caller);
+    MatrixProperty * m = new MatrixProperty(n+1, n+1);
+    for (int i = 1; i <= n; i++) {
+      const double gi = p->compute_vector(i-1);
+      if (gi < 0.0) registry.getLAMMPS()->error->all(FLERR, "model gaebler: surfaceFreeEnergy must be >= 0 for every atom type");
+      for (int j = 1; j <= n; j++)
+        m->data[i][j] = 2.0 * std::sqrt(gi * p->compute_vector(j-1));
+    }
+    return m;
+  }
+
+private:
+  // virgin loading curve: Hertz to delta_el, then linear (eq 4.9, 4.13)
+  static inline double loading_force(double Estar, double y, double Rstar, double delta_el, double delta)
+  {
+    const double k = Gaebler::hertz_stiffness(Estar, Rstar);
+    if (delta <= delta_el) return Gaebler::hertz_force(k, delta);
+    return Gaebler::plastic_loading_force(Gaebler::hertz_force(k, delta_el), y, Rstar, delta, delta_el);
+  }
+
+  double ** Yeff;
+  double ** yieldPressure;
+  double ** elasticLimitCoeff;
+  double ** workOfAdhesion;
+  int delta_max_offset, delta_p_offset, R_c_offset;
+};
+
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+#endif // NORMAL_MODEL_GAEBLER_H_
+#endif

@@ -1,0 +1,61 @@
+"""Reader of LIGGGHTS/LAMMPS `dump custom` text files.
+
+:func:`read_dump` returns a :class:`Trajectory`: the time steps and, for every
+column of the dump, an array of shape (n_frames, n_atoms) ordered by atom id.
+Only dumps with a constant atom count are supported (the single-collision
+decks); a dump that changes its atom count raises ``ValueError``.
+"""
+from __future__ import annotations
+
+import gzip
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass
+class Trajectory:
+    steps: np.ndarray               #: time step numbers, shape (n_frames,)
+    columns: dict[str, np.ndarray]  #: column name -> array (n_frames, n_atoms)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.columns[name]
+        except KeyError:
+            raise KeyError(f"dump has no column {name!r}; it has {sorted(self.columns)}") from None
+
+    @property
+    def n_atoms(self) -> int:
+        return self.columns["id"].shape[1]
+
+    def vector(self, prefix: str) -> np.ndarray:
+        """Stack e.g. 'v' -> (vx, vy, vz) into shape (n_frames, n_atoms, 3)."""
+        names = {"x": ("x", "y", "z"), "omega": ("omegax", "omegay", "omegaz")}.get(
+            prefix, (prefix + "x", prefix + "y", prefix + "z"))
+        return np.stack([self[n] for n in names], axis=-1)
+
+
+def read_dump(path: str | Path) -> Trajectory:
+    path = Path(path)
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt") as fh:
+        lines = fh.read().splitlines()
+    if not lines or not lines[0].startswith("ITEM: TIMESTEP"):
+        raise ValueError(f"{path}: not a LAMMPS/LIGGGHTS text dump (no 'ITEM: TIMESTEP' at the top)")
+    n_atoms = int(lines[3])
+    header = lines[8]
+    if not header.startswith("ITEM: ATOMS"):
+        raise ValueError(f"{path}: line 9 should be 'ITEM: ATOMS ...', found {header!r}")
+    names = header.split()[2:]
+    frame_len = 9 + n_atoms
+    if len(lines) % frame_len != 0:
+        raise ValueError(f"{path}: {len(lines)} lines is not a whole number of {n_atoms}-atom frames "
+                         "(truncated dump, or the atom count changed)")
+    n_frames = len(lines) // frame_len
+    steps = np.array([int(lines[f * frame_len + 1]) for f in range(n_frames)])
+    rows = [lines[f * frame_len + 9 + a] for f in range(n_frames) for a in range(n_atoms)]
+    data = np.array(" ".join(rows).split(), dtype=float).reshape(n_frames, n_atoms, len(names))
+    order = np.argsort(data[0, :, names.index("id")]) if "id" in names else np.arange(n_atoms)
+    data = data[:, order, :]
+    return Trajectory(steps=steps, columns={n: data[:, :, i] for i, n in enumerate(names)})

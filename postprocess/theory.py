@@ -1,0 +1,152 @@
+"""Hertz theory and the thesis contact law, in closed form.
+
+These are the analytic pieces the summaries and tests compare the engine
+with. Equation numbers are the thesis's (Gaebler 2007); symbols as in SPEC 1.
+All functions take SI units and a :class:`~postprocess.materials.Pair`.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .materials import Pair
+
+#: exact constant of the Hertz contact time, tau = 2.9432 (m*^2/(k_c^2 v))^(1/5) (eq 4.4)
+HERTZ_TIME_CONSTANT = 2.9432
+#: F_adh = ADHESION_FACTOR pi R_c Gamma (eq 4.17)
+ADHESION_FACTOR = 1.5
+
+
+def hertz_k(pair: Pair, R: float | None = None) -> float:
+    """k = (4/3) E* sqrt(R) [N/m^1.5] (eq 4.12); R defaults to R*."""
+    return 4.0 / 3.0 * pair.Estar * math.sqrt(pair.Rstar if R is None else R)
+
+
+def hertz_max_overlap(pair: Pair, v: float) -> float:
+    """delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) [m] of an elastic impact at speed v."""
+    return (15.0 * pair.mstar * v ** 2 / (16.0 * pair.Estar * math.sqrt(pair.Rstar))) ** 0.4
+
+
+def hertz_contact_time(pair: Pair, v: float) -> float:
+    """tau = 2.9432 (m*^2 / (k_c^2 v))^(1/5), k_c = (16/15) E* sqrt(R*) [s] (eqs 4.4, 4.5).
+
+    Equal to 2.9432 delta_max / v.
+    """
+    if not v > 0:
+        raise ValueError(f"impact speed v = {v} m/s: must be > 0")
+    kc = 16.0 / 15.0 * pair.Estar * math.sqrt(pair.Rstar)
+    return HERTZ_TIME_CONSTANT * (pair.mstar ** 2 / (kc ** 2 * v)) ** 0.2
+
+
+def elastic_limit_overlap(pair: Pair) -> float:
+    """delta_el = (pi y / (2 E*))^2 R* [m] (eq 4.8)."""
+    return (math.pi * pair.y / (2.0 * pair.Estar)) ** 2 * pair.Rstar
+
+
+def elastic_limit_force(pair: Pair) -> float:
+    """F_el = k delta_el^(3/2) [N] (eq 4.14)."""
+    return hertz_k(pair) * elastic_limit_overlap(pair) ** 1.5
+
+
+def limiting_elastic_velocity(pair: Pair) -> float:
+    """v_i,el of eq 4.20 [m/s]: the highest relative speed without yield.
+
+    v = pi^2 / (2 sqrt(10 rho_1)) y^(5/2) / E*^2 (R_2/(R_1+R_2))^(3/2) sqrt((1+C_m)/C_m),
+    with body 1 the incident sphere; for a wall R_2/(R_1+R_2) -> 1 and C_m -> inf.
+    """
+    a = pair.a
+    geom = 1.0 if pair.wall else pair.b.radius / (a.radius + pair.b.radius)
+    cm = pair.mass_ratio
+    mass_term = 1.0 if math.isinf(cm) else math.sqrt((1.0 + cm) / cm)
+    return (math.pi ** 2 / (2.0 * math.sqrt(10.0 * a.rho)) * pair.y ** 2.5 / pair.Estar ** 2
+            * geom ** 1.5 * mass_term)
+
+
+def loading_force(pair: Pair, delta):
+    """Virgin loading: k delta^(3/2) to delta_el (eq 4.9), then F_el + pi y R* (delta - delta_el) (eq 4.13)."""
+    delta = np.asarray(delta, dtype=float)
+    d_el = elastic_limit_overlap(pair)
+    k = hertz_k(pair)
+    d = np.clip(delta, 0.0, None)
+    return np.where(d <= d_el, k * d ** 1.5, k * d_el ** 1.5 + math.pi * pair.y * pair.Rstar * (d - d_el))
+
+
+def unloading_state(pair: Pair, delta_max: float) -> tuple[float, float, float]:
+    """(F_max, R_c, delta_p) fixed at the end of an approach to delta_max (eqs 4.15, 4.16).
+
+    Never yielded: R_c = R*, delta_p = 0.
+    """
+    F_max = float(loading_force(pair, delta_max))
+    if delta_max <= elastic_limit_overlap(pair):
+        return F_max, pair.Rstar, 0.0
+    a = math.sqrt(pair.Rstar * delta_max)
+    R_c = 4.0 * pair.Estar * a ** 3 / (3.0 * F_max)
+    delta_p = delta_max - (F_max / hertz_k(pair, R_c)) ** (2.0 / 3.0)
+    return F_max, R_c, delta_p
+
+
+def adhesion_force(pair: Pair, R_c: float | None = None) -> float:
+    """F_adh = (3/2) pi R_c Gamma [N], attractive while overlapping (eqs 4.17, 4.19)."""
+    return ADHESION_FACTOR * math.pi * (pair.Rstar if R_c is None else R_c) * pair.Gamma
+
+
+def loading_work(pair: Pair, delta_max: float) -> float:
+    """W_load = integral_0^delta_max of the virgin loading force [J]."""
+    d_el = elastic_limit_overlap(pair)
+    k = hertz_k(pair)
+    if delta_max <= d_el:
+        return 0.4 * k * delta_max ** 2.5
+    h = delta_max - d_el
+    return 0.4 * k * d_el ** 2.5 + k * d_el ** 1.5 * h + 0.5 * math.pi * pair.y * pair.Rstar * h ** 2
+
+
+def elastic_energy_at_max(pair: Pair, delta_max: float) -> float:
+    """Energy returned by unloading from delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2) [J]."""
+    _, R_c, delta_p = unloading_state(pair, delta_max)
+    return 0.4 * hertz_k(pair, R_c) * (delta_max - delta_p) ** 2.5
+
+
+def plastic_dissipation(pair: Pair, delta_max: float) -> float:
+    """Area of the loading-unloading loop of F_cn to delta_max [J]."""
+    return loading_work(pair, delta_max) - elastic_energy_at_max(pair, delta_max)
+
+
+def energy_history(pair: Pair, delta):
+    """Elastic and plastic energy along an overlap history delta(t) [J], for Fig 4.5.
+
+    The elastic energy is what the unloading curve from the running maximum
+    overlap returns from the current overlap; the plastic energy is the loop
+    area up to the running maximum.
+    """
+    delta = np.clip(np.asarray(delta, dtype=float), 0.0, None)
+    running_max = np.maximum.accumulate(delta)
+    elastic = np.zeros_like(delta)
+    plastic = np.zeros_like(delta)
+    cache: dict[float, tuple] = {}
+    for i, (d, dm) in enumerate(zip(delta, running_max)):
+        if dm <= 0.0:
+            continue
+        if dm not in cache:
+            _, R_c, d_p = unloading_state(pair, dm)
+            cache[dm] = (hertz_k(pair, R_c), d_p, plastic_dissipation(pair, dm))
+        k_c, d_p, w_p = cache[dm]
+        elastic[i] = 0.4 * k_c * max(d - d_p, 0.0) ** 2.5
+        plastic[i] = w_p
+    return elastic, plastic
+
+
+def adhesion_net_loss(pair: Pair, delta_max: float, n: int = 2001) -> float:
+    """Net energy taken by adhesion over one approach to delta_max and full separation [J].
+
+    Approach: the attraction F_adh(R_c(delta)) does work int_0^delta_max F_adh d delta,
+    with R_c following the running maximum (R* until yield); restitution: it
+    takes back F_adh(R_c(delta_max)) delta_max.
+    """
+    if pair.Gamma == 0.0 or delta_max <= 0.0:
+        return 0.0
+    grid = np.linspace(0.0, delta_max, n)
+    rc = np.array([unloading_state(pair, d)[1] if d > 0 else pair.Rstar for d in grid])
+    gained = np.trapezoid(ADHESION_FACTOR * math.pi * rc * pair.Gamma, grid)
+    returned = adhesion_force(pair, rc[-1]) * delta_max
+    return float(returned - gained)
