@@ -75,8 +75,13 @@ properties:
       speeds:
         type: array
         items: {type: number}
-        description: "impact speeds [m/s] of Fig 4.1 and the restitution figure"
+        description: "impact speeds [m/s] of Fig 4.1"
         default: [0.5, 1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+      restitution_speeds:
+        type: array
+        items: {type: number}
+        description: "impact speeds [m/s] of the restitution figure"
+        default: [0.1, 0.2, 0.3, 0.5, 0.75, 1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9, 10]
       energy_pair:
         $ref: "#/$defs/pair"
         description: "pair of Figs 4.4 and 4.5"

@@ -74,7 +74,7 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     dest : Path       final directory; replaced only when the run succeeded
     """
     exe = engine_path()
-    dest = Path(dest)
+    dest = Path(dest).resolve()
     dest.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{dest.name}.tmp-", dir=dest.parent))
     try:

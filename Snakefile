@@ -1,0 +1,23 @@
+# Bed dynamics due to a particle impact: DEM workflow (LIGGGHTS + the thesis contact law).
+# Thin entry point in the snakemake-workflows layout: rules live in rules/*.smk,
+# helpers in rules/common.smk, the configuration is checked by config/schema.yaml.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+validate(config, schema="config/schema.yaml")
+
+
+include: "rules/common.smk"
+include: "rules/engine.smk"
+include: "rules/collisions.smk"
+include: "rules/figures.smk"
+
+
+rule all:
+    input:
+        all_figures(),

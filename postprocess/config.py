@@ -1,0 +1,142 @@
+"""Loading and checking the workflow configuration (config/config.yaml).
+
+The JSON schema (config/schema.yaml) checks types and fills defaults; this
+module adds the physical checks (SPEC 1-2) and turns config entries into
+:class:`~postprocess.materials.Material`, :class:`~postprocess.materials.Pair`
+and :class:`~postprocess.collision.Collision` objects. Every problem raises
+:class:`~postprocess.materials.InputError` naming the config key.
+"""
+from __future__ import annotations
+
+import copy
+import math
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from .collision import Collision, LAWS
+from .materials import InputError, Material, NAME_RE, Pair
+
+ROOT = Path(__file__).resolve().parent.parent
+SCHEMA = ROOT / "config" / "schema.yaml"
+CONFIG = ROOT / "config" / "config.yaml"
+
+#: the two kinds of single collision, as they appear in result paths
+KINDS = ("sphere-sphere", "sphere-wall")
+
+
+def _with_defaults(validator_class):
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for name, sub in properties.items():
+                if "default" in sub and name not in instance:
+                    instance[name] = copy.deepcopy(sub["default"])
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+def load(path: str | Path = CONFIG, overrides: dict | None = None) -> dict:
+    """Read a config file, apply ``overrides`` (top-level keys), check it, fill defaults."""
+    path = Path(path)
+    with open(path) as fh:
+        cfg = yaml.safe_load(fh) or {}
+    cfg.update(overrides or {})
+    return validate(cfg, where=str(path))
+
+
+def validate(cfg: dict, where: str = "config") -> dict:
+    """Schema check with defaults, then :class:`Settings` checks; returns ``cfg``."""
+    with open(SCHEMA) as fh:
+        schema = yaml.safe_load(fh)
+    validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
+    errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.path))
+    if errors:
+        e = errors[0]
+        key = ".".join(str(p) for p in e.path) or "(top level)"
+        raise InputError(f"{where}: {key}: {e.message}")
+    Settings(cfg, where)
+    return cfg
+
+
+class Settings:
+    """The checked configuration, with the objects the workflow runs."""
+
+    def __init__(self, cfg: dict, where: str = "config"):
+        self.cfg = cfg
+        self.where = where
+        self.materials: dict[str, Material] = {}
+        for name, props in cfg.get("materials", {}).items():
+            try:
+                self.materials[name] = Material(name=name, **props)
+            except InputError as err:
+                raise InputError(f"{where}: materials.{name}: {err}") from None
+        if not 0.0 < cfg["stock_restitution"] <= 1.0:
+            raise InputError(f"{where}: stock_restitution = {cfg['stock_restitution']}: must lie in (0, 1]")
+        if not 0.0 < cfg["dt_fraction"] <= 0.05:
+            raise InputError(f"{where}: dt_fraction = {cfg['dt_fraction']}: must lie in (0, 0.05] "
+                             "(a time step of at most a twentieth of the Hertz contact time)")
+        for label, mu in cfg["friction_pairs"].items():
+            self.pair(label, where=f"friction_pairs.{label}")
+            if not mu >= 0:
+                raise InputError(f"{where}: friction_pairs.{label} = {mu}: must be >= 0")
+        col = cfg["collisions"]
+        for key in ("contact_time_pairs", "restitution_pairs"):
+            for i, label in enumerate(col[key]):
+                self.pair(label, where=f"collisions.{key}[{i}]")
+        self.pair(col["energy_pair"], where="collisions.energy_pair")
+        for key in ("speeds", "restitution_speeds", "energy_speeds"):
+            for i, v in enumerate(col[key]):
+                if not (math.isfinite(v) and v > 0):
+                    raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
+
+    def material(self, name: str, where: str = "") -> Material:
+        if not NAME_RE.match(name):
+            raise InputError(f"{self.where}: {where or 'material'}: {name!r} is not a valid material name "
+                             "(letters, digits and '_' only)")
+        try:
+            return self.materials[name]
+        except KeyError:
+            raise InputError(f"{self.where}: {where or 'material'}: unknown material {name!r} "
+                             f"(defined: {', '.join(sorted(self.materials)) or 'none'})") from None
+
+    def pair(self, label: str, wall: bool = False, where: str = "") -> Pair:
+        """'a-b' -> Pair; with ``wall`` the second body is a plane wall of material b."""
+        parts = label.split("-")
+        if len(parts) != 2:
+            raise InputError(f"{self.where}: {where or 'pair'}: {label!r} is not two material names joined by '-'")
+        a, b = (self.material(p, where) for p in parts)
+        override = self.cfg["friction_pairs"].get(label, self.cfg["friction_pairs"].get(f"{b.name}-{a.name}"))
+        try:
+            return Pair(a, b, wall=wall, mu_override=override)
+        except InputError as err:
+            raise InputError(f"{self.where}: {where or 'pair'} {label!r}: {err}") from None
+
+    def collision(self, law: str, kind: str, a: str, b: str, v: float) -> Collision:
+        """The collision a result path names: results/collisions/{law}/{kind}/{a}-{b}/v{v}."""
+        where = f"collision {law}/{kind}/{a}-{b}/v{v}"
+        if law not in LAWS:
+            raise InputError(f"{where}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
+        if law not in self.cfg["laws"]:
+            raise InputError(f"{where}: law {law!r} is not in the config's laws {self.cfg['laws']}")
+        if kind not in KINDS:
+            raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
+        pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
+        try:
+            return Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"],
+                             dt_fraction=self.cfg["dt_fraction"], restitution=self.cfg["stock_restitution"])
+        except InputError as err:
+            raise InputError(f"{where}: {err}") from None
+
+
+def speed_token(v: float) -> str:
+    """Speed as it appears in a path: 1.0 -> '1', 1.5 -> '1.5'."""
+    return f"{float(v):g}"
+
+
+def collision_path(law: str, kind: str, pair_label: str, v: float) -> str:
+    """results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json"""
+    return f"results/collisions/{law}/{kind}/{pair_label}/v{speed_token(v)}/summary.json"

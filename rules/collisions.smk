@@ -1,0 +1,15 @@
+# Single collisions: results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json
+# (kind: sphere-sphere or sphere-wall), each beside its dump, time series and LIGGGHTS log.
+
+
+rule collision:
+    input:
+        engine="build/bin/liggghts",
+    output:
+        summary="results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json",
+    params:
+        label=collision_label,
+    log:
+        "logs/collisions/{law}/{kind}/{a}-{b}/v{v}.log",
+    script:
+        "scripts/run_collision.py"
