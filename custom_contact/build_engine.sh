@@ -93,9 +93,11 @@ tree="$CACHE/tree-$tree_key"
 bindir="$CACHE/bin-$engine_key"
 
 link_result() {
+  # touch nothing that is already right: Snakemake reruns what is older than the engine
   mkdir -p "$root/build/bin"
-  ln -sfn "$bindir/liggghts" "$root/build/bin/liggghts"
-  cp "$bindir/engine.json" "$root/build/engine.json"
+  [ "$(readlink "$root/build/bin/liggghts" 2>/dev/null)" = "$bindir/liggghts" ] ||
+    ln -sfn "$bindir/liggghts" "$root/build/bin/liggghts"
+  cmp -s "$bindir/engine.json" "$root/build/engine.json" || cp "$bindir/engine.json" "$root/build/engine.json"
   say "engine ready: build/bin/liggghts -> $bindir/liggghts"
 }
 

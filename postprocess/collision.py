@@ -15,7 +15,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -29,8 +29,8 @@ from .provenance import provenance
 LAWS = ("gaebler", "hertz")
 #: the time step must resolve the contact: dt <= MAX_DT_FRACTION * tau (eq 4.4)
 MAX_DT_FRACTION = 0.05
-#: surface gap at the start, in time steps of approach
-START_GAP_STEPS = 5
+#: surface gap at the start, in time steps of approach;
+START_GAP_STEPS = 5.5  # half a step off, so no step lands on the first touch
 #: simulated time after the gap is closed, in Hertz contact times
 RUN_CONTACT_TIMES = 3.0
 #: solid sphere: I = (2/5) m r^2
@@ -53,6 +53,9 @@ class Collision:
     gravity : float     gravity along -z [m/s^2] (wall deck only)
     gap : float | None  start gap [m] (negative: overlap); default 5 steps of approach
     tend : float | None simulated time [s]; default gap time + 3 Hertz contact times
+    dt : float | None   time step [s] instead of dt_fraction * tau (tests of resting contacts)
+    pull_rate : float   sphere-sphere only: pull the spheres apart with forces -F, +F,
+                        F = pull_rate * t [N/s]
     """
 
     law: str
@@ -65,14 +68,15 @@ class Collision:
     gravity: float = 0.0
     gap: float | None = None
     tend: float | None = None
-    tau_speed: float | None = field(default=None)  #: speed for the dt rule when v = 0
+    dt_override: float | None = None
+    pull_rate: float = 0.0
 
     def __post_init__(self):
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
         if not (isinstance(self.v, (int, float)) and math.isfinite(self.v)):
             raise InputError(f"impact speed v = {self.v!r}: not a number")
-        if self.tau_speed is None and not self.v > 0:
+        if self.dt_override is None and not self.v > 0:
             raise InputError(f"impact speed v = {self.v} m/s: must be > 0")
         if not self.dt_fraction > 0:
             raise InputError(f"dt_fraction = {self.dt_fraction}: must be > 0")
@@ -83,6 +87,10 @@ class Collision:
             raise InputError(f"restitution = {self.restitution}: must lie in (0, 1]")
         if self.gravity and not self.pair.wall:
             raise InputError("gravity is only supported by the sphere-wall deck")
+        if self.pull_rate and self.pair.wall:
+            raise InputError("pull_rate is only supported by the sphere-sphere deck")
+        if self.dt_override is not None and not self.dt_override > 0:
+            raise InputError(f"dt = {self.dt_override} s: must be > 0")
 
     @property
     def deck(self) -> str:
@@ -90,12 +98,12 @@ class Collision:
 
     @property
     def tau(self) -> float:
-        """Hertz contact time at the impact speed (eq 4.4) [s]."""
-        return theory.hertz_contact_time(self.pair, self.tau_speed or self.v)
+        """Hertz contact time at the impact speed (eq 4.4) [s]; None at rest."""
+        return theory.hertz_contact_time(self.pair, self.v) if self.v > 0 else None
 
     @property
     def dt(self) -> float:
-        return self.dt_fraction * self.tau
+        return self.dt_override if self.dt_override is not None else self.dt_fraction * self.tau
 
     def types(self):
         """Materials of atom types 1 (sphere a), 2 (sphere b) and 3 (wall)."""
@@ -108,8 +116,9 @@ class Collision:
 
     def variables(self) -> dict:
         gap = self.gap if self.gap is not None else START_GAP_STEPS * self.dt * self.v
-        tend = self.tend if self.tend is not None else (max(gap, 0.0) / max(self.v, 1e-300)
-                                                        + RUN_CONTACT_TIMES * self.tau)
+        if self.tend is None and self.tau is None:
+            raise InputError("a collision at rest needs an explicit tend")
+        tend = self.tend if self.tend is not None else max(gap, 0.0) / self.v + RUN_CONTACT_TIMES * self.tau
         a = self.pair.a
         var = {"law": self.law, "materials": "{run}/materials.in", "d1": repr(a.d), "rho1": repr(a.rho),
                "v": repr(float(self.v)), "vt": repr(float(self.vt)), "dt": repr(self.dt),
@@ -117,7 +126,8 @@ class Collision:
         if self.pair.wall:
             var["g"] = repr(float(self.gravity))
         else:
-            var.update({"d2": repr(self.pair.b.d), "rho2": repr(self.pair.b.rho)})
+            var.update({"d2": repr(self.pair.b.d), "rho2": repr(self.pair.b.rho),
+                        "pull_rate": repr(float(self.pull_rate))})
         return var
 
     def parameters(self) -> dict:
@@ -126,6 +136,7 @@ class Collision:
                 "material_b": self.pair.b.as_dict(), "v_mps": self.v, "vt_mps": self.vt,
                 "spin": self.spin, "dt_fraction": self.dt_fraction, "mu": self.pair.mu,
                 "stock_restitution": self.restitution, "gravity_mps2": self.gravity,
+                "pull_rate_Nps": self.pull_rate,
                 "deck_variables": self.variables()}
 
 
@@ -189,7 +200,11 @@ def analyse(traj: Trajectory, col: Collision):
     t = traj.steps * col.dt
     delta, n, vrel = geometry(traj, col)
     m_a = traj["mass"][0, 0]
-    f_a = traj.vector("f")[:, 0] - np.array([0.0, 0.0, -col.gravity]) * m_a  # contact force on a
+    # contact force on a: the total less gravity and the applied pull
+    applied = np.zeros((len(t), 3))
+    applied[:, 2] -= col.gravity * m_a
+    applied[:, 0] -= col.pull_rate * t
+    f_a = traj.vector("f")[:, 0] - applied
     F_n = -np.sum(f_a * n, axis=1)            # normal force, repulsive > 0
     f_t = f_a + F_n[:, None] * n               # tangential part of the force on a
     v_n = np.sum(vrel * n, axis=1)             # approach speed > 0
@@ -242,6 +257,8 @@ def analyse(traj: Trajectory, col: Collision):
     damping = normal_work - plastic - adhesion if col.law != "gaebler" else 0.0
     gravity_work = float(col.gravity * m_a * (traj["z"][0, 0] - traj["z"][-1, 0])) if pair.wall else 0.0
     closure = ke_in + gravity_work - ke_out - plastic - adhesion - damping - friction
+    if col.pull_rate or not separated:
+        closure = None  # external work or a lasting contact: no collision ledger
     v_in, v_out = float(v_n[0]), float(v_n[-1])
 
     summary = {
@@ -252,6 +269,7 @@ def analyse(traj: Trajectory, col: Collision):
         "restitution": (-v_out / v_in) if separated and v_in > 0 else None,
         "max_overlap_m": float(delta_max),
         "max_force_N": F_max,
+        "max_tension_N": float(max(0.0, -np.min(F_n[touching]))),
         "plastic_overlap_m": delta_p,
         "plastic_overlap_theory_m": delta_p_theory if col.law == "gaebler" else 0.0,
         "yielded": yielded,
@@ -272,7 +290,7 @@ def analyse(traj: Trajectory, col: Collision):
             "friction_J": friction,
             "normal_work_measured_J": normal_work,
             "closure_J": closure,
-            "closure_rel": closure / ke_in if ke_in > 0 else None,
+            "closure_rel": closure / ke_in if closure is not None and ke_in > 0 else None,
         },
         "parameters": col.parameters(),
     }

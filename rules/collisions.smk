@@ -4,7 +4,7 @@
 
 rule collision:
     input:
-        engine="build/bin/liggghts",
+        engine=ENGINE,
     output:
         summary="results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json",
     params:

@@ -4,6 +4,7 @@ import sys
 sys.path.insert(0, workflow.basedir)
 
 from postprocess.config import KINDS, Settings, collision_path  # noqa: E402
+from postprocess.engine import ENGINE  # noqa: E402
 
 # physical checks of the configuration (materials, speeds, time step) before any run
 SETTINGS = Settings(config, where="config/config.yaml")

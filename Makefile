@@ -1,0 +1,39 @@
+# Set-up and entry points. The README's two commands are `make figures` and `make test`;
+# both install what they need (Debian packages as root, the Python environment, the
+# engine) and are idempotent.
+SHELL  := /bin/bash
+VENV   := .venv
+CORES  ?= $(shell nproc)
+SNAKE  := $(VENV)/bin/snakemake
+
+.PHONY: figures test engine venv report bench clean
+
+figures: venv engine
+	$(SNAKE) --cores $(CORES)
+	$(SNAKE) --cores $(CORES) --report results/report.html
+
+test: venv engine
+	$(VENV)/bin/pytest tests
+
+engine:
+	bash custom_contact/build_engine.sh
+
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: requirements.txt
+	@python3 -c 'import venv, ensurepip' 2>/dev/null || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv; \
+	  else echo "missing Debian package python3-venv (sudo apt-get install python3-venv)"; exit 1; fi; }
+	python3 -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+	$(VENV)/bin/pip install -q -r requirements.txt
+	touch $@
+
+report: venv engine
+	$(SNAKE) --cores $(CORES) --report results/report.html
+
+bench: venv engine
+	bash bench/run_all.sh
+
+clean:
+	rm -rf results/collisions results/figures results/report.html logs .snakemake

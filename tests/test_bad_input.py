@@ -1,0 +1,109 @@
+"""Bad input gets a clear error that says what and where, before any run, and writes nothing."""
+import copy
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from postprocess.collision import Collision
+from postprocess.config import CONFIG, Settings, load, validate
+from postprocess.materials import InputError
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture
+def cfg():
+    return load()
+
+
+def _bad(cfg, path, value):
+    c = copy.deepcopy(cfg)
+    node = c
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    return c
+
+
+@pytest.mark.parametrize("path,value,message", [
+    (("materials", "nylon", "nu"), 0.5, "materials.nylon: .*Poisson ratio must lie in \\(-1, 0.5\\)"),
+    (("materials", "nylon", "nu"), 0.7, "materials.nylon: .*Poisson ratio"),
+    (("materials", "steel", "E"), 0.0, "materials.steel: .*Young's modulus must be > 0"),
+    (("materials", "steel", "E"), -1e9, "materials.steel: .*Young's modulus must be > 0"),
+    (("materials", "steel", "sigma_y"), 0.0, "materials.steel: .*yield stress must be > 0"),
+    (("materials", "steel", "d"), -1e-3, "materials.steel: .*diameter must be > 0"),
+    (("dt_fraction",), 0.06, "dt_fraction = 0.06: .*twentieth of the Hertz contact time"),
+    (("collisions", "speeds"), [1.0, 0.0], "collisions.speeds\\[1\\] = 0.0: an impact speed must be > 0"),
+    (("collisions", "speeds"), [-2.0], "collisions.speeds\\[0\\] = -2.0"),
+    (("collisions", "energy_pair"), "steel-unobtainium", "unknown material 'unobtainium'"),
+    (("laws",), ["gaebler", "jkr"], "laws.1: 'jkr' is not one of"),
+    (("stock_restitution",), 1.5, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
+])
+def test_bad_config_is_rejected_with_its_location(cfg, path, value, message):
+    with pytest.raises(InputError, match=message):
+        validate(_bad(cfg, path, value))
+
+
+@pytest.mark.parametrize("name", ["nylon;rm -rf", "a b", "$(id)", "x|y", "steel`", "../up", "-x"])
+def test_material_names_with_shell_metacharacters_are_rejected(cfg, name):
+    c = copy.deepcopy(cfg)
+    c["materials"][name] = dict(c["materials"]["nylon"])
+    with pytest.raises(InputError, match="materials"):
+        validate(c)
+
+
+def test_unknown_law_and_material_in_a_target(settings):
+    with pytest.raises(InputError, match="unknown contact law 'jkr'"):
+        settings.collision("jkr", "sphere-sphere", "steel", "nylon", 1)
+    with pytest.raises(InputError, match="unknown material 'copper'"):
+        settings.collision("gaebler", "sphere-sphere", "steel", "copper", 1)
+    with pytest.raises(InputError, match="impact speed v = 0.0 m/s: must be > 0"):
+        settings.collision("gaebler", "sphere-sphere", "steel", "nylon", 0)
+    with pytest.raises(InputError, match="no diameter d: it can only be a wall"):
+        settings.collision("gaebler", "sphere-sphere", "steel", "perspex", 1)
+
+
+def test_time_step_larger_than_a_twentieth_of_the_contact_time(settings):
+    pair = settings.pair("steel-nylon")
+    with pytest.raises(InputError, match="twentieth"):
+        Collision("gaebler", pair, 1.0, dt_fraction=0.051)
+    with pytest.raises(InputError, match="restitution"):
+        Collision("hertz", pair, 1.0, restitution=0.0)
+
+
+def _snakemake(tmp_path, cfg, *targets):
+    cfgfile = tmp_path / "config.yaml"
+    cfgfile.write_text(yaml.safe_dump(cfg))
+    cmd = [sys.executable, "-m", "snakemake", *targets, "-c1", "-n", "--snakefile", str(ROOT / "Snakefile"),
+           "--directory", str(tmp_path / "work"), "--configfile", str(cfgfile)]
+    return subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
+
+
+def test_snakemake_refuses_bad_config_before_any_run(tmp_path, cfg):
+    proc = _snakemake(tmp_path, _bad(cfg, ("materials", "nylon", "nu"), 0.55))
+    assert proc.returncode != 0
+    assert "materials.nylon" in proc.stderr + proc.stdout and "Poisson ratio" in proc.stderr + proc.stdout
+    assert not (tmp_path / "work" / "results").exists()
+
+
+def test_snakemake_refuses_a_target_with_an_unknown_material(tmp_path, cfg):
+    proc = _snakemake(tmp_path, cfg, "results/collisions/gaebler/sphere-sphere/steel-copper/v1/summary.json")
+    out = proc.stderr + proc.stdout
+    assert proc.returncode != 0 and "unknown material 'copper'" in out
+    assert not (tmp_path / "work" / "results").exists()
+
+
+def test_shipped_default_materials_include_matches_the_config(settings):
+    """liggghts_inputs/materials/steel-nylon-perspex.in (for running decks by hand) is what the
+    workflow writes for steel-nylon from config/config.yaml."""
+    from postprocess.engine import DECKS, materials_include
+    col = settings.collision("gaebler", "sphere-sphere", "steel", "nylon", 1)
+    types = [settings.materials[n] for n in ("steel", "nylon", "perspex")]
+    mu = [[min(a.mu, b.mu) for b in types] for a in types]
+    assert (DECKS / "materials" / "steel-nylon-perspex.in").read_text() == \
+        materials_include(types, mu, settings.cfg["stock_restitution"])
+    assert col.pair.mu == mu[0][1]
