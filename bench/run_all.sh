@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Every benchmark of the project; results in results/bench/*.json (README quotes them).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bash "$root/bench/engine_build.sh"
+bash "$root/bench/single_collision_figures.sh"
+"$root/.venv/bin/python" "$root/bench/time_per_step.py"
