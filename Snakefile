@@ -13,6 +13,16 @@ validate(config, schema="config/schema.yaml")
 
 
 include: "rules/common.smk"
+
+
+wildcard_constraints:
+    law="|".join(config["laws"]),
+    kind="|".join(KINDS),
+    a=MATERIAL_NAME,
+    b=MATERIAL_NAME,
+    v=SPEED,
+
+
 include: "rules/engine.smk"
 include: "rules/collisions.smk"
 include: "rules/figures.smk"

@@ -147,7 +147,14 @@ if [ ! -f "$tree/obj/build.ninja" ]; then
     -DCMAKE_CXX_COMPILER=mpic++ -DCMAKE_CXX_FLAGS="$CXXFLAGS_ENGINE" \
     -DLIGGGHTS_SRC="$tree/src" >"$tree/cmake.log" 2>&1 || { cat "$tree/cmake.log" >&2; die "cmake failed"; }
 fi
-ninja -C "$tree/obj" -j "$JOBS" >"$tree/ninja.log" 2>&1 || { tail -40 "$tree/ninja.log" >&2; die "compilation failed (log: $tree/ninja.log)"; }
+ninja -C "$tree/obj" -j "$JOBS" >"$tree/ninja.log" 2>&1 &
+ninja_pid=$!
+while kill -0 "$ninja_pid" 2>/dev/null; do   # visible progress on a long build
+  sleep 15
+  progress=$(grep -o '^\[[0-9]*/[0-9]*\]' "$tree/ninja.log" | tail -1 || true)
+  if [ -n "$progress" ]; then say "compiled $progress files ($(( $(date +%s) - t0 )) s)"; fi
+done
+wait "$ninja_pid" || { tail -40 "$tree/ninja.log" >&2; die "compilation failed (log: $tree/ninja.log)"; }
 t1=$(date +%s)
 say "compiled in $((t1 - t0)) s"
 

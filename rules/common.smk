@@ -1,4 +1,4 @@
-# Helpers shared by the rule files: the checked configuration and the target lists.
+# Helpers shared by the rules files; the checked configuration and the target lists.
 import sys
 
 sys.path.insert(0, workflow.basedir)
@@ -9,13 +9,8 @@ from postprocess.engine import ENGINE  # noqa: E402
 # physical checks of the configuration (materials, speeds, time step) before any run
 SETTINGS = Settings(config, where="config/config.yaml")
 
-
-wildcard_constraints:
-    law="|".join(config["laws"]),
-    kind="|".join(KINDS),
-    a="[A-Za-z][A-Za-z0-9_]*",
-    b="[A-Za-z][A-Za-z0-9_]*",
-    v="[0-9]+(\\.[0-9]+)?",
+MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
+SPEED = "[0-9]+(\\.[0-9]+)?"
 
 
 def collision_label(wildcards):
