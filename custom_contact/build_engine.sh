@@ -149,10 +149,14 @@ if [ ! -f "$tree/obj/build.ninja" ]; then
 fi
 ninja -C "$tree/obj" -j "$JOBS" >"$tree/ninja.log" 2>&1 &
 ninja_pid=$!
-while kill -0 "$ninja_pid" 2>/dev/null; do   # visible progress on a long build
-  sleep 15
-  progress=$(grep -o '^\[[0-9]*/[0-9]*\]' "$tree/ninja.log" | tail -1 || true)
-  if [ -n "$progress" ]; then say "compiled $progress files ($(( $(date +%s) - t0 )) s)"; fi
+ticks=0
+while kill -0 "$ninja_pid" 2>/dev/null; do   # visible progress on a long build, every 15 s
+  sleep 1
+  ticks=$((ticks + 1))
+  if [ $((ticks % 15)) -eq 0 ]; then
+    progress=$(grep -o '^\[[0-9]*/[0-9]*\]' "$tree/ninja.log" | tail -1 || true)
+    if [ -n "$progress" ]; then say "compiled $progress files ($(( $(date +%s) - t0 )) s)"; fi
+  fi
 done
 wait "$ninja_pid" || { tail -40 "$tree/ninja.log" >&2; die "compilation failed (log: $tree/ninja.log)"; }
 t1=$(date +%s)
