@@ -1,0 +1,265 @@
+"""A particle hitting a bed: settling the bed once, then each impact on it.
+
+Settling (``liggghts_inputs/in.bed_settle``): the bed is built on its lattice
+(:mod:`postprocess.bed`), falls into its static equilibrium under gravity with
+a temporary viscous drag (the thesis law has no damping of its own), the drag
+is removed, an undamped stretch follows, and the bed is written as a LIGGGHTS
+restart with its contact histories. Its summary records the residual kinetic
+energy and the largest contact overlap against the law's elastic limit (a
+settled bed must carry no plastic deformation).
+
+Impact (``in.bed_impact``): the incident particle starts just above its target
+moving straight down. The run stops by itself once the incident particle has
+been free of contact for ``t_free`` after its first contact (checked every
+``t_check``). The rebound velocity is its vertical velocity right after the
+last separation, v_z(t_end) + g (t_end - t_sep) (free flight under gravity in
+between); the velocity ratio is that over the impact speed.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import theory
+from .bed import Bed
+from .collision import INERTIA_FACTOR, LAWS, MAX_DT_FRACTION
+from .dump import read_dump
+from .engine import materials_include, run_deck
+from .materials import InputError, Material, Pair
+from .provenance import provenance
+
+GRAVITY = 9.81
+#: start gap between incident and target surfaces, in steps of approach
+START_GAP_STEPS = 5.5
+
+
+def _materials(bed: Bed, incident: Material, mu_rule):
+    types = [bed.material, incident, bed.wall]
+    mu = [[mu_rule(a, b) for b in types] for a in types]
+    return types, mu
+
+
+@dataclass(frozen=True)
+class Settling:
+    """Settling a bed for one law.
+
+    Parameters
+    ----------
+    law : str, bed : Bed, incident : Material (parked above the bed, see in.bed_settle)
+    dt : float        time step [s]
+    damping : float   drag of the settling stage [kg/s]
+    t_settle, t_check : float   damped and undamped durations [s]
+    spin : bool; restitution : float (stock laws); mu : callable (a, b) -> friction coefficient
+    """
+
+    law: str
+    bed: Bed
+    incident: Material
+    dt: float = 1.0e-6
+    damping: float = 0.5
+    t_settle: float = 0.01
+    t_check: float = 0.005
+    spin: bool = False
+    restitution: float = 1.0
+
+    def __post_init__(self):
+        if self.law not in LAWS:
+            raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
+        for name in ("dt", "damping", "t_settle", "t_check"):
+            if not getattr(self, name) > 0:
+                raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
+        self.incident.radius
+
+    def variables(self) -> dict:
+        b = self.bed
+        return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
+                "width": repr(b.container_width), "d": repr(b.d), "rho": repr(b.material.rho),
+                "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
+                "dt": repr(self.dt), "damping": repr(self.damping), "t_settle": repr(self.t_settle),
+                "t_check": repr(self.t_check), "spin": int(self.spin)}
+
+
+def _mu_min(a: Material, b: Material) -> float:
+    return min(a.mu, b.mu)
+
+
+def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
+    """Settle ``s.bed`` into ``dest`` (bed.restart, dumps, summary.json)."""
+    types, mu_m = _materials(s.bed, s.incident, mu)
+    mats = materials_include(types, mu_m, s.restitution)
+    out = run_deck("in.bed_settle", s.variables(), {"materials.in": mats, "bed.in": s.bed.create_atoms_include()},
+                   Path(dest))
+    ke = float((out / "settle.txt").read_text().split()[0])
+    contacts = _read_local(out / "dump.contacts")
+    pair = Pair(s.bed.material, s.bed.material)
+    d_el = theory.elastic_limit_overlap(pair)
+    overlaps = contacts[:, 6] if len(contacts) else np.zeros(0)
+    hist_max = contacts[:, 3] if len(contacts) else np.zeros(0)
+    yielded = int(np.sum(contacts[:, 5] > 0)) if (len(contacts) and s.law == "gaebler") else 0
+    traj = read_dump(out / "dump.settled")
+    y_max = float(np.max(np.abs(traj["y"][0])))
+    summary = {
+        "bed": s.bed.label, "law": s.law, "particles": s.bed.n_particles, "layers": s.bed.layers,
+        "width_particles": s.bed.width, "container_width_m": s.bed.container_width,
+        "kinetic_energy_J": ke, "contacts": int(len(contacts)),
+        "max_overlap_m": float(overlaps.max()) if len(overlaps) else 0.0,
+        "max_history_overlap_m": float(hist_max.max()) if (len(hist_max) and s.law == "gaebler") else None,
+        "elastic_limit_overlap_m": d_el,
+        "yielded_contacts": yielded,
+        "max_abs_y_m": y_max,
+        "parameters": {"law": s.law, "bed_material": s.bed.material.as_dict(), "wall": s.bed.wall.as_dict(),
+                       "incident": s.incident.as_dict(), "deck_variables": s.variables()},
+        "provenance": provenance("in.bed_settle", [f"laws/{s.law}.in"]),
+    }
+    summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    return summary
+
+
+def _read_local(path: Path) -> np.ndarray:
+    """Entries of a one-frame LIGGGHTS `dump local` file as an (n, ncols) array."""
+    lines = Path(path).read_text().splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")) + 1
+    rows = [l.split() for l in lines[start:] if l.strip()]
+    return np.array(rows, dtype=float) if rows else np.zeros((0, 7))
+
+
+@dataclass(frozen=True)
+class Impact:
+    """One impact on a settled bed.
+
+    Parameters
+    ----------
+    settling : Settling   the bed, law and incident material
+    case : int            impact case 1, 2 or 3 (thesis Fig 4.6)
+    v : float             impact speed [m/s]
+    dt_fraction : float   time step / Hertz contact time of incident and bed particle at v
+    t_free, t_check : float  contact-free time that ends the run, and check interval [s]
+    t_end : float         > 0: run exactly this long (picture sequences) [s]
+    t_max : float         longest run [s]
+    frame_every, frame_until : float  full-bed frames (0: none) [s]
+    """
+
+    settling: Settling
+    case: int
+    v: float
+    dt_fraction: float = 0.01
+    t_free: float = 2.0e-3
+    t_check: float = 2.5e-4
+    t_end: float = 0.0
+    t_max: float = 0.1
+    frame_every: float = 0.0
+    frame_until: float = 0.0
+
+    def __post_init__(self):
+        where = f"impact on {self.settling.bed.label}"
+        if not (isinstance(self.v, (int, float)) and math.isfinite(self.v) and self.v > 0):
+            raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
+        if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
+            raise InputError(f"{where}: dt_fraction = {self.dt_fraction}: must lie in (0, {MAX_DT_FRACTION}]")
+        self.settling.bed.impact_point(self.case, self.settling.incident)  # checks case and width
+
+    @property
+    def pair(self) -> Pair:
+        return Pair(self.settling.incident, self.settling.bed.material)
+
+    @property
+    def dt(self) -> float:
+        return self.dt_fraction * theory.hertz_contact_time(self.pair, self.v)
+
+    def start(self) -> tuple[float, float]:
+        x, z = self.settling.bed.impact_point(self.case, self.settling.incident)
+        gap = START_GAP_STEPS * self.dt * self.v
+        return x, z + gap
+
+    def variables(self) -> dict:
+        s, b = self.settling, self.settling.bed
+        x0, z0 = self.start()
+        return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
+                "width": repr(b.container_width), "x0": repr(x0), "z0": repr(z0), "v": repr(float(self.v)),
+                "d_inc": repr(s.incident.d), "rho_inc": repr(s.incident.rho), "g": repr(GRAVITY),
+                "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
+                "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
+                "frame_until": repr(self.frame_until), "spin": int(s.spin)}
+
+
+def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min) -> dict:
+    """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json)."""
+    s = imp.settling
+    types, mu_m = _materials(s.bed, s.incident, mu)
+    mats = materials_include(types, mu_m, s.restitution)
+    variables = {k: (str(Path(restart).resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
+    out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest))
+    summary = analyse(imp, out)
+    summary["settled_bed"] = json.loads((Path(restart).parent / "summary.json").read_text())["kinetic_energy_J"]
+    summary["settled_bed_ratio_to_incident"] = summary["settled_bed"] / summary["incident_kinetic_energy_J"]
+    summary["provenance"] = provenance("in.bed_impact", [f"laws/{s.law}.in"])
+    summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+    summary["provenance"]["bed_restart_sha256"] = hashlib.sha256(Path(restart).read_bytes()).hexdigest()
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    return summary
+
+
+def contact_intervals(t: np.ndarray, touching: np.ndarray) -> list[tuple[float, float]]:
+    """(start, end) times of the runs of True in ``touching``; end is the first free frame."""
+    out = []
+    edges = np.diff(touching.astype(int))
+    starts = list(np.nonzero(edges == 1)[0] + 1)
+    ends = list(np.nonzero(edges == -1)[0] + 1)
+    if touching[0]:
+        starts.insert(0, 0)
+    for i, a in enumerate(starts):
+        b = ends[i] if i < len(ends) else None
+        out.append((float(t[a]), float(t[b]) if b is not None else None))
+    return out
+
+
+def analyse(imp: Impact, out: Path) -> dict:
+    s = imp.settling
+    inc = read_dump(out / "dump.incident")
+    t = (inc.steps - inc.steps[0]) * imp.dt
+    m = inc["mass"][0, 0]
+    fc = inc.vector("f")[:, 0] - np.array([0.0, 0.0, -GRAVITY * m])
+    touching = np.linalg.norm(fc, axis=1) > 1e-9 * m * GRAVITY
+    intervals = contact_intervals(t, touching)
+    vz = inc["vz"][:, 0]
+    if not intervals:
+        raise RuntimeError(f"{out}: the incident particle never touched the bed")
+    t_sep = intervals[-1][1]
+    free = t_sep is not None and (t[-1] - t_sep) >= imp.t_free - 1e-12
+    v_rebound = float(vz[-1] + GRAVITY * (t[-1] - t_sep)) if t_sep is not None else None
+    final = read_dump(out / "dump.final")
+    bed_mask = final["type"][0] == 1
+    mm, vv = final["mass"][0], final.vector("v")[0]
+    ww, rr = final.vector("omega")[0], final["radius"][0]
+    ke_bed = float(np.sum((0.5 * mm * np.sum(vv * vv, axis=1)
+                           + 0.5 * INERTIA_FACTOR * mm * rr * rr * np.sum(ww * ww, axis=1))[bed_mask]))
+    ke_inc = 0.5 * m * imp.v ** 2
+    x0, z0 = imp.start()
+    return {
+        "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
+        "velocity_ratio": (v_rebound / imp.v) if free else None,
+        "rebound_velocity_mps": v_rebound if free else None,
+        "rebound_resolved": bool(free),
+        "first_contact_s": intervals[0][0],
+        "last_separation_s": t_sep,
+        "contacts": [{"start_s": a, "end_s": b} for a, b in intervals],
+        "n_contacts": len(intervals),
+        "incident_kinetic_energy_J": ke_inc,
+        "bed_kinetic_energy_end_J": ke_bed,
+        "bed_kinetic_energy_ratio": ke_bed / ke_inc,
+        "incident_lateral_velocity_mps": float(inc["vx"][-1, 0]),
+        "t_end_s": float(t[-1]),
+        "dt_s": imp.dt,
+        "start": {"x_m": x0, "z_m": z0},
+        "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
+                       "incident": s.incident.as_dict(), "bed_material": s.bed.material.as_dict(),
+                       "wall": s.bed.wall.as_dict(), "dt_fraction": imp.dt_fraction, "t_free_s": imp.t_free,
+                       "t_check_s": imp.t_check, "t_end_s": imp.t_end, "spin": s.spin,
+                       "deck_variables": imp.variables()},
+    }
