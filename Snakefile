@@ -21,11 +21,16 @@ wildcard_constraints:
     a=MATERIAL_NAME,
     b=MATERIAL_NAME,
     v=SPEED,
+    bed=BED_NAME,
+    case="[0-9]+",
+    seq="[A-Za-z0-9_]+",
 
 
 include: "rules/engine.smk"
 include: "rules/collisions.smk"
+include: "rules/beds.smk"
 include: "rules/figures.smk"
+include: "rules/bed_figures.smk"
 
 
 rule all:

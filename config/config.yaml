@@ -39,3 +39,43 @@ collisions:
   # Figs 4.4 and 4.5: one pair at an elastic and an elastic-plastic speed
   energy_pair: nylon-nylon
   energy_speeds: [1.5, 10]
+
+# Beds of particles (thesis 4.2.2): orthorhombic stack of `width` particles in odd layers
+# (width - 1 in even ones) of `material` in a container of `wall`, hit by `incident`.
+beds:
+  material: nylon
+  wall: perspex
+  incident: steel
+  width: 42
+  layers: [9, 7, 5]
+  laws: [gaebler]
+  # settling (once per bed and law): time step [s], temporary drag [kg/s],
+  # damped and undamped durations [s]
+  settle: {dt: 1.0e-6, damping: 0.5, t_settle: 0.01, t_check: 0.005}
+
+# Impacts on the beds (Figs 4.9, 4.10): cases (1: centre-on, 2: hollow, 3: alpha = 75 deg),
+# speeds [m/s]; the time step is dt_fraction of the incident-bed Hertz contact time at
+# the speed; a run ends t_free [s] after the incident's last contact (checked every t_check [s]).
+impacts:
+  cases: [1, 2, 3]
+  speeds: [1, 2, 3, 4, 5, 6, 7, 8]
+  dt_fraction: 0.01
+  t_free: 2.0e-3
+  t_check: 2.5e-4
+
+# Picture sequences: frames of the whole bed every `every` [s] until `until` [s] after impact.
+sequences:
+  positions: {every: 8.0e-3, until: 88.0e-3}   # Figs 4.7 and G.1
+  vectors: {every: 5.0e-5, until: 5.0e-4}      # Fig 4.8
+  at8ms: {every: 8.0e-3, until: 8.0e-3}         # Fig 4.12 and the region counts
+
+# What the figures show
+figures:
+  positions: {v: 4.5, layers: 9, cases: [1, 3]}   # Fig 4.7 (case 1), G.1 (case 3)
+  vectors: {v: 4.5, layers: 9, case: 1}           # Fig 4.8
+  regions:                                        # Fig 4.12, counterparts of Figs 3.14, 3.19
+    speeds_9_layers: [2.6, 4.5, 7.5]
+    layers_at: {v: 5.8, layers: [9, 7, 5]}
+    case: 1
+    # a particle moves if |v_z| exceeds this fraction of the impact speed
+    moving_fraction: 0.01

@@ -91,3 +91,87 @@ properties:
         items: {type: number}
         description: "speeds [m/s] of Figs 4.4 and 4.5 (one elastic, one elastic-plastic)"
         default: [1.5, 10]
+  beds:
+    type: object
+    description: "beds of particles (thesis 4.2.2): orthorhombic stacks in a container"
+    additionalProperties: false
+    default: {}
+    properties:
+      material: {type: string, description: "bed particle material (a key of materials)", default: nylon}
+      wall: {type: string, description: "container material (bottom and side walls)", default: perspex}
+      incident: {type: string, description: "incident particle material", default: steel}
+      width: {type: integer, description: "particles in an odd layer (even layers: width - 1)", default: 42}
+      layers:
+        type: array
+        items: {type: integer}
+        description: "bed heights (layers) to run"
+        default: [9, 7, 5]
+      laws:
+        type: array
+        items: {type: string, enum: [gaebler, hertz]}
+        description: "contact laws of the bed runs"
+        default: [gaebler]
+      settle:
+        type: object
+        additionalProperties: false
+        description: "settling stage: dt [s], damping (temporary drag) [kg/s], t_settle (damped) and t_check (undamped) [s]"
+        default: {}
+        properties:
+          dt: {type: number, default: 1.0e-6, description: "time step of the settling [s]"}
+          damping: {type: number, default: 0.5, description: "drag coefficient of the damped stage [kg/s]"}
+          t_settle: {type: number, default: 0.01, description: "damped settling time [s]"}
+          t_check: {type: number, default: 0.005, description: "undamped time after the drag is removed [s]"}
+  impacts:
+    type: object
+    description: "impacts on the beds (Figs 4.9, 4.10)"
+    additionalProperties: false
+    default: {}
+    properties:
+      cases:
+        type: array
+        items: {type: integer}
+        description: "impact cases: 1 centre-on, 2 into the hollow, 3 offset (alpha = 75 deg)"
+        default: [1, 2, 3]
+      speeds:
+        type: array
+        items: {type: number}
+        description: "impact speeds [m/s]"
+        default: [1, 2, 3, 4, 5, 6, 7, 8]
+      dt_fraction: {type: number, default: 0.01, description: "time step / incident-bed Hertz contact time at the speed, at most 0.05"}
+      t_free: {type: number, default: 2.0e-3, description: "contact-free time after the last contact that ends a run [s]"}
+      t_check: {type: number, default: 2.5e-4, description: "interval of the contact check [s]"}
+  sequences:
+    type: object
+    description: "picture sequences: name -> {every, until} [s] (frames of the whole bed)"
+    default:
+      positions: {every: 8.0e-3, until: 88.0e-3}
+      vectors: {every: 5.0e-5, until: 5.0e-4}
+      at8ms: {every: 8.0e-3, until: 8.0e-3}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [every, until]
+      properties:
+        every: {type: number, description: "frame interval [s]"}
+        until: {type: number, description: "last frame [s]"}
+  figures:
+    type: object
+    description: "what the bed figures show"
+    default: {}
+    properties:
+      positions:
+        type: object
+        description: "Figs 4.7 (case 1) and G.1 (case 3): v [m/s], layers, cases"
+        default: {v: 4.5, layers: 9, cases: [1, 3]}
+      vectors:
+        type: object
+        description: "Fig 4.8: v [m/s], layers, case"
+        default: {v: 4.5, layers: 9, case: 1}
+      regions:
+        type: object
+        description: "Fig 4.12 and region counts: speeds on 9 layers, one speed on several heights, case, moving threshold"
+        default:
+          speeds_9_layers: [2.6, 4.5, 7.5]
+          layers_at: {v: 5.8, layers: [9, 7, 5]}
+          case: 1
+          moving_fraction: 0.01

@@ -15,13 +15,19 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+import re
+
+from .bed import Bed
 from .collision import Collision, LAWS
+from .impact import Impact, Settling
 from .materials import InputError, Material, NAME_RE, Pair
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
 CONFIG = ROOT / "config" / "config.yaml"
 
+#: a bed in a result path: <material>-<particles per odd layer>x1x<layers>
+BED_LABEL = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)-([0-9]+)x1x([0-9]+)$")
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
 
@@ -92,6 +98,42 @@ class Settings:
             for i, v in enumerate(col[key]):
                 if not (math.isfinite(v) and v > 0):
                     raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
+        self._check_beds()
+
+    def _check_beds(self):
+        where, beds, imp = self.where, self.cfg["beds"], self.cfg["impacts"]
+        for key in ("material", "wall", "incident"):
+            self.material(beds[key], where=f"beds.{key}")
+        for i, n in enumerate(beds["layers"]):
+            if n < 1:
+                raise InputError(f"{where}: beds.layers[{i}] = {n}: a bed needs at least one layer")
+        for i, law in enumerate(beds["laws"]):
+            if law not in LAWS:
+                raise InputError(f"{where}: beds.laws[{i}]: unknown contact law {law!r}")
+        for key, val in beds["settle"].items():
+            if not val > 0:
+                raise InputError(f"{where}: beds.settle.{key} = {val}: must be > 0")
+        for i, c in enumerate(imp["cases"]):
+            if c not in (1, 2, 3):
+                raise InputError(f"{where}: impacts.cases[{i}] = {c}: the thesis's impact cases are 1, 2 and 3")
+        for i, v in enumerate(imp["speeds"]):
+            if not (math.isfinite(v) and v > 0):
+                raise InputError(f"{where}: impacts.speeds[{i}] = {v}: an impact speed must be > 0")
+        if not 0 < imp["dt_fraction"] <= 0.05:
+            raise InputError(f"{where}: impacts.dt_fraction = {imp['dt_fraction']}: must lie in (0, 0.05] "
+                             "(a time step of at most a twentieth of the contact time)")
+        for key in ("t_free", "t_check"):
+            if not imp[key] > 0:
+                raise InputError(f"{where}: impacts.{key} = {imp[key]}: must be > 0")
+        for name, seq in self.cfg["sequences"].items():
+            if not (seq["every"] > 0 and seq["until"] >= seq["every"]):
+                raise InputError(f"{where}: sequences.{name}: need 0 < every <= until")
+        for n in beds["layers"]:
+            for c in imp["cases"]:
+                try:
+                    self.bed(self.bed_label(n)).impact_point(c, self.materials[beds["incident"]])
+                except InputError as err:
+                    raise InputError(f"{where}: beds/impacts: {err}") from None
 
     def material(self, name: str, where: str = "") -> Material:
         if not NAME_RE.match(name):
@@ -131,6 +173,47 @@ class Settings:
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 
+    def bed_label(self, layers: int, width: int | None = None) -> str:
+        """'nylon-42x1x9': bed material, particles per odd layer, layers."""
+        b = self.cfg["beds"]
+        return f"{b['material']}-{width or b['width']}x1x{layers}"
+
+    def bed(self, label: str) -> Bed:
+        m = BED_LABEL.match(label)
+        if not m:
+            raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x1x<layers>")
+        mat = self.material(m.group(1), where=f"bed {label}")
+        wall = self.material(self.cfg["beds"]["wall"], where="beds.wall")
+        try:
+            return Bed(mat, wall, layers=int(m.group(3)), width=int(m.group(2)))
+        except InputError as err:
+            raise InputError(f"{self.where}: {err}") from None
+
+    def settling(self, law: str, label: str) -> Settling:
+        if law not in LAWS:
+            raise InputError(f"{self.where}: bed {label}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
+        st = self.cfg["beds"]["settle"]
+        return Settling(law=law, bed=self.bed(label), incident=self.material(self.cfg["beds"]["incident"]),
+                        dt=st["dt"], damping=st["damping"], t_settle=st["t_settle"], t_check=st["t_check"],
+                        spin=self.cfg["spin"], restitution=self.cfg["stock_restitution"])
+
+    def impact(self, law: str, label: str, case, v, sequence: str | None = None) -> Impact:
+        """The impact a result path names: results/impacts/{law}/{bed}/case{case}/v{v}."""
+        where = f"impact {law}/{label}/case{case}/v{v}"
+        imp = self.cfg["impacts"]
+        extra = {}
+        if sequence is not None:
+            if sequence not in self.cfg["sequences"]:
+                raise InputError(f"{self.where}: {where}: unknown sequence {sequence!r} "
+                                 f"(defined: {', '.join(self.cfg['sequences'])})")
+            seq = self.cfg["sequences"][sequence]
+            extra = {"t_end": seq["until"], "frame_every": seq["every"], "frame_until": seq["until"]}
+        try:
+            return Impact(settling=self.settling(law, label), case=int(case), v=float(v),
+                          dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"], **extra)
+        except (InputError, ValueError) as err:
+            raise InputError(f"{self.where}: {where}: {err}") from None
+
 
 def speed_token(v: float) -> str:
     """Speed as it appears in a path: 1.0 -> '1', 1.5 -> '1.5'."""
@@ -140,3 +223,18 @@ def speed_token(v: float) -> str:
 def collision_path(law: str, kind: str, pair_label: str, v: float) -> str:
     """results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json"""
     return f"results/collisions/{law}/{kind}/{pair_label}/v{speed_token(v)}/summary.json"
+
+
+def bed_path(law: str, label: str) -> str:
+    """results/beds/{law}/{bed}/summary.json (beside bed.restart)"""
+    return f"results/beds/{law}/{label}/summary.json"
+
+
+def impact_path(law: str, label: str, case: int, v: float) -> str:
+    """results/impacts/{law}/{bed}/case{case}/v{v}/summary.json"""
+    return f"results/impacts/{law}/{label}/case{case}/v{speed_token(v)}/summary.json"
+
+
+def sequence_path(law: str, label: str, case: int, v: float, seq: str) -> str:
+    """results/sequences/{law}/{bed}/case{case}/v{v}/{seq}/summary.json (beside dump.frames)"""
+    return f"results/sequences/{law}/{label}/case{case}/v{speed_token(v)}/{seq}/summary.json"

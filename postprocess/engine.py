@@ -88,9 +88,12 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
         proc = subprocess.run(args, cwd=DECKS, capture_output=True, text=True)
         if proc.returncode != 0:
             tail = ""
-            screen = work / "screen.txt"
-            if screen.exists():
-                tail = "\n".join(screen.read_text().splitlines()[-15:])
+            for name in ("screen.txt", log_name):  # the error line is in one of them
+                if (work / name).exists():
+                    lines = (work / name).read_text().splitlines()
+                    if lines:
+                        tail = "\n".join(lines[-15:])
+                        break
             raise RuntimeError(f"LIGGGHTS failed on {deck} (exit {proc.returncode}):\n{tail}\n{proc.stderr[-2000:]}")
         if dest.exists():
             shutil.rmtree(dest)

@@ -1,0 +1,23 @@
+"""Numbers the thesis reports, to draw beside the project's (SPEC section 3; thesis 3.2, 4.2).
+
+Point values are the thesis's DEM velocity ratios as its text quotes them (4.2.2);
+bands are the experimental ranges of Figs 3.17 and 3.18.
+"""
+
+#: DEM velocity ratio quoted in the text: (layers, case) -> {speed [m/s]: ratio}
+DEM_VELOCITY_RATIO = {
+    (9, 1): {1.0: 0.46},
+    (7, 1): {1.0: 0.60, 8.0: 0.57},
+    (5, 1): {1.0: 0.72, 8.0: 0.63},   # "72 percent" at 1 m/s; "from 71 to 63 percent" over 1-8 m/s
+    (7, 3): {1.0: 0.50, 8.0: 0.50},   # "round 50 percent"
+    (5, 3): {1.0: 0.60, 8.0: 0.55},
+}
+
+#: DEM case differences quoted for 9 layers: case 1 minus case n, in ratio units (ranges)
+DEM_CASE_DIFFERENCE_9 = {2: (0.01, 0.02), 3: (0.08, 0.08)}
+
+#: experimental velocity-ratio bands (Figs 3.17, 3.18): layers -> (low, high)
+EXPERIMENT_BAND = {9: (0.22, 0.30), 7: (0.26, 0.35), 5: (0.32, 0.38), 0: (0.80, 0.80)}
+
+#: experimental 9-layer values per case (Fig 3.17)
+EXPERIMENT_CASE_9 = {1: 0.25, 2: 0.30}

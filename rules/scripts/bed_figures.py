@@ -1,0 +1,25 @@
+"""Snakemake script of the bed figure rules: one function of postprocess.bed_figures per rule."""
+import logging
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
+
+from postprocess import bed_figures as bf  # noqa: E402
+from postprocess.config import Settings  # noqa: E402
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
+sm = snakemake  # noqa: F821
+settings = Settings(sm.config)
+inputs = [Path(p) for p in sm.input]
+if sm.rule in ("fig4_9", "fig4_10"):
+    bf.velocity_ratio_figure(settings, inputs, Path(sm.output.png), Path(sm.output.csv))
+elif sm.rule == "ratio_table":
+    bf.ratio_table(settings, inputs, Path(sm.output.csv))
+elif sm.rule == "positions":
+    bf.positions_figure(settings, inputs[0], Path(sm.output.png), Path(sm.output.gif))
+elif sm.rule == "fig4_8":
+    bf.vectors_figure(settings, inputs[0], Path(sm.output.png), Path(sm.output.csv))
+elif sm.rule == "fig4_12":
+    bf.regions_figure(settings, inputs, Path(sm.output.png), Path(sm.output.csv))
+logging.info("rule %s wrote %s", sm.rule, ", ".join(sm.output))

@@ -1,0 +1,16 @@
+"""Snakemake script of rule `settle_bed`: settle one bed for one law."""
+import logging
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
+
+from postprocess.config import Settings  # noqa: E402
+from postprocess.impact import settle  # noqa: E402
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
+w = snakemake.wildcards  # noqa: F821
+s = settle(Settings(snakemake.config).settling(w.law, w.bed), Path(snakemake.output.summary).parent)  # noqa: F821
+logging.info("%s: kinetic energy %.3e J, max overlap %.3e of delta_el, %d yielded contacts",
+             snakemake.params.label, s["kinetic_energy_J"],  # noqa: F821
+             s["max_overlap_m"] / s["elastic_limit_overlap_m"], s["yielded_contacts"])
