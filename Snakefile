@@ -16,7 +16,7 @@ include: "rules/common.smk"
 
 
 wildcard_constraints:
-    law="|".join(config["laws"]),
+    law="[A-Za-z_]+",
     kind="|".join(KINDS),
     a=MATERIAL_NAME,
     b=MATERIAL_NAME,

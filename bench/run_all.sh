@@ -4,4 +4,5 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/bench/engine_build.sh"
 bash "$root/bench/single_collision_figures.sh"
+bash "$root/bench/bed_figures.sh"
 "$root/.venv/bin/python" "$root/bench/time_per_step.py"

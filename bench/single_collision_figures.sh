@@ -8,7 +8,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cores=$(nproc)
 t0=$(date +%s.%N)
-"$root/.venv/bin/snakemake" --snakefile "$root/Snakefile" --directory "$tmp" \
+figs=(fig4_1_contact_time.png fig4_4_force_overlap.png fig4_5_energies.png restitution_vs_speed.png)
+# targets first: --quiet takes optional words after it
+"$root/.venv/bin/snakemake" "${figs[@]/#/results/figures/}" --snakefile "$root/Snakefile" --directory "$tmp" \
   --configfile "$root/config/config.yaml" --cores "$cores" --quiet all > "$tmp.log" 2>&1 || { cat "$tmp.log"; exit 1; }
 t1=$(date +%s.%N)
 n=$(find "$tmp/results/collisions" -name summary.json | wc -l)

@@ -99,6 +99,7 @@ def ratio_table(settings, paths, csv: Path):
                              "project": g.velocity_ratio.mean(), "experiment_low": lo, "experiment_high": hi,
                              "deviation": g.velocity_ratio.mean() - 0.5 * (lo + hi)})
     out = pd.DataFrame(rows)
+    out["case"] = out["case"].astype("Int64")
     Path(csv).parent.mkdir(parents=True, exist_ok=True)
     out.to_csv(csv, index=False, float_format="%.4f")
     return out

@@ -240,6 +240,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     ke_bed = float(np.sum((0.5 * mm * np.sum(vv * vv, axis=1)
                            + 0.5 * INERTIA_FACTOR * mm * rr * rr * np.sum(ww * ww, axis=1))[bed_mask]))
     ke_inc = 0.5 * m * imp.v ** 2
+    ke_out = 0.5 * m * (v_rebound ** 2 + float(inc["vx"][-1, 0]) ** 2) if free else None
     x0, z0 = imp.start()
     return {
         "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
@@ -253,6 +254,12 @@ def analyse(imp: Impact, out: Path) -> dict:
         "incident_kinetic_energy_J": ke_inc,
         "bed_kinetic_energy_end_J": ke_bed,
         "bed_kinetic_energy_ratio": ke_bed / ke_inc,
+        "energy": {  # the incident's balance against the bed [J]; the remainder is stored
+            "incident_in_J": ke_inc,  # (elastic, gravitational) or dissipated (plastic, friction, adhesion)
+            "incident_out_J": ke_out,
+            "bed_kinetic_end_J": ke_bed,
+            "remainder_J": (ke_inc - ke_out - ke_bed) if free else None,
+        },
         "incident_lateral_velocity_mps": float(inc["vx"][-1, 0]),
         "t_end_s": float(t[-1]),
         "dt_s": imp.dt,

@@ -107,3 +107,16 @@ def test_shipped_default_materials_include_matches_the_config(settings):
     assert (DECKS / "materials" / "steel-nylon-perspex.in").read_text() == \
         materials_include(types, mu, settings.cfg["stock_restitution"])
     assert col.pair.mu == mu[0][1]
+
+
+@pytest.mark.parametrize("target,message", [
+    ("results/impacts/gaebler/nylon-42x1x9/case4/v2/summary.json", "impact case 4"),
+    ("results/impacts/gaebler/nylon-42x1x0/case1/v2/summary.json", "at least one layer"),
+    ("results/impacts/gaebler/copper-42x1x9/case1/v2/summary.json", "unknown material 'copper'"),
+    ("results/beds/jkr/nylon-42x1x9/summary.json", "unknown contact law 'jkr'"),
+])
+def test_snakemake_refuses_impossible_impacts(tmp_path, cfg, target, message):
+    proc = _snakemake(tmp_path, cfg, target)
+    out = proc.stderr + proc.stdout
+    assert proc.returncode != 0 and message in out
+    assert not (tmp_path / "work" / "results").exists()

@@ -1,0 +1,166 @@
+"""Beds and impacts on small beds (a few layers, a few particles wide), real engine runs."""
+import dataclasses
+import itertools
+
+import numpy as np
+import pytest
+
+from postprocess import theory
+from postprocess.bed import Bed
+from postprocess.dump import read_dump
+from postprocess.impact import GRAVITY, Impact, Settling, impact, settle
+from postprocess.materials import InputError, Pair
+
+
+@pytest.fixture(scope="module")
+def small(settings, tmp_path_factory):
+    """A 7x1x3 nylon bed (7 in odd layers: case 1 hits the exact middle), settled once."""
+    bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=3, width=7)
+    st = Settling("gaebler", bed, settings.materials["steel"])
+    root = tmp_path_factory.mktemp("small")
+    summary = settle(st, root / "bed")
+    return st, root, summary
+
+
+def test_settled_bed_is_at_rest_planar_and_elastic(small):
+    """After settling, the bed's kinetic energy is below 1e-6 of a 1 m/s incident's, no contact
+    has come near yield (overlap below delta_el, history R_c = 0), and every centre is still in
+    the plane y = 0 exactly."""
+    st, _, s = small
+    ke_incident = 0.5 * st.incident.mass * 1.0 ** 2
+    assert s["kinetic_energy_J"] < 1e-6 * ke_incident
+    assert s["contacts"] > 0
+    assert s["max_history_overlap_m"] < 0.05 * s["elastic_limit_overlap_m"]
+    assert s["yielded_contacts"] == 0
+    assert s["max_abs_y_m"] == 0.0
+
+
+def test_case_1_impact_is_left_right_symmetric(settings, engine, tmp_path):
+    """A centre-on impact on the middle particle of a 7-wide bed: every particle's mirror image
+    (x -> W - x, matched by lattice position) moves as its mirror image (v_x -> -v_x, v_z equal)
+    to 1e-6 of the impact speed, 0.5 ms after impact.
+
+    Without adhesion (gamma = 0): the thesis law's adhesion switches on in a step at first touch,
+    and the settled bed's near-zero-overlap contacts keep chattering at ~1e-6 m/s, which breaks
+    the symmetry at the 1e-8 m level before any impact (see README)."""
+    dry = {n: dataclasses.replace(settings.materials[n], gamma=0.0) for n in ("nylon", "perspex", "steel")}
+    bed = Bed(dry["nylon"], dry["perspex"], layers=3, width=7)
+    st = Settling("gaebler", bed, dry["steel"])
+    settle(st, tmp_path / "bed")
+    v = 2.0
+    s = impact(Impact(st, 1, v, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4),
+               tmp_path / "bed" / "bed.restart", tmp_path / "seq")
+    W = bed.container_width
+    assert s["start"]["x_m"] == pytest.approx(0.5 * W, abs=1e-15)
+    p = bed.positions()
+    mirror = {i + 1: int(np.argmin((p[:, 0] - (W - p[i, 0])) ** 2 + (p[:, 2] - p[i, 2]) ** 2)) + 1
+              for i in range(len(p))}
+    frames = read_dump(tmp_path / "seq" / "dump.frames")
+    assert len(frames.steps) == 3
+    f = -1
+    idx = {int(k): n for n, k in enumerate(frames["id"][f])}
+    x, z, vx, vz = (frames[c][f] for c in ("x", "z", "vx", "vz"))
+    moved = 0.0
+    for i, j in mirror.items():
+        a, b = idx[i], idx[j]
+        assert x[a] == pytest.approx(W - x[b], abs=1e-9 * bed.d)
+        assert z[a] == pytest.approx(z[b], abs=1e-9 * bed.d)
+        assert vx[a] == pytest.approx(-vx[b], abs=1e-6 * v)
+        assert vz[a] == pytest.approx(vz[b], abs=1e-6 * v)
+        moved = max(moved, abs(vz[a]))
+    assert moved > 0.01 * v  # the bed did move: the symmetry is not that of a bed at rest
+    inc = idx[max(idx)]
+    assert abs(vx[inc]) < 1e-6 * v
+
+
+def test_repeated_impact_gives_the_same_ratio(small):
+    st, root, _ = small
+    a = impact(Impact(st, 3, 3.0), root / "bed" / "bed.restart", root / "r1")
+    b = impact(Impact(st, 3, 3.0), root / "bed" / "bed.restart", root / "r2")
+    assert a["velocity_ratio"] is not None
+    assert a["velocity_ratio"] == b["velocity_ratio"]
+    assert a["contacts"] == b["contacts"]
+
+
+def test_incident_energy_goes_into_the_bed(small):
+    """Incident kinetic energy in = out + bed kinetic energy + a remainder that is stored or
+    dissipated, never created: 0 <= remainder <= energy in, and the rebound is slower than the impact."""
+    st, root, _ = small
+    s = impact(Impact(st, 2, 4.0), root / "bed" / "bed.restart", root / "energy")
+    e = s["energy"]
+    assert 0 < s["velocity_ratio"] < 1
+    assert e["bed_kinetic_end_J"] > 0
+    assert 0.0 <= e["remainder_J"] <= e["incident_in_J"]
+    assert e["incident_out_J"] + e["bed_kinetic_end_J"] <= e["incident_in_J"]
+
+
+def _mechanical_energy(traj, frame, pair_pp, pair_pw, width):
+    """KE + m g z + Hertz elastic energy (2/5) k delta^(5/2) of every particle-particle and
+    particle-wall contact, for the frictionless, adhesion-free elastic test bed."""
+    x = traj.vector("x")[frame]
+    m, r = traj["mass"][frame], traj["radius"][frame]
+    v = traj.vector("v")[frame]
+    e = float(np.sum(0.5 * m * np.sum(v * v, axis=1) + m * GRAVITY * x[:, 2]))
+    k_pp, k_pw = theory.hertz_k(pair_pp), None
+    for i, j in itertools.combinations(range(len(m)), 2):
+        d = r[i] + r[j] - np.linalg.norm(x[i] - x[j])
+        if d > 0:
+            e += 0.4 * 4 / 3 * pair_pp.Estar * np.sqrt(r[i] * r[j] / (r[i] + r[j])) * d ** 2.5
+    for i in range(len(m)):
+        for d in (r[i] - x[i, 2], r[i] - x[i, 0], r[i] - (width - x[i, 0])):
+            if d > 0:
+                e += 0.4 * 4 / 3 * pair_pw.Estar * np.sqrt(r[i]) * d ** 2.5
+    return e, k_pp, k_pw
+
+
+def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
+    """With mu = 0, gamma = 0 and an impact below yield (nylon on nylon at 0.5 m/s), the law is
+    Hertz and conservative: kinetic + gravitational + contact elastic energy of the whole bed at
+    the end equals that at the start to 1e-3 of the incident's kinetic energy (velocity Verlet
+    at dt = 1 % of the contact time)."""
+    dry = {n: dataclasses.replace(settings.materials[n], mu=0.0, gamma=0.0) for n in ("nylon", "perspex")}
+    bed = Bed(dry["nylon"], dry["perspex"], layers=3, width=7)
+    st = Settling("gaebler", bed, dry["nylon"])
+    settle(st, tmp_path / "bed")
+    s = impact(Impact(st, 1, 0.5), tmp_path / "bed" / "bed.restart", tmp_path / "imp")
+    pp, pw = Pair(dry["nylon"], dry["nylon"]), Pair(dry["nylon"], dry["perspex"], wall=True)
+    W = bed.container_width
+    settled = read_dump(tmp_path / "bed" / "dump.settled")
+    inc = read_dump(tmp_path / "imp" / "dump.incident")
+    final = read_dump(tmp_path / "imp" / "dump.final")
+    bed_mask = settled["type"][0] == 1
+    e_bed0, _, _ = _mechanical_energy(_subset(settled, bed_mask), 0, pp, pw, W)
+    m = inc["mass"][0, 0]
+    e0 = e_bed0 + 0.5 * m * 0.5 ** 2 + m * GRAVITY * inc["z"][0, 0]
+    e1, _, _ = _mechanical_energy(final, 0, pp, pw, W)
+    assert abs(e1 - e0) < 1e-3 * s["incident_kinetic_energy_J"]
+    assert not s["energy"]["remainder_J"] is None
+
+
+def _subset(traj, mask):
+    from postprocess.dump import Trajectory
+    return Trajectory(steps=traj.steps, columns={k: v[:, mask] for k, v in traj.columns.items()})
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    (dict(layers=0), "at least one layer"),
+    (dict(layers=3, width=1), "at least 2 particles"),
+])
+def test_impossible_beds_are_rejected(settings, kwargs, message):
+    with pytest.raises(InputError, match=message):
+        Bed(settings.materials["nylon"], settings.materials["perspex"], **kwargs)
+
+
+def test_bad_case_and_narrow_bed_are_rejected(settings):
+    bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=3, width=7)
+    with pytest.raises(InputError, match="impact case 4"):
+        bed.impact_point(4, settings.materials["steel"])
+    narrow = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=3, width=2)
+    with pytest.raises(InputError, match="too narrow for impact case 2"):
+        narrow.impact_point(2, settings.materials["steel_100Cr6"])  # a 20 mm sphere on a 10 mm bed
+    with pytest.raises(InputError, match="unknown material 'copper'"):
+        settings.impact("gaebler", "copper-42x1x9", 1, 2.0)
+    with pytest.raises(InputError, match="at least one layer"):
+        settings.impact("gaebler", "nylon-42x1x0", 1, 2.0)
+    with pytest.raises(InputError, match="impact case 5"):
+        settings.impact("gaebler", "nylon-42x1x9", 5, 2.0)
