@@ -22,6 +22,7 @@ wildcard_constraints:
     b=MATERIAL_NAME,
     v=SPEED,
     bed=BED_NAME,
+    incident=MATERIAL_NAME,
     case="[0-9]+",
     seq="[A-Za-z0-9_]+",
 

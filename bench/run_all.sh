@@ -5,4 +5,5 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/bench/engine_build.sh"
 bash "$root/bench/single_collision_figures.sh"
 bash "$root/bench/bed_figures.sh"
+bash "$root/bench/steel_bed_bottom.sh"
 "$root/.venv/bin/python" "$root/bench/time_per_step.py"

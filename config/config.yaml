@@ -10,6 +10,15 @@ materials:
   steel_100Cr6: {E: 2.15e+11, nu: 0.28, sigma_y: 2.60e+9, rho: 7870, gamma: 0.16, mu: 0.20, d: 20.0e-3}
   nylon:        {E: 3.20e+9,  nu: 0.33, sigma_y: 86.0e+6, rho: 1150, gamma: 0.04, mu: 0.15, d: 5.0e-3}
   perspex:      {E: 3.25e+9,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  # bottoms for the compliant-bottom sweep: perspex with a lower Young's modulus, down to
+  # 1 MPa, the order of soft foam rubber (flexible polymer foams: 0.01-10 MPa; Gibson &
+  # Ashby, Cellular Solids, 2nd ed., 1997). The thesis gives no foam properties.
+  bottom_E1e9:  {E: 1.0e+9,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  bottom_E1e8:  {E: 1.0e+8,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  bottom_E3e7:  {E: 3.0e+7,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  bottom_E1e7:  {E: 1.0e+7,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  bottom_E3e6:  {E: 3.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  bottom_E1e6:  {E: 1.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
 
 # Contact laws: the thesis law (`gaebler`, custom_contact/) and stock LIGGGHTS `hertz`.
 laws: [gaebler, hertz]
@@ -49,9 +58,9 @@ beds:
   width: 42
   layers: [9, 7, 5]
   laws: [gaebler]
-  # settling (once per bed and law): time step [s], temporary drag [kg/s],
-  # damped and undamped durations [s]
-  settle: {dt: 1.0e-6, damping: 0.5, t_settle: 0.01, t_check: 0.005}
+  # settling (once per bed and law): time step [s], relaxation time m/c of the temporary
+  # drag c [s], damped and undamped durations [s]
+  settle: {dt: 1.0e-6, damping_time: 1.5e-4, t_settle: 0.05, t_check: 0.005}
 
 # Impacts on the beds (Figs 4.9, 4.10): cases (1: centre-on, 2: hollow, 3: alpha = 75 deg),
 # speeds [m/s]; the time step is dt_fraction of the incident-bed Hertz contact time at
@@ -68,6 +77,8 @@ sequences:
   positions: {every: 8.0e-3, until: 88.0e-3}   # Figs 4.7 and G.1
   vectors: {every: 5.0e-5, until: 5.0e-4}      # Fig 4.8
   at8ms: {every: 8.0e-3, until: 8.0e-3}         # Fig 4.12 and the region counts
+  history: {every: 0, until: 6.0e-4, contacts: true}   # Fig 4.11: every step, with contact forces
+  bottom: {every: 2.0e-5, until: 2.0e-3}        # the compliant-bottom energies
 
 # What the figures show
 figures:
@@ -79,3 +90,22 @@ figures:
     case: 1
     # a particle moves if |v_z| exceeds this fraction of the impact speed
     moving_fraction: 0.01
+
+# The steel bed (thesis 4.2.3, Fig 4.11): a 20 mm steel particle hitting the middle top particle
+# of a 5x1x3 rectangular bed of 20 mm steel in the perspex container.
+steel_bed:
+  bed: steel_100Cr6-5x1x3-rect
+  incident: steel_100Cr6
+  v: 2.7
+  laws: [gaebler, hertz]
+
+# The bottom (thesis 3.2.3): the 5 mm steel particle on the bare perspex bottom (0 layers,
+# Fig 3.18d; a sphere-wall collision), and the 9-layer nylon bed on bottoms of decreasing
+# stiffness (Fig 3.20), case 1 at 4.5 m/s.
+bottom:
+  bare: {incident: steel, wall: perspex, speeds: [1, 2, 3, 4, 5, 6, 7, 8]}
+  compliant:
+    layers: 9
+    v: 4.5
+    case: 1
+    bottoms: [perspex, bottom_E1e9, bottom_E1e8, bottom_E3e7, bottom_E1e7, bottom_E3e6, bottom_E1e6]

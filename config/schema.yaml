@@ -114,12 +114,12 @@ properties:
       settle:
         type: object
         additionalProperties: false
-        description: "settling stage: dt [s], damping (temporary drag) [kg/s], t_settle (damped) and t_check (undamped) [s]"
+        description: "settling stage: dt [s], damping_time (m/c of the temporary drag c) [s], t_settle (damped) and t_check (undamped) [s]"
         default: {}
         properties:
           dt: {type: number, default: 1.0e-6, description: "time step of the settling [s]"}
-          damping: {type: number, default: 0.5, description: "drag coefficient of the damped stage [kg/s]"}
-          t_settle: {type: number, default: 0.01, description: "damped settling time [s]"}
+          damping_time: {type: number, default: 1.5e-4, description: "relaxation time m/c of the drag c of the damped stage [s]"}
+          t_settle: {type: number, default: 0.05, description: "damped settling time [s]"}
           t_check: {type: number, default: 0.005, description: "undamped time after the drag is removed [s]"}
   impacts:
     type: object
@@ -142,18 +142,21 @@ properties:
       t_check: {type: number, default: 2.5e-4, description: "interval of the contact check [s]"}
   sequences:
     type: object
-    description: "picture sequences: name -> {every, until} [s] (frames of the whole bed)"
+    description: "picture sequences: name -> {every, until} [s] (frames of the whole bed), contacts (also every contact force)"
     default:
       positions: {every: 8.0e-3, until: 88.0e-3}
       vectors: {every: 5.0e-5, until: 5.0e-4}
       at8ms: {every: 8.0e-3, until: 8.0e-3}
+      history: {every: 0, until: 6.0e-4, contacts: true}
+      bottom: {every: 2.0e-5, until: 2.0e-3}
     additionalProperties:
       type: object
       additionalProperties: false
       required: [every, until]
       properties:
-        every: {type: number, description: "frame interval [s]"}
+        every: {type: number, description: "frame interval [s]; 0: every step"}
         until: {type: number, description: "last frame [s]"}
+        contacts: {type: boolean, default: false, description: "also dump every particle-particle contact force with each frame"}
   figures:
     type: object
     description: "what the bed figures show"
@@ -175,3 +178,31 @@ properties:
           layers_at: {v: 5.8, layers: [9, 7, 5]}
           case: 1
           moving_fraction: 0.01
+  steel_bed:
+    type: object
+    description: "the steel bed of thesis 4.2.3 (Fig 4.11): bed label, incident material, speed [m/s], laws"
+    additionalProperties: false
+    default: {}
+    properties:
+      bed: {type: string, default: steel_100Cr6-5x1x3-rect, description: "bed label <material>-<width>x1x<layers>[-rect][-on-<bottom>]"}
+      incident: {type: string, default: steel_100Cr6, description: "incident material"}
+      v: {type: number, default: 2.7, description: "impact speed [m/s]"}
+      laws:
+        type: array
+        items: {type: string, enum: [gaebler, hertz]}
+        default: [gaebler, hertz]
+        description: "contact laws to compare"
+  bottom:
+    type: object
+    description: "the bottom studies of thesis 3.2.3: bare bottom (Fig 3.18d) and compliant bottoms (Fig 3.20)"
+    additionalProperties: false
+    default: {}
+    properties:
+      bare:
+        type: object
+        description: "incident material, wall material, speeds [m/s] of the 0-layer impacts"
+        default: {incident: steel, wall: perspex, speeds: [1, 2, 3, 4, 5, 6, 7, 8]}
+      compliant:
+        type: object
+        description: "layers, speed [m/s], case and the bottom materials (names in materials) of the compliant-bottom sweep"
+        default: {layers: 9, v: 4.5, case: 1, bottoms: [perspex]}

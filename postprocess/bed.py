@@ -1,9 +1,15 @@
 """Beds of particles: geometry, impact positions and the LIGGGHTS include that creates them.
 
-The thesis's numerical bed (thesis 4.2, Fig 4.3a) is an orthorhombic (2D
-hexagonal) stack in a container of perspex: odd layers (1st = bottom, 3rd, ...)
-of ``width`` particles, even layers of ``width - 1`` particles sitting in the
-hollows, touching the bottom (z = 0) and the side walls (x = 0, x = W). All
+The thesis's numerical beds (thesis 4.2, Fig 4.3) stand in a container of
+perspex (bottom z = 0, side walls x = 0 and x = W):
+
+- orthorhombic (2D hexagonal, Fig 4.3a): odd layers (1st = bottom, 3rd, ...) of
+  ``width`` particles, even layers of ``width - 1`` sitting in the hollows;
+- rectangular (Fig 4.3b): every layer of ``width`` particles straight above
+  the one below.
+
+The bottom may be of another material than the side walls (a compliant
+bottom, thesis Fig 3.20). All
 centres lie in the plane y = 0, and the bed stays strictly planar: every
 contact normal and every wall normal lies in that plane and no velocity has a
 y component, so every force, in floating point too, has a y component of
@@ -20,6 +26,7 @@ from .materials import InputError, Material
 
 #: impact cases of thesis Fig 3.16 / 4.6: local impact angle alpha [deg]
 CASE_ANGLE_DEG = {1: 90.0, 2: 60.0, 3: 75.0}
+STACKINGS = ("orthorhombic", "rectangular")
 
 
 @dataclass(frozen=True)
@@ -31,16 +38,22 @@ class Bed:
     material : Material   bed particles (needs d)
     wall : Material       container (bottom and side walls)
     layers : int          number of layers (>= 1)
-    width : int           particles in an odd layer (even layers have width - 1)
+    width : int           particles in an odd layer (even layers have width - 1 when orthorhombic)
+    stacking : str        'orthorhombic' or 'rectangular'
+    bottom : Material     the container's bottom (default: ``wall``)
     """
 
     material: Material
     wall: Material
     layers: int
     width: int = 42
+    stacking: str = "orthorhombic"
+    bottom: Material | None = None
 
     def __post_init__(self):
         where = f"bed {self.width}x1x{self.layers}"
+        if self.stacking not in STACKINGS:
+            raise InputError(f"{where}: stacking {self.stacking!r}: known are {', '.join(STACKINGS)}")
         if not (isinstance(self.layers, int) and self.layers >= 1):
             raise InputError(f"{where}: layers = {self.layers}: a bed needs at least one layer")
         if not (isinstance(self.width, int) and self.width >= 2):
@@ -48,8 +61,26 @@ class Bed:
         self.material.radius  # a bed particle must have a diameter
 
     @property
+    def bottom_material(self) -> Material:
+        return self.bottom if self.bottom is not None else self.wall
+
+    @property
     def label(self) -> str:
-        return f"{self.material.name}-{self.width}x1x{self.layers}"
+        """<material>-<width>x1x<layers>[-rect][-on-<bottom>], as in result paths."""
+        lab = f"{self.material.name}-{self.width}x1x{self.layers}"
+        if self.stacking == "rectangular":
+            lab += "-rect"
+        if self.bottom is not None and self.bottom.name != self.wall.name:
+            lab += f"-on-{self.bottom.name}"
+        return lab
+
+    @property
+    def rectangular(self) -> bool:
+        return self.stacking == "rectangular"
+
+    def layer_size(self, k: int) -> int:
+        """Particles in layer k (0 = bottom)."""
+        return self.width if (self.rectangular or k % 2 == 0) else self.width - 1
 
     @property
     def d(self) -> float:
@@ -62,16 +93,16 @@ class Bed:
 
     @property
     def layer_spacing(self) -> float:
-        """Vertical distance of hexagonally stacked layers, d sqrt(3)/2 [m]."""
-        return self.d * math.sqrt(3.0) / 2.0
+        """Vertical distance of layers: d sqrt(3)/2 (orthorhombic) or d (rectangular) [m]."""
+        return self.d if self.rectangular else self.d * math.sqrt(3.0) / 2.0
 
     def positions(self) -> np.ndarray:
         """Centres (n, 3) [m], layer by layer from the bottom, left to right."""
         r = 0.5 * self.d
         rows = []
         for k in range(self.layers):
-            n = self.width if k % 2 == 0 else self.width - 1
-            x0 = r if k % 2 == 0 else self.d
+            n = self.layer_size(k)
+            x0 = r if (self.rectangular or k % 2 == 0) else self.d
             x = x0 + self.d * np.arange(n)
             z = np.full(n, r + k * self.layer_spacing)
             rows.append(np.column_stack([x, np.zeros(n), z]))
@@ -79,7 +110,15 @@ class Bed:
 
     @property
     def n_particles(self) -> int:
-        return sum(self.width if k % 2 == 0 else self.width - 1 for k in range(self.layers))
+        return sum(self.layer_size(k) for k in range(self.layers))
+
+    def column_below_target(self) -> list[int]:
+        """Atom ids (1-based, creation order) of the target and the particles straight below it
+        (rectangular beds: the thesis's target, particle 2, ..., bottom-middle particle)."""
+        p = self.positions()
+        xt = self.target()[0]
+        ids = [i + 1 for i in range(len(p)) if np.isclose(p[i, 0], xt)]
+        return sorted(ids, key=lambda i: -p[i - 1, 2])
 
     @property
     def top_z(self) -> float:

@@ -26,8 +26,8 @@ ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
 CONFIG = ROOT / "config" / "config.yaml"
 
-#: a bed in a result path: <material>-<particles per odd layer>x1x<layers>
-BED_LABEL = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)-([0-9]+)x1x([0-9]+)$")
+#: a bed in a result path: <material>-<particles per odd layer>x1x<layers>[-rect][-on-<bottom>]
+BED_LABEL = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)-([0-9]+)x1x([0-9]+)(-rect)?(?:-on-([A-Za-z][A-Za-z0-9_]*))?$")
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
 
@@ -126,14 +126,24 @@ class Settings:
             if not imp[key] > 0:
                 raise InputError(f"{where}: impacts.{key} = {imp[key]}: must be > 0")
         for name, seq in self.cfg["sequences"].items():
-            if not (seq["every"] > 0 and seq["until"] >= seq["every"]):
-                raise InputError(f"{where}: sequences.{name}: need 0 < every <= until")
+            if not (seq["every"] >= 0 and seq["until"] > 0 and seq["until"] >= seq["every"]):
+                raise InputError(f"{where}: sequences.{name}: need 0 <= every <= until and until > 0")
         for n in beds["layers"]:
             for c in imp["cases"]:
                 try:
                     self.bed(self.bed_label(n)).impact_point(c, self.materials[beds["incident"]])
                 except InputError as err:
                     raise InputError(f"{where}: beds/impacts: {err}") from None
+        sb = self.cfg["steel_bed"]
+        self.impact(sb["laws"][0] if sb["laws"] else "gaebler", sb["bed"], sb["incident"], 1, sb["v"])
+        bare = self.cfg["bottom"]["bare"]
+        for v in bare["speeds"]:
+            self.collision(self.cfg["laws"][0], "sphere-wall", bare["incident"], bare["wall"], v)
+        comp = self.cfg["bottom"]["compliant"]
+        for i, name in enumerate(comp["bottoms"]):
+            self.material(name, where=f"bottom.compliant.bottoms[{i}]")
+            self.impact("gaebler", self.bed_label(comp["layers"], bottom=name), beds["incident"],
+                        comp["case"], comp["v"])
 
     def material(self, name: str, where: str = "") -> Material:
         if not NAME_RE.match(name):
@@ -173,10 +183,11 @@ class Settings:
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 
-    def bed_label(self, layers: int, width: int | None = None) -> str:
-        """'nylon-42x1x9': bed material, particles per odd layer, layers."""
+    def bed_label(self, layers: int, width: int | None = None, bottom: str | None = None) -> str:
+        """'nylon-42x1x9': bed material, particles per odd layer, layers (and '-on-<bottom>')."""
         b = self.cfg["beds"]
-        return f"{b['material']}-{width or b['width']}x1x{layers}"
+        lab = f"{b['material']}-{width or b['width']}x1x{layers}"
+        return lab if bottom in (None, b["wall"]) else f"{lab}-on-{bottom}"
 
     def bed(self, label: str) -> Bed:
         m = BED_LABEL.match(label)
@@ -184,8 +195,13 @@ class Settings:
             raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x1x<layers>")
         mat = self.material(m.group(1), where=f"bed {label}")
         wall = self.material(self.cfg["beds"]["wall"], where="beds.wall")
+        bottom = self.material(m.group(5), where=f"bed {label}: bottom") if m.group(5) else None
+        if bottom is not None and bottom.d is not None:
+            raise InputError(f"{self.where}: bed {label}: bottom {bottom.name!r} is a particle material "
+                             "(it has a diameter d); a bottom needs d: null")
         try:
-            return Bed(mat, wall, layers=int(m.group(3)), width=int(m.group(2)))
+            return Bed(mat, wall, layers=int(m.group(3)), width=int(m.group(2)),
+                       stacking="rectangular" if m.group(4) else "orthorhombic", bottom=bottom)
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 
@@ -194,12 +210,12 @@ class Settings:
             raise InputError(f"{self.where}: bed {label}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
         st = self.cfg["beds"]["settle"]
         return Settling(law=law, bed=self.bed(label), incident=self.material(self.cfg["beds"]["incident"]),
-                        dt=st["dt"], damping=st["damping"], t_settle=st["t_settle"], t_check=st["t_check"],
+                        dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
                         spin=self.cfg["spin"], restitution=self.cfg["stock_restitution"])
 
-    def impact(self, law: str, label: str, case, v, sequence: str | None = None) -> Impact:
-        """The impact a result path names: results/impacts/{law}/{bed}/case{case}/v{v}."""
-        where = f"impact {law}/{label}/case{case}/v{v}"
+    def impact(self, law: str, label: str, incident: str, case, v, sequence: str | None = None) -> Impact:
+        """The impact a result path names: results/impacts/{law}/{bed}/{incident}/case{case}/v{v}."""
+        where = f"impact {law}/{label}/{incident}/case{case}/v{v}"
         imp = self.cfg["impacts"]
         extra = {}
         if sequence is not None:
@@ -207,9 +223,11 @@ class Settings:
                 raise InputError(f"{self.where}: {where}: unknown sequence {sequence!r} "
                                  f"(defined: {', '.join(self.cfg['sequences'])})")
             seq = self.cfg["sequences"][sequence]
-            extra = {"t_end": seq["until"], "frame_every": seq["every"], "frame_until": seq["until"]}
+            extra = {"t_end": seq["until"], "frame_every": seq["every"], "frame_until": seq["until"],
+                     "contacts": bool(seq.get("contacts", False))}
+        projectile = self.material(incident, where=where)
         try:
-            return Impact(settling=self.settling(law, label), case=int(case), v=float(v),
+            return Impact(settling=self.settling(law, label), case=int(case), v=float(v), incident=projectile,
                           dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"], **extra)
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None
@@ -230,11 +248,11 @@ def bed_path(law: str, label: str) -> str:
     return f"results/beds/{law}/{label}/summary.json"
 
 
-def impact_path(law: str, label: str, case: int, v: float) -> str:
-    """results/impacts/{law}/{bed}/case{case}/v{v}/summary.json"""
-    return f"results/impacts/{law}/{label}/case{case}/v{speed_token(v)}/summary.json"
+def impact_path(law: str, label: str, incident: str, case: int, v: float) -> str:
+    """results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json"""
+    return f"results/impacts/{law}/{label}/{incident}/case{case}/v{speed_token(v)}/summary.json"
 
 
-def sequence_path(law: str, label: str, case: int, v: float, seq: str) -> str:
-    """results/sequences/{law}/{bed}/case{case}/v{v}/{seq}/summary.json (beside dump.frames)"""
-    return f"results/sequences/{law}/{label}/case{case}/v{speed_token(v)}/{seq}/summary.json"
+def sequence_path(law: str, label: str, incident: str, case: int, v: float, seq: str) -> str:
+    """results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json (beside dump.frames)"""
+    return f"results/sequences/{law}/{label}/{incident}/case{case}/v{speed_token(v)}/{seq}/summary.json"

@@ -90,7 +90,7 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
             tail = ""
             for name in ("screen.txt", log_name):  # the error line is in one of them
                 if (work / name).exists():
-                    lines = (work / name).read_text().splitlines()
+                    lines = (work / name).read_text(errors="replace").splitlines()
                     if lines:
                         tail = "\n".join(lines[-15:])
                         break

@@ -39,7 +39,8 @@ START_GAP_STEPS = 5.5
 
 
 def _materials(bed: Bed, incident: Material, mu_rule):
-    types = [bed.material, incident, bed.wall]
+    """Atom types of the bed decks: 1 bed, 2 incident, 3 side walls, 4 bottom."""
+    types = [bed.material, incident, bed.wall, bed.bottom_material]
     mu = [[mu_rule(a, b) for b in types] for a in types]
     return types, mu
 
@@ -52,7 +53,7 @@ class Settling:
     ----------
     law : str, bed : Bed, incident : Material (parked above the bed, see in.bed_settle)
     dt : float        time step [s]
-    damping : float   drag of the settling stage [kg/s]
+    damping_time : float  relaxation time m / c of the settling drag c [s]
     t_settle, t_check : float   damped and undamped durations [s]
     spin : bool; restitution : float (stock laws); mu : callable (a, b) -> friction coefficient
     """
@@ -61,7 +62,7 @@ class Settling:
     bed: Bed
     incident: Material
     dt: float = 1.0e-6
-    damping: float = 0.5
+    damping_time: float = 1.5e-4
     t_settle: float = 0.01
     t_check: float = 0.005
     spin: bool = False
@@ -70,7 +71,7 @@ class Settling:
     def __post_init__(self):
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
-        for name in ("dt", "damping", "t_settle", "t_check"):
+        for name in ("dt", "damping_time", "t_settle", "t_check"):
             if not getattr(self, name) > 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
         self.incident.radius
@@ -80,7 +81,8 @@ class Settling:
         return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
                 "width": repr(b.container_width), "d": repr(b.d), "rho": repr(b.material.rho),
                 "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
-                "dt": repr(self.dt), "damping": repr(self.damping), "t_settle": repr(self.t_settle),
+                "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
+                "t_settle": repr(self.t_settle),
                 "t_check": repr(self.t_check), "spin": int(self.spin)}
 
 
@@ -113,6 +115,7 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
         "yielded_contacts": yielded,
         "max_abs_y_m": y_max,
         "parameters": {"law": s.law, "bed_material": s.bed.material.as_dict(), "wall": s.bed.wall.as_dict(),
+                       "bottom": s.bed.bottom_material.as_dict(), "stacking": s.bed.stacking,
                        "incident": s.incident.as_dict(), "deck_variables": s.variables()},
         "provenance": provenance("in.bed_settle", [f"laws/{s.law}.in"]),
     }
@@ -142,7 +145,10 @@ class Impact:
     t_free, t_check : float  contact-free time that ends the run, and check interval [s]
     t_end : float         > 0: run exactly this long (picture sequences) [s]
     t_max : float         longest run [s]
-    frame_every, frame_until : float  full-bed frames (0: none) [s]
+    frame_every, frame_until : float  full-bed frames every frame_every (0: every step) until
+                          frame_until (0: no frames) [s]
+    contacts : bool       with the frames, every particle-particle contact force
+    incident : Material   the incident particle (default: the settling's)
     """
 
     settling: Settling
@@ -155,6 +161,8 @@ class Impact:
     t_max: float = 0.1
     frame_every: float = 0.0
     frame_until: float = 0.0
+    contacts: bool = False
+    incident: Material | None = None
 
     def __post_init__(self):
         where = f"impact on {self.settling.bed.label}"
@@ -162,18 +170,22 @@ class Impact:
             raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
         if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
             raise InputError(f"{where}: dt_fraction = {self.dt_fraction}: must lie in (0, {MAX_DT_FRACTION}]")
-        self.settling.bed.impact_point(self.case, self.settling.incident)  # checks case and width
+        self.settling.bed.impact_point(self.case, self.projectile)  # checks case and width
+
+    @property
+    def projectile(self) -> Material:
+        return self.incident if self.incident is not None else self.settling.incident
 
     @property
     def pair(self) -> Pair:
-        return Pair(self.settling.incident, self.settling.bed.material)
+        return Pair(self.projectile, self.settling.bed.material)
 
     @property
     def dt(self) -> float:
         return self.dt_fraction * theory.hertz_contact_time(self.pair, self.v)
 
     def start(self) -> tuple[float, float]:
-        x, z = self.settling.bed.impact_point(self.case, self.settling.incident)
+        x, z = self.settling.bed.impact_point(self.case, self.projectile)
         gap = START_GAP_STEPS * self.dt * self.v
         return x, z + gap
 
@@ -182,16 +194,16 @@ class Impact:
         x0, z0 = self.start()
         return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
                 "width": repr(b.container_width), "x0": repr(x0), "z0": repr(z0), "v": repr(float(self.v)),
-                "d_inc": repr(s.incident.d), "rho_inc": repr(s.incident.rho), "g": repr(GRAVITY),
+                "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(GRAVITY),
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
                 "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
-                "frame_until": repr(self.frame_until), "spin": int(s.spin)}
+                "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin)}
 
 
 def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min) -> dict:
     """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json)."""
     s = imp.settling
-    types, mu_m = _materials(s.bed, s.incident, mu)
+    types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(types, mu_m, s.restitution)
     variables = {k: (str(Path(restart).resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
     out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest))
@@ -244,6 +256,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     x0, z0 = imp.start()
     return {
         "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
+        "incident": imp.projectile.name,
         "velocity_ratio": (v_rebound / imp.v) if free else None,
         "rebound_velocity_mps": v_rebound if free else None,
         "rebound_resolved": bool(free),
@@ -265,7 +278,7 @@ def analyse(imp: Impact, out: Path) -> dict:
         "dt_s": imp.dt,
         "start": {"x_m": x0, "z_m": z0},
         "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
-                       "incident": s.incident.as_dict(), "bed_material": s.bed.material.as_dict(),
+                       "incident": imp.projectile.as_dict(), "bed_material": s.bed.material.as_dict(),
                        "wall": s.bed.wall.as_dict(), "dt_fraction": imp.dt_fraction, "t_free_s": imp.t_free,
                        "t_check_s": imp.t_check, "t_end_s": imp.t_end, "spin": s.spin,
                        "deck_variables": imp.variables()},

@@ -102,3 +102,56 @@ rule fig4_12:
         "logs/figures/fig4_12.log",
     script:
         "scripts/bed_figures.py"
+
+
+rule fig4_11:
+    input:
+        unpack(steel_bed_inputs),
+    output:
+        png=report(
+            "results/figures/fig4_11_steel_bed.png",
+            caption="report/fig4_11.rst",
+            category="Steel bed and bottom",
+        ),
+        csv="results/figures/fig4_11_steel_bed.csv",
+        table=report(
+            "results/tables/steel_bed.csv",
+            caption="report/steel_bed_table.rst",
+            category="Steel bed and bottom",
+        ),
+    log:
+        "logs/figures/fig4_11.log",
+    script:
+        "scripts/bed_figures.py"
+
+
+rule fig3_18d:
+    input:
+        bare_bottom_inputs,
+    output:
+        png=report(
+            "results/figures/fig3_18d_bare_bottom.png",
+            caption="report/fig3_18d.rst",
+            category="Steel bed and bottom",
+        ),
+        csv="results/figures/fig3_18d_bare_bottom.csv",
+    log:
+        "logs/figures/fig3_18d.log",
+    script:
+        "scripts/bed_figures.py"
+
+
+rule compliant_bottom:
+    input:
+        unpack(compliant_bottom_inputs),
+    output:
+        png=report(
+            "results/figures/compliant_bottom.png",
+            caption="report/compliant_bottom.rst",
+            category="Steel bed and bottom",
+        ),
+        csv="results/figures/compliant_bottom.csv",
+    log:
+        "logs/figures/compliant_bottom.log",
+    script:
+        "scripts/bed_figures.py"

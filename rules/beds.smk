@@ -1,18 +1,22 @@
 # Beds and impacts on them (thesis 4.2.2):
 #   results/beds/{law}/{bed}/summary.json                    settled bed (beside bed.restart)
-#   results/impacts/{law}/{bed}/case{case}/v{v}/summary.json one impact, run until its rebound is known
-#   results/sequences/{law}/{bed}/case{case}/v{v}/{seq}/     a picture sequence (dump.frames)
-# {bed} is <material>-<particles per odd layer>x1x<layers>, e.g. nylon-42x1x9.
+#   results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json
+#       one impact, run until its rebound is known
+#   results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json
+#       a picture sequence (dump.frames, and dump.contacts if the sequence asks for them)
+# {bed} is <material>-<particles per odd layer>x1x<layers>[-rect][-on-<bottom>], e.g. nylon-42x1x9,
+# steel_100Cr6-5x1x3-rect, nylon-42x1x9-on-bottom_E1e6; {incident} is a material name.
 
 
 rule settle_bed:
     input:
         engine=ENGINE,
+        sources=RUN_SOURCES,
     output:
         summary="results/beds/{law}/{bed}/summary.json",
         restart="results/beds/{law}/{bed}/bed.restart",
     params:
-        label=settling_label,
+        definition=settling_definition,
     log:
         "logs/beds/{law}/{bed}.log",
     script:
@@ -22,13 +26,14 @@ rule settle_bed:
 rule impact:
     input:
         engine=ENGINE,
+        sources=RUN_SOURCES,
         bed="results/beds/{law}/{bed}/summary.json",
     output:
-        summary="results/impacts/{law}/{bed}/case{case}/v{v}/summary.json",
+        summary="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json",
     params:
-        label=impact_label,
+        definition=impact_definition,
     log:
-        "logs/impacts/{law}/{bed}/case{case}/v{v}.log",
+        "logs/impacts/{law}/{bed}/{incident}/case{case}/v{v}.log",
     script:
         "scripts/run_impact.py"
 
@@ -36,12 +41,13 @@ rule impact:
 rule sequence:
     input:
         engine=ENGINE,
+        sources=RUN_SOURCES,
         bed="results/beds/{law}/{bed}/summary.json",
     output:
-        summary="results/sequences/{law}/{bed}/case{case}/v{v}/{seq}/summary.json",
+        summary="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",
     params:
-        label=impact_label,
+        definition=impact_definition,
     log:
-        "logs/sequences/{law}/{bed}/case{case}/v{v}/{seq}.log",
+        "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.log",
     script:
         "scripts/run_impact.py"

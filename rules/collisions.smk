@@ -5,10 +5,11 @@
 rule collision:
     input:
         engine=ENGINE,
+        sources=RUN_SOURCES,
     output:
         summary="results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json",
     params:
-        label=collision_label,
+        definition=collision_definition,
     log:
         "logs/collisions/{law}/{kind}/{a}-{b}/v{v}.log",
     script:

@@ -1,4 +1,5 @@
 # Helpers shared by the rules files; the checked configuration and the target lists.
+import json
 import sys
 
 sys.path.insert(0, workflow.basedir)
@@ -16,32 +17,43 @@ from postprocess.engine import ENGINE  # noqa: E402
 SETTINGS = Settings(config, where="config/config.yaml")
 
 MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
-BED_NAME = "[A-Za-z][A-Za-z0-9_]*-[0-9]+x1x[0-9]+"
+BED_NAME = "[A-Za-z][A-Za-z0-9_]*-[0-9]+x1x[0-9]+(-rect)?(-on-[A-Za-z][A-Za-z0-9_]*)?"
 SPEED = "[0-9]+(\\.[0-9]+)?"
 
 
-def collision_label(wildcards):
-    """Checks the collision a target names (unknown law or material, bad speed) and labels it."""
+def collision_definition(wildcards):
+    """Checks the collision a target names (unknown law or material, bad speed) and returns its
+    full definition (materials, deck variables), so that a config change reruns what it changes."""
     col = SETTINGS.collision(wildcards.law, wildcards.kind, wildcards.a, wildcards.b, wildcards.v)
-    return f"{col.law} {col.pair.label} at {col.v} m/s, dt = {col.dt:.3e} s"
+    return json.dumps(col.parameters(), sort_keys=True)
 
 
-def settling_label(wildcards):
-    """Checks the bed a target names (material, size) and labels it."""
+# what a run depends on besides the engine: the decks and the run-side postprocess code, so a
+# changed deck or analysis reruns what it affects (figure code is tracked by Snakemake itself)
+RUN_SOURCES = sorted(
+    str(p) for p in Path(workflow.basedir, "liggghts_inputs").rglob("*") if p.is_file()
+) + [str(Path(workflow.basedir, "postprocess", m)) for m in
+     ("bed.py", "collision.py", "dump.py", "engine.py", "impact.py", "materials.py", "provenance.py", "theory.py")]
+
+
+def settling_definition(wildcards):
+    """Checks the bed a target names (material, size) and returns its full definition."""
     st = SETTINGS.settling(wildcards.law, wildcards.bed)
-    return f"{st.law} {st.bed.label} ({st.bed.n_particles} particles)"
+    mats = [m.as_dict() for m in (st.bed.material, st.bed.wall, st.bed.bottom_material, st.incident)]
+    return json.dumps({"variables": st.variables(), "materials": mats, "stacking": st.bed.stacking,
+                       "restitution": st.restitution}, sort_keys=True)
 
 
-def impact_label(wildcards):
-    """Checks the impact a target names (case, speed, bed width) and labels it."""
-    imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.case, wildcards.v,
+def impact_definition(wildcards):
+    """Checks the impact a target names (case, speed, bed width) and returns its full definition."""
+    imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
                           sequence=getattr(wildcards, "seq", None))
-    return f"{imp.settling.law} {imp.settling.bed.label} case {imp.case} at {imp.v} m/s, dt = {imp.dt:.3e} s"
+    return json.dumps({"variables": imp.variables(), "incident": imp.projectile.as_dict()}, sort_keys=True)
 
 
 def impact_targets(layers_list, cases=None, speeds=None):
-    imp = config["impacts"]
-    return [impact_path(law, SETTINGS.bed_label(n), c, v) for law in config["beds"]["laws"]
+    imp, inc = config["impacts"], config["beds"]["incident"]
+    return [impact_path(law, SETTINGS.bed_label(n), inc, c, v) for law in config["beds"]["laws"]
             for n in layers_list for c in (cases or imp["cases"]) for v in (speeds or imp["speeds"])]
 
 
@@ -60,20 +72,46 @@ def ratio_table_inputs(wildcards):
 def positions_inputs(wildcards):
     f = config["figures"]["positions"]
     law = config["beds"]["laws"][0]
-    return sequence_path(law, SETTINGS.bed_label(f["layers"]), int(wildcards.case), f["v"], "positions")
+    return sequence_path(law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], int(wildcards.case),
+                         f["v"], "positions")
 
 
 def vectors_inputs(wildcards):
     f = config["figures"]["vectors"]
     law = config["beds"]["laws"][0]
-    return sequence_path(law, SETTINGS.bed_label(f["layers"]), f["case"], f["v"], "vectors")
+    return sequence_path(law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], f["case"], f["v"],
+                         "vectors")
 
 
 def regions_inputs(wildcards):
     f = config["figures"]["regions"]
     law = config["beds"]["laws"][0]
     runs = [(9, v) for v in f["speeds_9_layers"]] + [(n, f["layers_at"]["v"]) for n in f["layers_at"]["layers"]]
-    return [sequence_path(law, SETTINGS.bed_label(n), f["case"], v, "at8ms") for n, v in runs]
+    return [sequence_path(law, SETTINGS.bed_label(n), config["beds"]["incident"], f["case"], v, "at8ms")
+            for n, v in runs]
+
+
+def steel_bed_inputs(wildcards):
+    sb = config["steel_bed"]
+    return {f"{law}_{kind}": (impact_path(law, sb["bed"], sb["incident"], 1, sb["v"]) if kind == "impact"
+                              else sequence_path(law, sb["bed"], sb["incident"], 1, sb["v"], "history"))
+            for law in sb["laws"] for kind in ("impact", "history")}
+
+
+def bare_bottom_inputs(wildcards):
+    b = config["bottom"]["bare"]
+    return [collision_path(law, "sphere-wall", f"{b['incident']}-{b['wall']}", v)
+            for law in config["laws"] for v in b["speeds"]]
+
+
+def compliant_bottom_inputs(wildcards):
+    c, inc = config["bottom"]["compliant"], config["beds"]["incident"]
+    law = config["beds"]["laws"][0]
+    return {f"{kind}_{name}": (impact_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"])
+                               if kind == "impact" else
+                               sequence_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"],
+                                             "bottom"))
+            for name in c["bottoms"] for kind in ("impact", "sequence")}
 
 
 def collision_targets(pairs, speeds, kind="sphere-sphere"):
@@ -101,4 +139,6 @@ def all_figures():
     cases = config["figures"]["positions"]["cases"]
     return ([f"results/figures/{n}.png" for n in names + ["fig4_8_velocity_vectors", "fig4_12_regions"]]
             + [f"results/figures/bed_positions_case{c}.{ext}" for c in cases for ext in ("png", "gif")]
-            + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"])
+            + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"]
+            + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
+               "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"])

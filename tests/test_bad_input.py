@@ -110,9 +110,9 @@ def test_shipped_default_materials_include_matches_the_config(settings):
 
 
 @pytest.mark.parametrize("target,message", [
-    ("results/impacts/gaebler/nylon-42x1x9/case4/v2/summary.json", "impact case 4"),
-    ("results/impacts/gaebler/nylon-42x1x0/case1/v2/summary.json", "at least one layer"),
-    ("results/impacts/gaebler/copper-42x1x9/case1/v2/summary.json", "unknown material 'copper'"),
+    ("results/impacts/gaebler/nylon-42x1x9/steel/case4/v2/summary.json", "impact case 4"),
+    ("results/impacts/gaebler/nylon-42x1x0/steel/case1/v2/summary.json", "at least one layer"),
+    ("results/impacts/gaebler/copper-42x1x9/steel/case1/v2/summary.json", "unknown material 'copper'"),
     ("results/beds/jkr/nylon-42x1x9/summary.json", "unknown contact law 'jkr'"),
 ])
 def test_snakemake_refuses_impossible_impacts(tmp_path, cfg, target, message):

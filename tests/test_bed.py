@@ -159,8 +159,8 @@ def test_bad_case_and_narrow_bed_are_rejected(settings):
     with pytest.raises(InputError, match="too narrow for impact case 2"):
         narrow.impact_point(2, settings.materials["steel_100Cr6"])  # a 20 mm sphere on a 10 mm bed
     with pytest.raises(InputError, match="unknown material 'copper'"):
-        settings.impact("gaebler", "copper-42x1x9", 1, 2.0)
+        settings.impact("gaebler", "copper-42x1x9", "steel", 1, 2.0)
     with pytest.raises(InputError, match="at least one layer"):
-        settings.impact("gaebler", "nylon-42x1x0", 1, 2.0)
+        settings.impact("gaebler", "nylon-42x1x0", "steel", 1, 2.0)
     with pytest.raises(InputError, match="impact case 5"):
-        settings.impact("gaebler", "nylon-42x1x9", 5, 2.0)
+        settings.impact("gaebler", "nylon-42x1x9", "steel", 5, 2.0)

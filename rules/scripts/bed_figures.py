@@ -6,6 +6,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
 
 from postprocess import bed_figures as bf  # noqa: E402
+from postprocess import steel_bed as sbf  # noqa: E402
 from postprocess.config import Settings  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
@@ -22,4 +23,10 @@ elif sm.rule == "fig4_8":
     bf.vectors_figure(settings, inputs[0], Path(sm.output.png), Path(sm.output.csv))
 elif sm.rule == "fig4_12":
     bf.regions_figure(settings, inputs, Path(sm.output.png), Path(sm.output.csv))
+elif sm.rule == "fig4_11":
+    sbf.steel_bed_outputs(settings, dict(sm.input), Path(sm.output.png), Path(sm.output.csv), Path(sm.output.table))
+elif sm.rule == "fig3_18d":
+    sbf.bare_bottom_figure(settings, inputs, Path(sm.output.png), Path(sm.output.csv))
+elif sm.rule == "compliant_bottom":
+    sbf.compliant_bottom_figure(settings, dict(sm.input), Path(sm.output.png), Path(sm.output.csv))
 logging.info("rule %s wrote %s", sm.rule, ", ".join(sm.output))

@@ -10,8 +10,9 @@ from postprocess.impact import impact  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 w = snakemake.wildcards  # noqa: F821
-imp = Settings(snakemake.config).impact(w.law, w.bed, w.case, w.v, sequence=getattr(w, "seq", None))  # noqa: F821
+imp = Settings(snakemake.config).impact(w.law, w.bed, w.incident, w.case, w.v,  # noqa: F821
+                                        sequence=getattr(w, "seq", None))
 restart = Path(snakemake.input.bed).parent / "bed.restart"  # noqa: F821
 s = impact(imp, restart, Path(snakemake.output.summary).parent)  # noqa: F821
 logging.info("%s: velocity ratio %s, %d contacts, run %.3e s",
-             snakemake.params.label, s["velocity_ratio"], s["n_contacts"], s["t_end_s"])  # noqa: F821
+             w, s["velocity_ratio"], s["n_contacts"], s["t_end_s"])  # noqa: F821

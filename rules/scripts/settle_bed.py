@@ -12,5 +12,5 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(mes
 w = snakemake.wildcards  # noqa: F821
 s = settle(Settings(snakemake.config).settling(w.law, w.bed), Path(snakemake.output.summary).parent)  # noqa: F821
 logging.info("%s: kinetic energy %.3e J, max overlap %.3e of delta_el, %d yielded contacts",
-             snakemake.params.label, s["kinetic_energy_J"],  # noqa: F821
+             w, s["kinetic_energy_J"],  # noqa: F821
              s["max_overlap_m"] / s["elastic_limit_overlap_m"], s["yielded_contacts"])
