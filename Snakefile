@@ -32,6 +32,7 @@ include: "rules/collisions.smk"
 include: "rules/beds.smk"
 include: "rules/figures.smk"
 include: "rules/bed_figures.smk"
+include: "rules/comparison.smk"
 
 
 rule all:

@@ -20,12 +20,15 @@ materials:
   bottom_E3e6:  {E: 3.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
   bottom_E1e6:  {E: 1.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
 
-# Contact laws: the thesis law (`gaebler`, custom_contact/) and stock LIGGGHTS `hertz`.
-laws: [gaebler, hertz]
+# Contact laws of the single collisions: the thesis law (`gaebler`, custom_contact/) and
+# LIGGGHTS's stock `hertz`, `hooke` (spring-dashpot) and `thornton_ning`.
+laws: [gaebler, hertz, hooke, thornton_ning]
 
-# Coefficient of restitution given to stock laws (they need one). 1.0 is
-# undamped Hertz, the reference of eq 4.4.
-stock_restitution: 1.0
+# Coefficient of restitution given to the stock laws: `calibrated` (the thesis law's own
+# two-particle restitution of each material pair at restitution_reference_speed, so the laws
+# agree at that speed), one number for every pair, or a map {"a-b": e}.
+stock_restitution: calibrated
+restitution_reference_speed: 4.5
 
 # Friction coefficient of a pair: `min` takes the lower of the two materials' mu;
 # entries in friction_pairs ("a-b": mu) override it for one pair.
@@ -97,7 +100,7 @@ steel_bed:
   bed: steel_100Cr6-5x1x3-rect
   incident: steel_100Cr6
   v: 2.7
-  laws: [gaebler, hertz]
+  laws: [gaebler, hertz, hooke, thornton_ning]
 
 # The bottom (thesis 3.2.3): the 5 mm steel particle on the bare perspex bottom (0 layers,
 # Fig 3.18d; a sphere-wall collision), and the 9-layer nylon bed on bottoms of decreasing
@@ -109,3 +112,16 @@ bottom:
     v: 4.5
     case: 1
     bottoms: [perspex, bottom_E1e9, bottom_E1e8, bottom_E3e7, bottom_E1e7, bottom_E3e6, bottom_E1e6]
+
+# The contact laws side by side (all runs also exist per law under results/).
+comparison:
+  laws: [gaebler, hertz, hooke, thornton_ning]
+  # restitution vs speed; steel-perspex is the sphere on the perspex wall
+  restitution_pairs: [steel-nylon, nylon-nylon, steel-perspex]
+  restitution_speeds: [0.1, 0.2, 0.3, 0.5, 1, 2, 3, 4.5, 6, 8, 10]
+  # velocity ratio on the beds: impacts.cases at impacts.speeds plus these
+  extra_bed_speeds: [4.5]
+  # speeds of the comparison table
+  table_speeds: [1, 4.5, 8]
+  # the bed 8 ms after impact, per law
+  snapshot: {v: 4.5, layers: 9, case: 1}

@@ -31,13 +31,20 @@ properties:
     default: {}
   laws:
     type: array
-    description: "contact laws to run: gaebler (the thesis law) and/or stock hertz"
-    items: {type: string, enum: [gaebler, hertz]}
-    default: [gaebler, hertz]
+    description: "contact laws of the single collisions: gaebler (the thesis law), stock hertz, hooke, thornton_ning"
+    items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+    default: [gaebler, hertz, hooke, thornton_ning]
   stock_restitution:
+    description: "restitution given to stock laws: 'calibrated' (the thesis law's at restitution_reference_speed), one number in (0, 1], or a map 'a-b' -> e"
+    oneOf:
+      - {type: string, enum: [calibrated]}
+      - {type: number}
+      - {type: object, additionalProperties: {type: number}}
+    default: calibrated
+  restitution_reference_speed:
     type: number
-    description: "coefficient of restitution given to stock laws, 0 < e <= 1"
-    default: 1.0
+    description: "impact speed [m/s] at which the stock laws are calibrated to the thesis law"
+    default: 4.5
   friction_rule:
     type: string
     enum: [min]
@@ -108,7 +115,7 @@ properties:
         default: [9, 7, 5]
       laws:
         type: array
-        items: {type: string, enum: [gaebler, hertz]}
+        items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
         description: "contact laws of the bed runs"
         default: [gaebler]
       settle:
@@ -189,8 +196,8 @@ properties:
       v: {type: number, default: 2.7, description: "impact speed [m/s]"}
       laws:
         type: array
-        items: {type: string, enum: [gaebler, hertz]}
-        default: [gaebler, hertz]
+        items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+        default: [gaebler, hertz, hooke, thornton_ning]
         description: "contact laws to compare"
   bottom:
     type: object
@@ -206,3 +213,38 @@ properties:
         type: object
         description: "layers, speed [m/s], case and the bottom materials (names in materials) of the compliant-bottom sweep"
         default: {layers: 9, v: 4.5, case: 1, bottoms: [perspex]}
+  comparison:
+    type: object
+    description: "the contact laws side by side (issue: law comparison)"
+    additionalProperties: false
+    default: {}
+    properties:
+      laws:
+        type: array
+        items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+        default: [gaebler, hertz, hooke, thornton_ning]
+        description: "laws compared"
+      restitution_pairs:
+        type: array
+        items: {$ref: "#/$defs/pair"}
+        default: [steel-nylon, nylon-nylon, steel-perspex]
+        description: "pairs of the restitution comparison ('a-b'; b without a diameter is a wall)"
+      restitution_speeds:
+        type: array
+        items: {type: number}
+        default: [0.1, 0.2, 0.3, 0.5, 1, 2, 3, 4.5, 6, 8, 10]
+        description: "impact speeds [m/s] of the restitution comparison"
+      extra_bed_speeds:
+        type: array
+        items: {type: number}
+        default: [4.5]
+        description: "speeds [m/s] added to impacts.speeds for the bed comparison"
+      table_speeds:
+        type: array
+        items: {type: number}
+        default: [1, 4.5, 8]
+        description: "speeds [m/s] of the comparison table"
+      snapshot:
+        type: object
+        default: {v: 4.5, layers: 9, case: 1}
+        description: "the bed 8 ms after impact per law: speed [m/s], layers, case"

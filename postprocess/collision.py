@@ -22,11 +22,14 @@ import numpy as np
 
 from . import theory
 from .dump import Trajectory, read_dump
-from .engine import N_TYPES, materials_include, run_deck
+from .engine import N_TYPES, materials_include, restitution_matrix, run_deck
 from .materials import InputError, Pair
 from .provenance import provenance
 
-LAWS = ("gaebler", "hertz")
+#: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones
+LAWS = ("gaebler", "hertz", "hooke", "thornton_ning")
+#: laws that take a coefficient of restitution (thornton_ning for its tangential damping only)
+STOCK_LAWS = ("hertz", "hooke", "thornton_ning")
 #: the time step must resolve the contact: dt <= MAX_DT_FRACTION * tau (eq 4.4)
 MAX_DT_FRACTION = 0.05
 #: surface gap at the start, in time steps of approach;
@@ -49,7 +52,8 @@ class Collision:
     vt : float          tangential speed of sphere a [m/s]
     spin : bool         integrate rotation
     dt_fraction : float time step / Hertz contact time
-    restitution : float coefficient of restitution given to stock laws
+    restitution : float or matrix  coefficient of restitution given to stock laws (one number, or
+                        one per pair of atom types 1..3)
     gravity : float     gravity along -z [m/s^2] (wall deck only)
     gap : float | None  start gap [m] (negative: overlap); default 5 steps of approach
     tend : float | None simulated time [s]; default gap time + 3 Hertz contact times
@@ -64,7 +68,7 @@ class Collision:
     vt: float = 0.0
     spin: bool = False
     dt_fraction: float = 0.002
-    restitution: float = 1.0
+    restitution: float | tuple = 1.0
     gravity: float = 0.0
     gap: float | None = None
     tend: float | None = None
@@ -83,8 +87,7 @@ class Collision:
         if self.dt_fraction > MAX_DT_FRACTION:
             raise InputError(f"dt_fraction = {self.dt_fraction}: the time step would exceed "
                              f"{MAX_DT_FRACTION} (a twentieth) of the Hertz contact time (eq 4.4)")
-        if not 0.0 < self.restitution <= 1.0:
-            raise InputError(f"restitution = {self.restitution}: must lie in (0, 1]")
+        restitution_matrix(self.restitution, N_TYPES)  # each in (0, 1]
         if self.gravity and not self.pair.wall:
             raise InputError("gravity is only supported by the sphere-wall deck")
         if self.pull_rate and self.pair.wall:
@@ -194,8 +197,26 @@ def kinetic_energy(traj: Trajectory, frame: int) -> float:
     return float(np.sum(0.5 * m * np.sum(v * v, axis=1) + 0.5 * INERTIA_FACTOR * m * r * r * np.sum(w * w, axis=1)))
 
 
+def _non_finite_summary(traj: Trajectory, col: Collision):
+    """The engine produced NaN or inf (seen with LIGGGHTS's thornton_ning): say so, keep no numbers."""
+    bad = ~np.all(np.isfinite(np.stack([traj[c] for c in ("x", "z", "vx", "vz", "fx", "fz")], axis=-1)), axis=(1, 2))
+    t_bad = float(traj.steps[np.argmax(bad)] * col.dt)
+    keys = ("contact_time_s", "contact_start_s", "contact_end_s", "restitution", "max_overlap_m", "max_force_N",
+            "max_tension_N", "plastic_overlap_m", "v_normal_in_mps", "v_normal_out_mps")
+    summary = {k: None for k in keys}
+    summary.update({"separated": False, "yielded": False, "dt_s": col.dt, "hertz_contact_time_s": col.tau,
+                    "engine_failure": f"non-finite values in the dump from t = {t_bad:.6e} s",
+                    "energy": {"closure_rel": None}, "parameters": col.parameters()})
+    t = traj.steps * col.dt
+    series = {"t_s": t, "overlap_m": np.zeros_like(t), "normal_force_N": np.zeros_like(t),
+              "kinetic_J": np.zeros_like(t), "elastic_J": np.zeros_like(t), "plastic_J": np.zeros_like(t)}
+    return summary, series
+
+
 def analyse(traj: Trajectory, col: Collision):
     """Summary dict and time series of one collision dump (see module docstring)."""
+    if not all(np.all(np.isfinite(traj[c])) for c in ("x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz")):
+        return _non_finite_summary(traj, col)
     pair = col.pair
     t = traj.steps * col.dt
     delta, n, vrel = geometry(traj, col)
@@ -251,10 +272,11 @@ def analyse(traj: Trajectory, col: Collision):
         plastic = theory.plastic_dissipation(pair, delta_max)
         adhesion = theory.adhesion_net_loss(pair, delta_max)
         elastic = theory.elastic_energy_at_max(pair, delta_max)
-    else:  # stock Hertz: elastic spring and a dashpot
+    else:  # stock laws: the work the normal force returns after the maximum overlap, measured
         plastic, adhesion = 0.0, 0.0
-        elastic = 0.4 * theory.hertz_k(pair) * delta_max ** 2.5
-    damping = normal_work - plastic - adhesion if col.law != "gaebler" else 0.0
+        back = np.arange(len(t)) >= i_max
+        elastic = float(-np.trapezoid((F_n * v_n)[back], t[back]))
+    damping = normal_work if col.law != "gaebler" else 0.0  # all of a stock law's loss
     gravity_work = float(col.gravity * m_a * (traj["z"][0, 0] - traj["z"][-1, 0])) if pair.wall else 0.0
     closure = ke_in + gravity_work - ke_out - plastic - adhesion - damping - friction
     if col.pull_rate or not separated:
@@ -294,8 +316,10 @@ def analyse(traj: Trajectory, col: Collision):
         },
         "parameters": col.parameters(),
     }
-    el, pl = theory.energy_history(pair, delta) if col.law == "gaebler" else (
-        0.4 * theory.hertz_k(pair) * np.clip(delta, 0, None) ** 2.5, np.zeros_like(delta))
+    if col.law == "gaebler":
+        el, pl = theory.energy_history(pair, delta)
+    else:  # stock laws: the Hertz spring of the same E*, R* (hooke's is linear: an indication only)
+        el, pl = 0.4 * theory.hertz_k(pair) * np.clip(delta, 0, None) ** 2.5, np.zeros_like(delta)
     ke = 0.5 * np.sum(traj["mass"] * np.sum(traj.vector("v") ** 2, axis=2), axis=1)
     series = {"t_s": t, "overlap_m": delta, "normal_force_N": F_n, "kinetic_J": ke,
               "elastic_J": el, "plastic_J": pl}

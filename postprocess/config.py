@@ -9,16 +9,18 @@ and :class:`~postprocess.collision.Collision` objects. Every problem raises
 from __future__ import annotations
 
 import copy
+import json
 import math
 from pathlib import Path
 
 import jsonschema
 import yaml
 
+import dataclasses
 import re
 
 from .bed import Bed
-from .collision import Collision, LAWS
+from .collision import Collision, LAWS, STOCK_LAWS
 from .impact import Impact, Settling
 from .materials import InputError, Material, NAME_RE, Pair
 
@@ -80,8 +82,7 @@ class Settings:
                 self.materials[name] = Material(name=name, **props)
             except InputError as err:
                 raise InputError(f"{where}: materials.{name}: {err}") from None
-        if not 0.0 < cfg["stock_restitution"] <= 1.0:
-            raise InputError(f"{where}: stock_restitution = {cfg['stock_restitution']}: must lie in (0, 1]")
+        self._check_restitution()
         if not 0.0 < cfg["dt_fraction"] <= 0.05:
             raise InputError(f"{where}: dt_fraction = {cfg['dt_fraction']}: must lie in (0, 0.05] "
                              "(a time step of at most a twentieth of the Hertz contact time)")
@@ -99,6 +100,85 @@ class Settings:
                 if not (math.isfinite(v) and v > 0):
                     raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
         self._check_beds()
+
+    def _check_restitution(self):
+        where, mode = self.where, self.cfg["stock_restitution"]
+        if isinstance(mode, str):
+            if mode != "calibrated":
+                raise InputError(f"{where}: stock_restitution = {mode!r}: 'calibrated', a number or a map of pairs")
+        elif isinstance(mode, dict):
+            for label, e in mode.items():
+                self.pair(label, wall=self._has_wall(label), where=f"stock_restitution.{label}")
+                if not 0.0 < e <= 1.0:
+                    raise InputError(f"{where}: stock_restitution.{label} = {e}: must lie in (0, 1]")
+        elif not 0.0 < mode <= 1.0:
+            raise InputError(f"{where}: stock_restitution = {mode}: must lie in (0, 1]")
+        if not self.cfg["restitution_reference_speed"] > 0:
+            raise InputError(f"{where}: restitution_reference_speed must be > 0")
+
+    def _has_wall(self, label: str) -> bool:
+        parts = label.split("-")
+        return len(parts) == 2 and parts[1] in self.materials and self.materials[parts[1]].d is None
+
+    # --- coefficients of restitution for the stock laws --------------------------------------
+    def calibration_pair(self, a: Material, b: Material):
+        """(kind, 'a-b') of the thesis-law collision that calibrates the pair; None for two walls."""
+        if a.d is None and b.d is None:
+            return None
+        if a.d is None or b.d is None:
+            sphere, wall = (a, b) if b.d is None else (b, a)
+            return "sphere-wall", f"{sphere.name}-{wall.name}"
+        first, second = sorted((a.name, b.name))
+        return "sphere-sphere", f"{first}-{second}"
+
+    def calibration_path(self, a: Material, b: Material) -> str | None:
+        cp = self.calibration_pair(a, b)
+        return None if cp is None else collision_path("gaebler", cp[0], cp[1], self.cfg["restitution_reference_speed"])
+
+    #: atom-type index pairs that touch: single collisions (sphere-sphere, sphere-wall), a settling bed
+    #: (bed-bed, bed-walls) and an impact (also incident-bed, incident-walls); types as in the decks
+    PAIRS = {"sphere-sphere": [(0, 1)], "sphere-wall": [(0, 2)],
+             "settle": [(0, 0), (0, 2), (0, 3)], "impact": [(0, 0), (0, 2), (0, 3), (0, 1), (1, 2), (1, 3)]}
+
+    def calibration_targets(self, law: str, types, pairs) -> list[str]:
+        """The thesis-law collisions a stock-law run with these atom types reads its restitutions from."""
+        if law not in STOCK_LAWS or self.cfg["stock_restitution"] != "calibrated":
+            return []
+        return sorted({self.calibration_path(types[i], types[j]) for i, j in pairs} - {None})
+
+    def restitution_for(self, law: str, types, pairs, resolve: bool = True, root: Path = Path(".")):
+        """Restitution per pair of atom types for a run: 1 for the thesis law (unused); for a stock law
+        the configured number, the pair's entry of the configured map, or (calibrated) the thesis law's
+        two-particle restitution at restitution_reference_speed, read from that collision's summary
+        under ``root``; pairs that never touch get 1. ``resolve=False`` gives a placeholder (the
+        Snakemake DAG is built before the calibrations run)."""
+        mode = self.cfg["stock_restitution"]
+        if law not in STOCK_LAWS:
+            return 1.0
+        if isinstance(mode, (int, float)) and not isinstance(mode, bool):
+            return float(mode)
+        n = len(types)
+        mat = [[1.0] * n for _ in range(n)]
+        for i, j in pairs:
+            a, b = types[i], types[j]
+            if isinstance(mode, dict):
+                e = mode.get(f"{a.name}-{b.name}", mode.get(f"{b.name}-{a.name}"))
+                if e is None:
+                    raise InputError(f"{self.where}: stock law {law!r} needs a restitution for the pair "
+                                     f"{a.name}-{b.name} (stock_restitution has none)")
+            elif not resolve:
+                e = 1.0
+            else:
+                path = Path(root) / self.calibration_path(a, b)
+                if not path.exists():
+                    raise InputError(f"{self.where}: stock law {law!r}: the calibration {path} (thesis law at "
+                                     f"{self.cfg['restitution_reference_speed']} m/s) has not been run")
+                e = json.loads(path.read_text())["restitution"]
+                if not (e and 0.0 < e <= 1.0):
+                    raise InputError(f"{self.where}: calibration {path}: restitution {e} is not in (0, 1] "
+                                     "(the pair sticks at the reference speed): give stock_restitution a number")
+            mat[i][j] = mat[j][i] = float(e)
+        return tuple(tuple(r) for r in mat)
 
     def _check_beds(self):
         where, beds, imp = self.where, self.cfg["beds"], self.cfg["impacts"]
@@ -167,7 +247,7 @@ class Settings:
         except InputError as err:
             raise InputError(f"{self.where}: {where or 'pair'} {label!r}: {err}") from None
 
-    def collision(self, law: str, kind: str, a: str, b: str, v: float) -> Collision:
+    def collision(self, law: str, kind: str, a: str, b: str, v: float, resolve: bool = True) -> Collision:
         """The collision a result path names: results/collisions/{law}/{kind}/{a}-{b}/v{v}."""
         where = f"collision {law}/{kind}/{a}-{b}/v{v}"
         if law not in LAWS:
@@ -178,8 +258,9 @@ class Settings:
             raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
         pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
         try:
-            return Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"],
-                             dt_fraction=self.cfg["dt_fraction"], restitution=self.cfg["stock_restitution"])
+            col = Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"], dt_fraction=self.cfg["dt_fraction"])
+            return dataclasses.replace(col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind],
+                                                                             resolve=resolve))
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 
@@ -205,15 +286,23 @@ class Settings:
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 
-    def settling(self, law: str, label: str) -> Settling:
+    def settling(self, law: str, label: str, resolve: bool = True) -> Settling:
         if law not in LAWS:
             raise InputError(f"{self.where}: bed {label}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
         st = self.cfg["beds"]["settle"]
-        return Settling(law=law, bed=self.bed(label), incident=self.material(self.cfg["beds"]["incident"]),
+        bed, parked = self.bed(label), self.material(self.cfg["beds"]["incident"])
+        rest = self.restitution_for(law, self.bed_types(bed, parked), self.PAIRS["settle"], resolve=resolve)
+        return Settling(law=law, bed=bed, incident=parked,
                         dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
-                        spin=self.cfg["spin"], restitution=self.cfg["stock_restitution"])
+                        spin=self.cfg["spin"], restitution=rest)
 
-    def impact(self, law: str, label: str, incident: str, case, v, sequence: str | None = None) -> Impact:
+    @staticmethod
+    def bed_types(bed: Bed, incident: Material) -> list[Material]:
+        """Atom types of the bed decks: 1 bed, 2 incident, 3 side walls, 4 bottom."""
+        return [bed.material, incident, bed.wall, bed.bottom_material]
+
+    def impact(self, law: str, label: str, incident: str, case, v, sequence: str | None = None,
+               resolve: bool = True) -> Impact:
         """The impact a result path names: results/impacts/{law}/{bed}/{incident}/case{case}/v{v}."""
         where = f"impact {law}/{label}/{incident}/case{case}/v{v}"
         imp = self.cfg["impacts"]
@@ -227,7 +316,10 @@ class Settings:
                      "contacts": bool(seq.get("contacts", False))}
         projectile = self.material(incident, where=where)
         try:
-            return Impact(settling=self.settling(law, label), case=int(case), v=float(v), incident=projectile,
+            settling = self.settling(law, label, resolve=resolve)
+            rest = self.restitution_for(law, self.bed_types(settling.bed, projectile), self.PAIRS["impact"],
+                                        resolve=resolve)
+            return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
                           dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"], **extra)
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None

@@ -18,7 +18,9 @@ import pandas as pd  # noqa: E402
 from . import theory, twobody  # noqa: E402
 
 LAW_STYLE = {"gaebler": dict(marker="o", ls="none", label="DEM, thesis law (gaebler)"),
-             "hertz": dict(marker="s", ls="none", mfc="none", label="DEM, stock hertz")}
+             "hertz": dict(marker="s", ls="none", mfc="none", label="DEM, stock hertz"),
+             "hooke": dict(marker="^", ls="none", mfc="none", label="DEM, stock hooke"),
+             "thornton_ning": dict(marker="D", ls="none", mfc="none", label="DEM, thornton_ning")}
 PAIR_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
 
 

@@ -29,11 +29,14 @@ from . import theory
 from .bed import Bed
 from .collision import INERTIA_FACTOR, LAWS, MAX_DT_FRACTION
 from .dump import read_dump
-from .engine import materials_include, run_deck
+from .engine import EngineFailure, materials_include, restitution_matrix, run_deck
 from .materials import InputError, Material, Pair
 from .provenance import provenance
 
 GRAVITY = 9.81
+#: a settled bed whose largest contact overlap exceeds this fraction of d has collapsed (particles
+#: interpenetrating: seen with LIGGGHTS's thornton_ning); its impacts are not run
+MAX_SETTLED_OVERLAP = 0.05
 #: start gap between incident and target surfaces, in steps of approach
 START_GAP_STEPS = 5.5
 
@@ -55,7 +58,7 @@ class Settling:
     dt : float        time step [s]
     damping_time : float  relaxation time m / c of the settling drag c [s]
     t_settle, t_check : float   damped and undamped durations [s]
-    spin : bool; restitution : float (stock laws); mu : callable (a, b) -> friction coefficient
+    spin : bool; restitution : float or 4x4 matrix of atom-type pairs (stock laws)
     """
 
     law: str
@@ -66,9 +69,10 @@ class Settling:
     t_settle: float = 0.01
     t_check: float = 0.005
     spin: bool = False
-    restitution: float = 1.0
+    restitution: float | tuple = 1.0
 
     def __post_init__(self):
+        restitution_matrix(self.restitution, 4)  # each in (0, 1]
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
         for name in ("dt", "damping_time", "t_settle", "t_check"):
@@ -114,6 +118,7 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
         "elastic_limit_overlap_m": d_el,
         "yielded_contacts": yielded,
         "max_abs_y_m": y_max,
+        "valid": bool(np.isfinite(ke) and (not len(overlaps) or overlaps.max() < MAX_SETTLED_OVERLAP * s.bed.d)),
         "parameters": {"law": s.law, "bed_material": s.bed.material.as_dict(), "wall": s.bed.wall.as_dict(),
                        "bottom": s.bed.bottom_material.as_dict(), "stacking": s.bed.stacking,
                        "incident": s.incident.as_dict(), "deck_variables": s.variables()},
@@ -149,6 +154,7 @@ class Impact:
                           frame_until (0: no frames) [s]
     contacts : bool       with the frames, every particle-particle contact force
     incident : Material   the incident particle (default: the settling's)
+    restitution : float or 4x4 matrix  for stock laws (default: the settling's)
     """
 
     settling: Settling
@@ -163,6 +169,7 @@ class Impact:
     frame_until: float = 0.0
     contacts: bool = False
     incident: Material | None = None
+    restitution: float | tuple | None = None
 
     def __post_init__(self):
         where = f"impact on {self.settling.bed.label}"
@@ -204,11 +211,28 @@ def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min) -> dict:
     """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json)."""
     s = imp.settling
     types, mu_m = _materials(s.bed, imp.projectile, mu)
-    mats = materials_include(types, mu_m, s.restitution)
+    mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution)
     variables = {k: (str(Path(restart).resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
-    out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest))
-    summary = analyse(imp, out)
-    summary["settled_bed"] = json.loads((Path(restart).parent / "summary.json").read_text())["kinetic_energy_J"]
+    bed_summary = json.loads((Path(restart).parent / "summary.json").read_text())
+    if not bed_summary.get("valid", True):
+        Path(dest).mkdir(parents=True, exist_ok=True)
+        summary = failure_summary(imp, [f"the settled bed {restart} is not valid: largest overlap "
+                                        f"{bed_summary['max_overlap_m']:.3g} m (> {MAX_SETTLED_OVERLAP} d) or "
+                                        f"kinetic energy {bed_summary['kinetic_energy_J']}; not run"])
+        summary["provenance"] = provenance("in.bed_impact", [f"laws/{s.law}.in"])
+        (Path(dest) / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+        return summary
+    try:
+        # a stock law may crash the engine (LIGGGHTS's thornton_ning produces NaN on some contacts):
+        # keep the failed run and say so in its summary instead of losing the comparison
+        out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest), keep_failed=s.law != "gaebler")
+        summary = analyse(imp, out)
+    except EngineFailure as err:
+        if err.run_dir is None:
+            raise
+        out = err.run_dir
+        summary = failure_summary(imp, str(err).splitlines()[-20:])
+    summary["settled_bed"] = bed_summary["kinetic_energy_J"]
     summary["settled_bed_ratio_to_incident"] = summary["settled_bed"] / summary["incident_kinetic_energy_J"]
     summary["provenance"] = provenance("in.bed_impact", [f"laws/{s.law}.in"])
     summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
@@ -231,9 +255,27 @@ def contact_intervals(t: np.ndarray, touching: np.ndarray) -> list[tuple[float, 
     return out
 
 
+def failure_summary(imp: Impact, log_tail: list[str]) -> dict:
+    """The summary of an impact the engine did not finish: every result None, the reason kept."""
+    s = imp.settling
+    return {"law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
+            "incident": imp.projectile.name, "velocity_ratio": None, "rebound_velocity_mps": None,
+            "rebound_resolved": False, "first_contact_s": None, "last_separation_s": None, "contacts": [],
+            "n_contacts": 0, "incident_kinetic_energy_J": 0.5 * imp.projectile.mass * imp.v ** 2,
+            "bed_kinetic_energy_end_J": None, "bed_kinetic_energy_ratio": None,
+            "energy": {"incident_in_J": 0.5 * imp.projectile.mass * imp.v ** 2, "incident_out_J": None,
+                       "bed_kinetic_end_J": None, "remainder_J": None},
+            "incident_lateral_velocity_mps": None, "t_end_s": None, "dt_s": imp.dt,
+            "engine_failure": "\n".join(log_tail),
+            "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
+                           "incident": imp.projectile.as_dict(), "deck_variables": imp.variables()}}
+
+
 def analyse(imp: Impact, out: Path) -> dict:
     s = imp.settling
     inc = read_dump(out / "dump.incident")
+    if not all(np.all(np.isfinite(inc[c])) for c in ("x", "z", "vx", "vz", "fx", "fz")):
+        raise EngineFailure("non-finite values (NaN) in the incident particle's dump", out)
     t = (inc.steps - inc.steps[0]) * imp.dt
     m = inc["mass"][0, 0]
     fc = inc.vector("f")[:, 0] - np.array([0.0, 0.0, -GRAVITY * m])

@@ -148,17 +148,23 @@ def analyse_history(settings, summary_path: Path) -> dict:
 
 def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path):
     """Fig 4.11 (b velocity, c displacement, d contact force) per law, and the table of numbers."""
-    laws = sorted({k.split("_")[0] for k in inputs})
+    laws = sorted({k.rsplit("_", 1)[0] for k in inputs})
     fig, axes = plt.subplots(3, 1, figsize=(9, 10), sharex=True, layout="constrained")
     rows, series = [], []
-    styles = {"gaebler": "-", "hertz": "--"}
+    styles = {"gaebler": "-", "hertz": "--", "hooke": ":", "thornton_ning": "-."}
     colours = {"incident": "tab:red", "target": "tab:blue", "particle 2": "tab:green", "bottom middle": "tab:purple"}
     sb = settings.cfg["steel_bed"]
     pair = Pair(settings.material(sb["incident"]), settings.bed(sb["bed"]).material)
     tau = theory.hertz_contact_time(pair, sb["v"])
     for law in laws:
-        h = analyse_history(settings, inputs[f"{law}_history"])
         imp = json.loads(Path(inputs[f"{law}_impact"]).read_text())
+        hist = json.loads(Path(inputs[f"{law}_history"]).read_text())
+        failed = imp.get("engine_failure") or hist.get("engine_failure")
+        if failed:  # e.g. LIGGGHTS's thornton_ning producing NaN: reported, not drawn
+            rows.append({"law": law, "observable": "engine failure", "project": None, "thesis_dem": None,
+                         "experiment": None, "note": failed.splitlines()[-1][:200]})
+            continue
+        h = analyse_history(settings, inputs[f"{law}_history"])
         ts = h["series"]
         keep = ts.t_s <= 0.6e-3
         ts = ts[keep & (ts.t_s >= -0.02e-3)]
@@ -173,7 +179,8 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
                      label=f"particle 2–bottom middle ({law})")
         for ev, tv in h["events_s"].items():
             if tv is not None:
-                axes[0].plot(1e3 * tv, 0, "o" if law == "gaebler" else "s", mfc="none", color="k", ms=6)
+                axes[0].plot(1e3 * tv, 0, {"gaebler": "o", "hertz": "s", "hooke": "^", "thornton_ning": "D"}[law],
+                             mfc="none", color="k", ms=6)
             rows.append({"law": law, "observable": f"event: {ev} [ms]", "project": 1e3 * tv if tv is not None else None,
                          "thesis_dem": THESIS_EVENTS_MS[ev], "experiment": None})
         t_c = (imp["last_separation_s"] - imp["first_contact_s"]) if imp["last_separation_s"] else None
@@ -205,7 +212,7 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
     axes[0].legend(fontsize=6, ncol=2)
     axes[2].legend(fontsize=6, ncol=2)
     axes[0].set_title(f"Thesis Fig 4.11: 20 mm steel on a 5x1x3 rectangular steel bed at {sb['v']:g} m/s "
-                      "(solid: thesis law, dashed: stock Hertz)", fontsize=9)
+                      "(solid: thesis law, dashed: hertz, dotted: hooke, dash-dot: thornton_ning)", fontsize=9)
     fig.savefig(png, dpi=130)
     plt.close(fig)
     pd.concat(series).to_csv(csv, index=False, float_format="%.6g")

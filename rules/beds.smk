@@ -12,6 +12,7 @@ rule settle_bed:
     input:
         engine=ENGINE,
         sources=RUN_SOURCES,
+        calibration=settle_calibration,
     output:
         summary="results/beds/{law}/{bed}/summary.json",
         restart="results/beds/{law}/{bed}/bed.restart",
@@ -27,6 +28,7 @@ rule impact:
     input:
         engine=ENGINE,
         sources=RUN_SOURCES,
+        calibration=impact_calibration,
         bed="results/beds/{law}/{bed}/summary.json",
     output:
         summary="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json",
@@ -42,6 +44,7 @@ rule sequence:
     input:
         engine=ENGINE,
         sources=RUN_SOURCES,
+        calibration=impact_calibration,
         bed="results/beds/{law}/{bed}/summary.json",
     output:
         summary="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",

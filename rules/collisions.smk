@@ -6,6 +6,7 @@ rule collision:
     input:
         engine=ENGINE,
         sources=RUN_SOURCES,
+        calibration=collision_calibration,
     output:
         summary="results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json",
     params:

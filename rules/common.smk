@@ -24,8 +24,27 @@ SPEED = "[0-9]+(\\.[0-9]+)?"
 def collision_definition(wildcards):
     """Checks the collision a target names (unknown law or material, bad speed) and returns its
     full definition (materials, deck variables), so that a config change reruns what it changes."""
-    col = SETTINGS.collision(wildcards.law, wildcards.kind, wildcards.a, wildcards.b, wildcards.v)
+    col = SETTINGS.collision(wildcards.law, wildcards.kind, wildcards.a, wildcards.b, wildcards.v, resolve=False)
     return json.dumps(col.parameters(), sort_keys=True)
+
+
+def collision_calibration(wildcards):
+    """For a stock law with calibrated restitution: the thesis-law collision of the pair at the
+    reference speed (its restitution is fed to the stock law)."""
+    col = SETTINGS.collision(wildcards.law, wildcards.kind, wildcards.a, wildcards.b, wildcards.v, resolve=False)
+    return SETTINGS.calibration_targets(col.law, col.types(), SETTINGS.PAIRS[wildcards.kind])
+
+
+def settle_calibration(wildcards):
+    st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
+    return SETTINGS.calibration_targets(st.law, SETTINGS.bed_types(st.bed, st.incident), SETTINGS.PAIRS["settle"])
+
+
+def impact_calibration(wildcards):
+    imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
+                          sequence=getattr(wildcards, "seq", None), resolve=False)
+    types = SETTINGS.bed_types(imp.settling.bed, imp.projectile)
+    return SETTINGS.calibration_targets(imp.settling.law, types, SETTINGS.PAIRS["impact"])
 
 
 # what a run depends on besides the engine: the decks and the run-side postprocess code, so a
@@ -38,7 +57,7 @@ RUN_SOURCES = sorted(
 
 def settling_definition(wildcards):
     """Checks the bed a target names (material, size) and returns its full definition."""
-    st = SETTINGS.settling(wildcards.law, wildcards.bed)
+    st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
     mats = [m.as_dict() for m in (st.bed.material, st.bed.wall, st.bed.bottom_material, st.incident)]
     return json.dumps({"variables": st.variables(), "materials": mats, "stacking": st.bed.stacking,
                        "restitution": st.restitution}, sort_keys=True)
@@ -47,7 +66,7 @@ def settling_definition(wildcards):
 def impact_definition(wildcards):
     """Checks the impact a target names (case, speed, bed width) and returns its full definition."""
     imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
-                          sequence=getattr(wildcards, "seq", None))
+                          sequence=getattr(wildcards, "seq", None), resolve=False)
     return json.dumps({"variables": imp.variables(), "incident": imp.projectile.as_dict()}, sort_keys=True)
 
 
@@ -133,6 +152,30 @@ def energy_inputs(wildcards):
     return [collision_path("gaebler", "sphere-sphere", c["energy_pair"], v) for v in c["energy_speeds"]]
 
 
+def laws_restitution_inputs(wildcards):
+    c = config["comparison"]
+    out = []
+    for label in c["restitution_pairs"]:
+        b = SETTINGS.material(label.split("-")[1])
+        kind = "sphere-wall" if b.d is None else "sphere-sphere"
+        out += [collision_path(law, kind, label, v) for law in c["laws"] for v in c["restitution_speeds"]]
+    return out
+
+
+def laws_bed_inputs(wildcards):
+    c, imp, inc = config["comparison"], config["impacts"], config["beds"]["incident"]
+    speeds = sorted(set(imp["speeds"]) | set(c["extra_bed_speeds"]))
+    return [impact_path(law, SETTINGS.bed_label(n), inc, case, v) for law in c["laws"]
+            for n in config["beds"]["layers"] for case in imp["cases"] for v in speeds]
+
+
+def laws_snapshot_inputs(wildcards):
+    c, inc = config["comparison"], config["beds"]["incident"]
+    snap = c["snapshot"]
+    return {law: sequence_path(law, SETTINGS.bed_label(snap["layers"]), inc, snap["case"], snap["v"], "at8ms")
+            for law in c["laws"]}
+
+
 def all_figures():
     names = ["fig4_1_contact_time", "fig4_4_force_overlap", "fig4_5_energies", "restitution_vs_speed",
              "fig4_9_velocity_ratio_9_layers", "fig4_10_velocity_ratio_7_5_layers"]
@@ -141,4 +184,7 @@ def all_figures():
             + [f"results/figures/bed_positions_case{c}.{ext}" for c in cases for ext in ("png", "gif")]
             + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"]
             + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
-               "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"])
+               "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
+            + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
+               "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",
+               "results/tables/law_comparison.csv"])

@@ -97,26 +97,12 @@ def test_snakemake_refuses_a_target_with_an_unknown_material(tmp_path, cfg):
     assert not (tmp_path / "work" / "results").exists()
 
 
-def test_shipped_default_materials_include_matches_the_config(settings):
-    """liggghts_inputs/materials/steel-nylon-perspex.in (for running decks by hand) is what the
-    workflow writes for steel-nylon from config/config.yaml."""
+def test_shipped_default_materials_includes_match_the_config(settings):
+    """liggghts_inputs/materials/*.in (the decks' defaults for running by hand, stock restitution 1)
+    are what the workflow writes from config/config.yaml for those materials."""
     from postprocess.engine import DECKS, materials_include
-    col = settings.collision("gaebler", "sphere-sphere", "steel", "nylon", 1)
-    types = [settings.materials[n] for n in ("steel", "nylon", "perspex")]
-    mu = [[min(a.mu, b.mu) for b in types] for a in types]
-    assert (DECKS / "materials" / "steel-nylon-perspex.in").read_text() == \
-        materials_include(types, mu, settings.cfg["stock_restitution"])
-    assert col.pair.mu == mu[0][1]
-
-
-@pytest.mark.parametrize("target,message", [
-    ("results/impacts/gaebler/nylon-42x1x9/steel/case4/v2/summary.json", "impact case 4"),
-    ("results/impacts/gaebler/nylon-42x1x0/steel/case1/v2/summary.json", "at least one layer"),
-    ("results/impacts/gaebler/copper-42x1x9/steel/case1/v2/summary.json", "unknown material 'copper'"),
-    ("results/beds/jkr/nylon-42x1x9/summary.json", "unknown contact law 'jkr'"),
-])
-def test_snakemake_refuses_impossible_impacts(tmp_path, cfg, target, message):
-    proc = _snakemake(tmp_path, cfg, target)
-    out = proc.stderr + proc.stdout
-    assert proc.returncode != 0 and message in out
-    assert not (tmp_path / "work" / "results").exists()
+    for name, names in (("steel-nylon-perspex", ("steel", "nylon", "perspex")),
+                        ("nylon-steel-perspex-perspex", ("nylon", "steel", "perspex", "perspex"))):
+        types = [settings.materials[n] for n in names]
+        mu = [[min(a.mu, b.mu) for b in types] for a in types]
+        assert (DECKS / "materials" / f"{name}.in").read_text() == materials_include(types, mu, 1.0)

@@ -156,7 +156,8 @@ def test_same_collision_twice_gives_identical_summaries(settings, engine, tmp_pa
 
 
 def test_summary_has_provenance_and_ledger(settings, engine, tmp_path):
-    s = _run(settings.collision("hertz", "sphere-wall", "steel", "perspex", 2), tmp_path, "h")
+    # undamped stock Hertz (restitution 1), so that eq 4.4 applies
+    s = _run(Collision("hertz", settings.pair("steel-perspex", wall=True), 2.0, restitution=1.0), tmp_path, "h")
     for key in ("contact_time_s", "restitution", "max_overlap_m", "max_force_N", "plastic_overlap_m",
                 "yielded", "dt_s"):
         assert key in s

@@ -13,5 +13,6 @@ w = snakemake.wildcards  # noqa: F821
 col = Settings(snakemake.config).collision(w.law, w.kind, w.a, w.b, w.v)  # noqa: F821
 logging.info("running %s", w)  # noqa: F821
 summary = run(col, Path(snakemake.output.summary).parent)  # noqa: F821
-logging.info("contact time %s s, restitution %s, energy closure %s",
-             summary["contact_time_s"], summary["restitution"], summary["energy"]["closure_rel"])
+logging.info("contact time %s s, restitution %s, energy closure %s, engine failure: %s",
+             summary["contact_time_s"], summary["restitution"], summary["energy"]["closure_rel"],
+             summary.get("engine_failure", "none"))

@@ -14,5 +14,5 @@ imp = Settings(snakemake.config).impact(w.law, w.bed, w.incident, w.case, w.v,  
                                         sequence=getattr(w, "seq", None))
 restart = Path(snakemake.input.bed).parent / "bed.restart"  # noqa: F821
 s = impact(imp, restart, Path(snakemake.output.summary).parent)  # noqa: F821
-logging.info("%s: velocity ratio %s, %d contacts, run %.3e s",
-             w, s["velocity_ratio"], s["n_contacts"], s["t_end_s"])  # noqa: F821
+logging.info("%s: velocity ratio %s, %s contacts, run %s s, engine failure: %s", w, s["velocity_ratio"],
+             s["n_contacts"], s["t_end_s"], s.get("engine_failure", "none"))

@@ -11,6 +11,5 @@ from postprocess.impact import settle  # noqa: E402
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 w = snakemake.wildcards  # noqa: F821
 s = settle(Settings(snakemake.config).settling(w.law, w.bed), Path(snakemake.output.summary).parent)  # noqa: F821
-logging.info("%s: kinetic energy %.3e J, max overlap %.3e of delta_el, %d yielded contacts",
-             w, s["kinetic_energy_J"],  # noqa: F821
-             s["max_overlap_m"] / s["elastic_limit_overlap_m"], s["yielded_contacts"])
+logging.info("%s: kinetic energy %s J, max overlap %s m, %s yielded contacts, valid: %s", w,
+             s["kinetic_energy_J"], s["max_overlap_m"], s["yielded_contacts"], s["valid"])

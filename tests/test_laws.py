@@ -1,0 +1,87 @@
+"""The contact laws side by side: stock laws against the restitution they are given, the thesis
+law's speed dependence, the chapter-2 models in the elastic limit, thornton_ning's i/j asymmetry."""
+import copy
+import dataclasses
+import pytest
+
+from postprocess import theory, twobody
+from postprocess.collision import Collision, run
+from postprocess.config import Settings, validate
+from postprocess.materials import InputError, Pair
+
+
+@pytest.mark.parametrize("law", ["hertz", "hooke"])
+@pytest.mark.parametrize("e", [0.5, 0.85])
+def test_stock_laws_return_the_restitution_they_are_given(settings, engine, tmp_path, law, e):
+    """Stock hertz and hooke are built to a coefficient of restitution: steel-nylon at 0.5, 4.5 and
+    10 m/s bounces with it to 1 %."""
+    for v in (0.5, 4.5, 10):
+        s = run(Collision(law, settings.pair("steel-nylon"), v, restitution=e), tmp_path / f"{v}")
+        assert s["restitution"] == pytest.approx(e, rel=1e-2)
+
+
+def test_thesis_law_restitution_falls_above_yield(settings, engine, tmp_path):
+    """Above the limiting elastic velocity (eq 4.20: 0.30 m/s for steel-nylon) the loop area grows
+    faster than the kinetic energy: e(1) > e(4.5) > e(8) and all below 1; below it e = 1 (1e-3)."""
+    p = settings.pair("steel-nylon")
+    assert theory.limiting_elastic_velocity(p) < 0.5
+    e = [run(Collision("gaebler", p, v), tmp_path / f"{v}")["restitution"] for v in (0.2, 1, 4.5, 8)]
+    assert e[0] == pytest.approx(1.0, abs=1e-3)
+    assert 1 > e[1] > e[2] > e[3] > 0
+
+
+def test_two_body_model_and_dem_agree_in_the_elastic_limit(settings, engine, tmp_path):
+    """Without adhesion (gamma = 0) and below yield both give e = 1 (DEM to 1e-5)."""
+    dry = dataclasses.replace(settings.materials["nylon"], gamma=0.0)
+    p = Pair(dry, dry)
+    v = 0.5 * theory.limiting_elastic_velocity(p)
+    s = run(Collision("gaebler", p, v), tmp_path / "dry")
+    assert s["restitution"] == pytest.approx(1.0, abs=1e-5)
+    assert twobody.collide(p, v).e == 1.0
+
+
+def test_thornton_ning_depends_on_which_body_is_i(settings, engine, tmp_path):
+    """LIGGGHTS 3.8's thornton_ning takes the yield radius from particle i's type only
+    (yield_ratio[itype] * r_i), so steel hitting nylon and nylon hitting steel, the same relative
+    motion, do not give the same restitution. This records the asymmetry (README reports it); the
+    thesis law passes the same test with equality (test_collision.py)."""
+    sn = run(Collision("thornton_ning", settings.pair("steel-nylon"), 1.0, restitution=0.9), tmp_path / "sn")
+    ns = run(Collision("thornton_ning", settings.pair("nylon-steel"), 1.0, restitution=0.9), tmp_path / "ns")
+    assert sn["restitution"] is not None and ns["restitution"] is not None
+    assert abs(sn["restitution"] - ns["restitution"]) > 0.05
+
+
+def test_calibrated_restitution_comes_from_the_thesis_law_run(settings, engine, tmp_path, monkeypatch):
+    """With stock_restitution: calibrated a stock law's pair gets the thesis law's restitution at the
+    reference speed, read from that collision's summary; a missing calibration is an error."""
+    cal = settings.collision("gaebler", "sphere-sphere", "nylon", "steel", settings.cfg["restitution_reference_speed"])
+    monkeypatch.chdir(tmp_path)  # calibrations resolve against ./results: nothing there yet
+    with pytest.raises(InputError, match="has not been run"):
+        settings.collision("hertz", "sphere-sphere", "steel", "nylon", 2.0)
+    s = run(cal, tmp_path / settings.calibration_path(cal.pair.a, cal.pair.b).rsplit("/", 1)[0])
+    col = settings.collision("hertz", "sphere-sphere", "steel", "nylon", 2.0)
+    assert col.restitution[0][1] == col.restitution[1][0] == s["restitution"]
+    assert 0 < s["restitution"] < 1
+
+
+@pytest.mark.parametrize("change,message", [
+    ({"stock_restitution": 1.5}, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
+    ({"stock_restitution": 0.0}, "stock_restitution = 0.0: must lie in \\(0, 1\\]"),
+    ({"stock_restitution": {"steel-nylon": 1.2}}, "stock_restitution.steel-nylon = 1.2"),
+    ({"laws": ["gaebler", "dmt"]}, "laws.1: 'dmt' is not one of"),
+])
+def test_bad_law_settings_are_rejected(settings, change, message):
+    cfg = copy.deepcopy(settings.cfg)
+    cfg.update(change)
+    with pytest.raises(InputError, match=message):
+        validate(cfg)
+
+
+def test_stock_law_without_a_restitution_is_rejected(settings):
+    cfg = copy.deepcopy(settings.cfg)
+    cfg["stock_restitution"] = {"nylon-nylon": 0.8}
+    s = Settings(cfg)
+    with pytest.raises(InputError, match="needs a restitution for the pair steel-nylon"):
+        s.collision("hooke", "sphere-sphere", "steel", "nylon", 2.0)
+    with pytest.raises(InputError, match="unknown contact law 'jkr'"):
+        s.collision("jkr", "sphere-sphere", "steel", "nylon", 2.0)
