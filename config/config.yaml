@@ -20,9 +20,10 @@ materials:
   bottom_E3e6:  {E: 3.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
   bottom_E1e6:  {E: 1.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
 
-# Contact laws of the single collisions: the thesis law (`gaebler`, custom_contact/) and
-# LIGGGHTS's stock `hertz`, `hooke` (spring-dashpot) and `thornton_ning`.
-laws: [gaebler, hertz, hooke, thornton_ning]
+# Contact laws of the single-collision figures (Figs 4.1, 4.4, 4.5, restitution): the thesis
+# law (`gaebler`, custom_contact/) and LIGGGHTS's stock `hertz`; `hooke` and `thornton_ning` are
+# known too (the law comparison below runs all four).
+laws: [gaebler, hertz]
 
 # Coefficient of restitution given to the stock laws: `calibrated` (the thesis law's own
 # two-particle restitution of each material pair at restitution_reference_speed, so the laws

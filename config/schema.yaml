@@ -31,9 +31,9 @@ properties:
     default: {}
   laws:
     type: array
-    description: "contact laws of the single collisions: gaebler (the thesis law), stock hertz, hooke, thornton_ning"
+    description: "contact laws of the single-collision figures: gaebler (the thesis law), stock hertz, hooke, thornton_ning"
     items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
-    default: [gaebler, hertz, hooke, thornton_ning]
+    default: [gaebler, hertz]
   stock_restitution:
     description: "restitution given to stock laws: 'calibrated' (the thesis law's at restitution_reference_speed), one number in (0, 1], or a map 'a-b' -> e"
     oneOf:

@@ -252,8 +252,6 @@ class Settings:
         where = f"collision {law}/{kind}/{a}-{b}/v{v}"
         if law not in LAWS:
             raise InputError(f"{where}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
-        if law not in self.cfg["laws"]:
-            raise InputError(f"{where}: law {law!r} is not in the config's laws {self.cfg['laws']}")
         if kind not in KINDS:
             raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
         pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
