@@ -6,9 +6,12 @@ VENV   := .venv
 CORES  ?= $(shell nproc)
 SNAKE  := $(VENV)/bin/snakemake
 
-.PHONY: figures test engine venv report bench clean
+# Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
+RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
 
-figures: venv engine
+.PHONY: figures test engine venv render-libs report bench clean
+
+figures: venv engine render-libs
 	$(SNAKE) --cores $(CORES)
 	$(SNAKE) --cores $(CORES) --report results/report.html
 
@@ -29,7 +32,13 @@ $(VENV)/.installed: requirements.txt
 	$(VENV)/bin/pip install -q -r requirements.txt
 	touch $@
 
-report: venv engine
+render-libs:
+	@missing=$$(for p in $(RENDER_PKGS); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	  else echo "missing Debian packages for off-screen rendering: $$missing (sudo apt-get install $$missing)"; exit 1; fi; fi
+
+report: venv engine render-libs
 	$(SNAKE) --cores $(CORES) --report results/report.html
 
 bench: venv engine
