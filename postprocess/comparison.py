@@ -95,6 +95,7 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
                      (s["energy"]["remainder_J"] / s["energy"]["incident_in_J"]) if s["energy"]["remainder_J"] is not None else None})
     df = pd.DataFrame(rows).sort_values(["layers", "case", "law", "v_mps"])
     layers, cases = sorted(df.layers.unique(), reverse=True), sorted(df.case.unique())
+    empty = {law for law, g in df.groupby("law") if g.velocity_ratio.isna().all()}
     fig, axes = plt.subplots(len(layers), len(cases), figsize=(4.6 * len(cases), 3.4 * len(layers)),
                              squeeze=False, sharex=True, sharey=True, layout="constrained")
     for r, n in enumerate(layers):
@@ -104,7 +105,8 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
             ax.axhspan(lo, hi, color="grey", alpha=0.25)
             for law, g in df[(df.layers == n) & (df.case == case)].groupby("law"):
                 st = LAW_STYLE[law]
-                ax.plot(g.v_mps, g.velocity_ratio, "-", color=st["color"], marker=st["marker"], ms=3, label=st["label"])
+                label = st["label"] + (" (no valid run: see its summaries)" if law in empty else "")
+                ax.plot(g.v_mps, g.velocity_ratio, "-", color=st["color"], marker=st["marker"], ms=3, label=label)
             pts = thesis.DEM_VELOCITY_RATIO.get((n, case), {})
             if pts:
                 ax.plot(list(pts), list(pts.values()), "k*", ms=10, mfc="none", label="thesis DEM")
