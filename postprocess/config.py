@@ -99,6 +99,12 @@ class Settings:
             for i, v in enumerate(col[key]):
                 if not (math.isfinite(v) and v > 0):
                     raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
+        comp = cfg["comparison"]
+        for i, label in enumerate(comp["restitution_pairs"]):
+            self.pair(label, wall=self._has_wall(label), where=f"comparison.restitution_pairs[{i}]")
+        for i, law in enumerate(comp["laws"]):
+            if law not in LAWS:
+                raise InputError(f"{where}: comparison.laws[{i}]: unknown contact law {law!r}")
         self._check_beds()
 
     def _check_restitution(self):
