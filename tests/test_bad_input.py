@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from postprocess.collision import Collision
-from postprocess.config import CONFIG, Settings, load, validate
+from postprocess.config import load, validate
 from postprocess.materials import InputError
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -5,7 +5,6 @@ import itertools
 import numpy as np
 import pytest
 
-from postprocess import theory
 from postprocess.bed import Bed
 from postprocess.dump import read_dump
 from postprocess.impact import GRAVITY, Impact, Settling, impact, settle
@@ -101,7 +100,6 @@ def _mechanical_energy(traj, frame, pair_pp, pair_pw, width):
     m, r = traj["mass"][frame], traj["radius"][frame]
     v = traj.vector("v")[frame]
     e = float(np.sum(0.5 * m * np.sum(v * v, axis=1) + m * GRAVITY * x[:, 2]))
-    k_pp, k_pw = theory.hertz_k(pair_pp), None
     for i, j in itertools.combinations(range(len(m)), 2):
         d = r[i] + r[j] - np.linalg.norm(x[i] - x[j])
         if d > 0:
@@ -110,7 +108,7 @@ def _mechanical_energy(traj, frame, pair_pp, pair_pw, width):
         for d in (r[i] - x[i, 2], r[i] - x[i, 0], r[i] - (width - x[i, 0])):
             if d > 0:
                 e += 0.4 * 4 / 3 * pair_pw.Estar * np.sqrt(r[i]) * d ** 2.5
-    return e, k_pp, k_pw
+    return e
 
 
 def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
@@ -129,12 +127,12 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
     inc = read_dump(tmp_path / "imp" / "dump.incident")
     final = read_dump(tmp_path / "imp" / "dump.final")
     bed_mask = settled["type"][0] == 1
-    e_bed0, _, _ = _mechanical_energy(_subset(settled, bed_mask), 0, pp, pw, W)
+    e_bed0 = _mechanical_energy(_subset(settled, bed_mask), 0, pp, pw, W)
     m = inc["mass"][0, 0]
     e0 = e_bed0 + 0.5 * m * 0.5 ** 2 + m * GRAVITY * inc["z"][0, 0]
-    e1, _, _ = _mechanical_energy(final, 0, pp, pw, W)
+    e1 = _mechanical_energy(final, 0, pp, pw, W)
     assert abs(e1 - e0) < 1e-3 * s["incident_kinetic_energy_J"]
-    assert not s["energy"]["remainder_J"] is None
+    assert s["energy"]["remainder_J"] is not None
 
 
 def _subset(traj, mask):

@@ -57,8 +57,8 @@ def test_plastic_loading_branch_is_linear(settings, engine, tmp_path):
     i_max = int(np.argmax(d))
     p = col.pair
     load = (np.arange(len(d)) <= i_max) & (d > 1.5 * theory.elastic_limit_overlap(p))
-    expected = theory.loading_force(p, d[load]) - theory.adhesion_force(p, None) * 0  # adhesion below
-    # net force = F_cn - F_adh(R_c(delta)); compare F_cn
+    expected = theory.loading_force(p, d[load])
+    # the engine's net force is F_cn - F_adh(R_c(delta)): add the adhesion back and compare F_cn
     rc = np.array([theory.unloading_state(p, x)[1] for x in d[load]])
     F_cn = F[load] + 1.5 * math.pi * rc * p.Gamma
     assert np.allclose(F_cn, expected, rtol=1e-3)
