@@ -74,6 +74,10 @@ class Bed:
             lab += f"-on-{self.bottom.name}"
         return lab
 
+    def atom_types(self, incident: Material) -> list[Material]:
+        """Materials of the bed decks' atom types: 1 bed, 2 incident, 3 side walls, 4 bottom."""
+        return [self.material, incident, self.wall, self.bottom_material]
+
     @property
     def rectangular(self) -> bool:
         return self.stacking == "rectangular"

@@ -191,10 +191,12 @@ def geometry(traj: Trajectory, col: Collision):
     return delta, n, vrel
 
 
-def kinetic_energy(traj: Trajectory, frame: int) -> float:
+def kinetic_energy(traj: Trajectory, frame: int, mask=None) -> float:
+    """Translational + rotational kinetic energy of the atoms (those in ``mask``) in one frame [J]."""
     m, r = traj["mass"][frame], traj["radius"][frame]
     v, w = traj.vector("v")[frame], traj.vector("omega")[frame]
-    return float(np.sum(0.5 * m * np.sum(v * v, axis=1) + 0.5 * INERTIA_FACTOR * m * r * r * np.sum(w * w, axis=1)))
+    e = 0.5 * m * np.sum(v * v, axis=1) + 0.5 * INERTIA_FACTOR * m * r * r * np.sum(w * w, axis=1)
+    return float(np.sum(e if mask is None else e[mask]))
 
 
 def _non_finite_summary(traj: Trajectory, col: Collision):

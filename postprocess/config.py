@@ -101,7 +101,7 @@ class Settings:
                     raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
         comp = cfg["comparison"]
         for i, label in enumerate(comp["restitution_pairs"]):
-            self.pair(label, wall=self._has_wall(label), where=f"comparison.restitution_pairs[{i}]")
+            self.pair(label, wall=self.is_wall_pair(label), where=f"comparison.restitution_pairs[{i}]")
         for i, law in enumerate(comp["laws"]):
             if law not in LAWS:
                 raise InputError(f"{where}: comparison.laws[{i}]: unknown contact law {law!r}")
@@ -114,7 +114,7 @@ class Settings:
                 raise InputError(f"{where}: stock_restitution = {mode!r}: 'calibrated', a number or a map of pairs")
         elif isinstance(mode, dict):
             for label, e in mode.items():
-                self.pair(label, wall=self._has_wall(label), where=f"stock_restitution.{label}")
+                self.pair(label, wall=self.is_wall_pair(label), where=f"stock_restitution.{label}")
                 if not 0.0 < e <= 1.0:
                     raise InputError(f"{where}: stock_restitution.{label} = {e}: must lie in (0, 1]")
         elif not 0.0 < mode <= 1.0:
@@ -122,7 +122,8 @@ class Settings:
         if not self.cfg["restitution_reference_speed"] > 0:
             raise InputError(f"{where}: restitution_reference_speed must be > 0")
 
-    def _has_wall(self, label: str) -> bool:
+    def is_wall_pair(self, label: str) -> bool:
+        """Whether pair label "a-b" names a sphere and a wall (b has no diameter)."""
         parts = label.split("-")
         return len(parts) == 2 and parts[1] in self.materials and self.materials[parts[1]].d is None
 
@@ -295,15 +296,11 @@ class Settings:
             raise InputError(f"{self.where}: bed {label}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
         st = self.cfg["beds"]["settle"]
         bed, parked = self.bed(label), self.material(self.cfg["beds"]["incident"])
-        rest = self.restitution_for(law, self.bed_types(bed, parked), self.PAIRS["settle"], resolve=resolve)
+        rest = self.restitution_for(law, bed.atom_types(parked), self.PAIRS["settle"], resolve=resolve)
         return Settling(law=law, bed=bed, incident=parked,
                         dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
                         spin=self.cfg["spin"], restitution=rest)
 
-    @staticmethod
-    def bed_types(bed: Bed, incident: Material) -> list[Material]:
-        """Atom types of the bed decks: 1 bed, 2 incident, 3 side walls, 4 bottom."""
-        return [bed.material, incident, bed.wall, bed.bottom_material]
 
     def impact(self, law: str, label: str, incident: str, case, v, sequence: str | None = None,
                resolve: bool = True) -> Impact:
@@ -321,7 +318,7 @@ class Settings:
         projectile = self.material(incident, where=where)
         try:
             settling = self.settling(law, label, resolve=resolve)
-            rest = self.restitution_for(law, self.bed_types(settling.bed, projectile), self.PAIRS["impact"],
+            rest = self.restitution_for(law, settling.bed.atom_types(projectile), self.PAIRS["impact"],
                                         resolve=resolve)
             return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
                           dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"], **extra)

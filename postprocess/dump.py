@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 
 @dataclass
@@ -34,6 +35,29 @@ class Trajectory:
         names = {"x": ("x", "y", "z"), "omega": ("omegax", "omegay", "omegaz")}.get(
             prefix, (prefix + "x", prefix + "y", prefix + "z"))
         return np.stack([self[n] for n in names], axis=-1)
+
+
+def read_local_dump(path: str | Path) -> pd.DataFrame:
+    """Every frame of a LIGGGHTS `dump local` file: one row per entry, a ``step`` column and one
+    column per dumped quantity, named as in the file's ITEM: ENTRIES header (e.g. ``c_pairs[4]``)."""
+    lines = Path(path).read_text().splitlines()
+    frames, names, i = [], None, 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step, n = int(lines[i + 1]), int(lines[i + 3])
+            header = lines[i + 8]
+            if not header.startswith("ITEM: ENTRIES"):
+                raise ValueError(f"{path}: line {i + 9} should be 'ITEM: ENTRIES ...', found {header!r}")
+            names = header.split()[2:]
+            rows = [line.split() for line in lines[i + 9:i + 9 + n]]
+            data = np.array(rows, dtype=float).reshape(n, len(names))
+            frames.append(pd.DataFrame(data, columns=names).assign(step=step))
+            i += 9 + n
+        else:
+            i += 1
+    if not frames:
+        return pd.DataFrame(columns=["step"] + (names or []))
+    return pd.concat(frames, ignore_index=True)
 
 
 def read_dump(path: str | Path) -> Trajectory:

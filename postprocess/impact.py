@@ -27,8 +27,8 @@ import numpy as np
 
 from . import theory
 from .bed import Bed
-from .collision import INERTIA_FACTOR, LAWS, MAX_DT_FRACTION
-from .dump import read_dump
+from .collision import LAWS, MAX_DT_FRACTION, kinetic_energy
+from .dump import read_dump, read_local_dump
 from .engine import EngineFailure, materials_include, restitution_matrix, run_deck
 from .materials import InputError, Material, Pair
 from .provenance import provenance
@@ -42,10 +42,9 @@ START_GAP_STEPS = 5.5
 
 
 def _materials(bed: Bed, incident: Material, mu_rule):
-    """Atom types of the bed decks: 1 bed, 2 incident, 3 side walls, 4 bottom."""
-    types = [bed.material, incident, bed.wall, bed.bottom_material]
-    mu = [[mu_rule(a, b) for b in types] for a in types]
-    return types, mu
+    """The bed decks' atom types (:meth:`Bed.atom_types`) and their friction matrix."""
+    types = bed.atom_types(incident)
+    return types, [[mu_rule(a, b) for b in types] for a in types]
 
 
 @dataclass(frozen=True)
@@ -101,12 +100,13 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
     out = run_deck("in.bed_settle", s.variables(), {"materials.in": mats, "bed.in": s.bed.create_atoms_include()},
                    Path(dest))
     ke = float((out / "settle.txt").read_text().split()[0])
-    contacts = _read_local(out / "dump.contacts")
+    # in.bed_settle dumps: ids [1-3], the law's history [4-6] (gaebler: delta_max, delta_p, R_c), overlap [7]
+    contacts = read_local_dump(out / "dump.contacts")
     pair = Pair(s.bed.material, s.bed.material)
     d_el = theory.elastic_limit_overlap(pair)
-    overlaps = contacts[:, 6] if len(contacts) else np.zeros(0)
-    hist_max = contacts[:, 3] if len(contacts) else np.zeros(0)
-    yielded = int(np.sum(contacts[:, 5] > 0)) if (len(contacts) and s.law == "gaebler") else 0
+    overlaps = contacts["c_contacts[7]"].to_numpy()
+    hist_max = contacts["c_contacts[4]"].to_numpy()
+    yielded = int(np.sum(contacts["c_contacts[6]"].to_numpy() > 0)) if s.law == "gaebler" else 0
     traj = read_dump(out / "dump.settled")
     y_max = float(np.max(np.abs(traj["y"][0])))
     summary = {
@@ -127,14 +127,6 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
     summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
     (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
     return summary
-
-
-def _read_local(path: Path) -> np.ndarray:
-    """Entries of a one-frame LIGGGHTS `dump local` file as an (n, ncols) array."""
-    lines = Path(path).read_text().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")) + 1
-    rows = [l.split() for l in lines[start:] if l.strip()]
-    return np.array(rows, dtype=float) if rows else np.zeros((0, 7))
 
 
 @dataclass(frozen=True)
@@ -288,11 +280,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     free = t_sep is not None and (t[-1] - t_sep) >= imp.t_free - 1e-12
     v_rebound = float(vz[-1] + GRAVITY * (t[-1] - t_sep)) if t_sep is not None else None
     final = read_dump(out / "dump.final")
-    bed_mask = final["type"][0] == 1
-    mm, vv = final["mass"][0], final.vector("v")[0]
-    ww, rr = final.vector("omega")[0], final["radius"][0]
-    ke_bed = float(np.sum((0.5 * mm * np.sum(vv * vv, axis=1)
-                           + 0.5 * INERTIA_FACTOR * mm * rr * rr * np.sum(ww * ww, axis=1))[bed_mask]))
+    ke_bed = kinetic_energy(final, 0, mask=final["type"][0] == 1)
     ke_inc = 0.5 * m * imp.v ** 2
     ke_out = 0.5 * m * (v_rebound ** 2 + float(inc["vx"][-1, 0]) ** 2) if free else None
     x0, z0 = imp.start()

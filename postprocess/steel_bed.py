@@ -20,39 +20,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from . import theory, twobody  # noqa: E402
-from .dump import read_dump  # noqa: E402
+from . import theory, thesis, twobody  # noqa: E402
+from .dump import read_dump, read_local_dump  # noqa: E402
+from .impact import contact_intervals  # noqa: E402
 from .materials import Pair  # noqa: E402
-from . import thesis  # noqa: E402
-
-#: thesis 4.2.3 DEM event times after first contact [ms]
-THESIS_EVENTS_MS = {"incident velocity zero": 0.06, "target velocity zero": 0.09,
-                    "particle 2 moving up": 0.32, "target hits the incident again": 0.35,
-                    "incident back at its start": 0.42}
-#: thesis 4.2.3 DEM numbers and the experiment of 3.2.4
-THESIS_STEEL_BED = {"incident contact time [ms]": (0.403, 0.404), "rebound velocity [m/s]": (None, 1.52),
-                    "first force maximum, target-incident [ms]": (0.0255, None),
-                    "first force maximum, target-particle 2 [ms]": (0.056, None),
-                    "force propagation speed [m/s]": (655.0, None)}
 
 
-def read_local(path: Path) -> pd.DataFrame:
-    """Every frame of a `dump local` of contacts: columns step, id1, id2, fx, fy, fz."""
-    rows, step = [], None
-    lines = Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            start = i + 9
-            for line in lines[start:start + n]:
-                a = line.split()
-                rows.append((step, int(float(a[0])), int(float(a[1])), float(a[2]), float(a[3]), float(a[4])))
-            i = start + n
-        else:
-            i += 1
-    return pd.DataFrame(rows, columns=["step", "id1", "id2", "fx", "fy", "fz"])
+def read_contact_forces(path: Path) -> pd.DataFrame:
+    """The contact forces in.bed_impact dumps with `contacts 1`: columns step, id1, id2, fx, fy, fz."""
+    names = {"c_pairs[1]": "id1", "c_pairs[2]": "id2", "c_pairs[4]": "fx", "c_pairs[5]": "fy", "c_pairs[6]": "fz"}
+    df = read_local_dump(path).rename(columns=names)
+    return df.astype({"id1": int, "id2": int})
 
 
 def pair_force(contacts: pd.DataFrame, steps: np.ndarray, a: int, b: int) -> np.ndarray:
@@ -87,17 +65,6 @@ def _first_max(t, f, floor=0.02):
     return None
 
 
-def _intervals(t, on):
-    out, start = [], None
-    for i, o in enumerate(on):
-        if o and start is None:
-            start = t[i]
-        if not o and start is not None:
-            out.append((start, t[i]))
-            start = None
-    if start is not None:
-        out.append((start, None))
-    return out
 
 
 def analyse_history(settings, summary_path: Path) -> dict:
@@ -106,7 +73,7 @@ def analyse_history(settings, summary_path: Path) -> dict:
     run = Path(summary_path).parent
     bed = settings.bed(s["bed"])
     frames = read_dump(run / "dump.frames")
-    contacts = read_local(run / "dump.contacts")
+    contacts = read_contact_forces(run / "dump.contacts")
     steps = frames.steps
     ids = frames["id"][0].astype(int)
     col = {int(k): n for n, k in enumerate(ids)}
@@ -121,7 +88,7 @@ def analyse_history(settings, summary_path: Path) -> dict:
                                                   ("bottom middle", bottom)) if a}
     z = {k: frames["z"][:, col[a]] - frames["z"][i0, col[a]] for k, a in (("incident", inc), ("target", target),
                                                                             ("particle 2", p2), ("bottom middle", bottom)) if a}
-    touch_ti = _intervals(t, F_ti > 0)
+    touch_ti = contact_intervals(t, F_ti > 0)
     events = {
         "incident velocity zero": _cross_up(t, vz["incident"], 0.0),
         "target velocity zero": _cross_up(t, vz["target"], 0.0),
@@ -182,7 +149,7 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
                 axes[0].plot(1e3 * tv, 0, {"gaebler": "o", "hertz": "s", "hooke": "^", "thornton_ning": "D"}[law],
                              mfc="none", color="k", ms=6)
             rows.append({"law": law, "observable": f"event: {ev} [ms]", "project": 1e3 * tv if tv is not None else None,
-                         "thesis_dem": THESIS_EVENTS_MS[ev], "experiment": None})
+                         "thesis_dem": thesis.STEEL_BED_EVENTS_MS[ev], "experiment": None})
         t_c = (imp["last_separation_s"] - imp["first_contact_s"]) if imp["last_separation_s"] else None
         vals = {"incident contact time [ms]": 1e3 * t_c if t_c else None,
                 "rebound velocity [m/s]": imp["rebound_velocity_mps"],
@@ -190,7 +157,7 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
                 "first force maximum, target-particle 2 [ms]": 1e3 * h["force_max_target_particle2_s"],
                 "force propagation speed [m/s]": h["propagation_speed_mps"]}
         for key, val in vals.items():
-            dem, exp = THESIS_STEEL_BED[key]
+            dem, exp = thesis.STEEL_BED[key]
             rows.append({"law": law, "observable": key, "project": val, "thesis_dem": dem, "experiment": exp})
         rows.append({"law": law, "observable": "incident velocity after its first contact [m/s]",
                      "project": h["incident_velocity_after_first_contact_mps"], "thesis_dem": None, "experiment": None})
@@ -200,7 +167,7 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
                          ("speed of sound in steel, longitudinal [m/s]", h["sound_speed_longitudinal_mps"])):
             rows.append({"law": law, "observable": key, "project": val, "thesis_dem": None, "experiment": None})
         series.append(ts.assign(law=law))
-    for ev, tv in THESIS_EVENTS_MS.items():
+    for ev, tv in thesis.STEEL_BED_EVENTS_MS.items():
         for ax in axes:
             ax.axvline(tv, color="grey", ls=":", lw=0.8)
         axes[0].text(tv, 0.02, ev, rotation=90, fontsize=6, va="bottom", color="grey",

@@ -21,3 +21,13 @@ EXPERIMENT_BAND = {9: (0.22, 0.30), 7: (0.26, 0.35), 5: (0.32, 0.38), 0: (0.80, 
 
 #: experimental 9-layer values per case (Fig 3.17)
 EXPERIMENT_CASE_9 = {1: 0.25, 2: 0.30}
+
+#: steel bed (4.2.3): DEM event times after first contact [ms]
+STEEL_BED_EVENTS_MS = {"incident velocity zero": 0.06, "target velocity zero": 0.09,
+                       "particle 2 moving up": 0.32, "target hits the incident again": 0.35,
+                       "incident back at its start": 0.42}
+#: steel bed: observable -> (thesis DEM, experiment of 3.2.4)
+STEEL_BED = {"incident contact time [ms]": (0.403, 0.404), "rebound velocity [m/s]": (None, 1.52),
+             "first force maximum, target-incident [ms]": (0.0255, None),
+             "first force maximum, target-particle 2 [ms]": (0.056, None),
+             "force propagation speed [m/s]": (655.0, None)}

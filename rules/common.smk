@@ -37,13 +37,13 @@ def collision_calibration(wildcards):
 
 def settle_calibration(wildcards):
     st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
-    return SETTINGS.calibration_targets(st.law, SETTINGS.bed_types(st.bed, st.incident), SETTINGS.PAIRS["settle"])
+    return SETTINGS.calibration_targets(st.law, st.bed.atom_types(st.incident), SETTINGS.PAIRS["settle"])
 
 
 def impact_calibration(wildcards):
     imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
                           sequence=getattr(wildcards, "seq", None), resolve=False)
-    types = SETTINGS.bed_types(imp.settling.bed, imp.projectile)
+    types = imp.settling.bed.atom_types(imp.projectile)
     return SETTINGS.calibration_targets(imp.settling.law, types, SETTINGS.PAIRS["impact"])
 
 
@@ -156,8 +156,7 @@ def laws_restitution_inputs(wildcards):
     c = config["comparison"]
     out = []
     for label in c["restitution_pairs"]:
-        b = SETTINGS.material(label.split("-")[1])
-        kind = "sphere-wall" if b.d is None else "sphere-sphere"
+        kind = "sphere-wall" if SETTINGS.is_wall_pair(label) else "sphere-sphere"
         out += [collision_path(law, kind, label, v) for law in c["laws"] for v in c["restitution_speeds"]]
     return out
 
