@@ -34,11 +34,18 @@ def test_elastic_nylon_collision_is_hertz(settings, engine, tmp_path):
     assert not s["yielded"] and s["plastic_overlap_m"] < 1e-3 * d_h
 
 
-def test_elastic_plastic_nylon_collision(settings, engine, tmp_path):
+@pytest.fixture(scope="module")
+def plastic(settings, tmp_path_factory):
+    """Nylon-nylon at 10 m/s (elastic-plastic), run once for the tests below."""
+    col = settings.collision("gaebler", "sphere-sphere", "nylon", "nylon", 10)
+    out = tmp_path_factory.mktemp("plastic") / "run"
+    return col, run(col, out), out
+
+
+def test_elastic_plastic_nylon_collision(engine, plastic):
     """At 10 m/s the pair yields: delta_p > 0 equal to the eq 4.15-4.16 value for the reached
     delta_max (0.1 %), e < 1, and the ledger (plastic loop area + adhesion) closes to 1e-4."""
-    col = settings.collision("gaebler", "sphere-sphere", "nylon", "nylon", 10)
-    s = _run(col, tmp_path, "plastic")
+    col, s, _ = plastic
     assert s["yielded"] and s["plastic_overlap_m"] > 0
     _, _, d_p = theory.unloading_state(col.pair, s["max_overlap_m"])
     assert s["plastic_overlap_m"] == pytest.approx(d_p, rel=1e-3)
@@ -47,12 +54,10 @@ def test_elastic_plastic_nylon_collision(settings, engine, tmp_path):
     assert s["energy"]["plastic_J"] > 0.1 * s["energy"]["kinetic_in_J"]
 
 
-def test_plastic_loading_branch_is_linear(settings, engine, tmp_path):
+def test_plastic_loading_branch_is_linear(engine, plastic):
     """Above delta_el the loading force is F_el + pi y R* (delta - delta_el) (eq 4.13), 0.1 %."""
-    col = settings.collision("gaebler", "sphere-sphere", "nylon", "nylon", 10)
-    run(col, tmp_path / "r")
-    tr = read_dump(tmp_path / "r" / "dump.collision")
-    _, series = analyse(tr, col)
+    col, _, out = plastic
+    _, series = analyse(read_dump(out / "dump.collision"), col)
     d, F = series["overlap_m"], series["normal_force_N"]
     i_max = int(np.argmax(d))
     p = col.pair
