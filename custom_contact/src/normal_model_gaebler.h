@@ -24,7 +24,11 @@
      yieldStress         peratomtype  sigma_y [Pa]; pair: the lower of the two
      surfaceFreeEnergy   peratomtype  gamma  [J/m^2]; pair: Gamma = 2 sqrt(gamma_i gamma_j)
    History (one slot per quantity): gaebler_delta_max, gaebler_delta_p,
-   gaebler_R_c (R_c = 0 while the contact has not yielded).
+   gaebler_R_c (R_c = 0 while the contact has not yielded). The history is
+   per collision: it is cleared on the first step the surfaces are apart
+   (delta <= 0), for particle pairs (patch 0004, surfacesClose) as for walls
+   (fix wall/gran), so a new contact starts on the virgin curve and the
+   result does not depend on when the neighbour list is rebuilt.
 
    Written in the manner of LAMMPS's GRANULAR sub-models: one small pure
    function per equation; per-type-pair constants resolved once.
@@ -146,22 +150,30 @@ public:
     double * const hist = sidata.contact_history;
     const bool update_history = sidata.computeflag && sidata.shearupdate;
 
-    double F_cn;
+    // R_c and delta_p of the curve this step's force lies on. A step that loads beyond
+    // delta_max moves them (eq 4.15-4.16 at the new delta_max) whether or not it may write
+    // the history (set-up and compute pair/gran/local calls may not), so every call sees
+    // the same force and adhesion for the same state.
+    const double delta_el = elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar);
     double R_c = hist[R_c_offset] > 0.0 ? hist[R_c_offset] : Rstar;
+    double delta_p = hist[delta_p_offset];
+    double F_cn;
     if (delta >= hist[delta_max_offset]) {
-      F_cn = loading_force(Estar, yieldPressure[it][jt], Rstar,
-                           elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar), delta);
+      F_cn = loading_force(Estar, yieldPressure[it][jt], Rstar, delta_el, delta);
+      if (delta > delta_el) {
+        // yielded: the unloading curve through (delta_max, F_max), eq 4.15-4.16
+        R_c = unloading_radius(Estar, Rstar, delta, F_cn);
+        delta_p = plastic_overlap(Estar, R_c, delta, F_cn);
+      }
       if (update_history) {
         hist[delta_max_offset] = delta;
-        if (delta > elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar)) {
-          // yielded: the unloading curve through (delta_max, F_max), eq 4.15-4.16
-          R_c = unloading_radius(Estar, Rstar, delta, F_cn);
+        if (delta > delta_el) {
           hist[R_c_offset] = R_c;
-          hist[delta_p_offset] = plastic_overlap(Estar, R_c, delta, F_cn);
+          hist[delta_p_offset] = delta_p;
         }
       }
     } else {
-      F_cn = unloading_force(Estar, R_c, delta, hist[delta_p_offset]);
+      F_cn = unloading_force(Estar, R_c, delta, delta_p);
     }
     const double Fn = F_cn - adhesion_force(R_c, workOfAdhesion[it][jt]);
     sidata.Fn = Fn;
@@ -177,9 +189,18 @@ public:
     }
   }
 
+  // Surfaces apart: the contact has ended, and the next one starts on the virgin curve
+  // (the thesis fixes R_c and delta_p per collision, "at the end of the approach phase").
+  // LIGGGHTS calls this only for pairs within a contact distance factor > 1; pairs farther
+  // apart have their whole history cleared by patch 0004, walls by fix wall/gran itself.
   void surfacesClose(SurfacesCloseData & scdata, ForceData &, ForceData &)
   {
     if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
+    if (scdata.contact_history) {
+      scdata.contact_history[delta_max_offset] = 0.0;
+      scdata.contact_history[delta_p_offset] = 0.0;
+      scdata.contact_history[R_c_offset] = 0.0;
+    }
   }
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
