@@ -27,6 +27,13 @@ wildcard_constraints:
     seq="[A-Za-z0-9_]+",
 
 
+onstart:
+    # scratch directories of runs killed by SIGKILL (they had no chance to clean up); no run
+    # is going on now: this workflow holds the lock of the working directory
+    for stale in sweep_scratch(Path("results")):
+        print(f"removed the scratch directory of a killed run: {stale}")
+
+
 include: "rules/engine.smk"
 include: "rules/collisions.smk"
 include: "rules/beds.smk"

@@ -1,15 +1,20 @@
 """Writing deck includes and running LIGGGHTS.
 
-A run happens in a fresh temporary directory beside its destination; only a
+A run happens in a fresh scratch directory beside its destination; only a
 run that finished is moved into place, so a failed or interrupted run leaves
-nothing half-written behind.
+nothing half-written behind (a SIGKILLed run's scratch directory is swept when
+the same run, or the workflow, starts again). Serial runs are isolated MPI
+singletons; launch failures outside the run are retried a bounded number of times.
 """
 from __future__ import annotations
 
+import json
 import math
 import os
+import re
 import shutil
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -101,8 +106,98 @@ def materials_include(types: list[Material], mu: list[list[float]], restitution=
     return "\n".join(lines) + "\n"
 
 
+#: a launch that failed before LIGGGHTS read its input is tried this many times in all
+LAUNCH_ATTEMPTS = 3
+#: what OpenMPI prints when a process could not be started or could not initialise MPI: a failure
+#: outside the run (LIGGGHTS buffers its log, so an engine that aborts may leave an empty log;
+#: the decision rests on MPI's own words, and an abort by LIGGGHTS itself is never retried)
+LAUNCH_FAILURE = re.compile(r"MPI_INIT failed|error occurred in MPI_Init|orte_init|ompi_rte_init|"
+                            r"Unable to start a daemon|ORTE (?:was|has) (?:unable|lost)|"
+                            r"unable to launch|pmix_init|PMIx server", re.IGNORECASE)
+ENGINE_ABORT = "MPI_ABORT was invoked"
+#: the prefix of every scratch directory a run works in (swept by :func:`sweep_scratch`)
+SCRATCH_TAG = ".tmp-"
+
+
+def engine_env(ranks: int = 1) -> dict:
+    """The environment of an engine process.
+
+    A serial run is an MPI singleton. By default OpenMPI's singleton forks an ``orted`` daemon of
+    its own inside ``MPI_Init``, and that fork is what fails on a loaded machine ("Unable to start
+    a daemon on the local node"). ``ess_singleton_isolated`` makes the singleton run without any
+    daemon (LIGGGHTS never spawns processes, the one thing an isolated singleton cannot do), which
+    is cheaper than starting every serial run through ``mpirun`` and needs no launcher at all.
+    Runs on several ranks go through ``mpirun`` (:func:`engine_command`).
+    """
+    env = dict(os.environ)
+    if ranks == 1:
+        env["OMPI_MCA_ess_singleton_isolated"] = "1"
+    return env
+
+
+def engine_command(ranks: int = 1) -> list[str]:
+    """The command that starts the engine on ``ranks`` MPI ranks."""
+    exe = str(engine_path())
+    if ranks == 1:
+        return [exe]
+    mpirun = shutil.which("mpirun")
+    if mpirun is None:
+        raise FileNotFoundError("mpirun not found: a run on several ranks needs OpenMPI's launcher "
+                                "(Debian package openmpi-bin; `make engine` installs it)")
+    root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+    return [mpirun, *root, "--oversubscribe", "-np", str(ranks), exe]
+
+
+def _launch_failed(proc: subprocess.CompletedProcess, screen: Path) -> bool:
+    """Did the process fail before the run began, for a reason outside it (MPI could not start)?"""
+    if proc.returncode <= 0:        # success, or killed by a signal: not a launch failure
+        return False
+    text = proc.stderr + proc.stdout + (screen.read_text(errors="replace") if screen.exists() else "")
+    return ENGINE_ABORT not in text and LAUNCH_FAILURE.search(text) is not None
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _scratch(dest: Path) -> Path:
+    """A fresh scratch directory beside ``dest``, as readable as the user's umask says (mkdtemp
+    alone makes it 0700, which a shared cluster filesystem's group could not read)."""
+    work = Path(tempfile.mkdtemp(prefix=f".{dest.name}{SCRATCH_TAG}", dir=dest.parent))
+    work.chmod(0o777 & ~_umask())
+    return work
+
+
+def sweep_scratch(root: Path) -> list[Path]:
+    """Remove the scratch directories of runs that were killed (SIGKILL leaves no chance to clean
+    up) under ``root``. Only call this while no run is going on under ``root`` (the workflow does it
+    on start, holding Snakemake's lock). Returns what it removed."""
+    removed = []
+    root = Path(root)
+    if not root.is_dir():
+        return removed
+    for path in sorted(root.rglob(f".*{SCRATCH_TAG}*")):
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path, ignore_errors=True)
+            removed.append(path)
+    return removed
+
+
+def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
+    tail = ""
+    for name in ("screen.txt", log_name):  # the error line is in one of them
+        if (work / name).exists():
+            lines = (work / name).read_text(errors="replace").splitlines()
+            if lines:
+                tail = "\n".join(lines[-15:])
+                break
+    return f"{tail}\n{stderr[-2000:]}"
+
+
 def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], dest: Path,
-             log_name: str = "log.liggghts", keep_failed: bool = False) -> Path:
+             log_name: str = "log.liggghts", keep_failed: bool = False, ranks: int = 1) -> Path:
     """Run ``liggghts_inputs/<deck>`` with ``-var`` overrides and move the run to ``dest``.
 
     Parameters
@@ -113,30 +208,49 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     files : dict      extra files written into the run directory (name -> text)
     dest : Path       final directory; replaced only when the run succeeded, or, with
                       ``keep_failed``, by the failed run too (then :class:`EngineFailure` names it)
+    ranks : int       MPI ranks (1: a serial, isolated singleton run)
+
+    A launch that fails before the run began (OpenMPI says MPI could not start: MPI_Init failed,
+    no daemon could be started) is outside the run: it is retried, up to
+    ``LAUNCH_ATTEMPTS`` in all, each retry said on stderr and recorded in the run's
+    ``launch.json``. A run that started and then failed (a deck error, a crash, NaN) fails at once.
     """
-    exe = engine_path()
+    if not (isinstance(ranks, int) and ranks >= 1):
+        raise InputError(f"ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
+    cmd = engine_command(ranks)
     dest = Path(dest).resolve()
     dest.parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{dest.name}.tmp-", dir=dest.parent))
+    for stale in dest.parent.glob(f".{dest.name}{SCRATCH_TAG}*"):  # this run's own, killed earlier
+        shutil.rmtree(stale, ignore_errors=True)
+    work = _scratch(dest)
     try:
         for name, text in files.items():
             (work / name).write_text(text)
-        args = [str(exe), "-echo", "none", "-screen", str(work / "screen.txt"),
-                "-log", str(work / log_name), "-in", str(DECKS / deck)]
+        args = cmd + ["-echo", "none", "-screen", str(work / "screen.txt"),
+                      "-log", str(work / log_name), "-in", str(DECKS / deck)]
         for k, v in {**variables, "out": "{run}"}.items():
             args += ["-var", k, str(v).replace("{run}", str(work))]
         (work / "command.txt").write_text(" ".join(args) + "\n")
-        proc = subprocess.run(args, cwd=DECKS, capture_output=True, text=True)
+        launches = []
+        for attempt in range(1, LAUNCH_ATTEMPTS + 1):
+            proc = subprocess.run(args, cwd=DECKS, capture_output=True, text=True, env=engine_env(ranks))
+            launch_failed = _launch_failed(proc, work / "screen.txt")
+            if not launch_failed:
+                break
+            reason = (proc.stderr.strip().splitlines() or [f"exit {proc.returncode}"])[-1][:300]
+            launches.append({"attempt": attempt, "exit": proc.returncode, "stderr_tail": proc.stderr[-2000:]})
+            print(f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
+                  f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}", file=sys.stderr, flush=True)
+            for name in ("screen.txt", log_name):
+                (work / name).unlink(missing_ok=True)
+        (work / "launch.json").write_text(json.dumps(
+            {"ranks": ranks, "attempts": attempt, "failed_launches": launches}, indent=2) + "\n")
         if proc.returncode != 0:
-            tail = ""
-            for name in ("screen.txt", log_name):  # the error line is in one of them
-                if (work / name).exists():
-                    lines = (work / name).read_text(errors="replace").splitlines()
-                    if lines:
-                        tail = "\n".join(lines[-15:])
-                        break
-            message = f"LIGGGHTS failed on {deck} (exit {proc.returncode}):\n{tail}\n{proc.stderr[-2000:]}"
-            if keep_failed:
+            started = not launch_failed
+            what = "failed" if started else f"could not be launched ({LAUNCH_ATTEMPTS} attempts)"
+            message = (f"LIGGGHTS {what} on {deck} (exit {proc.returncode}):\n"
+                       + _failure_tail(work, log_name, proc.stderr))
+            if keep_failed and started:
                 if dest.exists():
                     shutil.rmtree(dest)
                 work.rename(dest)

@@ -11,7 +11,7 @@ from postprocess.config import (  # noqa: E402
     impact_path,
     sequence_path,
 )
-from postprocess.engine import ENGINE  # noqa: E402
+from postprocess.engine import ENGINE, sweep_scratch  # noqa: E402
 
 # physical checks of the configuration (materials, speeds, time step) before any run
 SETTINGS = Settings(config, where="config/config.yaml")

@@ -1,0 +1,87 @@
+"""Launching the engine: no singleton daemon, bounded retries of launches that fail outside the run,
+no retry of runs that fail for their own reason, and nothing left behind by a killed run."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from postprocess.engine import LAUNCH_ATTEMPTS, EngineFailure, run_deck, sweep_scratch
+
+ROOT = Path(__file__).resolve().parent.parent
+SHORT = {"law": "gaebler", "v": "1.0", "tend": "1e-6"}
+
+
+def test_serial_run_starts_no_daemon(engine, tmp_path):
+    """A serial run is an isolated singleton: it finishes in one attempt and its log shows LIGGGHTS ran
+    on one process; OpenMPI's singleton daemon (orted) is never forked (the environment says so)."""
+    out = run_deck("in.two_spheres", SHORT, {}, tmp_path / "run")
+    launch = json.loads((out / "launch.json").read_text())
+    assert launch == {"ranks": 1, "attempts": 1, "failed_launches": []}
+    assert "on 1 procs" in (out / "log.liggghts").read_text()
+    from postprocess.engine import engine_env
+    assert engine_env(1)["OMPI_MCA_ess_singleton_isolated"] == "1"
+
+
+def test_launch_failure_is_retried_then_reported(engine, tmp_path, monkeypatch, capfd):
+    """MPI that cannot initialise (here: a point-to-point layer that does not exist, a real
+    MPI_Init failure before LIGGGHTS reads a line) is a failure outside the run: it is tried
+    LAUNCH_ATTEMPTS times, each retry said on stderr, then reported; nothing is left at dest."""
+    monkeypatch.setenv("OMPI_MCA_pml", "no_such_component")
+    with pytest.raises(EngineFailure, match=f"could not be launched \\({LAUNCH_ATTEMPTS} attempts\\)"):
+        run_deck("in.two_spheres", SHORT, {}, tmp_path / "run")
+    err = capfd.readouterr().err
+    assert err.count("failed before the engine started") == LAUNCH_ATTEMPTS
+    assert not (tmp_path / "run").exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_run_that_fails_by_itself_is_not_retried(engine, tmp_path, capfd):
+    """A deck error (an unknown law include) is the run's own failure: one attempt, no retry."""
+    with pytest.raises(EngineFailure, match="LIGGGHTS failed on in.two_spheres"):
+        run_deck("in.two_spheres", {**SHORT, "law": "no_such_law"}, {}, tmp_path / "run")
+    assert "failed before the engine started" not in capfd.readouterr().err
+    assert not (tmp_path / "run").exists()
+
+
+def test_result_folder_follows_the_umask(engine, tmp_path):
+    """A finished run's folder is as readable as the umask says (0755 under umask 022), not mkdtemp's
+    private 0700: on a shared cluster filesystem the group must be able to read results."""
+    old = os.umask(0o022)
+    try:
+        out = run_deck("in.two_spheres", SHORT, {}, tmp_path / "run")
+    finally:
+        os.umask(old)
+    assert (out.stat().st_mode & 0o777) == 0o755
+
+
+def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
+    """A run killed with SIGKILL (the Python process and its engine) leaves no result folder; its
+    scratch folder, which it had no chance to remove, is swept by the next run of the same target
+    and by the workflow's start (sweep_scratch), after which nothing but the new result is left."""
+    dest = tmp_path / "run"
+    code = ("import sys; sys.path.insert(0, %r)\n"
+            "from postprocess.engine import run_deck\n"
+            "run_deck('in.two_spheres', {'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}, {}, %r)\n"
+            % (str(ROOT), str(dest)))
+    proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and not list(tmp_path.glob(".run.tmp-*/dump.collision")):
+        time.sleep(0.05)
+    assert list(tmp_path.glob(".run.tmp-*/dump.collision")), "the run did not start"
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    time.sleep(0.2)
+    assert not dest.exists()
+    stale = list(tmp_path.glob(".run.tmp-*"))
+    assert len(stale) == 1                         # the litter SIGKILL leaves ...
+    assert sweep_scratch(tmp_path) == stale        # ... the workflow's start removes
+    assert list(tmp_path.iterdir()) == []
+    # and a rerun of the same target removes its own killed scratch before it starts
+    (tmp_path / ".run.tmp-killed").mkdir()
+    run_deck("in.two_spheres", SHORT, {}, dest)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
