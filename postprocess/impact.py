@@ -86,7 +86,8 @@ class Settling:
                 "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
                 "t_settle": repr(self.t_settle),
-                "t_check": repr(self.t_check), "spin": int(self.spin)}
+                "t_check": repr(self.t_check), "spin": int(self.spin),
+                "wall_history": int(self.law == "gaebler")}
 
 
 def _mu_min(a: Material, b: Material) -> float:
@@ -109,6 +110,7 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
     yielded = int(np.sum(contacts["c_contacts[6]"].to_numpy() > 0)) if s.law == "gaebler" else 0
     traj = read_dump(out / "dump.settled")
     y_max = float(np.max(np.abs(traj["y"][0])))
+    walls = wall_contacts(s, out)
     summary = {
         "bed": s.bed.label, "law": s.law, "particles": s.bed.n_particles, "layers": s.bed.layers,
         "width_particles": s.bed.width, "container_width_m": s.bed.container_width,
@@ -117,6 +119,7 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
         "max_history_overlap_m": float(hist_max.max()) if (len(hist_max) and s.law == "gaebler") else None,
         "elastic_limit_overlap_m": d_el,
         "yielded_contacts": yielded,
+        **walls,
         "max_abs_y_m": y_max,
         "valid": bool(np.isfinite(ke) and (not len(overlaps) or overlaps.max() < MAX_SETTLED_OVERLAP * s.bed.d)),
         "parameters": {"law": s.law, "bed_material": s.bed.material.as_dict(), "wall": s.bed.wall.as_dict(),
@@ -127,6 +130,36 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
     summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
     (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
     return summary
+
+
+def wall_contacts(s: Settling, out: Path) -> dict:
+    """The settled bed's particle-wall contacts: overlaps from the geometry (bottom z = 0, side
+    walls x = 0 and x = W), each against its own pair's elastic limit (the perspex bottom and walls
+    yield before nylon: sigma_y 76 against 86 MPa), and, for the thesis law, the largest delta_max
+    and the number of yielded contacts (R_c > 0) in the walls' own histories (dump.walls)."""
+    traj = read_dump(out / "dump.settled")
+    bed_atoms = traj["type"][0] == 1
+    x, z, r = (traj[c][0][bed_atoms] for c in ("x", "z", "radius"))
+    W = s.bed.container_width
+    walls = {"bottom": (r - z, s.bed.bottom_material), "left": (r - x, s.bed.wall),
+             "right": (r - (W - x), s.bed.wall)}
+    result = {"wall_contacts": 0, "max_wall_overlap_fraction": 0.0, "yielded_wall_contacts": 0,
+              "max_wall_history_overlap_fraction": None}
+    hist = read_dump(out / "dump.walls") if s.law == "gaebler" else None
+    for name, (overlap, material) in walls.items():
+        d_el = theory.elastic_limit_overlap(Pair(s.bed.material, material, wall=True))
+        touching = overlap > 0
+        result["wall_contacts"] += int(touching.sum())
+        if touching.any():
+            result["max_wall_overlap_fraction"] = max(result["max_wall_overlap_fraction"],
+                                                      float(overlap[touching].max() / d_el))
+        if hist is not None:
+            dmax = hist[f"f_history_{name}[1]"][0]
+            result["yielded_wall_contacts"] += int(np.sum(hist[f"f_history_{name}[3]"][0] > 0))
+            frac = float(dmax.max() / d_el) if len(dmax) else 0.0
+            prev = result["max_wall_history_overlap_fraction"] or 0.0
+            result["max_wall_history_overlap_fraction"] = max(prev, frac)
+    return result
 
 
 @dataclass(frozen=True)
@@ -199,12 +232,16 @@ class Impact:
                 "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin)}
 
 
-def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min) -> dict:
-    """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json)."""
+def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1) -> dict:
+    """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json), on
+    ``ranks`` MPI ranks. The planar beds are flat and wide, so the processor grid cuts them along x
+    only (ranks x 1 x 1); LIGGGHTS's own choice would cut the tall, mostly empty box in z."""
     s = imp.settling
     types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution)
     variables = {k: (str(Path(restart).resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
+    if ranks > 1:
+        variables.update({"px": ranks, "py": 1, "pz": 1})
     bed_summary = json.loads((Path(restart).parent / "summary.json").read_text())
     if not bed_summary.get("valid", True):
         Path(dest).mkdir(parents=True, exist_ok=True)
@@ -217,7 +254,8 @@ def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min) -> dict:
     try:
         # a stock law may crash the engine (LIGGGHTS's thornton_ning produces NaN on some contacts):
         # keep the failed run and say so in its summary instead of losing the comparison
-        out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest), keep_failed=s.law != "gaebler")
+        out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest),
+                       keep_failed=s.law != "gaebler", ranks=ranks)
         summary = analyse(imp, out)
     except EngineFailure as err:
         if err.run_dir is None:

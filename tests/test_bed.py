@@ -1,6 +1,8 @@
 """Beds and impacts on small beds (a few layers, a few particles wide), real engine runs."""
 import dataclasses
 import itertools
+import re
+import shutil
 
 import numpy as np
 import pytest
@@ -22,15 +24,19 @@ def small(settings, tmp_path_factory):
 
 
 def test_settled_bed_is_at_rest_planar_and_elastic(small):
-    """After settling, the bed's kinetic energy is below 1e-6 of a 1 m/s incident's, no contact
-    has come near yield (overlap below delta_el, history R_c = 0), and every centre is still in
-    the plane y = 0 exactly."""
+    """README's guarantees for a settled bed, walls included: kinetic energy below 1e-9 of a 1 m/s
+    incident's; every particle-particle and particle-wall contact's largest overlap so far
+    (delta_max in the law's history) under 1 % of its own pair's elastic limit delta_el (eq 4.8;
+    the perspex bottom and walls, sigma_y = 76 MPa, yield before nylon), no contact yielded
+    (R_c = 0 in every history); every centre still in the plane y = 0 exactly."""
     st, _, s = small
     ke_incident = 0.5 * st.incident.mass * 1.0 ** 2
-    assert s["kinetic_energy_J"] < 1e-6 * ke_incident
-    assert s["contacts"] > 0
-    assert s["max_history_overlap_m"] < 0.05 * s["elastic_limit_overlap_m"]
-    assert s["yielded_contacts"] == 0
+    assert s["kinetic_energy_J"] < 1e-9 * ke_incident
+    assert s["contacts"] > 0 and s["wall_contacts"] > 0
+    assert s["max_history_overlap_m"] < 0.01 * s["elastic_limit_overlap_m"]
+    assert s["max_wall_history_overlap_fraction"] < 0.01
+    assert s["max_wall_overlap_fraction"] < 0.01
+    assert s["yielded_contacts"] == 0 and s["yielded_wall_contacts"] == 0
     assert s["max_abs_y_m"] == 0.0
 
 
@@ -162,3 +168,26 @@ def test_bad_case_and_narrow_bed_are_rejected(settings):
         settings.impact("gaebler", "nylon-42x1x0", "steel", 1, 2.0)
     with pytest.raises(InputError, match="impact case 5"):
         settings.impact("gaebler", "nylon-42x1x9", "steel", 5, 2.0)
+
+
+@pytest.mark.skipif(shutil.which("mpirun") is None, reason="OpenMPI's mpirun not installed")
+def test_bed_impact_on_two_ranks_gives_the_serial_result(small, tmp_path):
+    """The same case-1 impact at 3 m/s on 1 and on 2 ranks (LIGGGHTS's grid cuts the flat bed at its
+    middle, x = W/2, straight through the impact: the incident, its target and their contacts sit
+    on the sub-domain boundary; LIGGGHTS's own count shows atoms owned by both ranks). The two runs
+    may sum a particle's contact forces in another order, so they may differ by round-off, which a
+    bed's many contacts amplify over a run; the velocity ratio must agree to 1e-9 and every particle's
+    final position to 1e-9 of a diameter. (Measured on this bed: bit-identical.)"""
+    st, root, _ = small
+    imp = Impact(st, 1, 3.0)
+    a = impact(imp, root / "bed" / "bed.restart", tmp_path / "serial")
+    b = impact(imp, root / "bed" / "bed.restart", tmp_path / "mpi", ranks=2)
+    log = (tmp_path / "mpi" / "log.liggghts").read_text()
+    assert "2 by 1 by 1 MPI processor grid" in log and "on 2 procs" in log
+    own_min = float(re.findall(r"Nlocal:\s+\S+ ave \S+ max (\S+) min", log)[-1])
+    assert own_min >= 1
+    assert a["start"]["x_m"] == pytest.approx(0.5 * st.bed.container_width, abs=1e-12)
+    assert b["velocity_ratio"] == pytest.approx(a["velocity_ratio"], abs=1e-9)
+    fa, fb = read_dump(tmp_path / "serial" / "dump.final"), read_dump(tmp_path / "mpi" / "dump.final")
+    for col in ("x", "z"):
+        assert np.allclose(fa[col][-1], fb[col][-1], rtol=0, atol=1e-9 * st.bed.d)

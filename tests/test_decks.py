@@ -1,4 +1,5 @@
 """The decks run by hand with their defaults, with either law, and under MPI."""
+import re
 import shutil
 import subprocess
 
@@ -36,18 +37,34 @@ def test_bench_deck_runs(engine, tmp_path):
     assert "Loop time of" in (out / "log").read_text()
 
 
+def _nlocal_nghost(log: str):
+    """LIGGGHTS's own per-process counts after a run: (min, max) of owned atoms and of ghosts."""
+    own = re.search(r"Nlocal:\s+\S+ ave (\S+) max (\S+) min", log)
+    ghost = re.search(r"Nghost:\s+\S+ ave (\S+) max (\S+) min", log)
+    return (float(own.group(2)), float(own.group(1))), (float(ghost.group(2)), float(ghost.group(1)))
+
+
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="OpenMPI's mpirun not installed")
 def test_two_processes_give_the_serial_result(engine, tmp_path):
-    """mpirun -np 2 splits the box between the spheres (ghost-atom contact); the final state must
-    equal the serial run's to 1e-10 relative."""
+    """A contact across the sub-domain boundary: `processors 2 1 1` cuts the box at x = 0 and the
+    spheres are shifted so that they touch there, one on each side. LIGGGHTS's own counts show each
+    process owning one sphere and holding the other as a ghost, so the contact force is computed
+    from ghost atoms. The trajectory must equal the serial run's to 1e-10 relative: the same
+    pair force, evaluated on both sides with the same history (newton off), summed in one term."""
     (tmp_path / "s").mkdir()
     (tmp_path / "p").mkdir()
-    serial = _liggghts(engine, "in.two_spheres", tmp_path / "s", ("v", 5))
-    par = _liggghts(engine, "in.two_spheres", tmp_path / "p", ("v", 5), mpi=2)
-    assert "2 procs" in (par / "log").read_text()
+    var = [("v", 5), ("shift", 2.5e-3), ("px", 2), ("py", 1), ("pz", 1)]
+    serial = _liggghts(engine, "in.two_spheres", tmp_path / "s", *var[:2])
+    par = _liggghts(engine, "in.two_spheres", tmp_path / "p", *var, mpi=2)
+    log = (par / "log").read_text()
+    assert "2 by 1 by 1 MPI processor grid" in log and "2 procs" in log
+    (own_min, own_max), (ghost_min, _) = _nlocal_nghost(log)
+    assert own_min == own_max == 1 and ghost_min >= 1
     a, b = read_dump(serial / "dump.collision"), read_dump(par / "dump.collision")
+    assert a["x"][:, 0].max() < 0 < a["x"][:, 1].min()   # one sphere on each side, all along
+    assert np.abs(a["fx"][:, 0]).max() > 0            # they did touch
     for col in ("x", "vx", "fx"):
-        assert np.allclose(a[col][-1], b[col][-1], rtol=1e-10, atol=1e-14)
+        assert np.allclose(a[col], b[col], rtol=1e-10, atol=1e-10 * np.abs(a[col]).max())
 
 
 def test_bed_decks_run_by_hand_with_defaults(settings, engine, tmp_path):
