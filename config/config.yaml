@@ -30,6 +30,9 @@ laws: [gaebler, hertz]
 # agree at that speed), one number for every pair, or a map {"a-b": e}.
 stock_restitution: calibrated
 restitution_reference_speed: 4.5
+# Stock hooke's characteristicVelocity [m/s]: its spring is the Hertz stiffness of the pair at this
+# speed, so its contact time equals Hertz's (eq 4.4) at this speed only and does not change with v.
+hooke_characteristic_velocity: 4.5
 
 # Friction coefficient of a pair: `min` takes the lower of the two materials' mu;
 # entries in friction_pairs ("a-b": mu) override it for one pair.

@@ -41,6 +41,11 @@ properties:
       - {type: number}
       - {type: object, additionalProperties: {type: number}}
     default: calibrated
+  hooke_characteristic_velocity:
+    type: number
+    exclusiveMinimum: 0
+    description: "stock hooke's characteristicVelocity [m/s]: its linear stiffness is k_n = (16/15) sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5), the Hertz stiffness of the pair at this speed, so its contact time matches Hertz's at V only"
+    default: 4.5
   restitution_reference_speed:
     type: number
     description: "impact speed [m/s] at which the stock laws are calibrated to the thesis law"

@@ -22,7 +22,7 @@ import numpy as np
 
 from . import theory
 from .dump import Trajectory, read_dump
-from .engine import N_TYPES, materials_include, restitution_matrix, run_deck
+from .engine import HOOKE_CHARACTERISTIC_VELOCITY, N_TYPES, materials_include, restitution_matrix, run_deck
 from .materials import InputError, Pair
 from .provenance import provenance
 
@@ -60,6 +60,8 @@ class Collision:
     dt : float | None   time step [s] instead of dt_fraction * tau (tests of resting contacts)
     pull_rate : float   sphere-sphere only: pull the spheres apart with forces -F, +F,
                         F = pull_rate * t [N/s]
+    characteristic_velocity : float  stock hooke's stiffness is the Hertz stiffness of the pair at
+                        this speed (LIGGGHTS's characteristicVelocity) [m/s]
     """
 
     law: str
@@ -74,6 +76,7 @@ class Collision:
     tend: float | None = None
     dt_override: float | None = None
     pull_rate: float = 0.0
+    characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
 
     def __post_init__(self):
         if self.law not in LAWS:
@@ -92,6 +95,8 @@ class Collision:
             raise InputError("gravity is only supported by the sphere-wall deck")
         if self.pull_rate and self.pair.wall:
             raise InputError("pull_rate is only supported by the sphere-sphere deck")
+        if not self.characteristic_velocity > 0:
+            raise InputError(f"hooke_characteristic_velocity = {self.characteristic_velocity}: must be > 0")
         if self.dt_override is not None and not self.dt_override > 0:
             raise InputError(f"dt = {self.dt_override} s: must be > 0")
 
@@ -139,13 +144,13 @@ class Collision:
                 "material_b": self.pair.b.as_dict(), "v_mps": self.v, "vt_mps": self.vt,
                 "spin": self.spin, "dt_fraction": self.dt_fraction, "mu": self.pair.mu,
                 "stock_restitution": self.restitution, "gravity_mps2": self.gravity,
-                "pull_rate_Nps": self.pull_rate,
+                "pull_rate_Nps": self.pull_rate, "hooke_characteristic_velocity_mps": self.characteristic_velocity,
                 "deck_variables": self.variables()}
 
 
 def run(col: Collision, dest: Path) -> dict:
     """Run ``col`` into directory ``dest`` (dump, log, summary.json, timeseries.csv)."""
-    mats = materials_include(col.types(), col.friction_matrix(), col.restitution)
+    mats = materials_include(col.types(), col.friction_matrix(), col.restitution, col.characteristic_velocity)
     out = run_deck(col.deck, col.variables(), {"materials.in": mats}, Path(dest))
     traj = read_dump(out / "dump.collision")
     summary, series = analyse(traj, col)

@@ -263,7 +263,8 @@ class Settings:
             raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
         pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
         try:
-            col = Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"], dt_fraction=self.cfg["dt_fraction"])
+            col = Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"], dt_fraction=self.cfg["dt_fraction"],
+                            characteristic_velocity=self.cfg["hooke_characteristic_velocity"])
             return dataclasses.replace(col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind],
                                                                              resolve=resolve))
         except InputError as err:
@@ -299,7 +300,8 @@ class Settings:
         rest = self.restitution_for(law, bed.atom_types(parked), self.PAIRS["settle"], resolve=resolve)
         return Settling(law=law, bed=bed, incident=parked,
                         dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
-                        spin=self.cfg["spin"], restitution=rest)
+                        spin=self.cfg["spin"], restitution=rest,
+                        characteristic_velocity=self.cfg["hooke_characteristic_velocity"])
 
 
     def impact(self, law: str, label: str, incident: str, case, v, sequence: str | None = None,

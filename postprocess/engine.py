@@ -71,8 +71,13 @@ def tn_yield_ratio(m: Material) -> float:
     return math.pi * YIELD_PRESSURE_FACTOR * m.sigma_y / (4.0 * estar)
 
 
+#: stock hooke's characteristic velocity [m/s] unless the config says otherwise
+#: (config key hooke_characteristic_velocity)
+HOOKE_CHARACTERISTIC_VELOCITY = 4.5
+
+
 def materials_include(types: list[Material], mu: list[list[float]], restitution=1.0,
-                      characteristic_velocity: float = 4.5) -> str:
+                      characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY) -> str:
     """The `fix property/global` lines for atom types 1..n, for every law the decks can run.
 
     Per type: youngsModulus, poissonsRatio, yieldStress, surfaceFreeEnergy (the thesis law mixes

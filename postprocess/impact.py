@@ -29,7 +29,8 @@ from . import theory
 from .bed import Bed
 from .collision import LAWS, MAX_DT_FRACTION, kinetic_energy
 from .dump import read_dump, read_local_dump
-from .engine import EngineFailure, materials_include, restitution_matrix, run_deck
+from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, restitution_matrix,
+                     run_deck)
 from .materials import InputError, Material, Pair
 from .provenance import provenance
 
@@ -58,6 +59,7 @@ class Settling:
     damping_time : float  relaxation time m / c of the settling drag c [s]
     t_settle, t_check : float   damped and undamped durations [s]
     spin : bool; restitution : float or 4x4 matrix of atom-type pairs (stock laws)
+    characteristic_velocity : float  stock hooke's characteristicVelocity [m/s]
     """
 
     law: str
@@ -69,6 +71,7 @@ class Settling:
     t_check: float = 0.005
     spin: bool = False
     restitution: float | tuple = 1.0
+    characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
@@ -97,7 +100,7 @@ def _mu_min(a: Material, b: Material) -> float:
 def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
     """Settle ``s.bed`` into ``dest`` (bed.restart, dumps, summary.json)."""
     types, mu_m = _materials(s.bed, s.incident, mu)
-    mats = materials_include(types, mu_m, s.restitution)
+    mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity)
     out = run_deck("in.bed_settle", s.variables(), {"materials.in": mats, "bed.in": s.bed.create_atoms_include()},
                    Path(dest))
     ke = float((out / "settle.txt").read_text().split()[0])
@@ -238,7 +241,8 @@ def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1) -
     only (ranks x 1 x 1); LIGGGHTS's own choice would cut the tall, mostly empty box in z."""
     s = imp.settling
     types, mu_m = _materials(s.bed, imp.projectile, mu)
-    mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution)
+    mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
+                             s.characteristic_velocity)
     variables = {k: (str(Path(restart).resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
     if ranks > 1:
         variables.update({"px": ranks, "py": 1, "pz": 1})

@@ -150,3 +150,69 @@ def adhesion_net_loss(pair: Pair, delta_max: float, n: int = 2001) -> float:
     gained = np.trapezoid(ADHESION_FACTOR * math.pi * rc * pair.Gamma, grid)
     returned = adhesion_force(pair, rc[-1]) * delta_max
     return float(returned - gained)
+
+
+def hooke_stiffness(pair: Pair, characteristic_velocity: float) -> float:
+    """Stock LIGGGHTS hooke's spring [N/m]: k_n = (16/15) sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5),
+    the secant stiffness of the Hertz contact at the characteristic velocity V (normal_model_hooke.h)."""
+    s = math.sqrt(pair.Rstar)
+    return 16.0 / 15.0 * s * pair.Estar * (15.0 * pair.mstar * characteristic_velocity ** 2
+                                           / (16.0 * s * pair.Estar)) ** 0.2
+
+
+def hooke_contact_time(pair: Pair, characteristic_velocity: float, restitution: float) -> float:
+    """Contact time of a linear spring-dashpot (thesis Appendix B; stock hooke): the overlap
+    delta(t) = (v / w_d) exp(-g t / 2 m*) sin(w_d t) returns to zero at t = pi / w_d, with
+    w_d^2 = k_n / m* - (g / 2 m*)^2 and LIGGGHTS's damping g = sqrt(4 m* k_n ln^2 e / (ln^2 e + pi^2)),
+    so t_c = sqrt(m* / k_n) sqrt(pi^2 + ln^2 e), whatever the impact speed [s]."""
+    k = hooke_stiffness(pair, characteristic_velocity)
+    return math.sqrt(pair.mstar / k) * math.sqrt(math.pi ** 2 + math.log(restitution) ** 2)
+
+
+def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dict:
+    """The thesis law's head-on collision integrated as an ODE, independently of the engine.
+
+    m* d^2 delta/dt^2 = -F(delta), F = F_cn - F_adh (SPEC 1, eqs 4.9-4.17): approach on the virgin
+    curve (F_adh = (3/2) pi R_c Gamma with R_c = R* until yield and eq 4.16 at the current delta
+    after it) until d delta/dt = 0 at delta_max; then the unloading curve of eq 4.15 with R_c and
+    delta_p fixed there, until delta = 0. SciPy's adaptive Runge-Kutta (DOP853) with event location,
+    tolerance ``rtol``. Returns e = -u_out / v, contact time and delta_max; e = 0 if the bodies stick.
+    """
+    from scipy.integrate import solve_ivp
+
+    m = pair.mstar
+    d_el = elastic_limit_overlap(pair)
+
+    def rc_loading(d):
+        return pair.Rstar if d <= d_el else unloading_state(pair, d)[1]
+
+    def approach(t, y):
+        d = max(y[0], 0.0)
+        return [y[1], -(float(loading_force(pair, d)) - adhesion_force(pair, rc_loading(d))) / m]
+
+    turn = lambda t, y: y[1]  # noqa: E731
+    turn.terminal, turn.direction = True, -1
+    t_scale = hertz_contact_time(pair, v)
+    a = solve_ivp(approach, (0.0, 10 * t_scale), [0.0, v], method="DOP853", events=turn,
+                  rtol=rtol, atol=1e-14 * t_scale * v)
+    d_max = float(a.y_events[0][0][0])
+    _, R_c, d_p = unloading_state(pair, d_max)
+    k_c = hertz_k(pair, R_c)
+    F_adh = adhesion_force(pair, R_c)
+
+    def recede(t, y):
+        d = y[0]
+        F = k_c * max(d - d_p, 0.0) ** 1.5 - F_adh
+        return [y[1], -F / m]
+
+    out = lambda t, y: y[0]  # noqa: E731
+    out.terminal, out.direction = True, -1
+    stop = lambda t, y: y[1]  # noqa: E731 -- turned back by adhesion: stuck
+    stop.terminal, stop.direction = True, 1
+    t1 = float(a.t_events[0][0])
+    b = solve_ivp(recede, (t1, t1 + 10 * t_scale), [d_max, 0.0], method="DOP853", events=[out, stop],
+                  rtol=rtol, atol=1e-14 * t_scale * v)
+    if len(b.t_events[0]) == 0:
+        return {"restitution": 0.0, "contact_time_s": None, "max_overlap_m": d_max}
+    return {"restitution": float(-b.y_events[0][0][1] / v), "contact_time_s": float(b.t_events[0][0]),
+            "max_overlap_m": d_max}

@@ -60,7 +60,8 @@ def settling_definition(wildcards):
     st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
     mats = [m.as_dict() for m in (st.bed.material, st.bed.wall, st.bed.bottom_material, st.incident)]
     return json.dumps({"variables": st.variables(), "materials": mats, "stacking": st.bed.stacking,
-                       "restitution": st.restitution}, sort_keys=True)
+                       "restitution": st.restitution, "hooke_characteristic_velocity": st.characteristic_velocity},
+                      sort_keys=True)
 
 
 def impact_definition(wildcards):

@@ -85,3 +85,33 @@ def test_stock_law_without_a_restitution_is_rejected(settings):
         s.collision("hooke", "sphere-sphere", "steel", "nylon", 2.0)
     with pytest.raises(InputError, match="unknown contact law 'jkr'"):
         s.collision("jkr", "sphere-sphere", "steel", "nylon", 2.0)
+
+
+@pytest.mark.parametrize("pair_label", ["steel-nylon", "nylon-nylon"])
+def test_thesis_law_restitution_matches_an_independent_integration(settings, engine, tmp_path, pair_label):
+    """The engine's e(v) and contact time against SciPy's adaptive integration of the same law
+    (eqs 4.9-4.17 as an ODE, theory.restitution_by_integration), below and above yield:
+    restitution to 1e-5 absolute, contact time and delta_max to 1e-5 relative (measured: 2e-6;
+    velocity Verlet at 0.002 contact times per step, contact ends interpolated linearly)."""
+    p = settings.pair(pair_label)
+    for v in (0.2, 1.0, 4.5, 10.0):
+        s = run(settings.collision("gaebler", "sphere-sphere", *pair_label.split("-"), v), tmp_path / f"{v}")
+        ref = theory.restitution_by_integration(p, v)
+        assert s["restitution"] == pytest.approx(ref["restitution"], abs=1e-5), v
+        assert s["contact_time_s"] == pytest.approx(ref["contact_time_s"], rel=1e-5), v
+        assert s["max_overlap_m"] == pytest.approx(ref["max_overlap_m"], rel=1e-5), v
+
+
+@pytest.mark.parametrize("e", [0.6, 1.0])
+def test_hooke_contact_time_is_its_closed_form(settings, engine, tmp_path, e):
+    """Stock hooke is a linear spring-dashpot: its overlap returns to zero after exactly
+    pi / w_d = sqrt(m*/k_n) sqrt(pi^2 + ln^2 e) (theory.hooke_contact_time), at every impact speed,
+    with k_n the Hertz secant stiffness at the configured characteristic velocity; to 1e-3 (measured:
+    3e-6 undamped, 6e-4 damped: LIGGGHTS's dashpot sees the half-step velocity, a first-order error)."""
+    p = settings.pair("steel-nylon")
+    V = settings.cfg["hooke_characteristic_velocity"]
+    t_c = theory.hooke_contact_time(p, V, e)
+    for v in (1.0, 8.0):
+        s = run(Collision("hooke", p, v, restitution=e, characteristic_velocity=V), tmp_path / f"{v}")
+        assert s["contact_time_s"] == pytest.approx(t_c, rel=1e-3), v
+        assert s["restitution"] == pytest.approx(e, rel=1e-3), v
