@@ -33,6 +33,7 @@ def load_impacts(paths) -> pd.DataFrame:
         s = json.loads(Path(p).read_text())
         rows.append({"law": s["law"], "bed": s["bed"], "layers": s["layers"], "case": s["case"], "v_mps": s["v_mps"],
                      "velocity_ratio": s["velocity_ratio"], "rebound_velocity_mps": s["rebound_velocity_mps"],
+                     "speed_ratio": s["speed_ratio"], "rebound_speed_mps": s["rebound_speed_mps"],
                      "n_contacts": s["n_contacts"], "bed_kinetic_energy_ratio": s["bed_kinetic_energy_ratio"],
                      "settled_bed_ratio_to_incident": s["settled_bed_ratio_to_incident"]})
     return pd.DataFrame(rows).sort_values(["law", "layers", "case", "v_mps"]).reset_index(drop=True)
@@ -49,7 +50,7 @@ def _ratio_panel(ax, df: pd.DataFrame, layers: int):
             ax.plot(list(pts), list(pts.values()), ls="none", marker="*", ms=13, mfc="none",
                     color=CASE_STYLE[case]["color"], label=f"thesis DEM, case {case}")
     ax.set_xlabel("incident velocity [m/s]")
-    ax.set_ylabel("velocity ratio (rebound / incident)")
+    ax.set_ylabel("velocity ratio $v_{z,\\mathrm{out}}/v_\\mathrm{in}$ (vertical)")
     ax.set_ylim(0, 0.9)
     ax.set_title(f"{layers} layers")
     ax.legend(fontsize=7, loc="upper right")
@@ -86,11 +87,19 @@ def ratio_table(settings, paths, csv: Path):
             for case, (lo, hi) in thesis.DEM_CASE_DIFFERENCE_9.items():
                 cn = g9[g9.case == case].set_index("v_mps").velocity_ratio
                 diff = (c1 - cn).dropna()
+                rel = ((c1 - cn) / c1).dropna()
+                # the thesis gives ratios in percent ("46 percent"), so "case 3 approximately 8 percent
+                # lower" reads as 8 percentage points; the relative reading (8 % of case 1's ratio) is
+                # listed beside it
                 if len(diff):
                     rows.append({"law": law, "layers": 9, "case": case, "v_mps": np.nan,
-                                 "observable": f"case 1 minus case {case}, mean over speeds",
+                                 "observable": f"case 1 minus case {case}, mean over speeds (percentage points)",
                                  "project": diff.mean(), "thesis_dem": 0.5 * (lo + hi),
                                  "deviation": diff.mean() - 0.5 * (lo + hi)})
+                    rows.append({"law": law, "layers": 9, "case": case, "v_mps": np.nan,
+                                 "observable": f"(case 1 minus case {case}) / case 1, mean over speeds (relative reading)",
+                                 "project": rel.mean(), "thesis_dem": 0.5 * (lo + hi),
+                                 "deviation": rel.mean() - 0.5 * (lo + hi)})
         for n, (lo, hi) in thesis.EXPERIMENT_BAND.items():
             g = gl[gl.layers == n]
             if len(g):

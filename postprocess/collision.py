@@ -284,6 +284,13 @@ def analyse(traj: Trajectory, col: Collision):
         back = np.arange(len(t)) >= i_max
         elastic = float(-np.trapezoid((F_n * v_n)[back], t[back]))
     damping = normal_work if col.law != "gaebler" else 0.0  # all of a stock law's loss
+    # the measured work integrals of the net normal force over the first contact, on the overlap:
+    # approach (delta rising to delta_max) and restitution (falling back to 0)
+    first = slice(max(i_start - 1, 0), (ends[0] + 2) if len(ends) else len(t))
+    d1, F1 = np.clip(delta[first], 0.0, None), F_n[first]
+    k_max = int(np.argmax(d1))
+    w_load = float(np.trapezoid(F1[:k_max + 1], d1[:k_max + 1]))
+    w_unload = float(-np.trapezoid(F1[k_max:], d1[k_max:]))
     gravity_work = float(col.gravity * m_a * (traj["z"][0, 0] - traj["z"][-1, 0])) if pair.wall else 0.0
     closure = ke_in + gravity_work - ke_out - plastic - adhesion - damping - friction
     if col.pull_rate or not separated:
@@ -318,8 +325,26 @@ def analyse(traj: Trajectory, col: Collision):
             "damping_J": damping,
             "friction_J": friction,
             "normal_work_measured_J": normal_work,
+            "loading_work_measured_J": w_load,
+            "unloading_work_measured_J": w_unload,
+            "loop_measured_J": w_load - w_unload,
+            "loop_closed_form_J": plastic + adhesion if col.law == "gaebler" else None,
             "closure_J": closure,
             "closure_rel": closure / ke_in if closure is not None and ke_in > 0 else None,
+            "definitions": {
+                "elastic_at_max_J": ("closed form at the measured delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2)"
+                                     if col.law == "gaebler" else "measured: -integral of F_n v_n dt after delta_max"),
+                "plastic_J": "closed form at the measured delta_max: loading-unloading loop area of F_cn (eqs 4.9-4.16)",
+                "adhesion_J": "closed form at the measured delta_max: net work of F_adh over approach and separation",
+                "damping_J": "measured (stock laws): integral of F_n v_n dt over the contact",
+                "friction_J": "measured: -integral of F_t . v_t dt",
+                "normal_work_measured_J": "measured: integral of F_n v_n dt (all normal-force losses)",
+                "loading_work_measured_J": "measured: integral of F_n d(delta) from first touch to delta_max",
+                "unloading_work_measured_J": "measured: -integral of F_n d(delta) from delta_max to separation",
+                "loop_measured_J": "measured: loading minus unloading work (= plastic + adhesion for the thesis law)",
+                "loop_closed_form_J": "closed form: plastic_J + adhesion_J",
+                "closure_J": "kinetic in + gravity work - kinetic out - plastic - adhesion - damping - friction",
+            },
         },
         "parameters": col.parameters(),
     }

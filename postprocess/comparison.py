@@ -115,7 +115,7 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
             if r == len(layers) - 1:
                 ax.set_xlabel("incident velocity [m/s]")
             if c == 0:
-                ax.set_ylabel("velocity ratio")
+                ax.set_ylabel("velocity ratio $v_{z,\\mathrm{out}}/v_\\mathrm{in}$ (vertical)")
     axes[0, 0].legend(fontsize=7)
     fig.suptitle("Velocity ratio on the nylon beds per contact law (grey: experiment)")
     fig.savefig(png, dpi=120)

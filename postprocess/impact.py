@@ -294,6 +294,7 @@ def failure_summary(imp: Impact, log_tail: list[str]) -> dict:
     s = imp.settling
     return {"law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
             "incident": imp.projectile.name, "velocity_ratio": None, "rebound_velocity_mps": None,
+            "speed_ratio": None, "rebound_speed_mps": None,
             "rebound_resolved": False, "first_contact_s": None, "last_separation_s": None, "contacts": [],
             "n_contacts": 0, "incident_kinetic_energy_J": 0.5 * imp.projectile.mass * imp.v ** 2,
             "bed_kinetic_energy_end_J": None, "bed_kinetic_energy_ratio": None,
@@ -324,13 +325,22 @@ def analyse(imp: Impact, out: Path) -> dict:
     final = read_dump(out / "dump.final")
     ke_bed = kinetic_energy(final, 0, mask=final["type"][0] == 1)
     ke_inc = 0.5 * m * imp.v ** 2
-    ke_out = 0.5 * m * (v_rebound ** 2 + float(inc["vx"][-1, 0]) ** 2) if free else None
+    # free flight: the horizontal components stay as they left the bed, v_z gains g (t - t_sep)
+    v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))
+    rebound_speed = float(np.hypot(v_rebound, v_lateral)) if t_sep is not None else None
+    ke_out = 0.5 * m * rebound_speed ** 2 if free else None
     x0, z0 = imp.start()
     return {
         "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
         "incident": imp.projectile.name,
+        # the ratio the figures draw: the vertical rebound velocity over the (vertical) impact
+        # speed; the thesis says "rebound velocity divided by the incident velocity" (§4.2.2)
         "velocity_ratio": (v_rebound / imp.v) if free else None,
+        "velocity_ratio_definition": "vertical: v_z right after the last separation / impact speed",
         "rebound_velocity_mps": v_rebound if free else None,
+        # the same with the full rebound speed |v| (vertical and sideways motion)
+        "speed_ratio": (rebound_speed / imp.v) if free else None,
+        "rebound_speed_mps": rebound_speed if free else None,
         "rebound_resolved": bool(free),
         "first_contact_s": intervals[0][0],
         "last_separation_s": t_sep,

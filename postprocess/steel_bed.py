@@ -67,6 +67,27 @@ def _first_max(t, f, floor=0.02):
 
 
 
+#: how each event of Fig 4.11 is measured: per contact episode (a contact episode is a run of steps
+#: with a non-zero contact force between the two named particles), as the thesis describes it
+EVENT_DEFINITIONS = {
+    "incident velocity zero": "the incident's v_z reaches 0 during its first contact with the target "
+                              "(none if the episode ends with the incident still moving down)",
+    "target velocity zero": "the target's v_z reaches 0 during its first contact with particle 2 "
+                            "(none if that episode ends with the target still moving down)",
+    "particle 2 moving up": "particle 2's v_z first turns from < 0 to >= 0",
+    "target hits the incident again": "start of the second target-incident contact episode",
+    "incident back at its start": "the incident's height first returns to its height at first contact",
+}
+
+
+def _zero_in_episode(t, v, episode):
+    """First up-crossing of v through 0 inside the contact episode (start, end), else None."""
+    a, b = episode
+    a = max(a, 0.0)  # an episode that was going on before the impact (a resting contact)
+    tv = _cross_up(t, v, a - 1e-15, need_negative=True)
+    return tv if tv is not None and (b is None or tv <= b) else None
+
+
 def analyse_history(settings, summary_path: Path) -> dict:
     """Event times, force maxima and the series behind Fig 4.11 from a `history` sequence."""
     s = json.loads(Path(summary_path).read_text())
@@ -89,9 +110,10 @@ def analyse_history(settings, summary_path: Path) -> dict:
     z = {k: frames["z"][:, col[a]] - frames["z"][i0, col[a]] for k, a in (("incident", inc), ("target", target),
                                                                             ("particle 2", p2), ("bottom middle", bottom)) if a}
     touch_ti = contact_intervals(t, F_ti > 0)
+    touch_t2 = [iv for iv in contact_intervals(t, F_t2 > 0) if iv[1] is None or iv[1] > 0.0]
     events = {
-        "incident velocity zero": _cross_up(t, vz["incident"], 0.0),
-        "target velocity zero": _cross_up(t, vz["target"], 0.0),
+        "incident velocity zero": _zero_in_episode(t, vz["incident"], touch_ti[0]),
+        "target velocity zero": _zero_in_episode(t, vz["target"], touch_t2[0]) if touch_t2 else None,
         "particle 2 moving up": _cross_up(t, vz["particle 2"], 0.0),
         "target hits the incident again": touch_ti[1][0] if len(touch_ti) > 1 else None,
         "incident back at its start": _cross_up(t, z["incident"], 1e-6, need_negative=True),
@@ -107,18 +129,23 @@ def analyse_history(settings, summary_path: Path) -> dict:
                            "F_particle2_bottom_N": F_2b})
     after_first = touch_ti[0][1] if touch_ti and touch_ti[0][1] is not None else None
     v_after = float(np.interp(after_first, t, vz["incident"])) if after_first is not None else None
-    return {"law": s["law"], "events_s": events, "incident_velocity_after_first_contact_mps": v_after, "force_max_target_incident_s": t1,
+    episode_ends = {"first target-incident contact ends": after_first,
+                    "first target-particle 2 contact ends": touch_t2[0][1] if touch_t2 else None}
+    return {"law": s["law"], "events_s": events, "episode_ends_s": episode_ends,
+            "incident_velocity_after_first_contact_mps": v_after, "force_max_target_incident_s": t1,
             "force_max_target_particle2_s": t2, "propagation_speed_mps": c_prop,
             "sound_speed_bar_mps": c_bar, "sound_speed_longitudinal_mps": c_long,
             "contacts_target_incident": touch_ti, "series": series}
 
 
 def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path):
-    """Fig 4.11 (b velocity, c displacement, d contact force) per law, and the table of numbers."""
-    laws = sorted({k.rsplit("_", 1)[0] for k in inputs})
-    fig, axes = plt.subplots(3, 1, figsize=(9, 10), sharex=True, layout="constrained")
-    rows, series = [], []
-    styles = {"gaebler": "-", "hertz": "--", "hooke": ":", "thornton_ning": "-."}
+    """Fig 4.11 (b velocity, c displacement, d contact force) and the table of numbers.
+
+    One column of three panels per law (the thesis's b, c, d), so that every panel carries the
+    four particles of one run; dotted lines are the thesis's event times, markers the project's
+    (events defined per contact episode: EVENT_DEFINITIONS)."""
+    laws = sorted({k.rsplit("_", 1)[0] for k in inputs}, key=lambda law: (law != "gaebler", law))
+    rows, series, drawn = [], [], []
     colours = {"incident": "tab:red", "target": "tab:blue", "particle 2": "tab:green", "bottom middle": "tab:purple"}
     sb = settings.cfg["steel_bed"]
     pair = Pair(settings.material(sb["incident"]), settings.bed(sb["bed"]).material)
@@ -133,23 +160,15 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
             continue
         h = analyse_history(settings, inputs[f"{law}_history"])
         ts = h["series"]
-        keep = ts.t_s <= 0.6e-3
-        ts = ts[keep & (ts.t_s >= -0.02e-3)]
-        tm = 1e3 * ts.t_s
-        for name, c in colours.items():
-            if f"vz_{name}" in ts:
-                axes[0].plot(tm, ts[f"vz_{name}"], styles[law], color=c, label=f"{name} ({law})")
-                axes[1].plot(tm, 1e6 * ts[f"dz_{name}"], styles[law], color=c)
-        axes[2].plot(tm, ts.F_target_incident_N, styles[law], color="tab:red", label=f"target–incident ({law})")
-        axes[2].plot(tm, ts.F_target_particle2_N, styles[law], color="tab:green", label=f"target–particle 2 ({law})")
-        axes[2].plot(tm, ts.F_particle2_bottom_N, styles[law], color="tab:purple",
-                     label=f"particle 2–bottom middle ({law})")
+        ts = ts[(ts.t_s <= 0.6e-3) & (ts.t_s >= -0.02e-3)]
+        drawn.append((law, h, ts))
         for ev, tv in h["events_s"].items():
-            if tv is not None:
-                axes[0].plot(1e3 * tv, 0, {"gaebler": "o", "hertz": "s", "hooke": "^", "thornton_ning": "D"}[law],
-                             mfc="none", color="k", ms=6)
             rows.append({"law": law, "observable": f"event: {ev} [ms]", "project": 1e3 * tv if tv is not None else None,
-                         "thesis_dem": thesis.STEEL_BED_EVENTS_MS[ev], "experiment": None})
+                         "thesis_dem": thesis.STEEL_BED_EVENTS_MS[ev], "experiment": None,
+                         "note": EVENT_DEFINITIONS[ev] if tv is not None else "never: " + EVENT_DEFINITIONS[ev]})
+        for name, tv in h["episode_ends_s"].items():
+            rows.append({"law": law, "observable": f"{name} [ms]", "project": 1e3 * tv if tv is not None else None,
+                         "thesis_dem": None, "experiment": None})
         t_c = (imp["last_separation_s"] - imp["first_contact_s"]) if imp["last_separation_s"] else None
         vals = {"incident contact time [ms]": 1e3 * t_c if t_c else None,
                 "rebound velocity [m/s]": imp["rebound_velocity_mps"],
@@ -158,7 +177,8 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
                 "force propagation speed [m/s]": h["propagation_speed_mps"]}
         for key, val in vals.items():
             dem, exp = thesis.STEEL_BED[key]
-            rows.append({"law": law, "observable": key, "project": val, "thesis_dem": dem, "experiment": exp})
+            rows.append({"law": law, "observable": key, "project": val, "thesis_dem": dem, "experiment": exp,
+                         "note": "first contact to final separation" if key.startswith("incident contact") else None})
         rows.append({"law": law, "observable": "incident velocity after its first contact [m/s]",
                      "project": h["incident_velocity_after_first_contact_mps"], "thesis_dem": None, "experiment": None})
         rows.append({"law": law, "observable": "steel-steel Hertz contact time at the impact speed, eq 4.4 [ms]",
@@ -167,22 +187,41 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
                          ("speed of sound in steel, longitudinal [m/s]", h["sound_speed_longitudinal_mps"])):
             rows.append({"law": law, "observable": key, "project": val, "thesis_dem": None, "experiment": None})
         series.append(ts.assign(law=law))
-    for ev, tv in thesis.STEEL_BED_EVENTS_MS.items():
-        for ax in axes:
-            ax.axvline(tv, color="grey", ls=":", lw=0.8)
-        axes[0].text(tv, 0.02, ev, rotation=90, fontsize=6, va="bottom", color="grey",
-                     transform=axes[0].get_xaxis_transform())
-    axes[0].set_ylabel("vertical velocity [m/s]")
-    axes[1].set_ylabel("vertical displacement [µm]")
-    axes[2].set_ylabel("contact force [N]")
-    axes[2].set_xlabel("time after first contact [ms]  (dotted: the thesis's event times; circles/squares: the project's)")
-    axes[0].legend(fontsize=6, ncol=2)
-    axes[2].legend(fontsize=6, ncol=2)
-    axes[0].set_title(f"Thesis Fig 4.11: 20 mm steel on a 5x1x3 rectangular steel bed at {sb['v']:g} m/s "
-                      "(solid: thesis law, dashed: hertz, dotted: hooke, dash-dot: thornton_ning)", fontsize=9)
+    n = max(len(drawn), 1)
+    fig, axes = plt.subplots(3, n, figsize=(4.2 * n + 1.0, 9.5), sharex=True, sharey="row", layout="constrained",
+                             squeeze=False)
+    for col, (law, h, ts) in enumerate(drawn):
+        ax_v, ax_z, ax_f = axes[:, col]
+        tm = 1e3 * ts.t_s
+        for name, c in colours.items():
+            if f"vz_{name}" in ts:
+                ax_v.plot(tm, ts[f"vz_{name}"], color=c, lw=1.1, label=name)
+                ax_z.plot(tm, 1e6 * ts[f"dz_{name}"], color=c, lw=1.1, label=name)
+        ax_f.plot(tm, ts.F_target_incident_N, color="tab:red", lw=1.1, label="target–incident")
+        ax_f.plot(tm, ts.F_target_particle2_N, color="tab:green", lw=1.1, label="target–particle 2")
+        ax_f.plot(tm, ts.F_particle2_bottom_N, color="tab:purple", lw=1.1, label="particle 2–bottom middle")
+        for ev, tv in thesis.STEEL_BED_EVENTS_MS.items():
+            for ax in (ax_v, ax_z, ax_f):
+                ax.axvline(tv, color="grey", ls=":", lw=0.8)
+        for ev, tv in h["events_s"].items():
+            if tv is not None:
+                ax_v.plot(1e3 * tv, 0, "o", mfc="none", color="k", ms=6)
+        ax_v.set_title({"gaebler": "thesis law"}.get(law, f"stock {law}"), fontsize=10)
+        ax_f.set_xlabel("time after first contact [ms]")
+    if drawn:
+        axes[0, 0].set_ylabel("(b) vertical velocity [m/s]")
+        axes[1, 0].set_ylabel("(c) vertical displacement [µm]")
+        axes[2, 0].set_ylabel("(d) contact force [N]")
+        axes[0, 0].legend(fontsize=7, loc="lower right")
+        axes[2, 0].legend(fontsize=7, loc="upper right")
+        for ev, tv in thesis.STEEL_BED_EVENTS_MS.items():
+            axes[0, 0].text(tv, 0.98, ev, rotation=90, fontsize=6, va="top", ha="right", color="grey",
+                            transform=axes[0, 0].get_xaxis_transform())
+    fig.suptitle(f"Thesis Fig 4.11: 20 mm steel on a 5x1x3 steel bed, {sb['v']:g} m/s\n"
+                 "dotted: the thesis's event times; circles: the project's (per contact episode)", fontsize=10)
     fig.savefig(png, dpi=130)
     plt.close(fig)
-    pd.concat(series).to_csv(csv, index=False, float_format="%.6g")
+    pd.concat(series).to_csv(csv, index=False, float_format="%.6g") if series else pd.DataFrame().to_csv(csv)
     out = pd.DataFrame(rows)
     table.parent.mkdir(parents=True, exist_ok=True)
     out.to_csv(table, index=False, float_format="%.5g")

@@ -176,3 +176,17 @@ def test_summary_has_provenance_and_ledger(settings, engine, tmp_path):
     # undamped stock Hertz (restitution 1) against eq 4.4 with R* = R, m* = m
     assert s["contact_time_s"] == pytest.approx(theory.hertz_contact_time(Pair(
         settings.materials["steel"], settings.materials["perspex"], wall=True), 2), rel=5e-3)
+
+
+def test_measured_work_integrals_match_the_closed_form_ledger(engine, plastic):
+    """The energy ledger's plastic and adhesion terms are closed-form values at the measured
+    delta_max; the summary also holds the measured integrals of F_n d(delta) over loading and
+    unloading. Their difference, the loop area, must equal plastic + adhesion to 1e-4 of the
+    incident kinetic energy, and the loading work must be the kinetic energy of the relative motion,
+    m* v^2 / 2, which is all gone at delta_max (1e-3: the sampled integral and the bracketing steps)."""
+    col, s, _ = plastic
+    e = s["energy"]
+    assert e["loop_measured_J"] == pytest.approx(e["loop_closed_form_J"], abs=1e-4 * e["kinetic_in_J"])
+    assert e["loop_measured_J"] == pytest.approx(e["normal_work_measured_J"], abs=1e-4 * e["kinetic_in_J"])
+    assert e["loading_work_measured_J"] == pytest.approx(0.5 * col.pair.mstar * col.v ** 2, rel=1e-3)
+    assert set(e["definitions"]) >= {"plastic_J", "adhesion_J", "loop_measured_J"}
