@@ -25,6 +25,8 @@ wildcard_constraints:
     incident=MATERIAL_NAME,
     case="[0-9]+",
     seq="[A-Za-z0-9_]+",
+    variant="|".join(studies.VARIANTS),
+    spin="[01]",
 
 
 onstart:
@@ -40,6 +42,7 @@ include: "rules/beds.smk"
 include: "rules/figures.smk"
 include: "rules/bed_figures.smk"
 include: "rules/comparison.smk"
+include: "rules/studies.smk"
 
 
 rule all:

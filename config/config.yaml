@@ -106,6 +106,14 @@ steel_bed:
   v: 2.7
   laws: [gaebler, hertz, hooke, thornton_ning]
 
+# Studies on the pipeline's settled thesis-law beds (postprocess/studies.py): friction and
+# adhesion switched off in the impact, spin off and on.
+studies:
+  friction:
+    layers: [9, 7, 5]
+    case: 1
+    speeds: [1.0, 8.0]
+
 # The bottom (thesis 3.2.3): the 5 mm steel particle on the bare perspex bottom (0 layers,
 # Fig 3.18d; a sphere-wall collision), and the 9-layer nylon bed on bottoms of decreasing
 # stiffness (Fig 3.20), case 1 at 4.5 m/s.

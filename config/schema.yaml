@@ -204,6 +204,21 @@ properties:
         items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
         default: [gaebler, hertz, hooke, thornton_ning]
         description: "contact laws to compare"
+  studies:
+    type: object
+    description: "studies on the pipeline's settled beds (postprocess/studies.py)"
+    additionalProperties: false
+    default: {}
+    properties:
+      friction:
+        type: object
+        description: "impacts with friction and/or adhesion off (mu = 0, gamma = 0), spin off and on"
+        additionalProperties: false
+        default: {}
+        properties:
+          layers: {type: array, items: {type: integer, minimum: 1}, default: [9, 7, 5], description: "bed heights (nylon-<width>x1x<layers>)"}
+          case: {type: integer, enum: [1, 2, 3], default: 1, description: "impact case"}
+          speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [1.0, 8.0], description: "impact speeds [m/s]"}
   bottom:
     type: object
     description: "the bottom studies of thesis 3.2.3: bare bottom (Fig 3.18d) and compliant bottoms (Fig 3.20)"

@@ -11,6 +11,7 @@ from postprocess.config import (  # noqa: E402
     impact_path,
     sequence_path,
 )
+from postprocess import studies  # noqa: E402
 from postprocess.engine import ENGINE, sweep_scratch  # noqa: E402
 
 # physical checks of the configuration (materials, speeds, time step) before any run
@@ -176,6 +177,18 @@ def laws_snapshot_inputs(wildcards):
             for law in c["laws"]}
 
 
+def study_definition(wildcards):
+    """Checks the study impact a target names and returns its full definition."""
+    imp = studies.variant_impact(SETTINGS, wildcards.bed, wildcards.variant, wildcards.spin, wildcards.case,
+                                 wildcards.v)
+    mats = [m.as_dict() for m in (imp.settling.bed.material, imp.settling.bed.wall, imp.projectile)]
+    return json.dumps({"variables": imp.variables(), "materials": mats}, sort_keys=True)
+
+
+def study_friction_inputs(wildcards):
+    return studies.study_targets(SETTINGS)
+
+
 def all_figures():
     names = ["fig4_1_contact_time", "fig4_4_force_overlap", "fig4_5_energies", "restitution_vs_speed",
              "fig4_9_velocity_ratio_9_layers", "fig4_10_velocity_ratio_7_5_layers"]
@@ -185,6 +198,7 @@ def all_figures():
             + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"]
             + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
                "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
+            + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
             + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
                "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",
                "results/tables/law_comparison.csv"])

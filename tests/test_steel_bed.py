@@ -59,3 +59,20 @@ def test_bad_bottoms_are_rejected(settings):
         settings.bed("nylon-42x1x9-on-nylon")
     with pytest.raises(InputError, match="unknown material 'foam'"):
         settings.bed("nylon-42x1x9-on-foam")
+
+
+def test_events_are_defined_per_contact_episode(settings, steel_bed):
+    """Fig 4.11's events as the thesis describes them: 'incident velocity zero' is a zero of the
+    incident's v_z inside its first contact with the target, 'target hits the incident again' the
+    start of their second contact. With the thesis law the incident leaves its first contact still
+    moving down (the first contact takes nearly all its momentum), so it has no such zero, and the
+    table says 'never' rather than quoting a later zero crossing from another contact."""
+    root, _, _ = steel_bed
+    h = analyse_history(settings, root / "history" / "summary.json")
+    end1 = h["episode_ends_s"]["first target-incident contact ends"]
+    again = h["events_s"]["target hits the incident again"]
+    assert end1 is not None and again is not None and again > end1
+    assert h["incident_velocity_after_first_contact_mps"] < 0
+    assert h["events_s"]["incident velocity zero"] is None
+    tz = h["events_s"]["target velocity zero"]
+    assert tz is None or tz <= h["episode_ends_s"]["first target-particle 2 contact ends"]
