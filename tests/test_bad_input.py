@@ -42,6 +42,8 @@ def _bad(cfg, path, value):
     (("collisions", "energy_pair"), "steel-unobtainium", "unknown material 'unobtainium'"),
     (("laws",), ["gaebler", "jkr"], "laws.1: 'jkr' is not one of"),
     (("stock_restitution",), 1.5, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
+    (("hooke_characteristic_velocity",), 0.0, "hooke_characteristic_velocity"),
+    (("studies", "friction", "case"), 4, "studies.friction.case"),
 ])
 def test_bad_config_is_rejected_with_its_location(cfg, path, value, message):
     with pytest.raises(InputError, match=message):
