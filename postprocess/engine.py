@@ -162,7 +162,15 @@ def _launch_failed(proc: subprocess.CompletedProcess, screen: Path) -> bool:
 
 
 def _umask() -> int:
-    mask = os.umask(0)
+    """The process's umask, read without changing it (Linux reports it in /proc; elsewhere it is set
+    and restored, which other threads could see for an instant)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except OSError:
+        pass
+    mask = os.umask(0o077)
     os.umask(mask)
     return mask
 
