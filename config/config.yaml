@@ -106,6 +106,16 @@ steel_bed:
   v: 2.7
   laws: [gaebler, hertz, hooke, thornton_ning]
 
+# MPI ranks of the bed runs (settling, impacts, sequences); single collisions run serially.
+# Each run is a Snakemake job with resources mpi=<launcher>, tasks=<ranks> and as many threads,
+# so a cluster executor can map it (launcher srun under SLURM). A planar bed is cut along x.
+mpi:
+  launcher: mpirun
+  ranks: 1                # every bed, unless one of the two below says otherwise
+  beds: {}                # bed label -> ranks, e.g. {nylon-42x1x9: 2}
+  particles_per_rank: 0   # > 0: one rank per this many particles (0: off) ...
+  max_ranks: 2            # ... up to this many
+
 # Studies on the pipeline's settled thesis-law beds (postprocess/studies.py): friction and
 # adhesion switched off in the impact, spin off and on.
 studies:

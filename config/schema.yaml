@@ -204,6 +204,21 @@ properties:
         items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
         default: [gaebler, hertz, hooke, thornton_ning]
         description: "contact laws to compare"
+  mpi:
+    type: object
+    description: "MPI ranks of the bed runs, and the launcher Snakemake's resources.mpi names"
+    additionalProperties: false
+    default: {}
+    properties:
+      launcher: {type: string, pattern: "^[A-Za-z0-9_./-]+$", default: mpirun, description: "MPI launcher: mpirun (one machine) or srun (inside a SLURM allocation)"}
+      ranks: {type: integer, minimum: 1, default: 1, description: "ranks of every bed run unless beds or particles_per_rank say otherwise"}
+      beds:
+        type: object
+        additionalProperties: {type: integer, minimum: 1}
+        default: {}
+        description: "bed label -> ranks"
+      particles_per_rank: {type: integer, minimum: 0, default: 0, description: "> 0: one rank per this many particles, up to max_ranks (0: off)"}
+      max_ranks: {type: integer, minimum: 1, default: 2, description: "the most ranks particles_per_rank may give"}
   studies:
     type: object
     description: "studies on the pipeline's settled beds (postprocess/studies.py)"

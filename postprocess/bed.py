@@ -124,6 +124,17 @@ class Bed:
         ids = [i + 1 for i in range(len(p)) if np.isclose(p[i, 0], xt)]
         return sorted(ids, key=lambda i: -p[i - 1, 2])
 
+    def processor_grid(self, ranks: int) -> tuple[int, int, int]:
+        """LIGGGHTS's processor grid for ``ranks`` MPI ranks: a planar bed is wide and one particle
+        deep, and its box is mostly empty above it, so it is cut along x only (ranks x 1 x 1); each
+        sub-domain keeps at least one column of particles."""
+        if not (isinstance(ranks, int) and not isinstance(ranks, bool) and ranks >= 1):
+            raise InputError(f"bed {self.label}: ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
+        if ranks > self.width:
+            raise InputError(f"bed {self.label}: {ranks} MPI ranks: a planar bed {self.width} particles wide can be "
+                             f"cut into at most {self.width} sub-domains along x")
+        return (ranks, 1, 1)
+
     @property
     def top_z(self) -> float:
         """Centre height of the top layer [m]."""

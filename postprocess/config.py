@@ -106,6 +106,34 @@ class Settings:
             if law not in LAWS:
                 raise InputError(f"{where}: comparison.laws[{i}]: unknown contact law {law!r}")
         self._check_beds()
+        self._check_mpi()
+
+    def _check_mpi(self):
+        """Every bed the config names a rank count for must exist and be splittable into that many."""
+        m = self.cfg["mpi"]
+        for label in m["beds"]:
+            self.ranks_for(label)
+        if m["particles_per_rank"] < 0:
+            raise InputError(f"{self.where}: mpi.particles_per_rank = {m['particles_per_rank']}: must be >= 0 (0: off)")
+
+    def ranks_for(self, label: str) -> int:
+        """MPI ranks of a bed's runs (settling, impacts, sequences): ``mpi.beds[label]`` if given, else
+        one rank per ``mpi.particles_per_rank`` particles (0: off) up to ``mpi.max_ranks``, else
+        ``mpi.ranks``. Checked against the bed: too many ranks for its width is an error."""
+        m = self.cfg["mpi"]
+        bed = self.bed(label)
+        if label in m["beds"]:
+            ranks, where = m["beds"][label], f"mpi.beds.{label}"
+        elif m["particles_per_rank"] > 0:
+            ranks = min(m["max_ranks"], max(m["ranks"], math.ceil(bed.n_particles / m["particles_per_rank"])))
+            where = "mpi.particles_per_rank"
+        else:
+            ranks, where = m["ranks"], "mpi.ranks"
+        try:
+            bed.processor_grid(ranks)
+        except InputError as err:
+            raise InputError(f"{self.where}: {where}: {err}") from None
+        return ranks
 
     def _check_restitution(self):
         where, mode = self.where, self.cfg["stock_restitution"]

@@ -140,17 +140,24 @@ def engine_env(ranks: int = 1) -> dict:
     return env
 
 
-def engine_command(ranks: int = 1) -> list[str]:
-    """The command that starts the engine on ``ranks`` MPI ranks."""
+def engine_command(ranks: int = 1, launcher: str = "mpirun") -> list[str]:
+    """The command that starts the engine on ``ranks`` MPI ranks.
+
+    ``launcher`` is Snakemake's ``resources.mpi`` of the job (config ``mpi.launcher``): OpenMPI's
+    ``mpirun`` on one machine (as root it needs --allow-run-as-root; --oversubscribe lets a test
+    run 2 ranks on a busy machine), or ``srun`` inside a SLURM allocation, which is started as
+    ``srun -n N``. One rank needs no launcher (an isolated singleton, :func:`engine_env`)."""
     exe = str(engine_path())
     if ranks == 1:
         return [exe]
-    mpirun = shutil.which("mpirun")
-    if mpirun is None:
-        raise FileNotFoundError("mpirun not found: a run on several ranks needs OpenMPI's launcher "
-                                "(Debian package openmpi-bin; `make engine` installs it)")
-    root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-    return [mpirun, *root, "--oversubscribe", "-np", str(ranks), exe]
+    path = shutil.which(launcher)
+    if path is None:
+        raise FileNotFoundError(f"MPI launcher {launcher!r} not found: a run on {ranks} ranks needs it "
+                                "(OpenMPI's mpirun: Debian package openmpi-bin, which `make engine` installs)")
+    if Path(launcher).name in ("mpirun", "mpiexec"):
+        root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+        return [path, *root, "--oversubscribe", "-np", str(ranks), exe]
+    return [path, "-n", str(ranks), exe]
 
 
 def _launch_failed(proc: subprocess.CompletedProcess, screen: Path) -> bool:
@@ -210,7 +217,8 @@ def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
 
 
 def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], dest: Path,
-             log_name: str = "log.liggghts", keep_failed: bool = False, ranks: int = 1) -> Path:
+             log_name: str = "log.liggghts", keep_failed: bool = False, ranks: int = 1,
+             launcher: str = "mpirun") -> Path:
     """Run ``liggghts_inputs/<deck>`` with ``-var`` overrides and move the run to ``dest``.
 
     Parameters
@@ -222,6 +230,7 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     dest : Path       final directory; replaced only when the run succeeded, or, with
                       ``keep_failed``, by the failed run too (then :class:`EngineFailure` names it)
     ranks : int       MPI ranks (1: a serial, isolated singleton run)
+    launcher : str    MPI launcher of a run on several ranks (:func:`engine_command`)
 
     A launch that fails before the run began (OpenMPI says MPI could not start: MPI_Init failed,
     no daemon could be started) is outside the run: it is retried, up to
@@ -230,7 +239,7 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     """
     if not (isinstance(ranks, int) and ranks >= 1):
         raise InputError(f"ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
-    cmd = engine_command(ranks)
+    cmd = engine_command(ranks, launcher)
     dest = Path(dest).resolve()
     dest.parent.mkdir(parents=True, exist_ok=True)
     for stale in dest.parent.glob(f".{dest.name}{SCRATCH_TAG}*"):  # this run's own, killed earlier

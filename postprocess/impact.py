@@ -97,12 +97,18 @@ def _mu_min(a: Material, b: Material) -> float:
     return min(a.mu, b.mu)
 
 
-def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
-    """Settle ``s.bed`` into ``dest`` (bed.restart, dumps, summary.json)."""
+def _grid_variables(bed: Bed, ranks: int) -> dict:
+    px, py, pz = bed.processor_grid(ranks)
+    return {"px": px, "py": py, "pz": pz} if ranks > 1 else {}
+
+
+def settle(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = "mpirun") -> dict:
+    """Settle ``s.bed`` into ``dest`` (bed.restart, dumps, summary.json) on ``ranks`` MPI ranks."""
     types, mu_m = _materials(s.bed, s.incident, mu)
     mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity)
-    out = run_deck("in.bed_settle", s.variables(), {"materials.in": mats, "bed.in": s.bed.create_atoms_include()},
-                   Path(dest))
+    out = run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
+                   {"materials.in": mats, "bed.in": s.bed.create_atoms_include()}, Path(dest),
+                   ranks=ranks, launcher=launcher)
     ke = float((out / "settle.txt").read_text().split()[0])
     # in.bed_settle dumps: ids [1-3], the law's history [4-6] (gaebler: delta_max, delta_p, R_c), overlap [7]
     contacts = read_local_dump(out / "dump.contacts")
@@ -129,6 +135,7 @@ def settle(s: Settling, dest: Path, mu=_mu_min) -> dict:
                        "bottom": s.bed.bottom_material.as_dict(), "stacking": s.bed.stacking,
                        "incident": s.incident.as_dict(), "deck_variables": s.variables()},
         "provenance": provenance("in.bed_settle", [f"laws/{s.law}.in"]),
+        "mpi_ranks": ranks,
     }
     summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
     (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
@@ -235,7 +242,7 @@ class Impact:
                 "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin)}
 
 
-def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1) -> dict:
+def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = "mpirun") -> dict:
     """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json), on
     ``ranks`` MPI ranks. The planar beds are flat and wide, so the processor grid cuts them along x
     only (ranks x 1 x 1); LIGGGHTS's own choice would cut the tall, mostly empty box in z."""
@@ -244,8 +251,7 @@ def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1) -
     mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
                              s.characteristic_velocity)
     variables = {k: (str(Path(restart).resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
-    if ranks > 1:
-        variables.update({"px": ranks, "py": 1, "pz": 1})
+    variables.update(_grid_variables(s.bed, ranks))
     bed_summary = json.loads((Path(restart).parent / "summary.json").read_text())
     if not bed_summary.get("valid", True):
         Path(dest).mkdir(parents=True, exist_ok=True)
@@ -259,7 +265,7 @@ def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1) -
         # a stock law may crash the engine (LIGGGHTS's thornton_ning produces NaN on some contacts):
         # keep the failed run and say so in its summary instead of losing the comparison
         out = run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest),
-                       keep_failed=s.law != "gaebler", ranks=ranks)
+                       keep_failed=s.law != "gaebler", ranks=ranks, launcher=launcher)
         summary = analyse(imp, out)
     except EngineFailure as err:
         if err.run_dir is None:
@@ -271,6 +277,7 @@ def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1) -
     summary["provenance"] = provenance("in.bed_impact", [f"laws/{s.law}.in"])
     summary["provenance"]["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
     summary["provenance"]["bed_restart_sha256"] = hashlib.sha256(Path(restart).read_bytes()).hexdigest()
+    summary["mpi_ranks"] = ranks
     (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
     return summary
 

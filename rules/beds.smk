@@ -18,6 +18,10 @@ rule settle_bed:
         restart="results/beds/{law}/{bed}/bed.restart",
     params:
         definition=settling_definition,
+    threads: bed_ranks
+    resources:
+        mpi=config["mpi"]["launcher"],
+        tasks=bed_ranks,
     log:
         "logs/beds/{law}/{bed}.log",
     script:
@@ -34,6 +38,10 @@ rule impact:
         summary="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json",
     params:
         definition=impact_definition,
+    threads: bed_ranks
+    resources:
+        mpi=config["mpi"]["launcher"],
+        tasks=bed_ranks,
     log:
         "logs/impacts/{law}/{bed}/{incident}/case{case}/v{v}.log",
     script:
@@ -50,6 +58,10 @@ rule sequence:
         summary="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",
     params:
         definition=impact_definition,
+    threads: bed_ranks
+    resources:
+        mpi=config["mpi"]["launcher"],
+        tasks=bed_ranks,
     log:
         "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.log",
     script:

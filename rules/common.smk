@@ -56,12 +56,18 @@ RUN_SOURCES = sorted(
      ("bed.py", "collision.py", "dump.py", "engine.py", "impact.py", "materials.py", "provenance.py", "theory.py")]
 
 
+def bed_ranks(wildcards):
+    """MPI ranks of a bed's runs (config mpi), checked against the bed (Snakemake resources.tasks)."""
+    return SETTINGS.ranks_for(wildcards.bed)
+
+
 def settling_definition(wildcards):
     """Checks the bed a target names (material, size) and returns its full definition."""
     st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
     mats = [m.as_dict() for m in (st.bed.material, st.bed.wall, st.bed.bottom_material, st.incident)]
     return json.dumps({"variables": st.variables(), "materials": mats, "stacking": st.bed.stacking,
-                       "restitution": st.restitution, "hooke_characteristic_velocity": st.characteristic_velocity},
+                       "restitution": st.restitution, "hooke_characteristic_velocity": st.characteristic_velocity,
+                       "ranks": SETTINGS.ranks_for(wildcards.bed)},
                       sort_keys=True)
 
 
@@ -69,7 +75,8 @@ def impact_definition(wildcards):
     """Checks the impact a target names (case, speed, bed width) and returns its full definition."""
     imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
                           sequence=getattr(wildcards, "seq", None), resolve=False)
-    return json.dumps({"variables": imp.variables(), "incident": imp.projectile.as_dict()}, sort_keys=True)
+    return json.dumps({"variables": imp.variables(), "incident": imp.projectile.as_dict(),
+                       "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
 def impact_targets(layers_list, cases=None, speeds=None):
@@ -182,7 +189,8 @@ def study_definition(wildcards):
     imp = studies.variant_impact(SETTINGS, wildcards.bed, wildcards.variant, wildcards.spin, wildcards.case,
                                  wildcards.v)
     mats = [m.as_dict() for m in (imp.settling.bed.material, imp.settling.bed.wall, imp.projectile)]
-    return json.dumps({"variables": imp.variables(), "materials": mats}, sort_keys=True)
+    return json.dumps({"variables": imp.variables(), "materials": mats, "ranks": SETTINGS.ranks_for(wildcards.bed)},
+                      sort_keys=True)
 
 
 def study_friction_inputs(wildcards):

@@ -13,6 +13,10 @@ rule study_friction_impact:
         summary="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json",
     params:
         definition=study_definition,
+    threads: bed_ranks
+    resources:
+        mpi=config["mpi"]["launcher"],
+        tasks=bed_ranks,
     log:
         "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.log",
     script:

@@ -108,3 +108,18 @@ def test_shipped_default_materials_includes_match_the_config(settings):
         types = [settings.materials[n] for n in names]
         mu = [[min(a.mu, b.mu) for b in types] for a in types]
         assert (DECKS / "materials" / f"{name}.in").read_text() == materials_include(types, mu, 1.0)
+
+
+@pytest.mark.parametrize("beds,message", [
+    ({"nylon-7x1x3": 8}, "mpi.beds.nylon-7x1x3: bed nylon-7x1x3: 8 MPI ranks: a planar bed 7 particles wide"),
+    ({"nylon-7x1x3": 0}, "['mpi']['beds']['nylon-7x1x3']"),  # the schema, checked by Snakemake itself
+])
+def test_impossible_rank_counts_are_rejected_before_any_run(tmp_path, cfg, beds, message):
+    """Zero ranks, or more ranks than a planar bed has columns to give each sub-domain, stop the
+    workflow with the key that says so; nothing is written."""
+    c = copy.deepcopy(cfg)
+    c["mpi"]["beds"] = beds
+    proc = _snakemake(tmp_path, c, "results/impacts/gaebler/nylon-7x1x3/steel/case1/v3/summary.json")
+    out = proc.stderr + proc.stdout
+    assert proc.returncode != 0 and message in out
+    assert not (tmp_path / "work" / "results").exists()

@@ -13,6 +13,8 @@ w = snakemake.wildcards  # noqa: F821
 imp = Settings(snakemake.config).impact(w.law, w.bed, w.incident, w.case, w.v,  # noqa: F821
                                         sequence=getattr(w, "seq", None))
 restart = Path(snakemake.input.bed).parent / "bed.restart"  # noqa: F821
-s = impact(imp, restart, Path(snakemake.output.summary).parent)  # noqa: F821
+res = snakemake.resources  # noqa: F821
+s = impact(imp, restart, Path(snakemake.output.summary).parent,  # noqa: F821
+           ranks=int(res.tasks), launcher=res.mpi)
 logging.info("%s: velocity ratio %s, %s contacts, run %s s, engine failure: %s", w, s["velocity_ratio"],
              s["n_contacts"], s["t_end_s"], s.get("engine_failure", "none"))

@@ -15,7 +15,8 @@ settings = Settings(sm.config)
 if sm.rule == "study_friction_impact":
     w = sm.wildcards
     imp = studies.variant_impact(settings, w.bed, w.variant, w.spin, w.case, w.v)
-    s = impact(imp, Path(sm.input.bed).parent / "bed.restart", Path(sm.output.summary).parent)
+    s = impact(imp, Path(sm.input.bed).parent / "bed.restart", Path(sm.output.summary).parent,
+               ranks=int(sm.resources.tasks), launcher=sm.resources.mpi)
     logging.info("%s: velocity ratio %s", dict(w), s["velocity_ratio"])
 else:
     studies.friction_outputs(settings, [Path(p) for p in sm.input], Path(sm.output.csv), Path(sm.output.png))
