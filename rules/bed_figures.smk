@@ -155,3 +155,14 @@ rule compliant_bottom:
         "logs/figures/compliant_bottom.log",
     script:
         "scripts/bed_figures.py"
+
+
+rule paraview:
+    input:
+        "results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",
+    output:
+        directory("results/paraview/{law}/{bed}/{incident}/case{case}/v{v}/{seq}"),
+    log:
+        "logs/paraview/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.log",
+    script:
+        "scripts/paraview.py"

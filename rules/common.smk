@@ -197,6 +197,19 @@ def study_friction_inputs(wildcards):
     return studies.study_targets(SETTINGS)
 
 
+def paraview_targets():
+    """Every picture sequence the figures use (not `history`, which dumps every step for Fig 4.11's
+    force curves) as a ParaView time series: results/paraview/.../{seq}/series.pvd."""
+    w = type("W", (), {})
+    seqs = []
+    for case in config["figures"]["positions"]["cases"]:
+        w.case = case
+        seqs.append(positions_inputs(w))
+    seqs += [vectors_inputs(w)] + regions_inputs(w) + list(laws_snapshot_inputs(w).values())
+    seqs += [p for k, p in compliant_bottom_inputs(w).items() if k.startswith("sequence_")]
+    return sorted({str(Path(p).parent).replace("results/sequences/", "results/paraview/", 1) for p in seqs})
+
+
 def all_figures():
     names = ["fig4_1_contact_time", "fig4_4_force_overlap", "fig4_5_energies", "restitution_vs_speed",
              "fig4_9_velocity_ratio_9_layers", "fig4_10_velocity_ratio_7_5_layers"]
@@ -207,6 +220,7 @@ def all_figures():
             + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
                "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
             + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
+            + paraview_targets()
             + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
                "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",
                "results/tables/law_comparison.csv"])

@@ -1,5 +1,6 @@
 """Beds and impacts on small beds (a few layers, a few particles wide), real engine runs."""
 import dataclasses
+import json
 import itertools
 import re
 import shutil
@@ -191,3 +192,27 @@ def test_bed_impact_on_two_ranks_gives_the_serial_result(small, tmp_path):
     fa, fb = read_dump(tmp_path / "serial" / "dump.final"), read_dump(tmp_path / "mpi" / "dump.final")
     for col in ("x", "z"):
         assert np.allclose(fa[col][-1], fb[col][-1], rtol=0, atol=1e-9 * st.bed.d)
+
+
+def test_picture_sequence_as_a_paraview_time_series(small, tmp_path):
+    """A sequence's frames become series.pvd + one .vtu per frame that VTK reads back: the frame times
+    of the dump, every particle a vertex with its radius, velocity and type as in the dump."""
+    import pyvista as pv
+    from postprocess.paraview import sequence_series
+    st, root, _ = small
+    impact(Impact(st, 1, 2.0, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4), root / "bed" / "bed.restart",
+           tmp_path / "seq")
+    pvd = sequence_series(tmp_path / "seq" / "summary.json", tmp_path / "pv")
+    frames = read_dump(tmp_path / "seq" / "dump.frames")
+    reader = pv.get_reader(str(pvd))
+    assert reader.number_time_points == len(frames.steps) == 3
+    dt = json.loads((tmp_path / "seq" / "summary.json").read_text())["dt_s"]
+    assert np.allclose(reader.time_values, (frames.steps - frames.steps[0]) * dt, rtol=1e-12)
+    assert reader.time_values[-1] == pytest.approx(5e-4, rel=1e-3)  # frames fall on whole steps
+    reader.set_active_time_point(2)
+    grid = reader.read()[0]
+    assert grid.n_points == frames.n_atoms
+    assert np.allclose(grid.points[:, 2], frames["z"][2])
+    assert np.allclose(grid.point_data["velocity"][:, 2], frames["vz"][2])
+    assert np.allclose(grid.point_data["radius"], frames["radius"][2])
+    assert sorted(set(grid.point_data["type"])) == [1, 2]
