@@ -122,9 +122,13 @@ LAUNCH_FAILURE = re.compile(r"MPI_INIT failed|error occurred in MPI_Init|orte_in
 ENGINE_ABORT = "MPI_ABORT was invoked"
 #: the prefix of every scratch directory a run works in (swept by :func:`sweep_scratch`)
 SCRATCH_TAG = ".tmp-"
+#: the file in a scratch directory that names the run's private OpenMPI session directory
+SESSION_NOTE = "ompi_session_dir.txt"
+#: the prefix of those session directories (in the system's temp)
+SESSION_PREFIX = "bed-impact-ompi-"
 
 
-def engine_env(ranks: int = 1) -> dict:
+def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     """The environment of an engine process.
 
     A serial run is an MPI singleton. By default OpenMPI's singleton forks an ``orted`` daemon of
@@ -133,10 +137,17 @@ def engine_env(ranks: int = 1) -> dict:
     daemon (LIGGGHTS never spawns processes, the one thing an isolated singleton cannot do), which
     is cheaper than starting every serial run through ``mpirun`` and needs no launcher at all.
     Runs on several ranks go through ``mpirun`` (:func:`engine_command`).
+
+    ``session_base``: OpenMPI's session directory for this run alone. By default every singleton of
+    a user shares /tmp/ompi.<host>.<uid>/jf.0, which one run's clean-up can remove while another
+    creates its own below it ("orte_session_dir failed"; open-mpi/ompi#3818): seen once in a
+    `make figures` of 657 jobs, and retried. A private base removes the race.
     """
     env = dict(os.environ)
     if ranks == 1:
         env["OMPI_MCA_ess_singleton_isolated"] = "1"
+    if session_base is not None:
+        env["OMPI_MCA_orte_tmpdir_base"] = str(session_base)
     return env
 
 
@@ -200,9 +211,25 @@ def sweep_scratch(root: Path) -> list[Path]:
         return removed
     for path in sorted(root.rglob(f".*{SCRATCH_TAG}*")):
         if path.is_dir() and not path.is_symlink():
-            shutil.rmtree(path, ignore_errors=True)
+            _remove_scratch(path)
             removed.append(path)
     return removed
+
+
+def _remove_scratch(path: Path) -> None:
+    """A killed run's scratch directory, and the private OpenMPI session directory it names."""
+    note = path / SESSION_NOTE
+    if note.exists():
+        session = Path(note.read_text().strip())
+        if session.name.startswith(SESSION_PREFIX):
+            shutil.rmtree(session, ignore_errors=True)
+    shutil.rmtree(path, ignore_errors=True)
+
+
+def sweep_scratch_of(dest: Path) -> None:
+    """Remove the scratch directories a killed run of ``dest`` left (and their OpenMPI sessions)."""
+    for stale in Path(dest).parent.glob(f".{Path(dest).name}{SCRATCH_TAG}*"):
+        _remove_scratch(stale)
 
 
 def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
@@ -242,9 +269,11 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     cmd = engine_command(ranks, launcher)
     dest = Path(dest).resolve()
     dest.parent.mkdir(parents=True, exist_ok=True)
-    for stale in dest.parent.glob(f".{dest.name}{SCRATCH_TAG}*"):  # this run's own, killed earlier
-        shutil.rmtree(stale, ignore_errors=True)
+    sweep_scratch_of(dest)  # this run's own, killed earlier
     work = _scratch(dest)
+    # a short path in the system's temp (OpenMPI puts sockets there; a results path could be too long)
+    session = Path(tempfile.mkdtemp(prefix=SESSION_PREFIX))
+    (work / SESSION_NOTE).write_text(str(session) + "\n")  # so that a sweep after SIGKILL finds it
     try:
         for name, text in files.items():
             (work / name).write_text(text)
@@ -255,7 +284,8 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
         (work / "command.txt").write_text(" ".join(args) + "\n")
         launches = []
         for attempt in range(1, LAUNCH_ATTEMPTS + 1):
-            proc = subprocess.run(args, cwd=DECKS, capture_output=True, text=True, env=engine_env(ranks))
+            proc = subprocess.run(args, cwd=DECKS, capture_output=True, text=True,
+                                  env=engine_env(ranks, session_base=session))
             launch_failed = _launch_failed(proc, work / "screen.txt")
             if not launch_failed:
                 break
@@ -273,15 +303,18 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
             message = (f"LIGGGHTS {what} on {deck} (exit {proc.returncode}):\n"
                        + _failure_tail(work, log_name, proc.stderr))
             if keep_failed and started:
+                (work / SESSION_NOTE).unlink()
                 if dest.exists():
                     shutil.rmtree(dest)
                 work.rename(dest)
                 raise EngineFailure(message, dest)
             raise EngineFailure(message)
+        (work / SESSION_NOTE).unlink()
         if dest.exists():
             shutil.rmtree(dest)
         work.rename(dest)
         return dest
     finally:
+        shutil.rmtree(session, ignore_errors=True)
         if work.exists():
             shutil.rmtree(work, ignore_errors=True)

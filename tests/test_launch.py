@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from postprocess.engine import LAUNCH_ATTEMPTS, EngineFailure, run_deck, sweep_scratch
+from postprocess.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, run_deck, sweep_scratch
 
 ROOT = Path(__file__).resolve().parent.parent
 SHORT = {"law": "gaebler", "v": "1.0", "tend": "1e-6"}
@@ -22,8 +22,9 @@ def test_serial_run_starts_no_daemon(engine, tmp_path):
     out = run_deck("in.two_spheres", SHORT, {}, tmp_path / "run")
     launch = json.loads((out / "launch.json").read_text())
     assert launch == {"ranks": 1, "attempts": 1, "failed_launches": []}
+    env = engine_env(1, session_base=tmp_path)
+    assert env["OMPI_MCA_orte_tmpdir_base"] == str(tmp_path)  # a session directory of its own
     assert "on 1 procs" in (out / "log.liggghts").read_text()
-    from postprocess.engine import engine_env
     assert engine_env(1)["OMPI_MCA_ess_singleton_isolated"] == "1"
 
 
@@ -79,9 +80,12 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     assert not dest.exists()
     stale = list(tmp_path.glob(".run.tmp-*"))
     assert len(stale) == 1                         # the litter SIGKILL leaves ...
+    session = Path((stale[0] / "ompi_session_dir.txt").read_text().strip())
+    assert session.is_dir()                        # (and its private OpenMPI session directory)
     assert sweep_scratch(tmp_path) == stale        # ... the workflow's start removes
-    assert list(tmp_path.iterdir()) == []
+    assert list(tmp_path.iterdir()) == [] and not session.exists()
     # and a rerun of the same target removes its own killed scratch before it starts
     (tmp_path / ".run.tmp-killed").mkdir()
     run_deck("in.two_spheres", SHORT, {}, dest)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
+    assert not (dest / "ompi_session_dir.txt").exists()
