@@ -45,4 +45,5 @@ bench: venv engine
 	bash bench/run_all.sh
 
 clean:
-	rm -rf results/collisions results/figures results/report.html logs .snakemake
+	find results -mindepth 1 -maxdepth 1 ! -name README.md -exec rm -rf {} +
+	rm -rf logs .snakemake
