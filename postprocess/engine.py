@@ -16,6 +16,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 from .materials import YIELD_PRESSURE_FACTOR, InputError, Material
@@ -120,6 +121,8 @@ LAUNCH_FAILURE = re.compile(r"MPI_INIT failed|error occurred in MPI_Init|orte_in
                             r"Unable to start a daemon|ORTE (?:was|has) (?:unable|lost)|"
                             r"unable to launch|pmix_init|PMIx server", re.IGNORECASE)
 ENGINE_ABORT = "MPI_ABORT was invoked"
+#: a run that lasts longer than this says how far it has got, this often [s] (env BED_IMPACT_PROGRESS_EVERY)
+PROGRESS_EVERY = float(os.environ.get("BED_IMPACT_PROGRESS_EVERY", "15"))
 #: the prefix of every scratch directory a run works in (swept by :func:`sweep_scratch`)
 SCRATCH_TAG = ".tmp-"
 #: the file in a scratch directory that names the run's private OpenMPI session directory
@@ -232,6 +235,75 @@ def sweep_scratch_of(dest: Path) -> None:
         _remove_scratch(stale)
 
 
+def _simulated_time(log: Path) -> float | None:
+    """The simulated time [s] of the last thermo line in a LIGGGHTS log (decks with a `time` column)."""
+    try:
+        lines = log.read_text(errors="replace").splitlines()
+    except FileNotFoundError:
+        return None
+    col = None
+    last = None
+    for line in lines:
+        words = line.split()
+        if words[:1] == ["Step"]:
+            col = words.index("Time") if "Time" in words else None
+        elif col is not None and len(words) > col:
+            try:
+                last = float(words[col])
+            except ValueError:
+                col = None
+    return last
+
+
+def _run_total_time(variables: dict) -> tuple[float | None, bool]:
+    """How long a deck simulates [s], from its variables, and whether that is only an upper bound
+    (a rebound run ends by itself, at the latest at t_max)."""
+    def num(key):
+        try:
+            return float(variables.get(key, 0))
+        except (TypeError, ValueError):
+            return 0.0
+    if num("t_end") > 0:
+        return num("t_end"), False
+    if num("t_max") > 0:
+        return num("t_max"), True
+    if num("tend") > 0:
+        return num("tend"), False
+    if num("t_settle") > 0:
+        return num("t_settle") + num("t_check"), False
+    return None, False
+
+
+def _progress(deck: str, log: Path, total: tuple[float | None, bool], elapsed: float) -> str:
+    t, (t_total, bound) = _simulated_time(log), total
+    if t is None or not t_total:
+        return f"[engine] {deck}: running for {elapsed:.0f} s"
+    if bound:
+        return (f"[engine] {deck}: simulated {1e3 * t:.4g} ms in {elapsed:.0f} s "
+                f"(it ends by itself, at the latest at {1e3 * t_total:.4g} ms)")
+    frac = min(max(t / t_total, 0.0), 1.0)
+    left = f", about {elapsed * (1 - frac) / frac:.0f} s left" if frac > 0 else ""
+    return (f"[engine] {deck}: simulated {1e3 * t:.4g} of {1e3 * t_total:.4g} ms ({100 * frac:.0f} %), "
+            f"{elapsed:.0f} s elapsed{left}")
+
+
+def _launch(args, env, deck: str, log: Path, total: tuple[float | None, bool]) -> subprocess.CompletedProcess:
+    """Run the engine; a run that lasts longer than PROGRESS_EVERY says on stderr every PROGRESS_EVERY
+    seconds how much time it has simulated and about how long it has left (the job's log)."""
+    t0 = time.monotonic()
+    proc = subprocess.Popen(args, cwd=DECKS, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    while True:
+        try:
+            out, err = proc.communicate(timeout=PROGRESS_EVERY)
+            return subprocess.CompletedProcess(args, proc.returncode, out, err)
+        except subprocess.TimeoutExpired:
+            print(_progress(deck, log, total, time.monotonic() - t0), file=sys.stderr, flush=True)
+        except BaseException:
+            proc.kill()
+            proc.wait()
+            raise
+
+
 def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
     tail = ""
     for name in ("screen.txt", log_name):  # the error line is in one of them
@@ -284,8 +356,8 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
         (work / "command.txt").write_text(" ".join(args) + "\n")
         launches = []
         for attempt in range(1, LAUNCH_ATTEMPTS + 1):
-            proc = subprocess.run(args, cwd=DECKS, capture_output=True, text=True,
-                                  env=engine_env(ranks, session_base=session))
+            proc = _launch(args, engine_env(ranks, session_base=session), deck, work / log_name,
+                           _run_total_time(variables))
             launch_failed = _launch_failed(proc, work / "screen.txt")
             if not launch_failed:
                 break

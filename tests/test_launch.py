@@ -89,3 +89,18 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     run_deck("in.two_spheres", SHORT, {}, dest)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
     assert not (dest / "ompi_session_dir.txt").exists()
+
+
+def test_long_run_reports_its_progress(engine, tmp_path, monkeypatch, capfd):
+    """A run that lasts longer than the progress interval says how much it has simulated and how
+    long it has left, on stderr (the job's log); here every 0.2 s of a bed settling run."""
+    import postprocess.engine as eng
+    from postprocess.bed import Bed
+    from postprocess.config import Settings, load
+    from postprocess.impact import Settling, settle
+    monkeypatch.setattr(eng, "PROGRESS_EVERY", 0.2)
+    s = Settings(load())
+    bed = Bed(s.materials["nylon"], s.materials["perspex"], layers=3, width=7)
+    settle(Settling("gaebler", bed, s.materials["steel"], t_settle=0.2, t_check=0.01), tmp_path / "bed")
+    err = capfd.readouterr().err
+    assert "[engine] in.bed_settle: simulated" in err and "ms (" in err and "s left" in err
