@@ -119,7 +119,7 @@ def settle(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = 
     yielded = int(np.sum(contacts["c_contacts[6]"].to_numpy() > 0)) if s.law == "gaebler" else 0
     traj = read_dump(out / "dump.settled")
     y_max = float(np.max(np.abs(traj["y"][0])))
-    walls = wall_contacts(s, out)
+    walls = wall_contacts(s, out, traj)
     summary = {
         "bed": s.bed.label, "law": s.law, "particles": s.bed.n_particles, "layers": s.bed.layers,
         "width_particles": s.bed.width, "container_width_m": s.bed.container_width,
@@ -142,12 +142,12 @@ def settle(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = 
     return summary
 
 
-def wall_contacts(s: Settling, out: Path) -> dict:
+def wall_contacts(s: Settling, out: Path, traj) -> dict:
     """The settled bed's particle-wall contacts: overlaps from the geometry (bottom z = 0, side
     walls x = 0 and x = W), each against its own pair's elastic limit (the perspex bottom and walls
     yield before nylon: sigma_y 76 against 86 MPa), and, for the thesis law, the largest delta_max
-    and the number of yielded contacts (R_c > 0) in the walls' own histories (dump.walls)."""
-    traj = read_dump(out / "dump.settled")
+    and the number of yielded contacts (R_c > 0) in the walls' own histories (dump.walls).
+    ``traj``: the settled bed (dump.settled)."""
     bed_atoms = traj["type"][0] == 1
     x, z, r = (traj[c][0][bed_atoms] for c in ("x", "z", "radius"))
     W = s.bed.container_width
@@ -244,8 +244,7 @@ class Impact:
 
 def impact(imp: Impact, restart: Path, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = "mpirun") -> dict:
     """Run ``imp`` on the settled bed ``restart`` into ``dest`` (dumps and summary.json), on
-    ``ranks`` MPI ranks. The planar beds are flat and wide, so the processor grid cuts them along x
-    only (ranks x 1 x 1); LIGGGHTS's own choice would cut the tall, mostly empty box in z."""
+    ``ranks`` MPI ranks (processor grid: :meth:`Bed.processor_grid`)."""
     s = imp.settling
     types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,

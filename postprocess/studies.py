@@ -24,7 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from . import thesis  # noqa: E402
-from .config import Settings  # noqa: E402
+from .config import Settings, speed_token  # noqa: E402
 from .impact import Impact  # noqa: E402
 from .materials import InputError  # noqa: E402
 
@@ -36,7 +36,6 @@ LAW = "gaebler"
 
 
 def study_path(bed: str, variant: str, spin: int, case: int, v: float) -> str:
-    from .config import speed_token
     return f"results/studies/friction/{bed}/{variant}/spin{int(spin)}/case{int(case)}/v{speed_token(v)}/summary.json"
 
 

@@ -1,6 +1,7 @@
 # Helpers shared by the rules files; the checked configuration and the target lists.
 import json
 import sys
+from types import SimpleNamespace
 
 sys.path.insert(0, workflow.basedir)
 
@@ -200,13 +201,10 @@ def study_friction_inputs(wildcards):
 def paraview_targets():
     """Every picture sequence the figures use (not `history`, which dumps every step for Fig 4.11's
     force curves) as a ParaView time series: results/paraview/.../{seq}/series.pvd."""
-    w = type("W", (), {})
-    seqs = []
-    for case in config["figures"]["positions"]["cases"]:
-        w.case = case
-        seqs.append(positions_inputs(w))
-    seqs += [vectors_inputs(w)] + regions_inputs(w) + list(laws_snapshot_inputs(w).values())
-    seqs += [p for k, p in compliant_bottom_inputs(w).items() if k.startswith("sequence_")]
+    none = SimpleNamespace()  # the input functions below read no wildcard but positions' case
+    seqs = [positions_inputs(SimpleNamespace(case=c)) for c in config["figures"]["positions"]["cases"]]
+    seqs += [vectors_inputs(none)] + regions_inputs(none) + list(laws_snapshot_inputs(none).values())
+    seqs += [p for k, p in compliant_bottom_inputs(none).items() if k.startswith("sequence_")]
     return sorted({str(Path(p).parent).replace("results/sequences/", "results/paraview/", 1) for p in seqs})
 
 

@@ -17,6 +17,7 @@ import pytest
 from postprocess import theory
 from postprocess.dump import read_dump
 from postprocess.engine import materials_include, run_deck
+from postprocess.impact import contact_intervals
 from postprocess.materials import Pair
 
 V = 3.0          # first impact speed [m/s]
@@ -56,19 +57,10 @@ def _sphere_wall(tmp_path, name, settings):
     return read_dump(out / "dump.collision")
 
 
-def _gap(traj, axis, contact_distance, sign):
-    """Surface gap of sphere 1 (id 1) along ``axis``: > 0 apart, < 0 overlapping."""
-    x = traj["x" if axis == 0 else "z"][:, 0]
-    return sign * x - contact_distance
-
-
 def _episodes(gap):
-    """(first, last) frame of every contact episode (gap < 0)."""
-    touching = gap < 0
-    edges = np.flatnonzero(np.diff(touching.astype(int)))
-    starts = edges[::2] + 1
-    ends = edges[1::2]
-    return list(zip(starts, ends))
+    """(first, last) frame of every contact episode (gap < 0), from the project's contact_intervals."""
+    frames = np.arange(len(gap))
+    return [(int(a), int(b) - 1) for a, b in contact_intervals(frames, gap < 0)]
 
 
 @pytest.fixture(scope="module")
