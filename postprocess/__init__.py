@@ -1,22 +1,21 @@
-"""Postprocessing and run preparation for the bed-impact DEM workflow.
+"""Postprocessing for the bed-impact DEM workflow: reading run directories, measuring, drawing.
+
+This is the analysis side. How a run is planned and launched is :mod:`liggghts_inputs`
+(``liggghts_inputs/config.py`` turns the config into runs, ``liggghts_inputs/engine.py``
+launches LIGGGHTS); nothing there imports from here.
 
 Modules, one concept each:
 
-- :mod:`postprocess.materials` -- materials, contact pairs and their checks
-- :mod:`postprocess.config`    -- loading and validating config/config.yaml
-- :mod:`postprocess.theory`    -- Hertz theory and the thesis contact law (eqs 4.4-4.20)
+- :mod:`postprocess.dump`      -- reader of LIGGGHTS text dumps (plain or gzipped)
+- :mod:`postprocess.collision` -- a single collision's summary: contact time, restitution, energies
+- :mod:`postprocess.impact`    -- a settled bed's and an impact's summaries: velocity ratio, events
 - :mod:`postprocess.twobody`   -- the two-body collision model (thesis 2.1, Appendix A)
-- :mod:`postprocess.dump`      -- reader of LIGGGHTS text dumps
-- :mod:`postprocess.engine`    -- writing deck includes and running LIGGGHTS
-- :mod:`postprocess.collision` -- single-collision runs and their JSON summaries
-- :mod:`postprocess.provenance`-- hashes of engine, law and deck
 - :mod:`postprocess.figures`   -- the single-collision figures
-- :mod:`postprocess.bed`       -- orthorhombic and rectangular beds, impact positions
-- :mod:`postprocess.impact`    -- settling a bed and impacts on it
 - :mod:`postprocess.render`    -- PyVista scenes of a bed, off screen
+- :mod:`postprocess.paraview`  -- picture sequences as ParaView time series
 - :mod:`postprocess.bed_figures` -- the nylon-bed figures and tables
 - :mod:`postprocess.steel_bed` -- the steel bed (Fig 4.11) and the bottom studies
 - :mod:`postprocess.comparison`-- the contact laws side by side
 - :mod:`postprocess.thesis`    -- the thesis's numbers drawn beside the project's
-- :mod:`postprocess.studies`   -- small studies (friction and adhesion sensitivity)
+- :mod:`postprocess.studies`   -- the studies' tables and figures
 """

@@ -19,7 +19,7 @@ from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 from . import thesis  # noqa: E402
-from .dump import read_dump  # noqa: E402
+from .dump import read_dump, run_dump  # noqa: E402
 
 CASE_STYLE = {1: dict(marker="o", color="tab:blue"), 2: dict(marker="s", color="tab:orange"),
               3: dict(marker="^", color="tab:green")}
@@ -116,7 +116,7 @@ def ratio_table(settings, paths, csv: Path):
 
 def _sequence(summary_path: Path):
     s = json.loads(Path(summary_path).read_text())
-    traj = read_dump(Path(summary_path).parent / "dump.frames")
+    traj = read_dump(run_dump(summary_path, "dump.frames"))
     times_ms = 1e3 * (traj.steps - traj.steps[0]) * s["dt_s"]
     return s, traj, times_ms
 

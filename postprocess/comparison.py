@@ -20,7 +20,7 @@ from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 from . import thesis, twobody  # noqa: E402
-from .dump import read_dump  # noqa: E402
+from .dump import read_dump, run_dump  # noqa: E402
 
 LAW_STYLE = {"gaebler": dict(color="tab:blue", marker="o", label="thesis law (gaebler)"),
              "hertz": dict(color="tab:orange", marker="s", label="stock hertz"),
@@ -162,7 +162,7 @@ def snapshot_figure(settings, paths: dict, png: Path):
                     transform=ax.transAxes, ha="center", fontsize=8)
             ax.set_axis_off()
             continue
-        fr = read_dump(Path(p).parent / "dump.frames")
+        fr = read_dump(run_dump(p, "dump.frames"))
         i = len(fr.steps) - 1
         patches = [Circle((x, z), r) for x, z, r in zip(fr["x"][i], fr["z"][i], fr["radius"][i])]
         colours = ["black" if t == 2 else "#e8e4d8" for t in fr["type"][i]]

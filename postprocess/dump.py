@@ -37,10 +37,32 @@ class Trajectory:
         return np.stack([self[n] for n in names], axis=-1)
 
 
+def dump_file(run_dir: str | Path, name: str) -> Path:
+    """The dump ``name`` (e.g. ``dump.incident``) of a run directory: as the launcher stores it,
+    gzipped (``name.gz``), or as LIGGGHTS wrote it. A missing dump is a clear error."""
+    run_dir = Path(run_dir)
+    for path in (run_dir / f"{name}.gz", run_dir / name):
+        if path.exists():
+            return path
+    raise FileNotFoundError(f"{run_dir}: no {name} (or {name}.gz) in this run directory")
+
+
+def run_dump(summary_path: str | Path, name: str) -> Path:
+    """The dump ``name`` of the run a summary was made from (``<summary dir>/run/``)."""
+    return dump_file(Path(summary_path).parent / "run", name)
+
+
+def _read_text(path: Path) -> str:
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt") as fh:
+        return fh.read()
+
+
 def read_local_dump(path: str | Path) -> pd.DataFrame:
-    """Every frame of a LIGGGHTS `dump local` file: one row per entry, a ``step`` column and one
-    column per dumped quantity, named as in the file's ITEM: ENTRIES header (e.g. ``c_pairs[4]``)."""
-    lines = Path(path).read_text().splitlines()
+    """Every frame of a LIGGGHTS `dump local` file (plain or gzipped): one row per entry, a ``step``
+    column and one column per dumped quantity, named as in the file's ITEM: ENTRIES header (e.g.
+    ``c_pairs[4]``)."""
+    lines = _read_text(Path(path)).splitlines()
     frames, names, i = [], None, 0
     while i < len(lines):
         if lines[i].startswith("ITEM: TIMESTEP"):
@@ -62,9 +84,7 @@ def read_local_dump(path: str | Path) -> pd.DataFrame:
 
 def read_dump(path: str | Path) -> Trajectory:
     path = Path(path)
-    opener = gzip.open if path.suffix == ".gz" else open
-    with opener(path, "rt") as fh:
-        lines = fh.read().splitlines()
+    lines = _read_text(path).splitlines()
     if not lines or not lines[0].startswith("ITEM: TIMESTEP"):
         raise ValueError(f"{path}: not a LAMMPS/LIGGGHTS text dump (no 'ITEM: TIMESTEP' at the top)")
     n_atoms = int(lines[3])

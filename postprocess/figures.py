@@ -15,7 +15,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from . import theory, twobody  # noqa: E402
+from liggghts_inputs import theory  # noqa: E402
+
+from . import twobody  # noqa: E402
 
 LAW_STYLE = {"gaebler": dict(marker="o", ls="none", label="DEM, thesis law (gaebler)"),
              "hertz": dict(marker="s", ls="none", mfc="none", label="DEM, stock hertz"),

@@ -15,7 +15,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from .dump import Trajectory, read_dump
+from .dump import Trajectory, read_dump, run_dump
 
 
 def frame_grid(traj: Trajectory, k: int):
@@ -44,14 +44,17 @@ def write_pvd(entries, path: Path):
 
 
 def sequence_series(summary_path: Path, out_dir: Path) -> Path:
-    """Write the sequence beside ``summary_path`` (its dump.frames) as ``out_dir``/series.pvd."""
+    """Write the sequence of ``summary_path`` (its run's dump.frames) as ``out_dir``/series.pvd."""
     summary_path = Path(summary_path)
     s = json.loads(summary_path.read_text())
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     pvd = out_dir / "series.pvd"
-    frames = summary_path.parent / "dump.frames"
-    if s.get("engine_failure") or not frames.exists():
+    try:
+        frames = run_dump(summary_path, "dump.frames")
+    except FileNotFoundError:
+        frames = None
+    if s.get("engine_failure") or frames is None:
         # a run the engine did not finish, or a bed that was not valid (LIGGGHTS's thornton_ning):
         # an empty series, and the reason beside it
         write_pvd([], pvd)

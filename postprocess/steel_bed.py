@@ -20,10 +20,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from . import theory, thesis, twobody  # noqa: E402
-from .dump import read_dump, read_local_dump  # noqa: E402
+from liggghts_inputs import theory  # noqa: E402
+from liggghts_inputs.materials import Pair  # noqa: E402
+
+from . import thesis, twobody  # noqa: E402
+from .dump import read_dump, read_local_dump, run_dump  # noqa: E402
 from .impact import contact_intervals  # noqa: E402
-from .materials import Pair  # noqa: E402
 
 
 def read_contact_forces(path: Path) -> pd.DataFrame:
@@ -91,10 +93,9 @@ def _zero_in_episode(t, v, episode):
 def analyse_history(settings, summary_path: Path) -> dict:
     """Event times, force maxima and the series behind Fig 4.11 from a `history` sequence."""
     s = json.loads(Path(summary_path).read_text())
-    run = Path(summary_path).parent
     bed = settings.bed(s["bed"])
-    frames = read_dump(run / "dump.frames")
-    contacts = read_contact_forces(run / "dump.contacts")
+    frames = read_dump(run_dump(summary_path, "dump.frames"))
+    contacts = read_contact_forces(run_dump(summary_path, "dump.contacts"))
     steps = frames.steps
     ids = frames["id"][0].astype(int)
     col = {int(k): n for n, k in enumerate(ids)}
@@ -261,7 +262,7 @@ def bottom_energy(settings, sequence_summary: Path) -> dict:
     value), Hertz (2/5) k delta^(5/2) of every bottom contact, from the frames of a `bottom` sequence."""
     s = json.loads(Path(sequence_summary).read_text())
     bed = settings.bed(s["bed"])
-    fr = read_dump(Path(sequence_summary).parent / "dump.frames")
+    fr = read_dump(run_dump(sequence_summary, "dump.frames"))
     pair = Pair(bed.material, bed.bottom_material, wall=True)
     mask = fr["type"][0] == 1
     d = np.clip(fr["radius"][:, mask] - fr["z"][:, mask], 0, None)

@@ -22,8 +22,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .materials import Pair
-from . import theory
+from liggghts_inputs.materials import Pair
+from liggghts_inputs import theory
 
 #: constant of the net adhesion energy, eq A.4
 NET_ADHESION_CONSTANT = 7.09

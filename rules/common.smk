@@ -1,19 +1,26 @@
 # Helpers shared by the rules files; the checked configuration and the target lists.
+# liggghts_inputs/ turns the config into runs and launches them (the simulation jobs);
+# postprocess/ reads their run directories (the analysis jobs, and the figures).
 import json
 import sys
+import time
 from types import SimpleNamespace
 
 sys.path.insert(0, workflow.basedir)
 
-from postprocess.config import (  # noqa: E402
+from liggghts_inputs.config import (  # noqa: E402
     KINDS,
     Settings,
     collision_path,
     impact_path,
     sequence_path,
 )
-from postprocess import studies  # noqa: E402
-from postprocess.engine import ENGINE, sweep_scratch  # noqa: E402
+from liggghts_inputs import studies  # noqa: E402
+from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
+from liggghts_inputs.engine import ENGINE, sweep_scratch  # noqa: E402
+from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
+from postprocess.collision import summarise as summarise_collision  # noqa: E402
+from postprocess.impact import summarise_impact, summarise_settling  # noqa: E402
 
 # physical checks of the configuration (materials, speeds, time step) before any run
 SETTINGS = Settings(config, where="config/config.yaml")
@@ -49,12 +56,48 @@ def impact_calibration(wildcards):
     return SETTINGS.calibration_targets(imp.settling.law, types, SETTINGS.PAIRS["impact"])
 
 
-# what a run depends on besides the engine: the decks and the run-side postprocess code, so a
-# changed deck or analysis reruns what it affects (figure code is tracked by Snakemake itself)
+# what a simulation depends on besides the engine and its config entries: liggghts_inputs/, its
+# decks and the code that writes their variables and launches them (never the analysis)
 RUN_SOURCES = sorted(
-    str(p) for p in Path(workflow.basedir, "liggghts_inputs").rglob("*") if p.is_file()
-) + [str(Path(workflow.basedir, "postprocess", m)) for m in
-     ("bed.py", "collision.py", "dump.py", "engine.py", "impact.py", "materials.py", "provenance.py", "theory.py")]
+    str(p) for p in Path(workflow.basedir, "liggghts_inputs").rglob("*")
+    if p.is_file() and "__pycache__" not in p.parts
+)
+# what a summary depends on besides its run: the modules that read dumps and measure them (a
+# change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)
+SUMMARY_SOURCES = [str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py")]
+
+
+def start_log(path, what):
+    """The job's log: what runs, then the launcher's progress lines (liggghts_inputs.engine)."""
+    log = Path(path)
+    log.parent.mkdir(parents=True, exist_ok=True)
+    log.write_text(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {what}\n")
+    return log
+
+
+def end_log(path, what):
+    log = Path(path)
+    log.parent.mkdir(parents=True, exist_ok=True)
+    log.write_text(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {what}\n")
+
+
+def _impact_plan(w, resolve=True):
+    return SETTINGS.impact(w.law, w.bed, w.incident, w.case, w.v, sequence=getattr(w, "seq", None),
+                           resolve=resolve)
+
+
+def run_impact_job(w, input, output, resources, log):
+    """Rules impact_run and sequence_run: one impact on a settled bed's run directory."""
+    job_log = start_log(log[0], f"impact {dict(w)} on {resources.tasks} rank(s)")
+    simulate_impact(_impact_plan(w), Path(input.bed).parent, Path(output.record).parent,
+                    ranks=int(resources.tasks), launcher=resources.mpi, job_log=job_log)
+
+
+def summarise_impact_job(w, input, log):
+    """Rules impact and sequence: the summary of one impact run."""
+    s = summarise_impact(_impact_plan(w, resolve=False), Path(input.record).parent, bed_summary=input.bed)
+    end_log(log[0], f"velocity ratio {s['velocity_ratio']}, {s['n_contacts']} contacts, run {s['t_end_s']} s, "
+                    f"engine failure: {s.get('engine_failure', 'none')}")
 
 
 def bed_ranks(wildcards):

@@ -1,16 +1,18 @@
-# Studies on the pipeline's own settled beds (postprocess/studies.py):
-#   results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json
-#       one impact on results/beds/gaebler/{bed}/ with the variant's materials
+# Studies on the pipeline's own settled beds (liggghts_inputs/studies.py plans the runs,
+# postprocess/studies.py draws them):
+#   results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json
+#       one impact on results/beds/gaebler/{bed}/run/ with the variant's materials
+#   results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json  its summary
 #   results/studies/friction_adhesion.csv, results/figures/study_friction_adhesion.png
 
 
-rule study_friction_impact:
+rule study_friction_impact_run:
     input:
         engine=ENGINE,
         sources=RUN_SOURCES,
-        bed="results/beds/gaebler/{bed}/summary.json",
+        bed="results/beds/gaebler/{bed}/run/run.json",
     output:
-        summary="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json",
+        record="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json",
     params:
         definition=study_definition,
     threads: bed_ranks
@@ -18,9 +20,30 @@ rule study_friction_impact:
         mpi=config["mpi"]["launcher"],
         tasks=bed_ranks,
     log:
+        "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.run.log",
+    run:
+        w = wildcards
+        imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
+        job_log = start_log(log[0], f"study impact {dict(w)} on {resources.tasks} rank(s)")
+        simulate_impact(imp, Path(input.bed).parent, Path(output.record).parent, ranks=int(resources.tasks),
+                        launcher=resources.mpi, job_log=job_log)
+
+
+rule study_friction_impact:
+    input:
+        record="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json",
+        bed="results/beds/gaebler/{bed}/summary.json",
+        sources=SUMMARY_SOURCES,
+    output:
+        summary="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json",
+    localrule: True
+    log:
         "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.log",
-    script:
-        "scripts/study.py"
+    run:
+        w = wildcards
+        imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
+        s = summarise_impact(imp, Path(input.record).parent, bed_summary=input.bed)
+        end_log(log[0], f"velocity ratio {s['velocity_ratio']}")
 
 
 rule study_friction:

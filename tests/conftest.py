@@ -11,8 +11,8 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from postprocess.config import Settings, load  # noqa: E402
-from postprocess.engine import engine_path  # noqa: E402
+from liggghts_inputs.config import Settings, load  # noqa: E402
+from liggghts_inputs.engine import engine_path  # noqa: E402
 
 
 @pytest.fixture(scope="session")

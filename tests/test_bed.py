@@ -8,10 +8,11 @@ import shutil
 import numpy as np
 import pytest
 
-from postprocess.bed import Bed
+from helpers import dump, impact, settle
+from liggghts_inputs.bed import Bed
+from liggghts_inputs.impact import GRAVITY, Impact, Settling
+from liggghts_inputs.materials import InputError, Pair
 from postprocess.dump import read_dump
-from postprocess.impact import GRAVITY, Impact, Settling, impact, settle
-from postprocess.materials import InputError, Pair
 
 
 @pytest.fixture(scope="module")
@@ -55,13 +56,13 @@ def test_case_1_impact_is_left_right_symmetric(settings, engine, tmp_path):
     settle(st, tmp_path / "bed")
     v = 2.0
     s = impact(Impact(st, 1, v, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4),
-               tmp_path / "bed" / "bed.restart", tmp_path / "seq")
+               tmp_path / "bed", tmp_path / "seq")
     W = bed.container_width
     assert s["start"]["x_m"] == pytest.approx(0.5 * W, abs=1e-15)
     p = bed.positions()
     mirror = {i + 1: int(np.argmin((p[:, 0] - (W - p[i, 0])) ** 2 + (p[:, 2] - p[i, 2]) ** 2)) + 1
               for i in range(len(p))}
-    frames = read_dump(tmp_path / "seq" / "dump.frames")
+    frames = read_dump(dump(tmp_path / "seq", "dump.frames"))
     assert len(frames.steps) == 3
     f = -1
     idx = {int(k): n for n, k in enumerate(frames["id"][f])}
@@ -81,8 +82,8 @@ def test_case_1_impact_is_left_right_symmetric(settings, engine, tmp_path):
 
 def test_repeated_impact_gives_the_same_ratio(small):
     st, root, _ = small
-    a = impact(Impact(st, 3, 3.0), root / "bed" / "bed.restart", root / "r1")
-    b = impact(Impact(st, 3, 3.0), root / "bed" / "bed.restart", root / "r2")
+    a = impact(Impact(st, 3, 3.0), root / "bed", root / "r1")
+    b = impact(Impact(st, 3, 3.0), root / "bed", root / "r2")
     assert a["velocity_ratio"] is not None
     assert a["velocity_ratio"] == b["velocity_ratio"]
     assert a["contacts"] == b["contacts"]
@@ -92,7 +93,7 @@ def test_incident_energy_goes_into_the_bed(small):
     """Incident kinetic energy in = out + bed kinetic energy + a remainder that is stored or
     dissipated, never created: 0 <= remainder <= energy in, and the rebound is slower than the impact."""
     st, root, _ = small
-    s = impact(Impact(st, 2, 4.0), root / "bed" / "bed.restart", root / "energy")
+    s = impact(Impact(st, 2, 4.0), root / "bed", root / "energy")
     e = s["energy"]
     assert 0 < s["velocity_ratio"] < 1
     assert e["bed_kinetic_end_J"] > 0
@@ -127,12 +128,12 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
     bed = Bed(dry["nylon"], dry["perspex"], layers=3, width=7)
     st = Settling("gaebler", bed, dry["nylon"])
     settle(st, tmp_path / "bed")
-    s = impact(Impact(st, 1, 0.5), tmp_path / "bed" / "bed.restart", tmp_path / "imp")
+    s = impact(Impact(st, 1, 0.5), tmp_path / "bed", tmp_path / "imp")
     pp, pw = Pair(dry["nylon"], dry["nylon"]), Pair(dry["nylon"], dry["perspex"], wall=True)
     W = bed.container_width
-    settled = read_dump(tmp_path / "bed" / "dump.settled")
-    inc = read_dump(tmp_path / "imp" / "dump.incident")
-    final = read_dump(tmp_path / "imp" / "dump.final")
+    settled = read_dump(dump(tmp_path / "bed", "dump.settled"))
+    inc = read_dump(dump(tmp_path / "imp", "dump.incident"))
+    final = read_dump(dump(tmp_path / "imp", "dump.final"))
     bed_mask = settled["type"][0] == 1
     e_bed0 = _mechanical_energy(_subset(settled, bed_mask), 0, pp, pw, W)
     m = inc["mass"][0, 0]
@@ -181,15 +182,15 @@ def test_bed_impact_on_two_ranks_gives_the_serial_result(small, tmp_path):
     final position to 1e-9 of a diameter. (Measured on this bed: bit-identical.)"""
     st, root, _ = small
     imp = Impact(st, 1, 3.0)
-    a = impact(imp, root / "bed" / "bed.restart", tmp_path / "serial")
-    b = impact(imp, root / "bed" / "bed.restart", tmp_path / "mpi", ranks=2)
-    log = (tmp_path / "mpi" / "log.liggghts").read_text()
+    a = impact(imp, root / "bed", tmp_path / "serial")
+    b = impact(imp, root / "bed", tmp_path / "mpi", ranks=2)
+    log = (tmp_path / "mpi" / "run" / "log.liggghts").read_text()
     assert "2 by 1 by 1 MPI processor grid" in log and "on 2 procs" in log
     own_min = float(re.findall(r"Nlocal:\s+\S+ ave \S+ max (\S+) min", log)[-1])
     assert own_min >= 1
     assert a["start"]["x_m"] == pytest.approx(0.5 * st.bed.container_width, abs=1e-12)
     assert b["velocity_ratio"] == pytest.approx(a["velocity_ratio"], abs=1e-9)
-    fa, fb = read_dump(tmp_path / "serial" / "dump.final"), read_dump(tmp_path / "mpi" / "dump.final")
+    fa, fb = read_dump(dump(tmp_path / "serial", "dump.final")), read_dump(dump(tmp_path / "mpi", "dump.final"))
     for col in ("x", "z"):
         assert np.allclose(fa[col][-1], fb[col][-1], rtol=0, atol=1e-9 * st.bed.d)
 
@@ -200,10 +201,10 @@ def test_picture_sequence_as_a_paraview_time_series(small, tmp_path):
     import pyvista as pv
     from postprocess.paraview import sequence_series
     st, root, _ = small
-    impact(Impact(st, 1, 2.0, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4), root / "bed" / "bed.restart",
+    impact(Impact(st, 1, 2.0, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4), root / "bed",
            tmp_path / "seq")
     pvd = sequence_series(tmp_path / "seq" / "summary.json", tmp_path / "pv")
-    frames = read_dump(tmp_path / "seq" / "dump.frames")
+    frames = read_dump(dump(tmp_path / "seq", "dump.frames"))
     reader = pv.get_reader(str(pvd))
     assert reader.number_time_points == len(frames.steps) == 3
     dt = json.loads((tmp_path / "seq" / "summary.json").read_text())["dt_s"]

@@ -9,10 +9,12 @@ import math
 import numpy as np
 import pytest
 
-from postprocess import theory
-from postprocess.collision import Collision, analyse, run
+from helpers import dump, run
+from liggghts_inputs import theory
+from liggghts_inputs.collision import Collision
+from liggghts_inputs.materials import Pair
+from postprocess.collision import analyse
 from postprocess.dump import read_dump
-from postprocess.materials import Pair
 
 
 def _run(col, tmp_path, name):
@@ -57,7 +59,7 @@ def test_elastic_plastic_nylon_collision(engine, plastic):
 def test_plastic_loading_branch_is_linear(engine, plastic):
     """Above delta_el the loading force is F_el + pi y R* (delta - delta_el) (eq 4.13), 0.1 %."""
     col, _, out = plastic
-    _, series = analyse(read_dump(out / "dump.collision"), col)
+    _, series = analyse(read_dump(dump(out, "dump.collision")), col)
     d, F = series["overlap_m"], series["normal_force_N"]
     i_max = int(np.argmax(d))
     p = col.pair
@@ -143,7 +145,7 @@ def test_sliding_sphere_decelerates_at_mu_g_and_stops(settings, engine, tmp_path
     t_stop = v0 / (p.mu * g)
     col = Collision("gaebler", p, 0.0, vt=v0, gravity=g, gap=-d_eq, dt_override=period / 100, tend=1.3 * t_stop)
     run(col, tmp_path / "slide")
-    tr = read_dump(tmp_path / "slide" / "dump.collision")
+    tr = read_dump(dump(tmp_path / "slide", "dump.collision"))
     vx, t = tr["vx"][:, 0], tr.steps * col.dt
     sliding = vx > 0.2 * v0
     decel = -np.polyfit(t[sliding], vx[sliding], 1)[0]

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from postprocess.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, run_deck, sweep_scratch
+from liggghts_inputs.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, run_deck, sweep_scratch
 
 ROOT = Path(__file__).resolve().parent.parent
 SHORT = {"law": "gaebler", "v": "1.0", "tend": "1e-6"}
@@ -66,7 +66,7 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     and by the workflow's start (sweep_scratch), after which nothing but the new result is left."""
     dest = tmp_path / "run"
     code = ("import sys; sys.path.insert(0, %r)\n"
-            "from postprocess.engine import run_deck\n"
+            "from liggghts_inputs.engine import run_deck\n"
             "run_deck('in.two_spheres', {'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}, {}, %r)\n"
             % (str(ROOT), str(dest)))
     proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
@@ -93,14 +93,17 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
 
 def test_long_run_reports_its_progress(engine, tmp_path, monkeypatch, capfd):
     """A run that lasts longer than the progress interval says how much it has simulated and how
-    long it has left, on stderr (the job's log); here every 0.2 s of a bed settling run."""
-    import postprocess.engine as eng
-    from postprocess.bed import Bed
-    from postprocess.config import Settings, load
-    from postprocess.impact import Settling, settle
+    long it has left, on stderr and in the job's log; here every 0.2 s of a bed settling run."""
+    import liggghts_inputs.engine as eng
+    from liggghts_inputs.bed import Bed
+    from liggghts_inputs.config import Settings, load
+    from liggghts_inputs.impact import Settling, simulate_settling
     monkeypatch.setattr(eng, "PROGRESS_EVERY", 0.2)
     s = Settings(load())
     bed = Bed(s.materials["nylon"], s.materials["perspex"], layers=3, width=7)
-    settle(Settling("gaebler", bed, s.materials["steel"], t_settle=0.2, t_check=0.01), tmp_path / "bed")
+    job_log = tmp_path / "job.log"
+    simulate_settling(Settling("gaebler", bed, s.materials["steel"], t_settle=0.2, t_check=0.01), tmp_path / "bed",
+                      job_log=job_log)
     err = capfd.readouterr().err
     assert "[engine] in.bed_settle: simulated" in err and "ms (" in err and "s left" in err
+    assert "[engine] in.bed_settle: simulated" in job_log.read_text()

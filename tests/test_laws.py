@@ -1,13 +1,16 @@
 """The contact laws side by side: stock laws against the restitution they are given, the thesis
 law's speed dependence, the chapter-2 models in the elastic limit, thornton_ning's i/j asymmetry."""
 import copy
+from pathlib import Path
 import dataclasses
 import pytest
 
-from postprocess import theory, twobody
-from postprocess.collision import Collision, run
-from postprocess.config import Settings, validate
-from postprocess.materials import InputError, Pair
+from helpers import run
+from liggghts_inputs import theory
+from liggghts_inputs.collision import Collision
+from liggghts_inputs.config import Settings, validate
+from liggghts_inputs.materials import InputError, Pair
+from postprocess import twobody
 
 
 @pytest.mark.parametrize("law", ["hertz", "hooke"])
@@ -53,14 +56,17 @@ def test_thornton_ning_depends_on_which_body_is_i(settings, engine, tmp_path):
 
 def test_calibrated_restitution_comes_from_the_thesis_law_run(settings, engine, tmp_path, monkeypatch):
     """With stock_restitution: calibrated a stock law's pair gets the thesis law's restitution at the
-    reference speed, read from that collision's summary; a missing calibration is an error."""
+    reference speed, as the deck itself printed it into that collision's run record (a simulation
+    output: no analysis job stands between the two runs); the analysis of the same dump measures
+    the same restitution (to 1e-12); a missing calibration is an error."""
     cal = settings.collision("gaebler", "sphere-sphere", "nylon", "steel", settings.cfg["restitution_reference_speed"])
     monkeypatch.chdir(tmp_path)  # calibrations resolve against ./results: nothing there yet
     with pytest.raises(InputError, match="has not been run"):
         settings.collision("hertz", "sphere-sphere", "steel", "nylon", 2.0)
-    s = run(cal, tmp_path / settings.calibration_path(cal.pair.a, cal.pair.b).rsplit("/", 1)[0])
+    s = run(cal, tmp_path / Path(settings.calibration_path(cal.pair.a, cal.pair.b)).parent.parent)
     col = settings.collision("hertz", "sphere-sphere", "steel", "nylon", 2.0)
-    assert col.restitution[0][1] == col.restitution[1][0] == s["restitution"]
+    assert col.restitution[0][1] == col.restitution[1][0] == s["run"]["engine_restitution"]
+    assert s["run"]["engine_restitution"] == pytest.approx(s["restitution"], rel=1e-12)
     assert 0 < s["restitution"] < 1
 
 

@@ -14,11 +14,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from postprocess import theory
-from postprocess.dump import read_dump
-from postprocess.engine import materials_include, run_deck
+from liggghts_inputs import theory
+from liggghts_inputs.engine import materials_include, run_deck
+from liggghts_inputs.materials import Pair
+from postprocess.dump import dump_file, read_dump
 from postprocess.impact import contact_intervals
-from postprocess.materials import Pair
 
 V = 3.0          # first impact speed [m/s]
 PUSH = 0.94      # constant force towards the target [N]
@@ -45,7 +45,7 @@ def _sphere_sphere(tmp_path, name, settings, *, neigh_every=0, v=V, gap=1e-6, d1
            "v": repr(v), "dt": repr(DT), "tend": repr(TEND), "gap": repr(gap),
            "push": repr(PUSH), "frozen2": 1, "type2": 2, "neigh_every": neigh_every}
     out = run_deck("in.two_spheres", var, _includes([nylon, tgt, perspex], nylon.mu), tmp_path / name)
-    return read_dump(out / "dump.collision")
+    return read_dump(dump_file(out, "dump.collision"))
 
 
 def _sphere_wall(tmp_path, name, settings):
@@ -54,7 +54,7 @@ def _sphere_wall(tmp_path, name, settings):
            "rho1": repr(nylon.rho), "v": repr(V), "dt": repr(DT), "tend": repr(TEND),
            "gap": repr(1e-6), "push": repr(PUSH)}
     out = run_deck("in.sphere_wall", var, _includes([nylon, nylon, perspex], nylon.mu), tmp_path / name)
-    return read_dump(out / "dump.collision")
+    return read_dump(dump_file(out, "dump.collision"))
 
 
 def _episodes(gap):

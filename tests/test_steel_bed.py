@@ -3,9 +3,9 @@ import json
 
 import pytest
 
-from postprocess import theory
-from postprocess.impact import impact, settle
-from postprocess.materials import InputError
+from helpers import impact, settle
+from liggghts_inputs import theory
+from liggghts_inputs.materials import InputError
 from postprocess.steel_bed import analyse_history
 
 
@@ -16,9 +16,9 @@ def steel_bed(settings, tmp_path_factory):
     st = settings.settling("gaebler", sb["bed"])
     settle(st, root / "bed")
     hist = settings.impact("gaebler", sb["bed"], sb["incident"], 1, sb["v"], sequence="history")
-    impact(hist, root / "bed" / "bed.restart", root / "history")
+    impact(hist, root / "bed", root / "history")
     reb = settings.impact("gaebler", sb["bed"], sb["incident"], 1, sb["v"])
-    s = impact(reb, root / "bed" / "bed.restart", root / "rebound")
+    s = impact(reb, root / "bed", root / "rebound")
     return root, s, reb
 
 
@@ -42,14 +42,14 @@ def test_incident_contact_lasts_longer_than_one_hertz_contact(settings, steel_be
 
 def test_repeated_steel_bed_runs_agree_exactly(settings, steel_bed, tmp_path):
     root, s, reb = steel_bed
-    again = impact(reb, root / "bed" / "bed.restart", tmp_path / "again")
+    again = impact(reb, root / "bed", tmp_path / "again")
     for key in ("velocity_ratio", "contacts", "last_separation_s", "bed_kinetic_energy_end_J"):
         assert again[key] == s[key]
 
 
 def test_bad_bottoms_are_rejected(settings):
     cfg = dict(settings.cfg)
-    from postprocess.config import validate
+    from liggghts_inputs.config import validate
     for change, msg in (({"E": 0.0}, "Young's modulus must be > 0"), ({"nu": 0.5}, "Poisson ratio")):
         c = json.loads(json.dumps(cfg))
         c["materials"]["bottom_E1e6"].update(change)

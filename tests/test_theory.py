@@ -3,8 +3,9 @@ import math
 
 import pytest
 
-from postprocess import theory, twobody
-from postprocess.materials import Material, Pair
+from liggghts_inputs import theory
+from postprocess import twobody
+from liggghts_inputs.materials import Material, Pair
 
 
 def test_steel_nylon_reference_values(settings):

@@ -12,7 +12,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = "results/impacts/gaebler/nylon-7x1x3/steel/case1/v3/summary.json"
-BED_LOG = "results/beds/gaebler/nylon-7x1x3/log.liggghts"
+BED_LOG = "results/beds/gaebler/nylon-7x1x3/run/log.liggghts"
 
 
 def _run(tmp_path, name, ranks, *extra):
@@ -35,7 +35,7 @@ def test_bed_runs_on_the_ranks_the_config_gives(engine, tmp_path):
     serial, _ = _run(tmp_path, "serial", 1)
     par, log = _run(tmp_path, "mpi", 2, "--printshellcmds")
     assert "tasks=2" in log
-    for path in (BED_LOG, str(Path(TARGET).parent / "log.liggghts")):
+    for path in (BED_LOG, str(Path(TARGET).parent / "run" / "log.liggghts")):
         text = (par / path).read_text()
         assert "2 by 1 by 1 MPI processor grid" in text and "on 2 procs" in text, path
         assert "on 1 procs" in (serial / path).read_text()

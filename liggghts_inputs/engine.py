@@ -1,13 +1,20 @@
-"""Writing deck includes and running LIGGGHTS.
+"""How a run is launched: writing deck includes and running LIGGGHTS.
 
 A run happens in a fresh scratch directory beside its destination; only a
 run that finished is moved into place, so a failed or interrupted run leaves
 nothing half-written behind (a SIGKILLed run's scratch directory is swept when
 the same run, or the workflow, starts again). Serial runs are isolated MPI
 singletons; launch failures outside the run are retried a bounded number of times.
+
+A finished run directory holds the engine's own outputs (dumps, gzipped, as
+``dump.<name>.gz``; restarts; text the deck printed), its log, the command,
+and ``run.json``: what was run (deck, variables, parameters), on how many ranks,
+its provenance, and what the engine itself reported. Reading the dumps is the
+analysis side's work (:mod:`postprocess`); nothing here reads them.
 """
 from __future__ import annotations
 
+import gzip
 import json
 import math
 import os
@@ -22,7 +29,7 @@ from pathlib import Path
 from .materials import YIELD_PRESSURE_FACTOR, InputError, Material
 
 ROOT = Path(__file__).resolve().parent.parent
-DECKS = ROOT / "liggghts_inputs"
+DECKS = Path(__file__).resolve().parent
 ENGINE = ROOT / "build" / "bin" / "liggghts"
 
 #: atom types of the single-collision decks: sphere 1, sphere 2, wall
@@ -129,6 +136,10 @@ SCRATCH_TAG = ".tmp-"
 SESSION_NOTE = "ompi_session_dir.txt"
 #: the prefix of those session directories (in the system's temp)
 SESSION_PREFIX = "bed-impact-ompi-"
+#: the record of a finished run, written last into its directory (the simulation job's output)
+RUN_RECORD = "run.json"
+#: dumps are stored gzipped (a text dump of every step compresses about tenfold)
+DUMP_PREFIX = "dump."
 
 
 def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
@@ -287,9 +298,18 @@ def _progress(deck: str, log: Path, total: tuple[float | None, bool], elapsed: f
             f"{elapsed:.0f} s elapsed{left}")
 
 
-def _launch(args, env, deck: str, log: Path, total: tuple[float | None, bool]) -> subprocess.CompletedProcess:
-    """Run the engine; a run that lasts longer than PROGRESS_EVERY says on stderr every PROGRESS_EVERY
-    seconds how much time it has simulated and about how long it has left (the job's log)."""
+def _say(message: str, job_log: Path | None) -> None:
+    """A line on stderr and, when there is one, in the job's log."""
+    print(message, file=sys.stderr, flush=True)
+    if job_log is not None:
+        with open(job_log, "a") as fh:
+            fh.write(message + "\n")
+
+
+def _launch(args, env, deck: str, log: Path, total: tuple[float | None, bool],
+            job_log: Path | None = None) -> subprocess.CompletedProcess:
+    """Run the engine; a run that lasts longer than PROGRESS_EVERY says on stderr and in the job's
+    log every PROGRESS_EVERY seconds how much time it has simulated and about how long it has left."""
     t0 = time.monotonic()
     proc = subprocess.Popen(args, cwd=DECKS, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     while True:
@@ -297,7 +317,7 @@ def _launch(args, env, deck: str, log: Path, total: tuple[float | None, bool]) -
             out, err = proc.communicate(timeout=PROGRESS_EVERY)
             return subprocess.CompletedProcess(args, proc.returncode, out, err)
         except subprocess.TimeoutExpired:
-            print(_progress(deck, log, total, time.monotonic() - t0), file=sys.stderr, flush=True)
+            _say(_progress(deck, log, total, time.monotonic() - t0), job_log)
         except BaseException:
             proc.kill()
             proc.wait()
@@ -315,9 +335,37 @@ def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
     return f"{tail}\n{stderr[-2000:]}"
 
 
+def _compress_dumps(work: Path) -> None:
+    """gzip every dump of a run in place (dump.x -> dump.x.gz); the readers open either."""
+    for path in sorted(work.glob(DUMP_PREFIX + "*")):
+        if path.suffix == ".gz" or not path.is_file():
+            continue
+        with open(path, "rb") as src, gzip.open(path.with_name(path.name + ".gz"), "wb", compresslevel=6) as dst:
+            shutil.copyfileobj(src, dst, 1 << 20)
+        path.unlink()
+
+
+def _write_record(work: Path, record: dict) -> None:
+    (work / RUN_RECORD).write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
+
+
+def read_record(run_dir: Path) -> dict:
+    """The ``run.json`` of a finished run directory."""
+    path = Path(run_dir) / RUN_RECORD
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no record of a finished run (the simulation has not run here)")
+    return json.loads(path.read_text())
+
+
+def _public_variables(variables: dict) -> dict:
+    """Deck variables as recorded: ``{run}`` kept as the placeholder it is (the scratch path is gone)."""
+    return {k: str(v) for k, v in variables.items()}
+
+
 def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], dest: Path,
              log_name: str = "log.liggghts", keep_failed: bool = False, ranks: int = 1,
-             launcher: str = "mpirun") -> Path:
+             launcher: str = "mpirun", record: dict | None = None, finish=None,
+             job_log: Path | None = None) -> Path:
     """Run ``liggghts_inputs/<deck>`` with ``-var`` overrides and move the run to ``dest``.
 
     Parameters
@@ -330,11 +378,19 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
                       ``keep_failed``, by the failed run too (then :class:`EngineFailure` names it)
     ranks : int       MPI ranks (1: a serial, isolated singleton run)
     launcher : str    MPI launcher of a run on several ranks (:func:`engine_command`)
+    record : dict     what the run is (parameters, provenance), written as ``run.json`` together
+                      with the deck, its variables, the ranks, the launch attempts and
+                      ``engine_failure`` (None, or the tail of the log of a kept failed run)
+    finish : callable ``finish(run_dir) -> dict``: what the engine reported (text the deck
+                      printed), read before the run is moved into place; stored as
+                      ``run.json["engine"]``
+    job_log : Path    the job's log: progress and retry lines go there as well as to stderr
 
+    Dumps are gzipped in the scratch directory before the move (:func:`_compress_dumps`).
     A launch that fails before the run began (OpenMPI says MPI could not start: MPI_Init failed,
     no daemon could be started) is outside the run: it is retried, up to
-    ``LAUNCH_ATTEMPTS`` in all, each retry said on stderr and recorded in the run's
-    ``launch.json``. A run that started and then failed (a deck error, a crash, NaN) fails at once.
+    ``LAUNCH_ATTEMPTS`` in all, each retry said on stderr and recorded in ``run.json``
+    (and ``launch.json``). A run that started and then failed (a deck error, a crash, NaN) fails at once.
     """
     if not (isinstance(ranks, int) and ranks >= 1):
         raise InputError(f"ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
@@ -357,18 +413,20 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
         launches = []
         for attempt in range(1, LAUNCH_ATTEMPTS + 1):
             proc = _launch(args, engine_env(ranks, session_base=session), deck, work / log_name,
-                           _run_total_time(variables))
+                           _run_total_time(variables), job_log)
             launch_failed = _launch_failed(proc, work / "screen.txt")
             if not launch_failed:
                 break
             reason = (proc.stderr.strip().splitlines() or [f"exit {proc.returncode}"])[-1][:300]
             launches.append({"attempt": attempt, "exit": proc.returncode, "stderr_tail": proc.stderr[-2000:]})
-            print(f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
-                  f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}", file=sys.stderr, flush=True)
+            _say(f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
+                 f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}", job_log)
             for name in ("screen.txt", log_name):
                 (work / name).unlink(missing_ok=True)
-        (work / "launch.json").write_text(json.dumps(
-            {"ranks": ranks, "attempts": attempt, "failed_launches": launches}, indent=2) + "\n")
+        launch = {"ranks": ranks, "attempts": attempt, "failed_launches": launches}
+        (work / "launch.json").write_text(json.dumps(launch, indent=2) + "\n")
+        full = {**(record or {}), "deck": deck, "variables": _public_variables(variables), "mpi_ranks": ranks,
+                "launcher": launcher if ranks > 1 else None, "launch": launch, "engine_failure": None}
         if proc.returncode != 0:
             started = not launch_failed
             what = "failed" if started else f"could not be launched ({LAUNCH_ATTEMPTS} attempts)"
@@ -376,12 +434,18 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
                        + _failure_tail(work, log_name, proc.stderr))
             if keep_failed and started:
                 (work / SESSION_NOTE).unlink()
+                _compress_dumps(work)
+                _write_record(work, {**full, "engine_failure": message})
                 if dest.exists():
                     shutil.rmtree(dest)
                 work.rename(dest)
                 raise EngineFailure(message, dest)
             raise EngineFailure(message)
         (work / SESSION_NOTE).unlink()
+        if finish is not None:
+            full["engine"] = finish(work)
+        _compress_dumps(work)
+        _write_record(work, full)
         if dest.exists():
             shutil.rmtree(dest)
         work.rename(dest)

@@ -1,10 +1,15 @@
-"""Loading and checking the workflow configuration (config/config.yaml).
+"""Loading and checking the workflow configuration (config/config.yaml): the config turned into runs.
 
 The JSON schema (config/schema.yaml) checks types and fills defaults; this
-module adds the physical checks (SPEC 1-2) and turns config entries into
-:class:`~postprocess.materials.Material`, :class:`~postprocess.materials.Pair`
-and :class:`~postprocess.collision.Collision` objects. Every problem raises
-:class:`~postprocess.materials.InputError` naming the config key.
+module adds the physical checks (SPEC 1-2) and turns config entries and result
+paths into :class:`~liggghts_inputs.materials.Material`,
+:class:`~liggghts_inputs.materials.Pair`, :class:`~liggghts_inputs.collision.Collision`,
+:class:`~liggghts_inputs.impact.Settling` and :class:`~liggghts_inputs.impact.Impact`
+plans. Every problem raises :class:`~liggghts_inputs.materials.InputError` naming
+the config key, before any run starts.
+
+Every run has a run directory, ``<target>/run/`` (the simulation job's output: dumps, log,
+``run.json``), and its summary beside it, ``<target>/summary.json`` (the analysis job's).
 """
 from __future__ import annotations
 
@@ -167,8 +172,11 @@ class Settings:
         return "sphere-sphere", f"{first}-{second}"
 
     def calibration_path(self, a: Material, b: Material) -> str | None:
+        """The run record of the thesis-law collision whose restitution the stock laws take for the
+        pair (the restitution the deck printed: a simulation output, so no analysis is needed)."""
         cp = self.calibration_pair(a, b)
-        return None if cp is None else collision_path("gaebler", cp[0], cp[1], self.cfg["restitution_reference_speed"])
+        return None if cp is None else run_record_path(
+            collision_path("gaebler", cp[0], cp[1], self.cfg["restitution_reference_speed"]))
 
     #: atom-type index pairs that touch: single collisions (sphere-sphere, sphere-wall), a settling bed
     #: (bed-bed, bed-walls) and an impact (also incident-bed, incident-walls); types as in the decks
@@ -184,8 +192,8 @@ class Settings:
     def restitution_for(self, law: str, types, pairs, resolve: bool = True, root: Path = Path(".")):
         """Restitution per pair of atom types for a run: 1 for the thesis law (unused); for a stock law
         the configured number, the pair's entry of the configured map, or (calibrated) the thesis law's
-        two-particle restitution at restitution_reference_speed, read from that collision's summary
-        under ``root``; pairs that never touch get 1. ``resolve=False`` gives a placeholder (the
+        two-particle restitution at restitution_reference_speed, read from that collision's run
+        record under ``root``; pairs that never touch get 1. ``resolve=False`` gives a placeholder (the
         Snakemake DAG is built before the calibrations run)."""
         mode = self.cfg["stock_restitution"]
         if law not in STOCK_LAWS:
@@ -208,7 +216,7 @@ class Settings:
                 if not path.exists():
                     raise InputError(f"{self.where}: stock law {law!r}: the calibration {path} (thesis law at "
                                      f"{self.cfg['restitution_reference_speed']} m/s) has not been run")
-                e = json.loads(path.read_text())["restitution"]
+                e = json.loads(path.read_text())["engine"]["restitution"]
                 if not (e and 0.0 < e <= 1.0):
                     raise InputError(f"{self.where}: calibration {path}: restitution {e} is not in (0, 1] "
                                      "(the pair sticks at the reference speed): give stock_restitution a number")
@@ -359,6 +367,11 @@ class Settings:
 def speed_token(v: float) -> str:
     """Speed as it appears in a path: 1.0 -> '1', 1.5 -> '1.5'."""
     return f"{float(v):g}"
+
+
+def run_record_path(summary_path: str) -> str:
+    """The run record (``run/run.json``) of the run a summary path names."""
+    return str(Path(summary_path).parent / "run" / "run.json")
 
 
 def collision_path(law: str, kind: str, pair_label: str, v: float) -> str:

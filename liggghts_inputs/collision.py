@@ -1,0 +1,159 @@
+"""Single collisions: the plan of a run and launching it.
+
+A collision is two spheres (``liggghts_inputs/in.two_spheres``: sphere a moves
+at ``v`` onto sphere b at rest) or a sphere and the plane wall z = 0
+(``in.sphere_wall``). The time step is ``dt_fraction`` of the pair's Hertz
+contact time at the impact speed (eq 4.4). :func:`simulate` runs it into a run
+directory (``dump.collision.gz``, the log, ``run.json``); the summary (contact
+time, restitution, energies) is the analysis side's: :mod:`postprocess.collision`.
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import theory
+from .engine import HOOKE_CHARACTERISTIC_VELOCITY, N_TYPES, materials_include, restitution_matrix, run_deck
+from .materials import InputError, Pair
+from .provenance import provenance
+
+#: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones
+LAWS = ("gaebler", "hertz", "hooke", "thornton_ning")
+#: laws that take a coefficient of restitution (thornton_ning for its tangential damping only)
+STOCK_LAWS = ("hertz", "hooke", "thornton_ning")
+#: the time step must resolve the contact: dt <= MAX_DT_FRACTION * tau (eq 4.4)
+MAX_DT_FRACTION = 0.05
+#: surface gap at the start, in time steps of approach;
+START_GAP_STEPS = 5.5  # half a step off, so no step lands on the first touch
+#: simulated time after the gap is closed, in Hertz contact times
+RUN_CONTACT_TIMES = 3.0
+
+
+@dataclass(frozen=True)
+class Collision:
+    """One collision to run.
+
+    Parameters
+    ----------
+    law : str           'gaebler' (thesis law) or 'hertz' (stock)
+    pair : Pair         bodies; ``pair.wall`` selects the wall deck
+    v : float           normal impact speed [m/s]
+    vt : float          tangential speed of sphere a [m/s]
+    spin : bool         integrate rotation
+    dt_fraction : float time step / Hertz contact time
+    restitution : float or matrix  coefficient of restitution given to stock laws (one number, or
+                        one per pair of atom types 1..3)
+    gravity : float     gravity along -z [m/s^2] (wall deck only)
+    gap : float | None  start gap [m] (negative: overlap); default 5 steps of approach
+    tend : float | None simulated time [s]; default gap time + 3 Hertz contact times
+    dt : float | None   time step [s] instead of dt_fraction * tau (tests of resting contacts)
+    pull_rate : float   sphere-sphere only: pull the spheres apart with forces -F, +F,
+                        F = pull_rate * t [N/s]
+    characteristic_velocity : float  stock hooke's stiffness is the Hertz stiffness of the pair at
+                        this speed (LIGGGHTS's characteristicVelocity) [m/s]
+    """
+
+    law: str
+    pair: Pair
+    v: float
+    vt: float = 0.0
+    spin: bool = False
+    dt_fraction: float = 0.002
+    restitution: float | tuple = 1.0
+    gravity: float = 0.0
+    gap: float | None = None
+    tend: float | None = None
+    dt_override: float | None = None
+    pull_rate: float = 0.0
+    characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
+
+    def __post_init__(self):
+        if self.law not in LAWS:
+            raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
+        if not (isinstance(self.v, (int, float)) and math.isfinite(self.v)):
+            raise InputError(f"impact speed v = {self.v!r}: not a number")
+        if self.dt_override is None and not self.v > 0:
+            raise InputError(f"impact speed v = {self.v} m/s: must be > 0")
+        if not self.dt_fraction > 0:
+            raise InputError(f"dt_fraction = {self.dt_fraction}: must be > 0")
+        if self.dt_fraction > MAX_DT_FRACTION:
+            raise InputError(f"dt_fraction = {self.dt_fraction}: the time step would exceed "
+                             f"{MAX_DT_FRACTION} (a twentieth) of the Hertz contact time (eq 4.4)")
+        restitution_matrix(self.restitution, N_TYPES)  # each in (0, 1]
+        if self.gravity and not self.pair.wall:
+            raise InputError("gravity is only supported by the sphere-wall deck")
+        if self.pull_rate and self.pair.wall:
+            raise InputError("pull_rate is only supported by the sphere-sphere deck")
+        if not self.characteristic_velocity > 0:
+            raise InputError(f"hooke_characteristic_velocity = {self.characteristic_velocity}: must be > 0")
+        if self.dt_override is not None and not self.dt_override > 0:
+            raise InputError(f"dt = {self.dt_override} s: must be > 0")
+
+    @property
+    def deck(self) -> str:
+        return "in.sphere_wall" if self.pair.wall else "in.two_spheres"
+
+    @property
+    def tau(self) -> float:
+        """Hertz contact time at the impact speed (eq 4.4) [s]; None at rest."""
+        return theory.hertz_contact_time(self.pair, self.v) if self.v > 0 else None
+
+    @property
+    def dt(self) -> float:
+        return self.dt_override if self.dt_override is not None else self.dt_fraction * self.tau
+
+    def types(self):
+        """Materials of atom types 1 (sphere a), 2 (sphere b) and 3 (wall)."""
+        a, b = self.pair.a, self.pair.b
+        return [a, b, b] if not self.pair.wall else [a, a, b]
+
+    def friction_matrix(self):
+        mu = self.pair.mu
+        return [[mu] * N_TYPES for _ in range(N_TYPES)]
+
+    def variables(self) -> dict:
+        gap = self.gap if self.gap is not None else START_GAP_STEPS * self.dt * self.v
+        if self.tend is None and self.tau is None:
+            raise InputError("a collision at rest needs an explicit tend")
+        tend = self.tend if self.tend is not None else max(gap, 0.0) / self.v + RUN_CONTACT_TIMES * self.tau
+        a = self.pair.a
+        var = {"law": self.law, "materials": "{run}/materials.in", "d1": repr(a.d), "rho1": repr(a.rho),
+               "v": repr(float(self.v)), "vt": repr(float(self.vt)), "dt": repr(self.dt),
+               "tend": repr(tend), "gap": repr(gap), "spin": int(self.spin)}
+        if self.pair.wall:
+            var["g"] = repr(float(self.gravity))
+        else:
+            var.update({"d2": repr(self.pair.b.d), "rho2": repr(self.pair.b.rho),
+                        "pull_rate": repr(float(self.pull_rate))})
+        return var
+
+    def parameters(self) -> dict:
+        return {"law": self.law, "bodies": "sphere-wall" if self.pair.wall else "sphere-sphere",
+                "pair": self.pair.label, "material_a": self.pair.a.as_dict(),
+                "material_b": self.pair.b.as_dict(), "v_mps": self.v, "vt_mps": self.vt,
+                "spin": self.spin, "dt_fraction": self.dt_fraction, "mu": self.pair.mu,
+                "stock_restitution": self.restitution, "gravity_mps2": self.gravity,
+                "pull_rate_Nps": self.pull_rate, "hooke_characteristic_velocity_mps": self.characteristic_velocity,
+                "deck_variables": self.variables()}
+
+
+def simulate(col: Collision, dest: Path, job_log: Path | None = None) -> Path:
+    """Run ``col`` into the run directory ``dest``; returns it.
+
+    ``run.json`` holds the plan (:meth:`Collision.parameters`), the provenance and, in
+    ``engine.restitution``, the normal coefficient of restitution the deck itself printed at the
+    end of the run (head on, no gravity: what calibrates the stock laws, :mod:`liggghts_inputs.config`).
+    """
+    mats = materials_include(col.types(), col.friction_matrix(), col.restitution, col.characteristic_velocity)
+    prov = provenance(col.deck, [f"laws/{col.law}.in"])
+    prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+
+    def finish(work: Path) -> dict:
+        printed = work / "restitution.txt"  # not printed at rest (v = 0)
+        return {"restitution": float(printed.read_text().split()[0]) if printed.exists() else None}
+    return run_deck(col.deck, col.variables(), {"materials.in": mats}, Path(dest),
+                    record={"kind": "collision", "parameters": col.parameters(), "provenance": prov,
+                            "dt_s": col.dt, "hertz_contact_time_s": col.tau},
+                    finish=finish, job_log=job_log)

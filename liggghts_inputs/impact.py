@@ -1,0 +1,253 @@
+"""A particle hitting a bed: the plans of settling a bed and of each impact on it, and launching them.
+
+Settling (``liggghts_inputs/in.bed_settle``): the bed is built on its lattice
+(:mod:`liggghts_inputs.bed`), falls into its static equilibrium under gravity
+with a temporary viscous drag (the thesis law has no damping of its own), the
+drag is removed, an undamped stretch follows, and the bed is written as a
+LIGGGHTS restart with its contact histories. The deck prints the residual
+kinetic energy and the largest contact overlap; a bed whose overlap exceeds
+``MAX_SETTLED_OVERLAP`` d has collapsed and no impact is run on it.
+
+Impact (``in.bed_impact``): the incident particle starts just above its target
+moving straight down. The run stops by itself once the incident particle has
+been free of contact for ``t_free`` after its first contact (checked every
+``t_check``). What the rebound velocity and the ratio are is the analysis
+side's: :mod:`postprocess.impact`.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import theory
+from .bed import Bed
+from .collision import LAWS, MAX_DT_FRACTION
+from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, RUN_RECORD, EngineFailure, _scratch, materials_include,
+                     read_record, restitution_matrix, run_deck, sweep_scratch_of)
+from .materials import InputError, Material, Pair
+from .provenance import provenance
+
+GRAVITY = 9.81
+#: a settled bed whose largest contact overlap exceeds this fraction of d has collapsed (particles
+#: interpenetrating: seen with LIGGGHTS's thornton_ning); its impacts are not run
+MAX_SETTLED_OVERLAP = 0.05
+#: start gap between incident and target surfaces, in steps of approach
+START_GAP_STEPS = 5.5
+
+
+def _materials(bed: Bed, incident: Material, mu_rule):
+    """The bed decks' atom types (:meth:`Bed.atom_types`) and their friction matrix."""
+    types = bed.atom_types(incident)
+    return types, [[mu_rule(a, b) for b in types] for a in types]
+
+
+@dataclass(frozen=True)
+class Settling:
+    """Settling a bed for one law.
+
+    Parameters
+    ----------
+    law : str, bed : Bed, incident : Material (parked above the bed, see in.bed_settle)
+    dt : float        time step [s]
+    damping_time : float  relaxation time m / c of the settling drag c [s]
+    t_settle, t_check : float   damped and undamped durations [s]
+    spin : bool; restitution : float or 4x4 matrix of atom-type pairs (stock laws)
+    characteristic_velocity : float  stock hooke's characteristicVelocity [m/s]
+    """
+
+    law: str
+    bed: Bed
+    incident: Material
+    dt: float = 1.0e-6
+    damping_time: float = 1.5e-4
+    t_settle: float = 0.01
+    t_check: float = 0.005
+    spin: bool = False
+    restitution: float | tuple = 1.0
+    characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
+
+    def __post_init__(self):
+        restitution_matrix(self.restitution, 4)  # each in (0, 1]
+        if self.law not in LAWS:
+            raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
+        for name in ("dt", "damping_time", "t_settle", "t_check"):
+            if not getattr(self, name) > 0:
+                raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
+        self.incident.radius
+
+    def variables(self) -> dict:
+        b = self.bed
+        return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
+                "width": repr(b.container_width), "d": repr(b.d), "rho": repr(b.material.rho),
+                "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
+                "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
+                "t_settle": repr(self.t_settle),
+                "t_check": repr(self.t_check), "spin": int(self.spin),
+                "wall_history": int(self.law == "gaebler")}
+
+    def parameters(self) -> dict:
+        b = self.bed
+        return {"law": self.law, "bed": b.label, "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
+                "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
+                "spin": self.spin, "stock_restitution": self.restitution,
+                "hooke_characteristic_velocity_mps": self.characteristic_velocity, "deck_variables": self.variables()}
+
+
+def _mu_min(a: Material, b: Material) -> float:
+    return min(a.mu, b.mu)
+
+
+def _grid_variables(bed: Bed, ranks: int) -> dict:
+    px, py, pz = bed.processor_grid(ranks)
+    return {"px": px, "py": py, "pz": pz} if ranks > 1 else {}
+
+
+def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = "mpirun",
+                      job_log: Path | None = None) -> Path:
+    """Settle ``s.bed`` into the run directory ``dest`` (bed.restart, dumps, run.json) on ``ranks``
+    MPI ranks. ``run.json["engine"]`` holds the deck's residual kinetic energy and largest overlap,
+    and ``valid``: whether impacts may run on the bed (finite energy, overlap < MAX_SETTLED_OVERLAP d)."""
+    types, mu_m = _materials(s.bed, s.incident, mu)
+    mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity)
+    prov = provenance("in.bed_settle", [f"laws/{s.law}.in"])
+    prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+
+    def finish(work: Path) -> dict:
+        ke, max_overlap = (float(x) for x in (work / "settle.txt").read_text().split()[:2])
+        max_overlap = max(max_overlap, 0.0)  # the reduction of no contact at all is -1e20
+        valid = bool(math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d)
+        return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "valid": valid,
+                "valid_definition": f"finite kinetic energy and largest overlap < {MAX_SETTLED_OVERLAP} d"}
+    return run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
+                    {"materials.in": mats, "bed.in": s.bed.create_atoms_include()}, Path(dest),
+                    ranks=ranks, launcher=launcher, finish=finish, job_log=job_log,
+                    record={"kind": "settling", "parameters": s.parameters(), "provenance": prov})
+
+
+@dataclass(frozen=True)
+class Impact:
+    """One impact on a settled bed.
+
+    Parameters
+    ----------
+    settling : Settling   the bed, law and incident material
+    case : int            impact case 1, 2 or 3 (thesis Fig 4.6)
+    v : float             impact speed [m/s]
+    dt_fraction : float   time step / Hertz contact time of incident and bed particle at v
+    t_free, t_check : float  contact-free time that ends the run, and check interval [s]
+    t_end : float         > 0: run exactly this long (picture sequences) [s]
+    t_max : float         longest run [s]
+    frame_every, frame_until : float  full-bed frames every frame_every (0: every step) until
+                          frame_until (0: no frames) [s]
+    contacts : bool       with the frames, every particle-particle contact force
+    incident : Material   the incident particle (default: the settling's)
+    restitution : float or 4x4 matrix  for stock laws (default: the settling's)
+    """
+
+    settling: Settling
+    case: int
+    v: float
+    dt_fraction: float = 0.01
+    t_free: float = 2.0e-3
+    t_check: float = 2.5e-4
+    t_end: float = 0.0
+    t_max: float = 0.1
+    frame_every: float = 0.0
+    frame_until: float = 0.0
+    contacts: bool = False
+    incident: Material | None = None
+    restitution: float | tuple | None = None
+
+    def __post_init__(self):
+        where = f"impact on {self.settling.bed.label}"
+        if not (isinstance(self.v, (int, float)) and math.isfinite(self.v) and self.v > 0):
+            raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
+        if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
+            raise InputError(f"{where}: dt_fraction = {self.dt_fraction}: must lie in (0, {MAX_DT_FRACTION}]")
+        self.settling.bed.impact_point(self.case, self.projectile)  # checks case and width
+
+    @property
+    def projectile(self) -> Material:
+        return self.incident if self.incident is not None else self.settling.incident
+
+    @property
+    def pair(self) -> Pair:
+        return Pair(self.projectile, self.settling.bed.material)
+
+    @property
+    def dt(self) -> float:
+        return self.dt_fraction * theory.hertz_contact_time(self.pair, self.v)
+
+    def start(self) -> tuple[float, float]:
+        x, z = self.settling.bed.impact_point(self.case, self.projectile)
+        gap = START_GAP_STEPS * self.dt * self.v
+        return x, z + gap
+
+    def variables(self) -> dict:
+        s, b = self.settling, self.settling.bed
+        x0, z0 = self.start()
+        return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
+                "width": repr(b.container_width), "x0": repr(x0), "z0": repr(z0), "v": repr(float(self.v)),
+                "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(GRAVITY),
+                "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
+                "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
+                "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin)}
+
+    def parameters(self) -> dict:
+        s, b = self.settling, self.settling.bed
+        return {"law": s.law, "bed": b.label, "case": self.case, "v_mps": self.v,
+                "incident": self.projectile.as_dict(), "bed_material": b.material.as_dict(),
+                "wall": b.wall.as_dict(), "bottom": b.bottom_material.as_dict(), "dt_fraction": self.dt_fraction,
+                "t_free_s": self.t_free, "t_check_s": self.t_check, "t_end_s": self.t_end, "spin": s.spin,
+                "stock_restitution": self.restitution if self.restitution is not None else s.restitution,
+                "deck_variables": self.variables()}
+
+
+def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: int = 1,
+                    launcher: str = "mpirun", job_log: Path | None = None) -> Path:
+    """Run ``imp`` on the settled bed in run directory ``bed_run`` (its bed.restart) into the run
+    directory ``dest``, on ``ranks`` MPI ranks (processor grid: :meth:`Bed.processor_grid`).
+
+    Not run on a bed its settling found collapsed (``run.json["engine"]["valid"]``): then ``dest``
+    holds only ``run.json`` with ``not_run`` saying why. A stock law may crash the engine (LIGGGHTS's
+    thornton_ning produces NaN on some contacts): the failed run is kept, ``run.json["engine_failure"]``
+    says what happened, and the analysis reports it instead of losing the comparison."""
+    s = imp.settling
+    bed_record = read_record(bed_run)
+    restart = Path(bed_run) / "bed.restart"
+    types, mu_m = _materials(s.bed, imp.projectile, mu)
+    mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
+                             s.characteristic_velocity)
+    prov = provenance("in.bed_impact", [f"laws/{s.law}.in"])
+    prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+    prov["bed_restart_sha256"] = hashlib.sha256(restart.read_bytes()).hexdigest()
+    record = {"kind": "impact", "parameters": imp.parameters(), "provenance": prov, "dt_s": imp.dt,
+              "settled_bed": bed_record["engine"]}
+    variables = {k: (str(restart.resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
+    variables.update(_grid_variables(s.bed, ranks))
+    if not bed_record["engine"]["valid"]:
+        eng = bed_record["engine"]
+        why = (f"the settled bed {restart} is not valid: largest overlap {eng['max_overlap_m']:.3g} m "
+               f"(> {MAX_SETTLED_OVERLAP} d) or kinetic energy {eng['kinetic_energy_J']}; not run")
+        dest = Path(dest)
+        sweep_scratch_of(dest)
+        work = _scratch(dest)
+        (work / RUN_RECORD).write_text(json.dumps({**record, "deck": "in.bed_impact", "variables": variables,
+                                                   "mpi_ranks": ranks, "not_run": why, "engine_failure": None},
+                                                  indent=2, sort_keys=True) + "\n")
+        if dest.exists():
+            shutil.rmtree(dest)
+        work.rename(dest)
+        return dest
+    try:
+        return run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest),
+                        keep_failed=s.law != "gaebler", ranks=ranks, launcher=launcher, record=record,
+                        job_log=job_log)
+    except EngineFailure as err:
+        if err.run_dir is None:
+            raise
+        return err.run_dir
