@@ -380,7 +380,7 @@ def collision_path(law: str, kind: str, pair_label: str, v: float) -> str:
 
 
 def bed_path(law: str, label: str) -> str:
-    """results/beds/{law}/{bed}/summary.json (beside bed.restart)"""
+    """results/beds/{law}/{bed}/summary.json (its run directory run/ holds bed.restart)"""
     return f"results/beds/{law}/{label}/summary.json"
 
 
@@ -390,5 +390,5 @@ def impact_path(law: str, label: str, incident: str, case: int, v: float) -> str
 
 
 def sequence_path(law: str, label: str, incident: str, case: int, v: float, seq: str) -> str:
-    """results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json (beside dump.frames)"""
+    """results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json (its run directory run/ holds dump.frames.gz)"""
     return f"results/sequences/{law}/{label}/{incident}/case{case}/v{speed_token(v)}/{seq}/summary.json"

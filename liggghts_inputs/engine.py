@@ -336,11 +336,12 @@ def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
 
 
 def _compress_dumps(work: Path) -> None:
-    """gzip every dump of a run in place (dump.x -> dump.x.gz); the readers open either."""
+    """gzip every dump of a run in place (dump.x -> dump.x.gz; level 1: three times faster than 6,
+    about a tenth larger); the readers open either."""
     for path in sorted(work.glob(DUMP_PREFIX + "*")):
         if path.suffix == ".gz" or not path.is_file():
             continue
-        with open(path, "rb") as src, gzip.open(path.with_name(path.name + ".gz"), "wb", compresslevel=6) as dst:
+        with open(path, "rb") as src, gzip.open(path.with_name(path.name + ".gz"), "wb", compresslevel=1) as dst:
             shutil.copyfileobj(src, dst, 1 << 20)
         path.unlink()
 

@@ -2,7 +2,7 @@
 
 These are the analytic pieces the summaries and tests compare the engine
 with. Equation numbers are the thesis's (Gaebler 2007); symbols as in SPEC 1.
-All functions take SI units and a :class:`~postprocess.materials.Pair`.
+All functions take SI units and a :class:`~liggghts_inputs.materials.Pair`.
 """
 from __future__ import annotations
 

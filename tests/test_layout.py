@@ -1,0 +1,39 @@
+"""The layout shows the split: liggghts_inputs/ turns the config into runs and launches them,
+postprocess/ reads what the runs wrote. The launching side never imports the analysis side."""
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _imports(path: Path) -> set[str]:
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            names.add(node.module)
+    return names
+
+
+def test_the_launching_side_imports_nothing_from_the_analysis_side():
+    modules = sorted((ROOT / "liggghts_inputs").rglob("*.py"))
+    assert len(modules) >= 8
+    offenders = {str(p.relative_to(ROOT)): sorted(n for n in _imports(p) if n.split(".")[0] == "postprocess")
+                 for p in modules}
+    assert not {k: v for k, v in offenders.items() if v}, offenders
+
+
+LAUNCHERS = {"run_deck", "simulate", "simulate_impact", "simulate_settling", "engine_command", "subprocess"}
+
+
+def test_the_analysis_side_launches_no_engine():
+    """postprocess/ reads run directories; it imports none of the launcher's entry points."""
+    for p in sorted((ROOT / "postprocess").glob("*.py")):
+        used = set()
+        for node in ast.walk(ast.parse(p.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                used.update(a.name for a in node.names)
+            elif isinstance(node, ast.Import):
+                used.update(a.name for a in node.names)
+        assert not used & LAUNCHERS, (p.name, used & LAUNCHERS)
