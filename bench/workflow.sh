@@ -7,6 +7,10 @@
 #   bash bench/workflow.sh  -> results/bench/workflow.json
 source "$(dirname "$0")/common.sh"
 analyses="collision settle_bed impact sequence study_friction_impact"
+# re-analysis in two passes: with --until, Snakemake drops the jobs downstream of an --until rule,
+# and the impacts' analyses read the settled beds' summaries ("Out of jobs ready", snakemake#823)
+first="collision settle_bed"
+second="impact sequence study_friction_impact"
 t0=$(now)
 snake
 t1=$(now)
@@ -20,7 +24,8 @@ dumps=$(find "$tmp/results" -name 'dump.*' -printf '%s\n' | awk '{s += $1} END {
 stamps() { find "$tmp/results" -name run.json -printf '%p %T@\n' | sort | md5sum; }
 before=$(stamps)
 t3=$(now)
-snake --forcerun $analyses --until $analyses
+snake --forcerun $first --until $first
+snake --forcerun $second --until $second
 t4=$(now)
 snake --forcerun $analyses
 t5=$(now)

@@ -24,6 +24,7 @@ import yaml
 import dataclasses
 import re
 
+from .bed import LABEL as BED_NAME
 from .bed import Bed
 from .collision import Collision, LAWS, STOCK_LAWS
 from .impact import Impact, Settling
@@ -33,8 +34,8 @@ ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
 CONFIG = ROOT / "config" / "config.yaml"
 
-#: a bed in a result path: <material>-<particles per odd layer>x1x<layers>[-rect][-on-<bottom>]
-BED_LABEL = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)-([0-9]+)x1x([0-9]+)(-rect)?(?:-on-([A-Za-z][A-Za-z0-9_]*))?$")
+#: a bed in a result path: <material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>]
+BED_LABEL = BED_NAME
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
 
@@ -313,18 +314,23 @@ class Settings:
         return lab if bottom in (None, b["wall"]) else f"{lab}-on-{bottom}"
 
     def bed(self, label: str) -> Bed:
+        """The bed a result path names (:data:`liggghts_inputs.bed.LABEL`)."""
         m = BED_LABEL.match(label)
         if not m:
-            raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x1x<layers>")
+            raise InputError(f"{self.where}: bed {label!r} is not "
+                             "<material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>]")
         mat = self.material(m.group(1), where=f"bed {label}")
         wall = self.material(self.cfg["beds"]["wall"], where="beds.wall")
-        bottom = self.material(m.group(5), where=f"bed {label}: bottom") if m.group(5) else None
+        bottom = self.material(m.group(7), where=f"bed {label}: bottom") if m.group(7) else None
         if bottom is not None and bottom.d is not None:
             raise InputError(f"{self.where}: bed {label}: bottom {bottom.name!r} is a particle material "
                              "(it has a diameter d); a bottom needs d: null")
         try:
-            return Bed(mat, wall, layers=int(m.group(3)), width=int(m.group(2)),
-                       stacking="rectangular" if m.group(4) else "orthorhombic", bottom=bottom)
+            cont = m.group(6) or ""
+            container = "periodic" if cont == "-periodic" else ("gap" if cont.startswith("-gap") else "walls")
+            return Bed(mat, wall, layers=int(m.group(4)), width=int(m.group(2)), depth=int(m.group(3)),
+                       stacking="rectangular" if m.group(5) else "orthorhombic", bottom=bottom,
+                       container=container, gap=float(cont[4:]) if container == "gap" else None)
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 

@@ -150,7 +150,9 @@ def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     a daemon on the local node"). ``ess_singleton_isolated`` makes the singleton run without any
     daemon (LIGGGHTS never spawns processes, the one thing an isolated singleton cannot do), which
     is cheaper than starting every serial run through ``mpirun`` and needs no launcher at all.
-    Runs on several ranks go through ``mpirun`` (:func:`engine_command`).
+    Its messaging layer is set to what one process needs (ob1 over ``self``) unless the environment
+    says otherwise. Runs on several ranks go through ``mpirun`` (:func:`engine_command`) with
+    OpenMPI's own choices (on a cluster: its network).
 
     ``session_base``: OpenMPI's session directory for this run alone. By default every singleton of
     a user shares /tmp/ompi.<host>.<uid>/jf.0, which one run's clean-up can remove while another
@@ -160,6 +162,11 @@ def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     env = dict(os.environ)
     if ranks == 1:
         env["OMPI_MCA_ess_singleton_isolated"] = "1"
+        # one process talks only to itself: the ob1 messaging layer over the `self` transport;
+        # OpenMPI's default selection probes the network layers (UCX, OFI) first, which costs
+        # 0.2 s of every run's start (measured: 0.23 s -> 0.03 s), a minute over `make figures`
+        env.setdefault("OMPI_MCA_pml", "ob1")
+        env.setdefault("OMPI_MCA_btl", "self")
     if session_base is not None:
         env["OMPI_MCA_orte_tmpdir_base"] = str(session_base)
     return env

@@ -82,16 +82,36 @@ class Settling:
     def variables(self) -> dict:
         b = self.bed
         return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
-                "width": repr(b.container_width), "d": repr(b.d), "rho": repr(b.material.rho),
+                "container": "{run}/container.in", "wall_dump": "{run}/wall_dump.in", **b.domain_variables(),
+                "zhi": repr(self.box_top), "x_park": repr(self.park[0]), "y_park": repr(self.park[1]),
+                "d": repr(b.d), "rho": repr(b.material.rho),
                 "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
                 "t_settle": repr(self.t_settle),
-                "t_check": repr(self.t_check), "spin": int(self.spin),
-                "wall_history": int(self.law == "gaebler")}
+                "t_check": repr(self.t_check), "spin": int(self.spin)}
+
+    @property
+    def box_top(self) -> float:
+        """Top of the simulation box [m]: twice the container width (the thesis's beds), and at least
+        ten diameters above the top layer (deep beds in narrow containers)."""
+        b = self.bed
+        return max(2.0 * b.container_width, b.top_z + 10.0 * b.d + 2.0 * self.incident.d)
+
+    @property
+    def park(self) -> tuple[float, float]:
+        """(x, y) where the incident waits, at the box's top: above the middle of the container."""
+        xlo, xhi, ylo, yhi = self.bed.box()
+        return 0.5 * (xlo + xhi), (0.0 if self.bed.planar else 0.5 * (ylo + yhi))
+
+    def includes(self) -> dict[str, str]:
+        """The files the settling deck includes, by name in the run directory."""
+        return {"bed.in": self.bed.create_atoms_include(), "container.in": self.bed.container_include(),
+                "wall_dump.in": (self.bed.wall_history_dump() if self.law == "gaebler"
+                                 else "# a stock law: no wall histories to dump\n")}
 
     def parameters(self) -> dict:
         b = self.bed
-        return {"law": self.law, "bed": b.label, "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
+        return {"law": self.law, "bed": b.label, "depth": b.depth, "container": b.container, "gap": b.gap, "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
                 "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
                 "spin": self.spin, "stock_restitution": self.restitution,
                 "hooke_characteristic_velocity_mps": self.characteristic_velocity, "deck_variables": self.variables()}
@@ -123,7 +143,7 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
         return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "valid": valid,
                 "valid_definition": f"finite kinetic energy and largest overlap < {MAX_SETTLED_OVERLAP} d"}
     return run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
-                    {"materials.in": mats, "bed.in": s.bed.create_atoms_include()}, Path(dest),
+                    {"materials.in": mats, **s.includes()}, Path(dest),
                     ranks=ranks, launcher=launcher, finish=finish, job_log=job_log,
                     record={"kind": "settling", "parameters": s.parameters(), "provenance": prov})
 
@@ -182,16 +202,17 @@ class Impact:
     def dt(self) -> float:
         return self.dt_fraction * theory.hertz_contact_time(self.pair, self.v)
 
-    def start(self) -> tuple[float, float]:
-        x, z = self.settling.bed.impact_point(self.case, self.projectile)
+    def start(self) -> tuple[float, float, float]:
+        x, y, z = self.settling.bed.impact_point(self.case, self.projectile)
         gap = START_GAP_STEPS * self.dt * self.v
-        return x, z + gap
+        return x, y, z + gap
 
     def variables(self) -> dict:
         s, b = self.settling, self.settling.bed
-        x0, z0 = self.start()
+        x0, y0, z0 = self.start()
         return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
-                "width": repr(b.container_width), "x0": repr(x0), "z0": repr(z0), "v": repr(float(self.v)),
+                "container": "{run}/container.in", "x0": repr(x0), "y0": repr(y0), "z0": repr(z0),
+                "v": repr(float(self.v)),
                 "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(GRAVITY),
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
                 "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
@@ -244,7 +265,8 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
         work.rename(dest)
         return dest
     try:
-        return run_deck("in.bed_impact", variables, {"materials.in": mats}, Path(dest),
+        return run_deck("in.bed_impact", variables, {"materials.in": mats, "container.in": s.bed.container_include()},
+                        Path(dest),
                         keep_failed=s.law != "gaebler", ranks=ranks, launcher=launcher, record=record,
                         job_log=job_log)
     except EngineFailure as err:

@@ -41,7 +41,8 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
     walls = wall_contacts(s, run_dir, traj)
     summary = {
         "bed": s.bed.label, "law": s.law, "particles": s.bed.n_particles, "layers": s.bed.layers,
-        "width_particles": s.bed.width, "container_width_m": s.bed.container_width,
+        "width_particles": s.bed.width, "depth_particles": s.bed.depth, "container": s.bed.container,
+        "container_width_m": s.bed.container_width, "container_depth_m": s.bed.container_depth,
         "kinetic_energy_J": eng["kinetic_energy_J"], "contacts": int(len(contacts)),
         "max_overlap_m": float(overlaps.max()) if len(overlaps) else 0.0,
         "max_history_overlap_m": float(hist_max.max()) if (len(hist_max) and s.law == "gaebler") else None,
@@ -62,16 +63,16 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
 
 
 def wall_contacts(s: Settling, out: Path, traj) -> dict:
-    """The settled bed's particle-wall contacts: overlaps from the geometry (bottom z = 0, side
-    walls x = 0 and x = W), each against its own pair's elastic limit (the perspex bottom and walls
-    yield before nylon: sigma_y 76 against 86 MPa), and, for the thesis law, the largest delta_max
-    and the number of yielded contacts (R_c > 0) in the walls' own histories (dump.walls).
-    ``traj``: the settled bed (dump.settled)."""
+    """The settled bed's particle-wall contacts: overlaps from the geometry of every wall of the
+    container (:meth:`Bed.walls`: the bottom, side walls, front and back), each against its own
+    pair's elastic limit (the perspex bottom and walls yield before nylon: sigma_y 76 against
+    86 MPa), and, for the thesis law, the largest delta_max and the number of yielded contacts
+    (R_c > 0) in the walls' own histories (dump.walls). ``traj``: the settled bed (dump.settled)."""
     bed_atoms = traj["type"][0] == 1
-    x, z, r = (traj[c][0][bed_atoms] for c in ("x", "z", "radius"))
-    W = s.bed.container_width
-    walls = {"bottom": (r - z, s.bed.bottom_material), "left": (r - x, s.bed.wall),
-             "right": (r - (W - x), s.bed.wall)}
+    centres = np.column_stack([traj[c][0][bed_atoms] for c in ("x", "y", "z")])
+    r = traj["radius"][0][bed_atoms]
+    walls = {w.name: (w.overlap(centres, r), s.bed.bottom_material if w.name == "bottom" else s.bed.wall)
+             for w in s.bed.walls()}
     result = {"wall_contacts": 0, "max_wall_overlap_fraction": 0.0, "yielded_wall_contacts": 0,
               "max_wall_history_overlap_fraction": None}
     hist = read_dump(dump_file(out, "dump.walls")) if s.law == "gaebler" else None
@@ -182,7 +183,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))
     rebound_speed = float(np.hypot(v_rebound, v_lateral)) if t_sep is not None else None
     ke_out = 0.5 * m * rebound_speed ** 2 if free else None
-    x0, z0 = imp.start()
+    x0, y0, z0 = imp.start()
     return {
         "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
         "incident": imp.projectile.name,
@@ -211,7 +212,7 @@ def analyse(imp: Impact, out: Path) -> dict:
         "incident_lateral_velocity_mps": float(inc["vx"][-1, 0]),
         "t_end_s": float(t[-1]),
         "dt_s": imp.dt,
-        "start": {"x_m": x0, "z_m": z0},
+        "start": {"x_m": x0, "y_m": y0, "z_m": z0},
         "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
                        "incident": imp.projectile.as_dict(), "bed_material": s.bed.material.as_dict(),
                        "wall": s.bed.wall.as_dict(), "dt_fraction": imp.dt_fraction, "t_free_s": imp.t_free,

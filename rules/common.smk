@@ -16,6 +16,7 @@ from liggghts_inputs.config import (  # noqa: E402
     sequence_path,
 )
 from liggghts_inputs import studies  # noqa: E402
+from liggghts_inputs.bed import LABEL_WILDCARD as BED_LABEL_WILDCARD  # noqa: E402
 from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
 from liggghts_inputs.engine import ENGINE, sweep_scratch  # noqa: E402
 from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
@@ -26,7 +27,7 @@ from postprocess.impact import summarise_impact, summarise_settling  # noqa: E40
 SETTINGS = Settings(config, where="config/config.yaml")
 
 MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
-BED_NAME = "[A-Za-z][A-Za-z0-9_]*-[0-9]+x1x[0-9]+(-rect)?(-on-[A-Za-z][A-Za-z0-9_]*)?"
+BED_NAME = BED_LABEL_WILDCARD  # liggghts_inputs.bed.LABEL
 SPEED = "[0-9]+(\\.[0-9]+)?"
 
 

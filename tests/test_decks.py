@@ -68,10 +68,13 @@ def test_two_processes_give_the_serial_result(engine, tmp_path):
 
 
 def test_bed_decks_run_by_hand_with_defaults(settings, engine, tmp_path):
-    """in.bed_settle's default bed include is what the builder writes for nylon-42x1x9, and the
-    two bed decks run by hand: settle (shortened), then an impact on the written restart."""
-    assert (DECKS / "beds" / "nylon-42x1x9.in").read_text() == \
-        settings.bed("nylon-42x1x9").create_atoms_include()
+    """in.bed_settle's default includes (the bed, its container's walls, the thesis law's wall
+    histories) are what the builder writes for nylon-42x1x9, and the two bed decks run by hand:
+    settle (shortened), then an impact on the written restart."""
+    bed = settings.bed("nylon-42x1x9")
+    assert (DECKS / "beds" / "nylon-42x1x9.in").read_text() == bed.create_atoms_include()
+    assert (DECKS / "beds" / "nylon-42x1x9-container.in").read_text() == bed.container_include()
+    assert (DECKS / "beds" / "nylon-42x1x9-wall_dump.in").read_text() == bed.wall_history_dump()
     _liggghts(engine, "in.bed_settle", tmp_path, ("t_settle", 0.002), ("t_check", 0.001))
     _liggghts(engine, "in.bed_impact", tmp_path, ("restart", tmp_path / "bed.restart"))
     assert "touched_ever 1" in (tmp_path / "impact.txt").read_text()
