@@ -133,6 +133,16 @@ properties:
           damping_time: {type: number, default: 1.5e-4, description: "relaxation time m/c of the drag c of the damped stage [s]"}
           t_settle: {type: number, default: 0.05, description: "damped settling time [s]"}
           t_check: {type: number, default: 0.005, description: "undamped time after the drag is removed [s]"}
+      pour:
+        type: object
+        additionalProperties: false
+        description: "beds poured at random (<material>-poured<N>-<W>x<D>...): the pour before the settling, with LIGGGHTS's elastic hertz law and a drag"
+        default: {}
+        properties:
+          fall_times: {type: number, default: 100.0, description: "duration of the pour in fall times sqrt(d/g) of one mean diameter"}
+          damping_fall_times: {type: number, default: 0.5, description: "relaxation time m/c of the pour's drag in fall times (terminal speed: that many times sqrt(g d))"}
+          insert_fraction: {type: number, default: 0.3, description: "solid fraction of the random insertion (without overlap) above the bottom"}
+          classes: {type: integer, default: 7, description: "diameters standing for the normal size distribution (equal number fractions)"}
   impacts:
     type: object
     description: "impacts on the beds (Figs 4.9, 4.10)"

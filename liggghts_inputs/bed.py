@@ -27,10 +27,14 @@ the quasi-2D container of the experiment, thesis 3.2.1: its particles are free t
 plane). The bottom may be of another material than the side walls (a compliant bottom, thesis
 Fig 3.20).
 
-Names, as in result paths (:attr:`Bed.label`):
-``<material>-<width>x<depth>x<layers>[-rect][-periodic | -gap<g>][-on-<bottom>]``, e.g.
-``nylon-42x1x9``, ``steel_100Cr6-5x1x3-rect``, ``nylon-12x12x6``, ``nylon-16x16x6-periodic``,
-``nylon-42x1x9-gap1.1``, ``nylon-42x1x9-on-bottom_E1e6``.
+Beds poured at random (:class:`PouredBed`): LIGGGHTS's own insertion with a seed and a normal
+size distribution (mean and standard deviation), then settled.
+
+Names, as in result paths (:attr:`Bed.label`, :attr:`PouredBed.label`):
+``<material>-<width>x<depth>x<layers>[-rect][-periodic | -gap<g>][-on-<bottom>]`` or
+``<material>-poured<particles>-<width>x<depth>[-sd<s>][-seed<k>][-periodic | -gap<g>][-on-<bottom>]``,
+e.g. ``nylon-42x1x9``, ``steel_100Cr6-5x1x3-rect``, ``nylon-12x12x6``, ``nylon-16x16x6-periodic``,
+``nylon-42x1x9-gap1.1``, ``nylon-42x1x9-on-bottom_E1e6``, ``nylon-poured200-8x8-sd0.1-seed3``.
 """
 from __future__ import annotations
 
@@ -46,11 +50,17 @@ from .materials import InputError, Material
 CASE_ANGLE_DEG = {1: 90.0, 2: 60.0, 3: 75.0}
 STACKINGS = ("orthorhombic", "rectangular")
 CONTAINERS = ("walls", "periodic", "gap")
-#: a bed's name (:attr:`Bed.label`): material, width x depth x layers, stacking, container, bottom
-LABEL = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)-([0-9]+)x([0-9]+)x([0-9]+)(-rect)?"
-                   r"(-periodic|-gap[0-9]+(?:\.[0-9]+)?)?(?:-on-([A-Za-z][A-Za-z0-9_]*))?$")
-#: the same as a Snakemake wildcard constraint
-LABEL_WILDCARD = LABEL.pattern[1:-1]
+#: a bed's name (:attr:`Bed.label`, :attr:`PouredBed.label`): material, then a lattice
+#: (width x depth x layers, stacking) or a pour (particles, container width x depth in mean
+#: diameters, size spread, seed), then the container and the bottom
+LABEL = re.compile(
+    r"^(?P<material>[A-Za-z][A-Za-z0-9_]*)-"
+    r"(?:(?P<width>[0-9]+)x(?P<depth>[0-9]+)x(?P<layers>[0-9]+)(?P<rect>-rect)?"
+    r"|poured(?P<particles>[0-9]+)-(?P<pwidth>[0-9]+)x(?P<pdepth>[0-9]+)"
+    r"(?:-sd(?P<sd>[0-9]+(?:\.[0-9]+)?))?(?:-seed(?P<seed>[0-9]+))?)"
+    r"(?P<container>-periodic|-gap(?P<gap>[0-9]+(?:\.[0-9]+)?))?(?:-on-(?P<bottom>[A-Za-z][A-Za-z0-9_]*))?$")
+#: the same as a Snakemake wildcard constraint (no groups of its own)
+LABEL_WILDCARD = re.sub(r"\(\?P<\w+>", "(?:", LABEL.pattern[1:-1])
 
 
 @dataclass(frozen=True)
@@ -75,8 +85,102 @@ class Wall:
         return radii - self.inward * (centres[:, k] - self.position)
 
 
+class Container:
+    """What every bed has: its materials, its container (walls, periodic sides, box) and how the
+    box is cut into MPI sub-domains. A bed class gives ``material``, ``wall``, ``bottom``,
+    ``container``, ``gap``, ``label``, ``planar``, ``columns`` and :meth:`box`."""
+
+    @property
+    def bottom_material(self) -> Material:
+        return self.bottom if self.bottom is not None else self.wall
+
+    def atom_types(self, incident: Material) -> list[Material]:
+        """Materials of the bed decks' atom types: 1 bed, 2 incident, 3 side walls, 4 bottom."""
+        return [self.material, incident, self.wall, self.bottom_material]
+
+    @property
+    def d(self) -> float:
+        return self.material.d
+
+    @property
+    def container_width(self) -> float:
+        """Inside width W of the container along x [m] (planar: W = width * d, the odd layers fill it)."""
+        xlo, xhi, _, _ = self.box()
+        return xhi - xlo
+
+    @property
+    def container_depth(self) -> float:
+        """Inside depth of the container along y [m] (a planar bed without walls in y: 2 d of box)."""
+        _, _, ylo, yhi = self.box()
+        return yhi - ylo
+
+    def walls(self) -> list[Wall]:
+        """The container's walls, in the order the decks define them (bottom, left, right, front, back)."""
+        xlo, xhi, ylo, yhi = self.box()
+        out = [Wall("bottom", "z", 0.0, +1, 4)]
+        if self.container != "periodic":
+            out += [Wall("left", "x", xlo, +1, 3), Wall("right", "x", xhi, -1, 3)]
+        if self.container == "gap" or (self.container == "walls" and not self.planar):
+            out += [Wall("front", "y", ylo, +1, 3), Wall("back", "y", yhi, -1, 3)]
+        return out
+
+    def boundary(self) -> tuple[str, str]:
+        """LIGGGHTS's boundary flags in x and y: 'p' periodic, 'f' fixed."""
+        if self.container == "periodic":
+            return ("p", "f") if self.planar else ("p", "p")
+        return ("f", "f")
+
+    def domain_variables(self) -> dict:
+        """The bed decks' box: its extent in x and y (a margin of one d beyond fixed walls) and the
+        boundary flags."""
+        xlo, xhi, ylo, yhi = self.box()
+        bx, by = self.boundary()
+        d = self.d
+        mx, my = (0.0 if bx == "p" else d), (0.0 if by == "p" else d)
+        if self.planar and by == "f" and self.container != "gap":
+            ylo, yhi, my = -d, d, 0.0
+        return {"bx": bx, "by": by, "xlo": repr(xlo - mx), "xhi": repr(xhi + mx),
+                "ylo": repr(ylo - my), "yhi": repr(yhi + my)}
+
+    def container_include(self) -> str:
+        """The wall fixes, for in.bed_settle and in.bed_impact (one ``fix wall/gran`` per wall)."""
+        lines = [f"# {self.label}: the container's walls (liggghts_inputs.bed)"]
+        return "\n".join(lines + [w.fix() for w in self.walls()]) + "\n"
+
+    def wall_history_dump(self, path_variable: str = "${out}/dump.walls") -> str:
+        """The thesis law's wall contacts: each wall's per-particle history (delta_max [1], R_c [3])."""
+        cols = " ".join(f"f_history_{w.name}[1] f_history_{w.name}[3]" for w in self.walls())
+        n = 4 + 2 * len(self.walls())  # id x y z, then two per wall
+        fmt = " ".join(["%d"] + ["%.17g"] * (n - 1))
+        return (f"dump           walls bed custom 1 {path_variable} id x y z {cols}\n"
+                f"dump_modify    walls sort id format \"{fmt}\"\n")
+
+    def processor_grid(self, ranks: int) -> tuple[int, int, int]:
+        """LIGGGHTS's processor grid for ``ranks`` MPI ranks. A bed is flat next to its box, which is
+        mostly empty above it, so it is never cut in z. A planar bed is cut along x only
+        (ranks x 1 x 1); a deeper one into px x py columns, the factorisation whose sub-domains are
+        closest to square in x-y. Each sub-domain keeps at least one column of particles."""
+        if not (isinstance(ranks, int) and not isinstance(ranks, bool) and ranks >= 1):
+            raise InputError(f"bed {self.label}: ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
+        nx, ny = self.columns
+        if self.planar:
+            if ranks > nx:
+                raise InputError(f"bed {self.label}: {ranks} MPI ranks: a planar bed {nx} particles wide "
+                                 f"can be cut into at most {nx} sub-domains along x")
+            return (ranks, 1, 1)
+        options = [(px, ranks // px) for px in range(1, ranks + 1)
+                   if ranks % px == 0 and px <= nx and ranks // px <= ny]
+        if not options:
+            raise InputError(f"bed {self.label}: {ranks} MPI ranks: a bed of {nx} x {ny} columns "
+                             f"cannot be cut into {ranks} sub-domains of at least one column each")
+        lx, ly = self.container_width, self.container_depth
+        px, py = min(options, key=lambda o: (abs(math.log((lx / o[0]) / (ly / o[1]))), -o[0]))
+        return (px, py, 1)
+
+
+
 @dataclass(frozen=True)
-class Bed:
+class Bed(Container):
     """A lattice bed in its container.
 
     Parameters
@@ -136,10 +240,6 @@ class Bed:
         return self.depth == 1
 
     @property
-    def bottom_material(self) -> Material:
-        return self.bottom if self.bottom is not None else self.wall
-
-    @property
     def label(self) -> str:
         """<material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>], as in result paths."""
         lab = f"{self.material.name}-{self.width}x{self.depth}x{self.layers}"
@@ -153,17 +253,14 @@ class Bed:
             lab += f"-on-{self.bottom.name}"
         return lab
 
-    def atom_types(self, incident: Material) -> list[Material]:
-        """Materials of the bed decks' atom types: 1 bed, 2 incident, 3 side walls, 4 bottom."""
-        return [self.material, incident, self.wall, self.bottom_material]
+    @property
+    def columns(self) -> tuple[int, int]:
+        """Particle columns along x and y (what MPI sub-domains are counted in)."""
+        return self.width, self.depth
 
     @property
     def rectangular(self) -> bool:
         return self.stacking == "rectangular"
-
-    @property
-    def d(self) -> float:
-        return self.material.d
 
     # --- the lattice ---------------------------------------------------------------------
     @property
@@ -238,59 +335,6 @@ class Bed:
             return 0.0, xhi, -d, d   # no wall in y: the planar bed keeps itself in y = 0
         return 0.0, xhi, 0.0, float(p[:, 1].max() + r)
 
-    @property
-    def container_width(self) -> float:
-        """Inside width W of the container along x [m] (planar: W = width * d, the odd layers fill it)."""
-        xlo, xhi, _, _ = self.box()
-        return xhi - xlo
-
-    @property
-    def container_depth(self) -> float:
-        """Inside depth of the container along y [m] (a planar bed without walls in y: 2 d of box)."""
-        _, _, ylo, yhi = self.box()
-        return yhi - ylo
-
-    def walls(self) -> list[Wall]:
-        """The container's walls, in the order the decks define them (bottom, left, right, front, back)."""
-        xlo, xhi, ylo, yhi = self.box()
-        out = [Wall("bottom", "z", 0.0, +1, 4)]
-        if self.container != "periodic":
-            out += [Wall("left", "x", xlo, +1, 3), Wall("right", "x", xhi, -1, 3)]
-        if self.container == "gap" or (self.container == "walls" and not self.planar):
-            out += [Wall("front", "y", ylo, +1, 3), Wall("back", "y", yhi, -1, 3)]
-        return out
-
-    def boundary(self) -> tuple[str, str]:
-        """LIGGGHTS's boundary flags in x and y: 'p' periodic, 'f' fixed."""
-        if self.container == "periodic":
-            return ("p", "f") if self.planar else ("p", "p")
-        return ("f", "f")
-
-    def domain_variables(self) -> dict:
-        """The bed decks' box: its extent in x and y (a margin of one d beyond fixed walls) and the
-        boundary flags."""
-        xlo, xhi, ylo, yhi = self.box()
-        bx, by = self.boundary()
-        d = self.d
-        mx, my = (0.0 if bx == "p" else d), (0.0 if by == "p" else d)
-        if self.planar and by == "f" and self.container != "gap":
-            ylo, yhi, my = -d, d, 0.0
-        return {"bx": bx, "by": by, "xlo": repr(xlo - mx), "xhi": repr(xhi + mx),
-                "ylo": repr(ylo - my), "yhi": repr(yhi + my)}
-
-    def container_include(self) -> str:
-        """The wall fixes, for in.bed_settle and in.bed_impact (one ``fix wall/gran`` per wall)."""
-        lines = [f"# {self.label}: the container's walls (liggghts_inputs.bed)"]
-        return "\n".join(lines + [w.fix() for w in self.walls()]) + "\n"
-
-    def wall_history_dump(self, path_variable: str = "${out}/dump.walls") -> str:
-        """The thesis law's wall contacts: each wall's per-particle history (delta_max [1], R_c [3])."""
-        cols = " ".join(f"f_history_{w.name}[1] f_history_{w.name}[3]" for w in self.walls())
-        n = 4 + 2 * len(self.walls())  # id x y z, then two per wall
-        fmt = " ".join(["%d"] + ["%.17g"] * (n - 1))
-        return (f"dump           walls bed custom 1 {path_variable} id x y z {cols}\n"
-                f"dump_modify    walls sort id format \"{fmt}\"\n")
-
     # --- targets and impact points ------------------------------------------------------
     def column_below_target(self) -> list[int]:
         """Atom ids (1-based, creation order) of the target and the particles straight below it
@@ -299,27 +343,6 @@ class Bed:
         xt, yt = self.target()[:2]
         ids = [i + 1 for i in range(len(p)) if np.isclose(p[i, 0], xt) and np.isclose(p[i, 1], yt)]
         return sorted(ids, key=lambda i: -p[i - 1, 2])
-
-    def processor_grid(self, ranks: int) -> tuple[int, int, int]:
-        """LIGGGHTS's processor grid for ``ranks`` MPI ranks. A bed is flat next to its box, which is
-        mostly empty above it, so it is never cut in z. A planar bed is cut along x only
-        (ranks x 1 x 1); a deeper one into px x py columns, the factorisation whose sub-domains are
-        closest to square in x-y. Each sub-domain keeps at least one column of particles."""
-        if not (isinstance(ranks, int) and not isinstance(ranks, bool) and ranks >= 1):
-            raise InputError(f"bed {self.label}: ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
-        if self.planar:
-            if ranks > self.width:
-                raise InputError(f"bed {self.label}: {ranks} MPI ranks: a planar bed {self.width} particles wide "
-                                 f"can be cut into at most {self.width} sub-domains along x")
-            return (ranks, 1, 1)
-        options = [(px, ranks // px) for px in range(1, ranks + 1)
-                   if ranks % px == 0 and px <= self.width and ranks // px <= self.depth]
-        if not options:
-            raise InputError(f"bed {self.label}: {ranks} MPI ranks: a bed of {self.width} x {self.depth} columns "
-                             f"cannot be cut into {ranks} sub-domains of at least one column each")
-        lx, ly = self.container_width, self.container_depth
-        px, py = min(options, key=lambda o: (abs(math.log((lx / o[0]) / (ly / o[1]))), -o[0]))
-        return (px, py, 1)
 
     @property
     def top_z(self) -> float:
@@ -377,4 +400,265 @@ class Bed:
                  f"container {self.container_width!r} m x {self.container_depth!r} m"]
         lines += [f"create_atoms {atom_type} single {float(x)!r} {float(y)!r} {float(z)!r} units box"
                   for x, y, z in self.positions()]
+        lines.append(f"set type {atom_type} diameter {self.d!r} density {self.material.rho!r}")
         return "\n".join(lines) + "\n"
+
+
+def _prime_at_least(n: int) -> int:
+    """The smallest prime >= n (LIGGGHTS wants its random seeds prime and > 10000)."""
+    def prime(k):
+        return k > 1 and all(k % q for q in range(2, int(math.isqrt(k)) + 1))
+    while not prime(n):
+        n += 1
+    return n
+
+
+def normal_classes(mean: float, sd: float, k: int) -> list[float]:
+    """k diameters standing for a normal size distribution N(mean, sd) truncated at +-2.5 sd: the
+    number-weighted mean diameter of each of k classes of equal probability (equal number
+    fractions 1/k), so that the classes' mean is the distribution's mean and their spread its
+    standard deviation less the truncation (sd = 0: one class)."""
+    if sd == 0.0:
+        return [mean]
+    from math import erf, exp, sqrt, pi
+    lo, hi = -2.5, 2.5
+    cdf = lambda x: 0.5 * (1.0 + erf(x / sqrt(2.0)))  # noqa: E731
+    pdf = lambda x: exp(-0.5 * x * x) / sqrt(2.0 * pi)  # noqa: E731
+    p_lo, p_hi = cdf(lo), cdf(hi)
+    edges = [lo]
+    for i in range(1, k):  # class edges at equal probability steps (bisection of the cdf)
+        target = p_lo + (p_hi - p_lo) * i / k
+        a, b = lo, hi
+        for _ in range(80):
+            m = 0.5 * (a + b)
+            a, b = (m, b) if cdf(m) < target else (a, m)
+        edges.append(0.5 * (a + b))
+    edges.append(hi)
+    out = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        z_mean = (pdf(a) - pdf(b)) / (cdf(b) - cdf(a))  # mean of the standard normal on [a, b]
+        out.append(mean + sd * z_mean)
+    return out
+
+
+@dataclass(frozen=True)
+class PouredBed(Container):
+    """A bed poured at random by LIGGGHTS's own insertion (``fix insert/pack``) and settled.
+
+    ``particles`` spheres of ``material`` (its d is the mean diameter), their diameters normally
+    distributed with relative standard deviation ``size_sd`` (as the thesis's sieved powders,
+    §3.1.2), represented by ``classes`` diameters of equal number fractions
+    (:func:`normal_classes`); inserted at random without overlap (``seed``) into the container,
+    ``width`` x ``depth`` mean diameters wide, at a solid fraction ``insert_fraction``, up to a
+    height that holds them all. The pour runs with LIGGGHTS's stock elastic hertz law and a drag
+    (no contact can yield while the particles fall and collide); at rest the bed's contacts go to the
+    contact law of the settling, each on its virgin curve (see ``in.bed_settle``).
+
+    Name: ``<material>-poured<particles>-<width>x<depth>[-sd<s>][-seed<k>][-periodic|-gap<g>][-on-<bottom>]``.
+    """
+
+    material: Material
+    wall: Material
+    particles: int
+    width: int
+    depth: int
+    size_sd: float = 0.0
+    seed: int = 1
+    bottom: Material | None = None
+    container: str = "walls"
+    gap: float | None = None
+    classes: int = 7
+    insert_fraction: float = 0.3
+
+    def __post_init__(self):
+        where = f"bed {self.material.name}-poured{self.particles}-{self.width}x{self.depth}"
+        if self.container not in CONTAINERS:
+            raise InputError(f"{where}: container {self.container!r}: known are {', '.join(CONTAINERS)}")
+        if not (isinstance(self.particles, int) and self.particles >= 1):
+            raise InputError(f"{where}: particles = {self.particles}: a poured bed needs at least one particle")
+        if not (isinstance(self.width, int) and self.width >= 2):
+            raise InputError(f"{where}: width = {self.width}: the container must be at least 2 diameters wide")
+        if not (isinstance(self.depth, int) and self.depth >= 1):
+            raise InputError(f"{where}: depth = {self.depth}: the container must be at least 1 diameter deep")
+        if not (math.isfinite(self.size_sd) and 0.0 <= self.size_sd <= 0.3):
+            raise InputError(f"{where}: size_sd = {self.size_sd}: the relative standard deviation of the diameters "
+                             "must lie in [0, 0.3] (the smallest class stays above a quarter of the mean)")
+        if not (isinstance(self.seed, int) and self.seed >= 0):
+            raise InputError(f"{where}: seed = {self.seed}: a seed is an integer >= 0")
+        if not 0.05 <= self.insert_fraction <= 0.45:
+            raise InputError(f"{where}: insert_fraction = {self.insert_fraction}: random insertion without "
+                             "overlap reaches solid fractions in [0.05, 0.45]")
+        if self.container == "gap":
+            if self.depth != 1:
+                raise InputError(f"{where}: a gap container (front and back walls) is one diameter deep: "
+                                 f"depth must be 1, not {self.depth}")
+            if self.gap is None or not (math.isfinite(self.gap) and self.gap >= 1.0 + 2.5 * self.size_sd):
+                raise InputError(f"{where}: gap = {self.gap}: the front and back walls must stand at least the "
+                                 f"largest diameter apart ({1.0 + 2.5 * self.size_sd:g} d)")
+        elif self.gap is not None:
+            raise InputError(f"{where}: gap = {self.gap} given for a {self.container!r} container (only 'gap' has one)")
+        if self.container == "walls" and self.depth < 2:
+            raise InputError(f"{where}: a poured bed between side walls needs a depth of at least 2 diameters "
+                             "(or the gap container for a single row)")
+        self.material.radius
+        if self.particles > self.capacity:
+            raise InputError(f"{where}: {self.particles} particles do not fit: a {self.width} x {self.depth} "
+                             f"container holds at most {self.capacity} in a bed up to {MAX_POURED_HEIGHT} "
+                             "diameters high")
+
+    @property
+    def planar(self) -> bool:
+        return False
+
+    @property
+    def columns(self) -> tuple[int, int]:
+        return self.width, self.depth
+
+    @property
+    def label(self) -> str:
+        lab = f"{self.material.name}-poured{self.particles}-{self.width}x{self.depth}"
+        if self.size_sd:
+            lab += f"-sd{self.size_sd:g}"
+        if self.seed != 1:
+            lab += f"-seed{self.seed}"
+        if self.container == "periodic":
+            lab += "-periodic"
+        elif self.container == "gap":
+            lab += f"-gap{self.gap:g}"
+        if self.bottom is not None and self.bottom.name != self.wall.name:
+            lab += f"-on-{self.bottom.name}"
+        return lab
+
+    @property
+    def n_particles(self) -> int:
+        return self.particles
+
+    @property
+    def layers(self) -> None:
+        return None
+
+    @property
+    def stacking(self) -> str:
+        return "poured"
+
+    def diameters(self) -> list[float]:
+        return normal_classes(self.d, self.size_sd * self.d, self.classes if self.size_sd else 1)
+
+    def box(self) -> tuple[float, float, float, float]:
+        d = self.d
+        if self.container == "gap":
+            return 0.0, self.width * d, -0.5 * self.gap * d, 0.5 * self.gap * d
+        return 0.0, self.width * d, 0.0, self.depth * d
+
+    @property
+    def _mean_volume(self) -> float:
+        return float(np.mean([math.pi / 6.0 * x ** 3 for x in self.diameters()]))
+
+    @property
+    def capacity(self) -> int:
+        """How many particles the container holds at a random close packing (0.64) up to
+        MAX_POURED_HEIGHT diameters."""
+        xlo, xhi, ylo, yhi = self.box()
+        return int(0.64 * (xhi - xlo) * (yhi - ylo) * MAX_POURED_HEIGHT * self.d / self._mean_volume)
+
+    @property
+    def top_z(self) -> float:
+        """Top of the insertion region [m] (the bed settles below it)."""
+        xlo, xhi, ylo, yhi = self.insert_region()[:4]
+        area = (xhi - xlo) * (yhi - ylo)
+        return self.insert_region()[4] + self.particles * self._mean_volume / (self.insert_fraction * area)
+
+    def insert_region(self) -> tuple[float, float, float, float, float]:
+        """(xlo, xhi, ylo, yhi, zlo) of the insertion region: inside the walls by the largest radius."""
+        xlo, xhi, ylo, yhi = self.box()
+        rmax = 0.5 * max(self.diameters())
+        mx = 0.0 if self.boundary()[0] == "p" else rmax
+        my = 0.0 if self.boundary()[1] == "p" else rmax
+        return xlo + mx, xhi - mx, ylo + my, yhi - my, rmax
+
+    def seeds(self) -> list[int]:
+        """Distinct prime seeds for the templates, the distribution and the insertion."""
+        out, n = [], 10007 + 1000 * self.seed
+        for _ in range(len(self.diameters()) + 2):
+            n = _prime_at_least(n)
+            out.append(n)
+            n += 1
+        return out
+
+    def create_atoms_include(self, atom_type: int = 1, pour_steps: int = 1, damping: float = 0.0,
+                             gravity: float = 9.81) -> str:
+        """The pour (LIGGGHTS commands): stock hertz, templates, insertion, ``pour_steps`` under
+        gravity with a drag ``damping`` [kg/s], then the pour's fixes removed and the settling's
+        own law and walls restored (``${contact_model}``)."""
+        diam = self.diameters()
+        seeds = self.seeds()
+        xlo, xhi, ylo, yhi, zlo = self.insert_region()
+        zhi = self.top_z
+        hertz = "model hertz tangential history"
+        lines = [f"# {self.label}: {self.particles} particles of {self.material.name} poured at random (seed "
+                 f"{self.seed}), diameters N({self.d!r}, {self.size_sd * self.d!r}) in {len(diam)} classes",
+                 "# the pour: LIGGGHTS's elastic hertz law (no contact can yield) with a drag",
+                 f"pair_style     gran {hertz}", "pair_coeff     * *"]
+        for w in self.walls():
+            lines += [f"unfix          {w.name}", w.fix().replace("${contact_model}", hertz)]
+        names = []
+        for i, (x, sd) in enumerate(zip(diam, seeds)):
+            names.append(f"pour_t{i}")
+            lines.append(f"fix            pour_t{i} all particletemplate/sphere {sd} atom_type {atom_type} "
+                         f"density constant {self.material.rho!r} radius constant {0.5 * x!r}")
+        frac = " ".join(f"{n} {1.0 / len(diam)!r}" for n in names)
+        lines += [f"fix            pour_dist all particledistribution/discrete/numberbased {seeds[-2]} {len(diam)} {frac}",
+                  f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} units box",
+                  f"fix            pour all insert/pack seed {seeds[-1]} distributiontemplate pour_dist "
+                  f"maxattempt 10000 vel constant 0.0 0.0 0.0 insert_every once overlapcheck yes all_in yes "
+                  f"particles_in_region {self.particles} region pour_region ntry_mc 100000",
+                  f"fix            pour_grav all gravity {gravity!r} vector 0 0 -1",
+                  "fix            pour_integr all nve/sphere",
+                  f"fix            pour_drag all viscous {damping!r}",
+                  "thermo_style   custom step time atoms ke",
+                  f"thermo         {max(1, int(pour_steps) // 50)}",
+                  f"run            {int(pour_steps)}",
+                  "unfix          pour_drag", "unfix          pour_integr", "unfix          pour_grav",
+                  "unfix          pour", "unfix          pour_dist",
+                  "# what motion the pour left (its spin: the settling may not integrate rotation) is removed",
+                  "velocity       all set 0.0 0.0 0.0 units box", "set            group all omegax 0.0 omegay 0.0 omegaz 0.0"]
+        lines += [f"unfix          {n}" for n in names]
+        lines += ["# at rest: the settling's own law takes over (every contact on its virgin curve)",
+                  "pair_style     gran ${contact_model}", "pair_coeff     * *"]
+        for w in self.walls():
+            lines += [f"unfix          {w.name}", w.fix()]
+        lines.append("reset_timestep 0   # the settling counts from here (its contact compute wants step 0)")
+        return "\n".join(lines) + "\n"
+
+    def impact_xy(self, case: int, incident: Material) -> tuple[float, float]:
+        """Where over a poured bed an incident comes down: case 0 over the middle of the container,
+        case k >= 1 over the k-th random point (seeded by the bed's seed and k), uniform over the
+        container's floor kept an incident radius from the walls. The height follows from the
+        settled surface (:func:`liggghts_inputs.surface.first_touch`)."""
+        if not (isinstance(case, int) and case >= 0):
+            raise InputError(f"bed {self.label}: impact point {case!r}: on a poured bed, 0 is the middle and "
+                             "k >= 1 the k-th random point")
+        xlo, xhi, ylo, yhi = self.box()
+        ri = incident.radius
+        mx = 0.0 if self.boundary()[0] == "p" else ri
+        my = 0.0 if self.boundary()[1] == "p" else ri
+        if xhi - xlo < 2 * mx or yhi - ylo < 2 * my:
+            raise InputError(f"bed {self.label}: the incident ({incident.d!r} m) is larger than the container is wide")
+        if case == 0:
+            return 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
+        rng = np.random.default_rng([self.seed, case])
+        return float(rng.uniform(xlo + mx, xhi - mx)), float(rng.uniform(ylo + my, yhi - my))
+
+    def period(self) -> tuple[float | None, float | None]:
+        xlo, xhi, ylo, yhi = self.box()
+        bx, by = self.boundary()
+        return (xhi - xlo if bx == "p" else None, yhi - ylo if by == "p" else None)
+
+    def impact_point(self, case: int, incident: Material) -> tuple[float, float, float]:
+        """Checks the point (:meth:`impact_xy`); the height is the settled surface's (None here)."""
+        x, y = self.impact_xy(case, incident)
+        return x, y, None
+
+
+#: the highest poured bed, in mean diameters (a bound of what the container is asked to hold)
+MAX_POURED_HEIGHT = 200

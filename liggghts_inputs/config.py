@@ -25,7 +25,7 @@ import dataclasses
 import re
 
 from .bed import LABEL as BED_NAME
-from .bed import Bed
+from .bed import Bed, PouredBed
 from .collision import Collision, LAWS, STOCK_LAWS
 from .impact import Impact, Settling
 from .materials import InputError, Material, NAME_RE, Pair
@@ -313,24 +313,33 @@ class Settings:
         lab = f"{b['material']}-{width or b['width']}x1x{layers}"
         return lab if bottom in (None, b["wall"]) else f"{lab}-on-{bottom}"
 
-    def bed(self, label: str) -> Bed:
+    def bed(self, label: str) -> Bed | PouredBed:
         """The bed a result path names (:data:`liggghts_inputs.bed.LABEL`)."""
         m = BED_LABEL.match(label)
         if not m:
-            raise InputError(f"{self.where}: bed {label!r} is not "
-                             "<material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>]")
-        mat = self.material(m.group(1), where=f"bed {label}")
+            raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x<depth>x<layers>[-rect]"
+                             "[-periodic|-gap<g>][-on-<bottom>] or <material>-poured<particles>-<width>x<depth>"
+                             "[-sd<s>][-seed<k>][-periodic|-gap<g>][-on-<bottom>]")
+        g = m.groupdict()
+        mat = self.material(g["material"], where=f"bed {label}")
         wall = self.material(self.cfg["beds"]["wall"], where="beds.wall")
-        bottom = self.material(m.group(7), where=f"bed {label}: bottom") if m.group(7) else None
+        bottom = self.material(g["bottom"], where=f"bed {label}: bottom") if g["bottom"] else None
         if bottom is not None and bottom.d is not None:
             raise InputError(f"{self.where}: bed {label}: bottom {bottom.name!r} is a particle material "
                              "(it has a diameter d); a bottom needs d: null")
+        cont = g["container"] or ""
+        container = "periodic" if cont == "-periodic" else ("gap" if cont.startswith("-gap") else "walls")
+        gap = float(g["gap"]) if g["gap"] else None
         try:
-            cont = m.group(6) or ""
-            container = "periodic" if cont == "-periodic" else ("gap" if cont.startswith("-gap") else "walls")
-            return Bed(mat, wall, layers=int(m.group(4)), width=int(m.group(2)), depth=int(m.group(3)),
-                       stacking="rectangular" if m.group(5) else "orthorhombic", bottom=bottom,
-                       container=container, gap=float(cont[4:]) if container == "gap" else None)
+            if g["particles"] is not None:
+                pour = self.cfg["beds"]["pour"]
+                return PouredBed(mat, wall, particles=int(g["particles"]), width=int(g["pwidth"]),
+                                 depth=int(g["pdepth"]), size_sd=float(g["sd"] or 0.0), seed=int(g["seed"] or 1),
+                                 bottom=bottom, container=container, gap=gap, classes=pour["classes"],
+                                 insert_fraction=pour["insert_fraction"])
+            return Bed(mat, wall, layers=int(g["layers"]), width=int(g["width"]), depth=int(g["depth"]),
+                       stacking="rectangular" if g["rect"] else "orthorhombic", bottom=bottom,
+                       container=container, gap=gap)
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 
@@ -340,8 +349,10 @@ class Settings:
         st = self.cfg["beds"]["settle"]
         bed, parked = self.bed(label), self.material(self.cfg["beds"]["incident"])
         rest = self.restitution_for(law, bed.atom_types(parked), self.PAIRS["settle"], resolve=resolve)
+        pour = self.cfg["beds"]["pour"]
         return Settling(law=law, bed=bed, incident=parked,
                         dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
+                        pour_fall_times=pour["fall_times"], pour_damping_fall_times=pour["damping_fall_times"],
                         spin=self.cfg["spin"], restitution=rest,
                         characteristic_velocity=self.cfg["hooke_characteristic_velocity"])
 

@@ -16,6 +16,7 @@ side's: :mod:`postprocess.impact`.
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -24,12 +25,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import theory
-from .bed import Bed
+from .bed import Bed, PouredBed
 from .collision import LAWS, MAX_DT_FRACTION
 from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, RUN_RECORD, EngineFailure, _scratch, materials_include,
                      read_record, restitution_matrix, run_deck, sweep_scratch_of)
 from .materials import InputError, Material, Pair
 from .provenance import provenance
+from .surface import first_touch, settled_spheres
 
 GRAVITY = 9.81
 #: a settled bed whose largest contact overlap exceeds this fraction of d has collapsed (particles
@@ -57,6 +59,9 @@ class Settling:
     t_settle, t_check : float   damped and undamped durations [s]
     spin : bool; restitution : float or 4x4 matrix of atom-type pairs (stock laws)
     characteristic_velocity : float  stock hooke's characteristicVelocity [m/s]
+    pour_fall_times : float  a poured bed's pour: its duration, in fall times sqrt(d/g) of one diameter
+    pour_damping_fall_times : float  the pour's drag: relaxation time m / c in fall times (its
+                      terminal speed g m / c is that many times sqrt(g d))
     """
 
     law: str
@@ -69,9 +74,14 @@ class Settling:
     spin: bool = False
     restitution: float | tuple = 1.0
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
+    pour_fall_times: float = 100.0
+    pour_damping_fall_times: float = 0.5
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
+        for name in ("pour_fall_times", "pour_damping_fall_times"):
+            if not getattr(self, name) > 0:
+                raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
         for name in ("dt", "damping_time", "t_settle", "t_check"):
@@ -103,9 +113,23 @@ class Settling:
         xlo, xhi, ylo, yhi = self.bed.box()
         return 0.5 * (xlo + xhi), (0.0 if self.bed.planar else 0.5 * (ylo + yhi))
 
+    @property
+    def fall_time(self) -> float:
+        """sqrt(d/g) of the bed's (mean) diameter [s]."""
+        return math.sqrt(self.bed.d / GRAVITY)
+
+    def bed_include(self) -> str:
+        """The lattice's atoms, or the pour of a poured bed (its duration and drag from the fall time)."""
+        b = self.bed
+        if isinstance(b, PouredBed):
+            tau = self.pour_damping_fall_times * self.fall_time
+            return b.create_atoms_include(pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
+                                          damping=b.material.mass / tau, gravity=GRAVITY)
+        return b.create_atoms_include()
+
     def includes(self) -> dict[str, str]:
         """The files the settling deck includes, by name in the run directory."""
-        return {"bed.in": self.bed.create_atoms_include(), "container.in": self.bed.container_include(),
+        return {"bed.in": self.bed_include(), "container.in": self.bed.container_include(),
                 "wall_dump.in": (self.bed.wall_history_dump() if self.law == "gaebler"
                                  else "# a stock law: no wall histories to dump\n")}
 
@@ -114,6 +138,9 @@ class Settling:
         return {"law": self.law, "bed": b.label, "depth": b.depth, "container": b.container, "gap": b.gap, "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
                 "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
                 "spin": self.spin, "stock_restitution": self.restitution,
+                "pour": ({"fall_times": self.pour_fall_times, "damping_fall_times": self.pour_damping_fall_times,
+                          "diameters_m": b.diameters(), "seeds": b.seeds(), "insert_fraction": b.insert_fraction}
+                         if isinstance(b, PouredBed) else None),
                 "hooke_characteristic_velocity_mps": self.characteristic_velocity, "deck_variables": self.variables()}
 
 
@@ -137,11 +164,18 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
     prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
 
     def finish(work: Path) -> dict:
-        ke, max_overlap = (float(x) for x in (work / "settle.txt").read_text().split()[:2])
+        ke, max_overlap, count = (float(x) for x in (work / "settle.txt").read_text().split()[:3])
         max_overlap = max(max_overlap, 0.0)  # the reduction of no contact at all is -1e20
-        valid = bool(math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d)
-        return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "valid": valid,
-                "valid_definition": f"finite kinetic energy and largest overlap < {MAX_SETTLED_OVERLAP} d"}
+        reasons = []
+        if not (math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d):
+            reasons.append(f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or "
+                           f"kinetic energy {ke}")
+        if int(count) != s.bed.n_particles:
+            reasons.append(f"only {int(count)} of {s.bed.n_particles} particles in the bed (the random insertion "
+                           "found no room for the others: a lower beds.pour.insert_fraction or a wider container)")
+        return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "particles": int(count),
+                "valid": not reasons, "not_valid_because": reasons,
+                "valid_definition": f"every particle there, finite kinetic energy, largest overlap < {MAX_SETTLED_OVERLAP} d"}
     return run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
                     {"materials.in": mats, **s.includes()}, Path(dest),
                     ranks=ranks, launcher=launcher, finish=finish, job_log=job_log,
@@ -155,7 +189,8 @@ class Impact:
     Parameters
     ----------
     settling : Settling   the bed, law and incident material
-    case : int            impact case 1, 2 or 3 (thesis Fig 4.6)
+    case : int            impact case 1, 2 or 3 (thesis Fig 4.6) on a lattice bed; on a poured bed
+                          the point: 0 the middle, k >= 1 the k-th random point (PouredBed.impact_xy)
     v : float             impact speed [m/s]
     dt_fraction : float   time step / Hertz contact time of incident and bed particle at v
     t_free, t_check : float  contact-free time that ends the run, and check interval [s]
@@ -202,16 +237,26 @@ class Impact:
     def dt(self) -> float:
         return self.dt_fraction * theory.hertz_contact_time(self.pair, self.v)
 
-    def start(self) -> tuple[float, float, float]:
-        x, y, z = self.settling.bed.impact_point(self.case, self.projectile)
-        gap = START_GAP_STEPS * self.dt * self.v
-        return x, y, z + gap
+    @property
+    def poured(self) -> bool:
+        return isinstance(self.settling.bed, PouredBed)
 
-    def variables(self) -> dict:
+    def start(self, touch=None) -> tuple[float, float, float]:
+        """The incident's centre at the start: START_GAP_STEPS steps of approach above its first touch
+        (a poured bed's from its settled surface, ``touch``: :func:`liggghts_inputs.surface.first_touch`;
+        before the bed has settled its height is None)."""
+        x, y, z = self.settling.bed.impact_point(self.case, self.projectile)
+        if self.poured:
+            z = touch.z if touch is not None else None
+        gap = START_GAP_STEPS * self.dt * self.v
+        return x, y, (z + gap if z is not None else None)
+
+    def variables(self, touch=None) -> dict:
         s, b = self.settling, self.settling.bed
-        x0, y0, z0 = self.start()
+        x0, y0, z0 = self.start(touch)
         return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
-                "container": "{run}/container.in", "x0": repr(x0), "y0": repr(y0), "z0": repr(z0),
+                "container": "{run}/container.in", "x0": repr(x0), "y0": repr(y0),
+                "z0": repr(z0) if z0 is not None else "{surface}",
                 "v": repr(float(self.v)),
                 "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(GRAVITY),
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
@@ -246,14 +291,21 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
     prov = provenance("in.bed_impact", [f"laws/{s.law}.in"])
     prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
     prov["bed_restart_sha256"] = hashlib.sha256(restart.read_bytes()).hexdigest()
+    touch = None
+    if imp.poured and bed_record["engine"]["valid"]:
+        x, y, _ = imp.start()
+        touch = first_touch(*settled_spheres(bed_run), x, y, imp.projectile.radius, period=s.bed.period())
     record = {"kind": "impact", "parameters": imp.parameters(), "provenance": prov, "dt_s": imp.dt,
-              "settled_bed": bed_record["engine"]}
-    variables = {k: (str(restart.resolve()) if v == "{restart}" else v) for k, v in imp.variables().items()}
+              "settled_bed": bed_record["engine"],
+              "first_touch": dataclasses.asdict(touch) if touch is not None else None}
+    variables = {k: (str(restart.resolve()) if v == "{restart}" else v) for k, v in imp.variables(touch).items()}
     variables.update(_grid_variables(s.bed, ranks))
     if not bed_record["engine"]["valid"]:
         eng = bed_record["engine"]
-        why = (f"the settled bed {restart} is not valid: largest overlap {eng['max_overlap_m']:.3g} m "
-               f"(> {MAX_SETTLED_OVERLAP} d) or kinetic energy {eng['kinetic_energy_J']}; not run")
+        because = "; ".join(eng.get("not_valid_because") or [
+            f"largest overlap {eng['max_overlap_m']:.3g} m (> {MAX_SETTLED_OVERLAP} d) or kinetic energy "
+            f"{eng['kinetic_energy_J']}"])
+        why = f"the settled bed {restart} is not valid: {because}; not run"
         dest = Path(dest)
         sweep_scratch_of(dest)
         work = _scratch(dest)

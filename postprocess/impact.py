@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from liggghts_inputs import theory
+from liggghts_inputs.bed import CASE_ANGLE_DEG
 from liggghts_inputs.engine import read_record
 from liggghts_inputs.impact import GRAVITY, Impact, Settling
 from liggghts_inputs.materials import Pair
@@ -109,6 +110,13 @@ def summarise_impact(imp: Impact, run_dir: Path, dest: Path | None = None, bed_s
             summary = analyse(imp, run_dir)
         except NonFinite as err:
             summary = failure_summary(imp, [str(err)])
+    var = record["variables"]
+    if not record.get("not_run"):
+        summary["start"] = {"x_m": float(var["x0"]), "y_m": float(var["y0"]), "z_m": float(var["z0"])}
+    touch = record.get("first_touch")
+    summary["first_touch"] = touch  # a poured bed's: the touched particle, where, and its angle
+    summary["local_impact_angle_deg"] = (touch["alpha_deg"] if touch is not None
+                                         else CASE_ANGLE_DEG.get(imp.case) if not imp.poured else None)
     bed = record["settled_bed"]
     summary["settled_bed"] = bed["kinetic_energy_J"]
     summary["settled_bed_ratio_to_incident"] = summary["settled_bed"] / summary["incident_kinetic_energy_J"]
@@ -183,7 +191,6 @@ def analyse(imp: Impact, out: Path) -> dict:
     v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))
     rebound_speed = float(np.hypot(v_rebound, v_lateral)) if t_sep is not None else None
     ke_out = 0.5 * m * rebound_speed ** 2 if free else None
-    x0, y0, z0 = imp.start()
     return {
         "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
         "incident": imp.projectile.name,
@@ -212,7 +219,6 @@ def analyse(imp: Impact, out: Path) -> dict:
         "incident_lateral_velocity_mps": float(inc["vx"][-1, 0]),
         "t_end_s": float(t[-1]),
         "dt_s": imp.dt,
-        "start": {"x_m": x0, "y_m": y0, "z_m": z0},
         "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
                        "incident": imp.projectile.as_dict(), "bed_material": s.bed.material.as_dict(),
                        "wall": s.bed.wall.as_dict(), "dt_fraction": imp.dt_fraction, "t_free_s": imp.t_free,
