@@ -86,6 +86,7 @@ sequences:
   at8ms: {every: 8.0e-3, until: 8.0e-3}         # Fig 4.12 and the region counts
   history: {every: 0, until: 6.0e-4, contacts: true}   # Fig 4.11: every step, with contact forces
   bottom: {every: 2.0e-5, until: 2.0e-3}        # the compliant-bottom energies
+  impact3d: {every: 5.0e-4, until: 1.5e-3}      # the three-dimensional bed's picture
 
 # What the figures show
 figures:
@@ -97,6 +98,9 @@ figures:
     case: 1
     # a particle moves if |v_z| exceeds this fraction of the impact speed
     moving_fraction: 0.01
+  # a three-dimensional bed cut open through the impact point (results/figures/bed3d.png): a
+  # hexagonal close packed nylon bed of 12 x 12 x 6 particles in the perspex box
+  bed3d: {law: gaebler, bed: nylon-12x12x6, incident: steel, case: 1, v: 4.5, sequence: impact3d}
 
 # The steel bed (thesis 4.2.3, Fig 4.11): a 20 mm steel particle hitting the middle top particle
 # of a 5x1x3 rectangular bed of 20 mm steel in the perspex container.

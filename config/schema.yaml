@@ -171,6 +171,7 @@ properties:
       at8ms: {every: 8.0e-3, until: 8.0e-3}
       history: {every: 0, until: 6.0e-4, contacts: true}
       bottom: {every: 2.0e-5, until: 2.0e-3}
+      impact3d: {every: 5.0e-4, until: 1.5e-3}
     additionalProperties:
       type: object
       additionalProperties: false
@@ -200,13 +201,25 @@ properties:
           layers_at: {v: 5.8, layers: [9, 7, 5]}
           case: 1
           moving_fraction: 0.01
+      bed3d:
+        type: object
+        additionalProperties: false
+        description: "results/figures/bed3d.png: a bed cut open through the impact point (law, bed label, incident, case, v [m/s], sequence)"
+        default: {law: gaebler, bed: nylon-12x12x6, incident: steel, case: 1, v: 4.5, sequence: impact3d}
+        properties:
+          law: {type: string, default: gaebler}
+          bed: {type: string, default: nylon-12x12x6, description: "bed label: any of liggghts_inputs.bed.LABEL"}
+          incident: {type: string, default: steel}
+          case: {type: integer, default: 1, description: "lattice: thesis case 1-3; poured: 0 the middle, k >= 1 a random point"}
+          v: {type: number, default: 4.5}
+          sequence: {type: string, default: impact3d, description: "a key of sequences"}
   steel_bed:
     type: object
     description: "the steel bed of thesis 4.2.3 (Fig 4.11): bed label, incident material, speed [m/s], laws"
     additionalProperties: false
     default: {}
     properties:
-      bed: {type: string, default: steel_100Cr6-5x1x3-rect, description: "bed label <material>-<width>x1x<layers>[-rect][-on-<bottom>]"}
+      bed: {type: string, default: steel_100Cr6-5x1x3-rect, description: "bed label (liggghts_inputs.bed.LABEL), e.g. <material>-<width>x1x<layers>[-rect][-on-<bottom>]"}
       incident: {type: string, default: steel_100Cr6, description: "incident material"}
       v: {type: number, default: 2.7, description: "impact speed [m/s]"}
       laws:

@@ -263,6 +263,9 @@ class Settings:
         bare = self.cfg["bottom"]["bare"]
         for v in bare["speeds"]:
             self.collision(self.cfg["laws"][0], "sphere-wall", bare["incident"], bare["wall"], v)
+        b3 = self.cfg["figures"]["bed3d"]
+        self.impact(b3["law"], b3["bed"], b3["incident"], b3["case"], b3["v"], sequence=b3["sequence"],
+                    resolve=False)
         comp = self.cfg["bottom"]["compliant"]
         for i, name in enumerate(comp["bottoms"]):
             self.material(name, where=f"bottom.compliant.bottoms[{i}]")

@@ -223,3 +223,15 @@ def regions_figure(settings, paths, png: Path, csv: Path):
     fig.savefig(png, dpi=120, bbox_inches="tight")
     plt.close(fig)
     pd.DataFrame(rows).to_csv(csv, index=False)
+
+
+def bed3d_figure(settings, summary_path: Path, png: Path, panels: int = 4):
+    """A three-dimensional bed and its impact, cut open through the impact point (PyVista, off
+    screen): ``panels`` frames of the sequence, evenly spread, the bed coloured by its speed."""
+    from .render import render_cutaway
+    s, traj, times = _sequence(summary_path)
+    bed = settings.bed(s["bed"])
+    frames = sorted({int(round(k)) for k in np.linspace(0, len(times) - 1, min(panels, len(times)))})
+    title = (f"{s['law']}, {s['bed']} ({bed.n_particles} particles), {s['incident']} at {s['v_mps']:g} m/s, "
+             f"cut at y = {1e3 * s['start']['y_m']:.2f} mm through the impact point")
+    return render_cutaway(traj, frames, [times[f] for f in frames], png, bed.box(), s["start"]["y_m"], title)

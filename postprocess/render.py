@@ -58,3 +58,56 @@ def render_sequence(traj: Trajectory, times_ms, out_dir: Path, width: float, hei
     """Every frame of ``traj`` as PNG files frame_000.png, ... in ``out_dir``."""
     return [render_frame(traj, i, t, Path(out_dir) / f"frame_{i:03d}.png", width, height, title)
             for i, t in enumerate(times_ms)]
+
+
+def render_cutaway(traj: Trajectory, frames: list[int], times_ms, path: Path, box, cut_y: float,
+                   title: str = "", window=(1400, 1000)) -> Path:
+    """A three-dimensional bed and its impact, cut open: one panel per frame of ``frames``, every
+    particle behind the vertical plane y = ``cut_y`` through the impact point (the front half
+    removed), the bed coloured by its speed |v| (one logarithmic scale for all panels, so the
+    spreading wave can be compared), the incident in red, seen obliquely from the front.
+    ``box``: (xlo, xhi, ylo, yhi) of the container."""
+    xlo, xhi, ylo, yhi = box
+    x_all, v_all = traj.vector("x"), traj.vector("v")
+    types_all = traj["type"].astype(int)
+    speeds = [np.linalg.norm(v_all[f][types_all[f] == 1], axis=1) for f in frames]
+    top = max(float(np.percentile(s, 99.5)) for s in speeds)
+    clim = (max(top * 1e-4, 1e-12), max(top, 1e-11))
+    cols = 2 if len(frames) > 1 else 1
+    rows = -(-len(frames) // cols)
+    pl = pv.Plotter(off_screen=True, window_size=window, shape=(rows, cols), border=False)
+    zmax = float(np.max(x_all[frames[0]][:, 2])) * 1.4
+    for k, f in enumerate(frames):
+        pl.subplot(k // cols, k % cols)
+        pl.set_background("white")
+        x, r, types = x_all[f], traj["radius"][f], types_all[f]
+        keep = x[:, 1] >= cut_y - 0.25 * r  # the back half, and the row the cut runs through
+        bed = keep & (types == 1)
+        if bed.any():
+            cloud = _spheres(x[bed], r[bed])
+            speed = np.repeat(np.clip(np.linalg.norm(v_all[f][bed], axis=1), clim[0], None),
+                              cloud.n_points // int(bed.sum()))
+            cloud["speed [m/s]"] = speed
+            pl.add_mesh(cloud, scalars="speed [m/s]", cmap="viridis", log_scale=True, clim=clim,
+                        smooth_shading=True, show_scalar_bar=(k == len(frames) - 1),
+                        scalar_bar_args={"color": "black", "title_font_size": 14, "label_font_size": 12})
+        inc = types == 2
+        if inc.any():
+            pl.add_mesh(_spheres(x[inc], r[inc]), color=COLOURS[2], smooth_shading=True)
+        floor = pv.Plane(center=(0.5 * (xlo + xhi), 0.5 * (cut_y + yhi), 0.0), direction=(0, 0, 1),
+                         i_size=xhi - xlo, j_size=yhi - cut_y)
+        pl.add_mesh(floor, color="#cccccc", opacity=0.6)
+        cx, cy = 0.5 * (xlo + xhi), cut_y
+        span = max(xhi - xlo, zmax)
+        pl.camera_position = [(cx + 0.6 * span, cy - 1.7 * span, 1.5 * span), (cx, 0.5 * (cut_y + yhi), 0.25 * zmax),
+                              (0, 0, 1)]
+        pl.add_text(f"t = {times_ms[k]:.2f} ms after the start", position="upper_left", font_size=11,
+                    color="black")
+    if title:
+        pl.subplot(rows - 1, 0)
+        pl.add_text(title, position="lower_left", font_size=8, color="black")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    pl.screenshot(str(path))
+    pl.close()
+    return path

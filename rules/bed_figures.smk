@@ -157,6 +157,21 @@ rule compliant_bottom:
         "scripts/bed_figures.py"
 
 
+rule bed3d:
+    input:
+        bed3d_inputs,
+    output:
+        png=report(
+            "results/figures/bed3d.png",
+            caption="report/bed3d.rst",
+            category="Beds in three dimensions",
+        ),
+    log:
+        "logs/figures/bed3d.log",
+    script:
+        "scripts/bed_figures.py"
+
+
 rule paraview:
     input:
         "results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",

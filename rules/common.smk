@@ -164,6 +164,11 @@ def regions_inputs(wildcards):
             for n, v in runs]
 
 
+def bed3d_inputs(wildcards):
+    f = config["figures"]["bed3d"]
+    return sequence_path(f["law"], f["bed"], f["incident"], f["case"], f["v"], f["sequence"])
+
+
 def steel_bed_inputs(wildcards):
     sb = config["steel_bed"]
     return {f"{law}_{kind}": (impact_path(law, sb["bed"], sb["incident"], 1, sb["v"]) if kind == "impact"
@@ -249,6 +254,7 @@ def paraview_targets():
     seqs = [positions_inputs(SimpleNamespace(case=c)) for c in config["figures"]["positions"]["cases"]]
     seqs += [vectors_inputs(none)] + regions_inputs(none) + list(laws_snapshot_inputs(none).values())
     seqs += [p for k, p in compliant_bottom_inputs(none).items() if k.startswith("sequence_")]
+    seqs += [bed3d_inputs(none)]
     return sorted({str(Path(p).parent).replace("results/sequences/", "results/paraview/", 1) for p in seqs})
 
 
@@ -262,6 +268,7 @@ def all_figures():
             + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
                "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
             + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
+            + ["results/figures/bed3d.png"]
             + paraview_targets()
             + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
                "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",

@@ -23,6 +23,8 @@ elif sm.rule == "fig4_8":
     bf.vectors_figure(settings, inputs[0], Path(sm.output.png), Path(sm.output.csv))
 elif sm.rule == "fig4_12":
     bf.regions_figure(settings, inputs, Path(sm.output.png), Path(sm.output.csv))
+elif sm.rule == "bed3d":
+    bf.bed3d_figure(settings, inputs[0], Path(sm.output.png))
 elif sm.rule == "fig4_11":
     sbf.steel_bed_outputs(settings, dict(sm.input), Path(sm.output.png), Path(sm.output.csv), Path(sm.output.table))
 elif sm.rule == "fig3_18d":
