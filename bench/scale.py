@@ -1,0 +1,140 @@
+"""Speed at scale: time per particle-step, memory per particle and the 2-rank speed-up of the contact
+laws on three-dimensional beds of about 4 000, 40 000 and 100 000 spheres (issue 9, part 5).
+
+    .venv/bin/python bench/scale.py [--steps 300] [--sizes 16x16x16 34x34x35 47x47x45] [--ranks 1 2]
+                                    [--laws gaebler hertz] [--sort 1000] [--repeats 3]
+
+Each bed is a hexagonal close packed nylon lattice of the builder (liggghts_inputs.bed), compressed by
+1e-3 of a diameter so that every sphere touches its twelve neighbours (and the walls), in a perspex
+box under gravity (liggghts_inputs/in.bench_bed, read as a LIGGGHTS data file). LIGGGHTS's own
+"Loop time" and "Memory usage per processor" are read from its log; on 2 ranks the bed is cut in
+columns (Bed.processor_grid). Targets: the per particle-step cost grows by at most 10 % from 4 000
+to 100 000 spheres, 2 ranks at 40 000 spheres are >= 1.6 times as fast as one, the thesis law costs
+<= 1.10 times stock Hertz at every size. Writes results/bench/scale.json.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from liggghts_inputs.bed import Bed  # noqa: E402
+from liggghts_inputs.config import Settings, load  # noqa: E402
+from liggghts_inputs.engine import DECKS, engine_command, engine_env, materials_include  # noqa: E402
+
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+MEMORY = re.compile(r"Memory usage per processor = ([0-9.eE+-]+) Mbytes")
+SQUEEZE = 1.0e-3
+
+
+def write_bed(bed: Bed, work: Path) -> tuple[Path, Path]:
+    """The bed, compressed by SQUEEZE, as a data file, and its walls as an include."""
+    c = 1.0 - SQUEEZE
+    p = bed.positions() * c
+    d, rho = bed.d, bed.material.rho
+    xlo, xhi, ylo, yhi = (float(v) * c for v in bed.box())
+    zhi = 2.0 * float(p[:, 2].max()) + 2 * d
+    lines = [f"{bed.label} compressed by {SQUEEZE} (bench/scale.py)", "", f"{len(p)} atoms", "4 atom types", "",
+             f"{xlo - d!r} {xhi + d!r} xlo xhi", f"{ylo - d!r} {yhi + d!r} ylo yhi", f"{-d!r} {zhi!r} zlo zhi",
+             "", "Atoms", ""]
+    lines += [f"{i + 1} 1 {d!r} {rho!r} {float(x)!r} {float(y)!r} {float(z)!r}" for i, (x, y, z) in enumerate(p)]
+    data = work / f"{bed.label}.data"
+    data.write_text("\n".join(lines) + "\n")
+    walls = [w.fix().replace(f"plane {w.position!r}", f"plane {w.position * c!r}") for w in bed.walls()]
+    container = work / f"{bed.label}-container.in"
+    container.write_text("\n".join(walls) + "\n")
+    return data, container
+
+
+def run(law: str, bed: Bed, data: Path, container: Path, materials: Path, steps: int, ranks: int,
+        sort: int, work: Path) -> dict:
+    log = work / f"log.{bed.label}.{law}.{ranks}"
+    px, py, pz = bed.processor_grid(ranks)
+    args = engine_command(ranks) + ["-in", str(DECKS / "in.bench_bed"), "-echo", "none", "-screen", str(log) + ".screen",
+                                    "-log", str(log)]
+    for k, v in {"law": law, "materials": materials, "data": data, "container": container, "d": bed.d,
+                 "dt": 1.0e-7, "nsteps": steps, "px": px, "py": py, "pz": pz, "sort": sort, "out": work}.items():
+        args += ["-var", k, str(v)]
+    proc = subprocess.run(args, cwd=DECKS, env=engine_env(ranks), capture_output=True, text=True)
+    text = log.read_text() if log.exists() else ""
+    screen = Path(str(log) + ".screen")
+    text += screen.read_text() if proc.returncode and screen.exists() else ""
+    if proc.returncode != 0:
+        raise RuntimeError(f"LIGGGHTS failed on {bed.label}, {law}, {ranks} rank(s):\n"
+                           + "\n".join(text.splitlines()[-8:]) + proc.stderr[-1000:])
+    t, _, n_steps, atoms = LOOP.findall(text)[-1]
+    mem = float(MEMORY.findall(text)[-1])
+    atoms, n_steps, t = int(atoms), int(n_steps), float(t)
+    return {"law": law, "bed": bed.label, "ranks": ranks, "atoms": atoms, "steps": n_steps, "loop_s": t,
+            "ns_per_particle_step": 1e9 * t / (atoms * n_steps),
+            "memory_MB_per_rank": mem, "bytes_per_particle": mem * 1e6 * ranks / atoms}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--sizes", nargs="+", default=["16x16x16", "34x34x35", "47x47x45"])
+    ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--laws", nargs="+", default=["gaebler", "hertz"])
+    ap.add_argument("--sort", type=int, default=1000, help="atom sorting interval [steps] (0: off)")
+    ap.add_argument("--repeats", type=int, default=3, help="runs of each, interleaved; the fastest counts")
+    ap.add_argument("--out", default=str(ROOT / "results" / "bench" / "scale.json"))
+    args = ap.parse_args()
+    s = Settings(load())
+    nylon, perspex = s.materials["nylon"], s.materials["perspex"]
+    types = [nylon, nylon, perspex, perspex]
+    mu = [[min(a.mu, b.mu) for b in types] for a in types]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        materials = work / "materials.in"
+        materials.write_text(materials_include(types, mu, 1.0))
+        for size in args.sizes:
+            w, dpt, layers = (int(x) for x in size.split("x"))
+            bed = Bed(nylon, perspex, layers=layers, width=w, depth=dpt)
+            data, container = write_bed(bed, work)
+            # interleaved repeats (identical runs on a shared machine spread by tens of percent: the
+            # fastest of each is the least disturbed one, as timeit advises)
+            results = {}
+            for i in range(args.repeats):
+                for ranks in args.ranks:
+                    for law in (args.laws if i % 2 == 0 else args.laws[::-1]):
+                        r = run(law, bed, data, container, materials, args.steps, ranks, args.sort, work)
+                        results.setdefault((law, ranks), []).append(r)
+            for (law, ranks), runs in results.items():
+                best = min(runs, key=lambda r: r["loop_s"])
+                best["loop_s_all"] = [r["loop_s"] for r in runs]
+                rows.append(best)
+                print(f"{bed.label} ({best['atoms']} spheres) {law} on {ranks} rank(s): "
+                      f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}), "
+                      f"{best['bytes_per_particle']:.0f} B per particle", flush=True)
+    by = {(r["bed"], r["law"], r["ranks"]): r for r in rows}
+    beds = list(dict.fromkeys(r["bed"] for r in rows))
+    summary = {"steps": args.steps, "sort": args.sort, "cores": os.cpu_count(), "runs": rows, "beds": {}}
+    for b in beds:
+        e = {}
+        for law in args.laws:
+            one, two = by.get((b, law, 1)), by.get((b, law, 2))
+            if one and two:
+                e[f"speedup_2_ranks_{law}"] = one["loop_s"] / two["loop_s"]
+        if ("gaebler" in args.laws and "hertz" in args.laws) and (b, "gaebler", 1) in by and (b, "hertz", 1) in by:
+            e["gaebler_over_hertz"] = by[(b, "gaebler", 1)]["loop_s"] / by[(b, "hertz", 1)]["loop_s"]
+        summary["beds"][b] = e
+    first, last = beds[0], beds[-1]
+    for law in args.laws:
+        if (first, law, 1) in by and (last, law, 1) in by:
+            summary[f"growth_{law}"] = (by[(last, law, 1)]["ns_per_particle_step"]
+                                        / by[(first, law, 1)]["ns_per_particle_step"])
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(summary, indent=2) + "\n")
+    print(json.dumps({k: v for k, v in summary.items() if k != "runs"}, indent=2))
+
+
+if __name__ == "__main__":
+    main()
