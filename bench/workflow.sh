@@ -39,3 +39,5 @@ record workflow "{\"cold_seconds\": $cold, \"workflow_seconds\": $workflow, \"re
 echo "every figure from a built engine: ${cold} s (workflow ${workflow} s + report ${report} s; target <= 300 s), $jobs simulations"
 echo "re-analysing all $summaries summaries from their dumps: ${reanalyse} s (target <= 60 s); with every figure after it: $(elapsed "$t3" "$t5") s"
 echo "results tree: $((size / 1000000)) MB, of it dumps (gzipped) $((dumps / 1000000)) MB, on $cores cores"
+# BENCH_KEEP=<dir>: keep the results tree there (to compare it with another one: bench/compare_results.py)
+if [ -n "${BENCH_KEEP:-}" ]; then rm -rf "$BENCH_KEEP"; cp -a "$tmp/results" "$BENCH_KEEP"; fi
