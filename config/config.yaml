@@ -111,10 +111,12 @@ steel_bed:
   laws: [gaebler, hertz, hooke, thornton_ning]
 
 # MPI ranks of the bed runs (settling, impacts, sequences); single collisions run serially.
-# Each run is a Snakemake job with resources mpi=<launcher>, tasks=<ranks> and as many threads,
-# so a cluster executor can map it (launcher srun under SLURM). A planar bed is cut along x.
+# Each run on several ranks is a Snakemake job with resources mpi=<launcher>, tasks=<ranks>,
+# cpus_per_task=1 and as many threads, so a cluster executor can map it. The launcher `auto` is
+# srun inside a SLURM job and OpenMPI's mpirun elsewhere. A planar bed is cut along x, a deep one
+# into columns.
 mpi:
-  launcher: mpirun
+  launcher: auto
   ranks: 1                # every bed, unless one of the two below says otherwise
   beds: {}                # bed label -> ranks, e.g. {nylon-42x1x9: 2}
   particles_per_rank: 0   # > 0: one rank per this many particles (0: off) ...

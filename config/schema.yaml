@@ -233,7 +233,7 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      launcher: {type: string, pattern: "^[A-Za-z0-9_./-]+$", default: mpirun, description: "MPI launcher: mpirun (one machine) or srun (inside a SLURM allocation)"}
+      launcher: {type: string, pattern: "^[A-Za-z0-9_./-]+$", default: auto, description: "MPI launcher: auto (srun inside a SLURM job, mpirun elsewhere), mpirun, srun, or a path"}
       ranks: {type: integer, minimum: 1, default: 1, description: "ranks of every bed run unless beds or particles_per_rank say otherwise"}
       beds:
         type: object

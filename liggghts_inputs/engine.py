@@ -161,6 +161,11 @@ def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     """
     env = dict(os.environ)
     if ranks == 1:
+        # inside a SLURM job step OpenMPI would take SLURM's process-management variables as an
+        # instruction to wire up through PMI ("OMPI was not built with SLURM's PMI support"): a
+        # serial run is a process of its own, and sees none of them
+        for key in [k for k in env if k.startswith(SCHEDULER_PREFIXES)]:
+            del env[key]
         env["OMPI_MCA_ess_singleton_isolated"] = "1"
         # one process talks only to itself: the ob1 messaging layer over the `self` transport;
         # OpenMPI's default selection probes the network layers (UCX, OFI) first, which costs
@@ -170,6 +175,18 @@ def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     if session_base is not None:
         env["OMPI_MCA_orte_tmpdir_base"] = str(session_base)
     return env
+
+
+#: the variables of SLURM's and PMI's process management a serial run does without
+SCHEDULER_PREFIXES = ("SLURM_", "PMI_", "PMIX_")
+
+
+def resolve_launcher(launcher: str) -> str:
+    """``auto`` (config mpi.launcher's default): ``srun`` inside a SLURM job (SLURM_JOB_ID set and
+    srun found), OpenMPI's ``mpirun`` elsewhere; any other name as it is."""
+    if launcher == "auto":
+        return "srun" if os.environ.get("SLURM_JOB_ID") and shutil.which("srun") else "mpirun"
+    return launcher
 
 
 def engine_command(ranks: int = 1, launcher: str = "mpirun") -> list[str]:
@@ -182,6 +199,7 @@ def engine_command(ranks: int = 1, launcher: str = "mpirun") -> list[str]:
     exe = str(engine_path())
     if ranks == 1:
         return [exe]
+    launcher = resolve_launcher(launcher)
     path = shutil.which(launcher)
     if path is None:
         raise FileNotFoundError(f"MPI launcher {launcher!r} not found: a run on {ranks} ranks needs it "

@@ -21,8 +21,9 @@ rule settle_bed_run:
         definition=settling_definition,
     threads: bed_ranks
     resources:
-        mpi=config["mpi"]["launcher"],
+        mpi=bed_launcher,
         tasks=bed_ranks,
+        cpus_per_task=1,
     log:
         "logs/beds/{law}/{bed}.run.log",
     run:
@@ -60,8 +61,9 @@ rule impact_run:
         definition=impact_definition,
     threads: bed_ranks
     resources:
-        mpi=config["mpi"]["launcher"],
+        mpi=bed_launcher,
         tasks=bed_ranks,
+        cpus_per_task=1,
     log:
         "logs/impacts/{law}/{bed}/{incident}/case{case}/v{v}.run.log",
     run:
@@ -94,8 +96,9 @@ rule sequence_run:
         definition=impact_definition,
     threads: bed_ranks
     resources:
-        mpi=config["mpi"]["launcher"],
+        mpi=bed_launcher,
         tasks=bed_ranks,
+        cpus_per_task=1,
     log:
         "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.run.log",
     run:

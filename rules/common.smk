@@ -61,8 +61,8 @@ def impact_calibration(wildcards):
 # decks and the code that writes their variables and launches them (never the analysis)
 RUN_SOURCES = sorted(
     str(p) for p in Path(workflow.basedir, "liggghts_inputs").rglob("*")
-    if p.is_file() and "__pycache__" not in p.parts
-)
+    if p.is_file() and (p.name.startswith("in.") or p.suffix in (".in", ".py")) and "__pycache__" not in p.parts
+)  # (not what a deck run by hand leaves there: log.liggghts, restarts, dumps)
 # what a summary depends on besides its run: the modules that read dumps and measure them (a
 # change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)
 SUMMARY_SOURCES = [str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py")]
@@ -104,6 +104,13 @@ def summarise_impact_job(w, input, log):
 def bed_ranks(wildcards):
     """MPI ranks of a bed's runs (config mpi), checked against the bed (Snakemake resources.tasks)."""
     return SETTINGS.ranks_for(wildcards.bed)
+
+
+def bed_launcher(wildcards):
+    """Snakemake's resources.mpi of a bed run: the MPI launcher (config mpi.launcher) of a run on
+    several ranks, nothing for a serial one (a cluster executor treats a job with `mpi` as an MPI
+    job, which needs tasks > 1)."""
+    return config["mpi"]["launcher"] if SETTINGS.ranks_for(wildcards.bed) > 1 else ""
 
 
 def settling_definition(wildcards):

@@ -17,8 +17,9 @@ rule study_friction_impact_run:
         definition=study_definition,
     threads: bed_ranks
     resources:
-        mpi=config["mpi"]["launcher"],
+        mpi=bed_launcher,
         tasks=bed_ranks,
+        cpus_per_task=1,
     log:
         "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.run.log",
     run:
