@@ -90,6 +90,30 @@ class Container:
     box is cut into MPI sub-domains. A bed class gives ``material``, ``wall``, ``bottom``,
     ``container``, ``gap``, ``label``, ``planar``, ``columns`` and :meth:`box`."""
 
+    def _check_container(self, where: str, min_gap: float = 1.0) -> None:
+        """A known container; a gap (front-to-back wall distance, in diameters) only for `gap`, at
+        least ``min_gap``, around a single row of particles."""
+        if self.container not in CONTAINERS:
+            raise InputError(f"{where}: container {self.container!r}: known are {', '.join(CONTAINERS)}")
+        if self.container == "gap":
+            if self.depth != 1:
+                raise InputError(f"{where}: a gap container (front and back walls) holds a single row of "
+                                 f"particles: depth must be 1, not {self.depth}")
+            if self.gap is None or not (math.isfinite(self.gap) and self.gap >= min_gap):
+                raise InputError(f"{where}: gap = {self.gap}: the front and back walls must stand at least "
+                                 f"{min_gap:g} particle diameters apart, the largest particle's diameter "
+                                 "(the experiment's: a little more than one, thesis 3.2.1)")
+        elif self.gap is not None:
+            raise InputError(f"{where}: gap = {self.gap} given for a {self.container!r} container (only 'gap' has one)")
+
+    def _label_tail(self) -> str:
+        """The container and bottom part of a bed's name: [-periodic|-gap<g>][-on-<bottom>]."""
+        tail = {"periodic": "-periodic", "gap": f"-gap{self.gap:g}" if self.gap is not None else ""}.get(
+            self.container, "")
+        if self.bottom is not None and self.bottom.name != self.wall.name:
+            tail += f"-on-{self.bottom.name}"
+        return tail
+
     @property
     def bottom_material(self) -> Material:
         return self.bottom if self.bottom is not None else self.wall
@@ -211,23 +235,13 @@ class Bed(Container):
         where = f"bed {self.material.name}-{self.width}x{self.depth}x{self.layers}"
         if self.stacking not in STACKINGS:
             raise InputError(f"{where}: stacking {self.stacking!r}: known are {', '.join(STACKINGS)}")
-        if self.container not in CONTAINERS:
-            raise InputError(f"{where}: container {self.container!r}: known are {', '.join(CONTAINERS)}")
         if not (isinstance(self.layers, int) and self.layers >= 1):
             raise InputError(f"{where}: layers = {self.layers}: a bed needs at least one layer")
         if not (isinstance(self.width, int) and self.width >= 2):
             raise InputError(f"{where}: width = {self.width}: a layer needs at least 2 particles along x")
         if not (isinstance(self.depth, int) and self.depth >= 1):
             raise InputError(f"{where}: depth = {self.depth}: a bed needs at least one row of particles")
-        if self.container == "gap":
-            if self.depth != 1:
-                raise InputError(f"{where}: a gap container (front and back walls) holds a planar bed: "
-                                 f"depth must be 1, not {self.depth}")
-            if self.gap is None or not (math.isfinite(self.gap) and self.gap >= 1.0):
-                raise InputError(f"{where}: gap = {self.gap}: the front and back walls must stand at least one "
-                                 "particle diameter apart (the experiment's: a little more than one, thesis 3.2.1)")
-        elif self.gap is not None:
-            raise InputError(f"{where}: gap = {self.gap} given for a {self.container!r} container (only 'gap' has one)")
+        self._check_container(where)
         if (self.container == "periodic" and self.depth > 1 and self.stacking == "orthorhombic"
                 and self.depth % 2):
             raise InputError(f"{where}: a periodic close-packed bed needs an even depth (its rows alternate), "
@@ -243,15 +257,7 @@ class Bed(Container):
     def label(self) -> str:
         """<material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>], as in result paths."""
         lab = f"{self.material.name}-{self.width}x{self.depth}x{self.layers}"
-        if self.stacking == "rectangular":
-            lab += "-rect"
-        if self.container == "periodic":
-            lab += "-periodic"
-        elif self.container == "gap":
-            lab += f"-gap{self.gap:g}"
-        if self.bottom is not None and self.bottom.name != self.wall.name:
-            lab += f"-on-{self.bottom.name}"
-        return lab
+        return lab + ("-rect" if self.stacking == "rectangular" else "") + self._label_tail()
 
     @property
     def columns(self) -> tuple[int, int]:
@@ -472,8 +478,6 @@ class PouredBed(Container):
 
     def __post_init__(self):
         where = f"bed {self.material.name}-poured{self.particles}-{self.width}x{self.depth}"
-        if self.container not in CONTAINERS:
-            raise InputError(f"{where}: container {self.container!r}: known are {', '.join(CONTAINERS)}")
         if not (isinstance(self.particles, int) and self.particles >= 1):
             raise InputError(f"{where}: particles = {self.particles}: a poured bed needs at least one particle")
         if not (isinstance(self.width, int) and self.width >= 2):
@@ -488,15 +492,7 @@ class PouredBed(Container):
         if not 0.05 <= self.insert_fraction <= 0.45:
             raise InputError(f"{where}: insert_fraction = {self.insert_fraction}: random insertion without "
                              "overlap reaches solid fractions in [0.05, 0.45]")
-        if self.container == "gap":
-            if self.depth != 1:
-                raise InputError(f"{where}: a gap container (front and back walls) is one diameter deep: "
-                                 f"depth must be 1, not {self.depth}")
-            if self.gap is None or not (math.isfinite(self.gap) and self.gap >= 1.0 + 2.5 * self.size_sd):
-                raise InputError(f"{where}: gap = {self.gap}: the front and back walls must stand at least the "
-                                 f"largest diameter apart ({1.0 + 2.5 * self.size_sd:g} d)")
-        elif self.gap is not None:
-            raise InputError(f"{where}: gap = {self.gap} given for a {self.container!r} container (only 'gap' has one)")
+        self._check_container(where, min_gap=1.0 + 2.5 * self.size_sd)
         if self.container == "walls" and self.depth < 2:
             raise InputError(f"{where}: a poured bed between side walls needs a depth of at least 2 diameters "
                              "(or the gap container for a single row)")
@@ -521,13 +517,7 @@ class PouredBed(Container):
             lab += f"-sd{self.size_sd:g}"
         if self.seed != 1:
             lab += f"-seed{self.seed}"
-        if self.container == "periodic":
-            lab += "-periodic"
-        elif self.container == "gap":
-            lab += f"-gap{self.gap:g}"
-        if self.bottom is not None and self.bottom.name != self.wall.name:
-            lab += f"-on-{self.bottom.name}"
-        return lab
+        return lab + self._label_tail()
 
     @property
     def n_particles(self) -> int:

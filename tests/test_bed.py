@@ -8,7 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
-from helpers import dump, impact, settle
+from helpers import assert_settled, dump, impact, settle
 from liggghts_inputs.bed import Bed
 from liggghts_inputs.impact import GRAVITY, Impact, Settling
 from liggghts_inputs.materials import InputError, Pair
@@ -32,13 +32,7 @@ def test_settled_bed_is_at_rest_planar_and_elastic(small):
     the perspex bottom and walls, sigma_y = 76 MPa, yield before nylon), no contact yielded
     (R_c = 0 in every history); every centre still in the plane y = 0 exactly."""
     st, _, s = small
-    ke_incident = 0.5 * st.incident.mass * 1.0 ** 2
-    assert s["kinetic_energy_J"] < 1e-9 * ke_incident
-    assert s["contacts"] > 0 and s["wall_contacts"] > 0
-    assert s["max_history_overlap_m"] < 0.01 * s["elastic_limit_overlap_m"]
-    assert s["max_wall_history_overlap_fraction"] < 0.01
-    assert s["max_wall_overlap_fraction"] < 0.01
-    assert s["yielded_contacts"] == 0 and s["yielded_wall_contacts"] == 0
+    assert_settled(st, s)
     assert s["max_abs_y_m"] == 0.0
 
 

@@ -5,7 +5,7 @@ import shutil
 import numpy as np
 import pytest
 
-from helpers import dump, impact, settle
+from helpers import assert_settled, dump, impact, settle
 from liggghts_inputs.bed import Bed
 from liggghts_inputs.impact import Impact, Settling
 from liggghts_inputs.materials import InputError
@@ -72,7 +72,7 @@ def test_one_naming_scheme(settings, label):
     ("nylon-4x0x3", "at least one row"),
     ("nylon-5x5x3-periodic", "even depth"),
     ("nylon-6x2x3-gap1.5", "depth must be 1"),
-    ("nylon-42x1x9-gap0.9", "at least one particle diameter apart"),
+    ("nylon-42x1x9-gap0.9", "at least 1 particle diameters apart"),
     ("copper-4x4x3", "unknown material 'copper'"),
 ])
 def test_a_bed_that_cannot_be_built_is_rejected_by_name(settings, label, message):
@@ -101,21 +101,9 @@ def deep(settings, tmp_path_factory):
     return st, root, settle(st, root / "bed")
 
 
-def _assert_settled(st, s):
-    """README's guarantees for a settled bed, walls included (as for the planar beds)."""
-    ke_incident = 0.5 * st.incident.mass * 1.0 ** 2
-    assert s["valid"] and s["particles"] == st.bed.n_particles
-    assert s["kinetic_energy_J"] < 1e-9 * ke_incident
-    assert s["contacts"] > 0 and s["wall_contacts"] > 0
-    assert s["max_history_overlap_m"] < 0.01 * s["elastic_limit_overlap_m"]
-    assert s["max_wall_history_overlap_fraction"] < 0.01
-    assert s["max_wall_overlap_fraction"] < 0.01
-    assert s["yielded_contacts"] == 0 and s["yielded_wall_contacts"] == 0
-
-
 def test_deep_bed_settles_at_rest_and_elastic(deep):
     st, _, s = deep
-    _assert_settled(st, s)
+    assert_settled(st, s)
     assert len(s["parameters"]["deck_variables"]) and s["parameters"]["container"] == "walls"
 
 
@@ -126,7 +114,7 @@ def test_periodic_and_quasi_2d_beds_settle(settings, tmp_path, label):
     plane y = 0, and they stay between the walls."""
     st = Settling("gaebler", settings.bed(label), settings.materials["steel"])
     s = settle(st, tmp_path / "bed")
-    _assert_settled(st, s)
+    assert_settled(st, s)
     if st.bed.container == "gap":
         y = read_dump(dump(tmp_path / "bed", "dump.settled"))["y"][0]
         _, _, ylo, yhi = st.bed.box()

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from helpers import dump, impact, settle
+from helpers import assert_settled, dump, impact, settle
 from liggghts_inputs.bed import normal_classes
 from liggghts_inputs.impact import START_GAP_STEPS
 from liggghts_inputs.materials import InputError
@@ -38,12 +38,8 @@ def test_poured_bed_settles_with_the_guarantees(poured):
     contact on its virgin curve at rest. The largest overlap so far stays below 5 % of the elastic
     limit (measured on this bed: about 1 %; a lattice bed's is below 1 %)."""
     st, root, s = poured
-    assert s["valid"] and s["particles"] == 40
-    assert s["kinetic_energy_J"] < 1e-9 * 0.5 * st.incident.mass * 1.0 ** 2
-    assert s["yielded_contacts"] == 0 and s["yielded_wall_contacts"] == 0
-    assert s["max_history_overlap_m"] < 0.05 * s["elastic_limit_overlap_m"]
-    assert s["max_wall_history_overlap_fraction"] < 0.05
-    assert s["wall_contacts"] > 0 and s["contacts"] > 40
+    assert s["particles"] == 40 and s["contacts"] > 40
+    assert_settled(st, s, history_fraction=0.05)
 
 
 def test_poured_bed_has_the_size_distribution_and_stays_in_its_container(poured):
@@ -98,7 +94,7 @@ def test_impact_on_a_poured_surface(settings, poured, tmp_path, case):
     ("nylon-poured100000-4x4", "do not fit"),
     ("nylon-poured40-4x4-sd0.5", "relative standard deviation"),
     ("nylon-poured40-8x1-gap1.1-sd0.1", "is not <material>"),
-    ("nylon-poured40-8x1-sd0.1-gap1.1", "at least the largest diameter apart"),
+    ("nylon-poured40-8x1-sd0.1-gap1.1", "at least 1.25 particle diameters apart"),
     ("nylon-poured40-8x1", "depth of at least 2"),
     ("nylon-poured40-4x2-gap1.5", "depth must be 1"),
     ("nylon-poured0-4x4", "at least one particle"),
