@@ -2,7 +2,7 @@
 laws on three-dimensional beds of about 4 000, 40 000 and 100 000 spheres (issue 9, part 5).
 
     .venv/bin/python bench/scale.py [--steps 300] [--sizes 16x16x16 34x34x35 47x47x45] [--ranks 1 2]
-                                    [--laws gaebler hertz] [--sort 1000] [--repeats 3]
+                                    [--laws gaebler hertz] [--sort 1000] [--repeats 5] [--order lattice]
 
 Each bed is a hexagonal close packed nylon lattice of the builder (liggghts_inputs.bed), compressed by
 1e-3 of a diameter so that every sphere touches its twelve neighbours (and the walls), in a perspex
@@ -11,6 +11,12 @@ box under gravity (liggghts_inputs/in.bench_bed, read as a LIGGGHTS data file). 
 columns (Bed.processor_grid). Targets: the per particle-step cost grows by at most 10 % from 4 000
 to 100 000 spheres, 2 ranks at 40 000 spheres are >= 1.6 times as fast as one, the thesis law costs
 <= 1.10 times stock Hertz at every size. Writes results/bench/scale.json.
+
+What the cost depends on (measured, thesis law, 1 rank): the order of the atoms in memory. At random
+(--order random) the 99 405-sphere bed costs 823 ns per particle-step against 299 in the lattice's
+own order (layer by layer, row by row); a Morton order is no better than that, and LIGGGHTS's atom
+sorting (--sort) neither helps nor hurts it. Identical runs on a shared machine spread by up to
++-15 %, more than the growth the target allows, hence the fastest of 5 interleaved runs.
 """
 import argparse
 import json
@@ -20,6 +26,8 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -33,10 +41,25 @@ MEMORY = re.compile(r"Memory usage per processor = ([0-9.eE+-]+) Mbytes")
 SQUEEZE = 1.0e-3
 
 
-def write_bed(bed: Bed, work: Path) -> tuple[Path, Path]:
-    """The bed, compressed by SQUEEZE, as a data file, and its walls as an include."""
+def _morton(cells: np.ndarray) -> np.ndarray:
+    """Morton (Z-order) keys of non-negative integer cells (n, 3): neighbours in space stay near
+    one another in the order."""
+    key = np.zeros(len(cells), dtype=np.int64)
+    for bit in range(21):
+        for k in range(3):
+            key |= ((cells[:, k] >> bit) & 1).astype(np.int64) << (3 * bit + k)
+    return key
+
+
+def write_bed(bed: Bed, work: Path, order: str = "lattice") -> tuple[Path, Path]:
+    """The bed, compressed by SQUEEZE, as a data file (atoms in lattice order, Morton order or at
+    random), and its walls as an include."""
     c = 1.0 - SQUEEZE
     p = bed.positions() * c
+    if order == "morton":
+        p = p[np.argsort(_morton(np.floor(p / bed.d).astype(np.int64)), kind="stable")]
+    elif order == "random":
+        p = p[np.random.default_rng(1).permutation(len(p))]
     d, rho = bed.d, bed.material.rho
     xlo, xhi, ylo, yhi = (float(v) * c for v in bed.box())
     zhi = 2.0 * float(p[:, 2].max()) + 2 * d
@@ -44,7 +67,7 @@ def write_bed(bed: Bed, work: Path) -> tuple[Path, Path]:
              f"{xlo - d!r} {xhi + d!r} xlo xhi", f"{ylo - d!r} {yhi + d!r} ylo yhi", f"{-d!r} {zhi!r} zlo zhi",
              "", "Atoms", ""]
     lines += [f"{i + 1} 1 {d!r} {rho!r} {float(x)!r} {float(y)!r} {float(z)!r}" for i, (x, y, z) in enumerate(p)]
-    data = work / f"{bed.label}.data"
+    data = work / f"{bed.label}-{order}.data"
     data.write_text("\n".join(lines) + "\n")
     walls = [w.fix().replace(f"plane {w.position!r}", f"plane {w.position * c!r}") for w in bed.walls()]
     container = work / f"{bed.label}-container.in"
@@ -83,7 +106,9 @@ def main():
     ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
     ap.add_argument("--laws", nargs="+", default=["gaebler", "hertz"])
     ap.add_argument("--sort", type=int, default=1000, help="atom sorting interval [steps] (0: off)")
-    ap.add_argument("--repeats", type=int, default=3, help="runs of each, interleaved; the fastest counts")
+    ap.add_argument("--repeats", type=int, default=5, help="runs of each, interleaved; the fastest counts")
+    ap.add_argument("--order", choices=("lattice", "morton", "random"), default="lattice",
+                    help="the atoms' order in memory at the start (lattice: layer by layer, row by row)")
     ap.add_argument("--out", default=str(ROOT / "results" / "bench" / "scale.json"))
     args = ap.parse_args()
     s = Settings(load())
@@ -95,28 +120,32 @@ def main():
         work = Path(tmp)
         materials = work / "materials.in"
         materials.write_text(materials_include(types, mu, 1.0))
+        beds = []
         for size in args.sizes:
             w, dpt, layers = (int(x) for x in size.split("x"))
             bed = Bed(nylon, perspex, layers=layers, width=w, depth=dpt)
-            data, container = write_bed(bed, work)
-            # interleaved repeats (identical runs on a shared machine spread by tens of percent: the
-            # fastest of each is the least disturbed one, as timeit advises)
-            results = {}
-            for i in range(args.repeats):
+            beds.append((bed, *write_bed(bed, work, args.order)))
+        # repeats interleaved over every size, rank count and law (identical runs on a shared machine
+        # spread by tens of percent, and the machine's speed drifts over minutes: the fastest of each
+        # is the least disturbed one, as timeit advises, and the sizes are compared in one window)
+        results = {}
+        for i in range(args.repeats):
+            for bed, data, container in beds:
                 for ranks in args.ranks:
                     for law in (args.laws if i % 2 == 0 else args.laws[::-1]):
                         r = run(law, bed, data, container, materials, args.steps, ranks, args.sort, work)
-                        results.setdefault((law, ranks), []).append(r)
-            for (law, ranks), runs in results.items():
-                best = min(runs, key=lambda r: r["loop_s"])
-                best["loop_s_all"] = [r["loop_s"] for r in runs]
-                rows.append(best)
-                print(f"{bed.label} ({best['atoms']} spheres) {law} on {ranks} rank(s): "
-                      f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}), "
-                      f"{best['bytes_per_particle']:.0f} B per particle", flush=True)
+                        results.setdefault((bed.label, law, ranks), []).append(r)
+            print(f"round {i + 1} of {args.repeats} done", flush=True)
+        for (label, law, ranks), runs in results.items():
+            best = min(runs, key=lambda r: r["loop_s"])
+            best["loop_s_all"] = [r["loop_s"] for r in runs]
+            rows.append(best)
+            print(f"{label} ({best['atoms']} spheres) {law} on {ranks} rank(s): "
+                  f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}), "
+                  f"{best['bytes_per_particle']:.0f} B per particle", flush=True)
     by = {(r["bed"], r["law"], r["ranks"]): r for r in rows}
     beds = list(dict.fromkeys(r["bed"] for r in rows))
-    summary = {"steps": args.steps, "sort": args.sort, "cores": os.cpu_count(), "runs": rows, "beds": {}}
+    summary = {"steps": args.steps, "sort": args.sort, "order": args.order, "cores": os.cpu_count(), "runs": rows, "beds": {}}
     for b in beds:
         e = {}
         for law in args.laws:
