@@ -162,6 +162,15 @@ properties:
       dt_fraction: {type: number, default: 0.01, description: "time step / incident-bed Hertz contact time at the speed, at most 0.05"}
       t_free: {type: number, default: 2.0e-3, description: "contact-free time after the last contact that ends a run [s]"}
       t_check: {type: number, default: 2.5e-4, description: "interval of the contact check [s]"}
+      points:
+        type: object
+        description: "poured beds: chosen impact points, case k -> [x, y] as fractions of the container's width and depth (a case not named here: 0 the middle, k >= 1 the k-th random point)"
+        default: {}
+        additionalProperties:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
   sequences:
     type: object
     description: "picture sequences: name -> {every, until} [s] (frames of the whole bed), contacts (also every contact force)"

@@ -620,11 +620,13 @@ class PouredBed(Container):
         lines.append("reset_timestep 0   # the settling counts from here (its contact compute wants step 0)")
         return "\n".join(lines) + "\n"
 
-    def impact_xy(self, case: int, incident: Material) -> tuple[float, float]:
+    def impact_xy(self, case: int, incident: Material, chosen: tuple[float, float] | None = None
+                  ) -> tuple[float, float]:
         """Where over a poured bed an incident comes down: case 0 over the middle of the container,
         case k >= 1 over the k-th random point (seeded by the bed's seed and k), uniform over the
-        container's floor kept an incident radius from the walls. The height follows from the
-        settled surface (:func:`liggghts_inputs.surface.first_touch`)."""
+        container's floor kept an incident radius from the walls, unless ``chosen`` gives the point
+        (fractions of the container's width and depth, each in [0, 1]; config impacts.points). The
+        height follows from the settled surface (:func:`liggghts_inputs.surface.first_touch`)."""
         if not (isinstance(case, int) and case >= 0):
             raise InputError(f"bed {self.label}: impact point {case!r}: on a poured bed, 0 is the middle and "
                              "k >= 1 the k-th random point")
@@ -634,6 +636,16 @@ class PouredBed(Container):
         my = 0.0 if self.boundary()[1] == "p" else ri
         if xhi - xlo < 2 * mx or yhi - ylo < 2 * my:
             raise InputError(f"bed {self.label}: the incident ({incident.d!r} m) is larger than the container is wide")
+        if chosen is not None:
+            fx, fy = (float(c) for c in chosen)
+            if not (0.0 <= fx <= 1.0 and 0.0 <= fy <= 1.0):
+                raise InputError(f"bed {self.label}: impact point {case} at ({fx}, {fy}): a chosen point is given "
+                                 "as fractions of the container's width and depth, each in [0, 1]")
+            x, y = xlo + fx * (xhi - xlo), ylo + fy * (yhi - ylo)
+            if mx and not xlo + mx <= x <= xhi - mx or my and not ylo + my <= y <= yhi - my:
+                raise InputError(f"bed {self.label}: impact point {case} at ({fx}, {fy}): the incident would touch "
+                                 "a side wall there")
+            return x, y
         if case == 0:
             return 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
         rng = np.random.default_rng([self.seed, case])
@@ -644,9 +656,9 @@ class PouredBed(Container):
         bx, by = self.boundary()
         return (xhi - xlo if bx == "p" else None, yhi - ylo if by == "p" else None)
 
-    def impact_point(self, case: int, incident: Material) -> tuple[float, float, float]:
+    def impact_point(self, case: int, incident: Material, chosen=None) -> tuple[float, float, float]:
         """Checks the point (:meth:`impact_xy`); the height is the settled surface's (None here)."""
-        x, y = self.impact_xy(case, incident)
+        x, y = self.impact_xy(case, incident, chosen)
         return x, y, None
 
 

@@ -378,8 +378,12 @@ class Settings:
             settling = self.settling(law, label, resolve=resolve)
             rest = self.restitution_for(law, settling.bed.atom_types(projectile), self.PAIRS["impact"],
                                         resolve=resolve)
+            points = imp["points"]  # YAML may give the keys as numbers or as strings
+            point = (points.get(str(int(case)), points.get(int(case))) if isinstance(settling.bed, PouredBed)
+                     else None)
             return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
-                          dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"], **extra)
+                          dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"],
+                          point=tuple(point) if point is not None else None, **extra)
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None
 

@@ -201,6 +201,8 @@ class Impact:
     contacts : bool       with the frames, every particle-particle contact force
     incident : Material   the incident particle (default: the settling's)
     restitution : float or 4x4 matrix  for stock laws (default: the settling's)
+    point : (float, float)  a poured bed's chosen point for this case, as fractions of the
+                          container's width and depth (config impacts.points; default: the case's own)
     """
 
     settling: Settling
@@ -216,6 +218,7 @@ class Impact:
     contacts: bool = False
     incident: Material | None = None
     restitution: float | tuple | None = None
+    point: tuple[float, float] | None = None
 
     def __post_init__(self):
         where = f"impact on {self.settling.bed.label}"
@@ -223,7 +226,9 @@ class Impact:
             raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
         if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
             raise InputError(f"{where}: dt_fraction = {self.dt_fraction}: must lie in (0, {MAX_DT_FRACTION}]")
-        self.settling.bed.impact_point(self.case, self.projectile)  # checks case and width
+        if self.point is not None and not self.poured:
+            raise InputError(f"{where}: a chosen point is for poured beds; a lattice's impact cases are 1, 2 and 3")
+        self._point()  # checks case and width
 
     @property
     def projectile(self) -> Material:
@@ -241,11 +246,17 @@ class Impact:
     def poured(self) -> bool:
         return isinstance(self.settling.bed, PouredBed)
 
+    def _point(self) -> tuple[float, float, float | None]:
+        bed = self.settling.bed
+        if self.poured:
+            return bed.impact_point(self.case, self.projectile, self.point)
+        return bed.impact_point(self.case, self.projectile)
+
     def start(self, touch=None) -> tuple[float, float, float]:
         """The incident's centre at the start: START_GAP_STEPS steps of approach above its first touch
         (a poured bed's from its settled surface, ``touch``: :func:`liggghts_inputs.surface.first_touch`;
         before the bed has settled its height is None)."""
-        x, y, z = self.settling.bed.impact_point(self.case, self.projectile)
+        x, y, z = self._point()
         if self.poured:
             z = touch.z if touch is not None else None
         gap = START_GAP_STEPS * self.dt * self.v
@@ -265,7 +276,7 @@ class Impact:
 
     def parameters(self) -> dict:
         s, b = self.settling, self.settling.bed
-        return {"law": s.law, "bed": b.label, "case": self.case, "v_mps": self.v,
+        return {"law": s.law, "bed": b.label, "case": self.case, "v_mps": self.v, "chosen_point": self.point,
                 "incident": self.projectile.as_dict(), "bed_material": b.material.as_dict(),
                 "wall": b.wall.as_dict(), "bottom": b.bottom_material.as_dict(), "dt_fraction": self.dt_fraction,
                 "t_free_s": self.t_free, "t_check_s": self.t_check, "t_end_s": self.t_end, "spin": s.spin,

@@ -1,5 +1,6 @@
 """Beds poured at random by LIGGGHTS's own insertion (liggghts_inputs.bed.PouredBed), settled, and
 impacts at chosen or random points of their surface (liggghts_inputs.surface)."""
+import copy
 import math
 
 import numpy as np
@@ -7,6 +8,7 @@ import pytest
 
 from helpers import assert_settled, dump, impact, settle
 from liggghts_inputs.bed import normal_classes
+from liggghts_inputs.config import Settings
 from liggghts_inputs.impact import START_GAP_STEPS
 from liggghts_inputs.materials import InputError
 from postprocess.dump import read_dump
@@ -102,6 +104,24 @@ def test_impact_on_a_poured_surface(settings, poured, tmp_path, case):
 def test_a_poured_bed_that_cannot_be_built_is_rejected(settings, label, message):
     with pytest.raises(InputError, match=message):
         settings.bed(label)
+
+
+def test_a_chosen_impact_point(settings):
+    """Config impacts.points gives case k of a poured bed a chosen point (fractions of the container's
+    width and depth); a case not named there keeps its random point; a chosen point where the
+    incident would touch a side wall, or outside [0, 1], is rejected before any run."""
+    cfg = copy.deepcopy(settings.cfg)
+    cfg["impacts"]["points"] = {7: [0.25, 0.75]}
+    s = Settings(cfg)
+    imp = s.impact("gaebler", BED, "steel", 7, 2.0)
+    xlo, xhi, ylo, yhi = imp.settling.bed.box()
+    assert imp.start()[:2] == pytest.approx((xlo + 0.25 * (xhi - xlo), ylo + 0.75 * (yhi - ylo)), abs=1e-15)
+    assert s.impact("gaebler", BED, "steel", 6, 2.0).start()[:2] == settings.impact("gaebler", BED, "steel", 6,
+                                                                                      2.0).start()[:2]
+    for bad, message in (([0.01, 0.5], "would touch a side wall"), ([1.5, 0.5], "each in \\[0, 1\\]")):
+        cfg["impacts"]["points"] = {7: bad}
+        with pytest.raises(InputError, match=message):
+            Settings(cfg).impact("gaebler", BED, "steel", 7, 2.0)
 
 
 def test_bad_impact_points_on_a_poured_bed(settings):
