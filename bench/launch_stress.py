@@ -27,7 +27,7 @@ def one(work: Path, i: int):
                        {}, work / f"run{i:04d}")
     except EngineFailure as exc:
         return {"ok": False, "error": str(exc)[:500]}
-    launch = json.loads((out / "launch.json").read_text())
+    launch = json.loads((out / "run.json").read_text())["launch"]
     return {"ok": True, "retries": launch["attempts"] - 1}
 
 

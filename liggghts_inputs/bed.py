@@ -154,15 +154,24 @@ class Container:
             return ("p", "f") if self.planar else ("p", "p")
         return ("f", "f")
 
-    def domain_variables(self) -> dict:
-        """The bed decks' box: its extent in x and y (a margin of one d beyond fixed walls) and the
-        boundary flags."""
+    def margins(self, r: float) -> tuple[float, float]:
+        """``r`` along x and along y where the container has walls there, 0 where it has none
+        (periodic sides, or a planar bed's open y)."""
+        axes = {w.axis for w in self.walls()}
+        return (r if "x" in axes else 0.0), (r if "y" in axes else 0.0)
+
+    def period(self) -> tuple[float | None, float | None]:
+        """The periodic cell's lengths in x and y (None where the container is not periodic)."""
         xlo, xhi, ylo, yhi = self.box()
         bx, by = self.boundary()
-        d = self.d
-        mx, my = (0.0 if bx == "p" else d), (0.0 if by == "p" else d)
-        if self.planar and by == "f" and self.container != "gap":
-            ylo, yhi, my = -d, d, 0.0
+        return (xhi - xlo if bx == "p" else None, yhi - ylo if by == "p" else None)
+
+    def domain_variables(self) -> dict:
+        """The bed decks' box: the container, a margin of one d beyond its walls, and the boundary
+        flags."""
+        xlo, xhi, ylo, yhi = self.box()
+        bx, by = self.boundary()
+        mx, my = self.margins(self.d)
         return {"bx": bx, "by": by, "xlo": repr(xlo - mx), "xhi": repr(xhi + mx),
                 "ylo": repr(ylo - my), "yhi": repr(yhi + my)}
 
@@ -326,12 +335,10 @@ class Bed(Container):
     # --- the container -------------------------------------------------------------------
     def box(self) -> tuple[float, float, float, float]:
         """(xlo, xhi, ylo, yhi) of the container's inside [m]: the side walls (touching the outermost
-        particles), or the periodic cell."""
+        particles), or the periodic cell; a planar bed without walls in y has 2 d of box about y = 0."""
         d = self.d
         if self.container == "periodic":
-            ylen = self.depth * self.row_spacing if not self.planar else d
-            ylo = 0.0 if not self.planar else -0.5 * d
-            return 0.0, self.width * d, ylo, ylo + ylen
+            return (0.0, self.width * d) + ((-d, d) if self.planar else (0.0, self.depth * self.row_spacing))
         p = self.positions()
         r = 0.5 * d
         xhi = self.width * d if self.planar else float(p[:, 0].max() + r)
@@ -365,9 +372,7 @@ class Bed(Container):
         equally near ones)."""
         top = self.top_layer()
         xlo, xhi, ylo, yhi = self.box()
-        xm = 0.5 * (xlo + xhi)
-        ym = 0.0 if self.planar else 0.5 * (ylo + yhi)
-        dist = np.abs(top[:, 0] - xm) + np.abs(top[:, 1] - ym)
+        dist = np.abs(top[:, 0] - 0.5 * (xlo + xhi)) + np.abs(top[:, 1] - 0.5 * (ylo + yhi))
         return top[np.argmin(dist + 1e-12 * (top[:, 0] + 1e-3 * top[:, 1]))]
 
     def impact_point(self, case: int, incident: Material) -> tuple[float, float, float]:
@@ -489,6 +494,8 @@ class PouredBed(Container):
                              "must lie in [0, 0.3] (the smallest class stays above a quarter of the mean)")
         if not (isinstance(self.seed, int) and self.seed >= 0):
             raise InputError(f"{where}: seed = {self.seed}: a seed is an integer >= 0")
+        if not (isinstance(self.classes, int) and self.classes >= 1):
+            raise InputError(f"{where}: classes = {self.classes}: the size distribution needs at least one class")
         if not 0.05 <= self.insert_fraction <= 0.45:
             raise InputError(f"{where}: insert_fraction = {self.insert_fraction}: random insertion without "
                              "overlap reaches solid fractions in [0.05, 0.45]")
@@ -562,8 +569,7 @@ class PouredBed(Container):
         """(xlo, xhi, ylo, yhi, zlo) of the insertion region: inside the walls by the largest radius."""
         xlo, xhi, ylo, yhi = self.box()
         rmax = 0.5 * max(self.diameters())
-        mx = 0.0 if self.boundary()[0] == "p" else rmax
-        my = 0.0 if self.boundary()[1] == "p" else rmax
+        mx, my = self.margins(rmax)
         return xlo + mx, xhi - mx, ylo + my, yhi - my, rmax
 
     def seeds(self) -> list[int]:
@@ -631,9 +637,7 @@ class PouredBed(Container):
             raise InputError(f"bed {self.label}: impact point {case!r}: on a poured bed, 0 is the middle and "
                              "k >= 1 the k-th random point")
         xlo, xhi, ylo, yhi = self.box()
-        ri = incident.radius
-        mx = 0.0 if self.boundary()[0] == "p" else ri
-        my = 0.0 if self.boundary()[1] == "p" else ri
+        mx, my = self.margins(incident.radius)
         if xhi - xlo < 2 * mx or yhi - ylo < 2 * my:
             raise InputError(f"bed {self.label}: the incident ({incident.d!r} m) is larger than the container is wide")
         if chosen is not None:
@@ -650,11 +654,6 @@ class PouredBed(Container):
             return 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
         rng = np.random.default_rng([self.seed, case])
         return float(rng.uniform(xlo + mx, xhi - mx)), float(rng.uniform(ylo + my, yhi - my))
-
-    def period(self) -> tuple[float | None, float | None]:
-        xlo, xhi, ylo, yhi = self.box()
-        bx, by = self.boundary()
-        return (xhi - xlo if bx == "p" else None, yhi - ylo if by == "p" else None)
 
     def impact_point(self, case: int, incident: Material, chosen=None) -> tuple[float, float, float]:
         """Checks the point (:meth:`impact_xy`); the height is the settled surface's (None here)."""

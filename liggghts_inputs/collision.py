@@ -9,7 +9,6 @@ time, restitution, energies) is the analysis side's: :mod:`postprocess.collision
 """
 from __future__ import annotations
 
-import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -147,8 +146,7 @@ def simulate(col: Collision, dest: Path, job_log: Path | None = None) -> Path:
     end of the run (head on, no gravity: what calibrates the stock laws, :mod:`liggghts_inputs.config`).
     """
     mats = materials_include(col.types(), col.friction_matrix(), col.restitution, col.characteristic_velocity)
-    prov = provenance(col.deck, [f"laws/{col.law}.in"])
-    prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+    prov = provenance(col.deck, [f"laws/{col.law}.in"], materials=mats)
 
     def finish(work: Path) -> dict:
         printed = work / "restitution.txt"  # not printed at rest (v = 0)

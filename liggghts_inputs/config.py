@@ -18,13 +18,12 @@ import json
 import math
 from pathlib import Path
 
+import dataclasses
+
 import jsonschema
 import yaml
 
-import dataclasses
-import re
-
-from .bed import LABEL as BED_NAME
+from .bed import LABEL as BED_LABEL
 from .bed import Bed, PouredBed
 from .collision import Collision, LAWS, STOCK_LAWS
 from .impact import Impact, Settling
@@ -34,8 +33,6 @@ ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
 CONFIG = ROOT / "config" / "config.yaml"
 
-#: a bed in a result path: <material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>]
-BED_LABEL = BED_NAME
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
 

@@ -142,6 +142,10 @@ RUN_RECORD = "run.json"
 DUMP_PREFIX = "dump."
 
 
+#: the variables of SLURM's and PMI's process management a serial run does without
+SCHEDULER_PREFIXES = ("SLURM_", "PMI_", "PMIX_")
+
+
 def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     """The environment of an engine process.
 
@@ -175,10 +179,6 @@ def engine_env(ranks: int = 1, session_base: Path | None = None) -> dict:
     if session_base is not None:
         env["OMPI_MCA_orte_tmpdir_base"] = str(session_base)
     return env
-
-
-#: the variables of SLURM's and PMI's process management a serial run does without
-SCHEDULER_PREFIXES = ("SLURM_", "PMI_", "PMIX_")
 
 
 def resolve_launcher(launcher: str) -> str:
@@ -375,6 +375,24 @@ def _write_record(work: Path, record: dict) -> None:
     (work / RUN_RECORD).write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
 
 
+def record_only(dest: Path, record: dict) -> Path:
+    """A run directory that holds only its ``run.json`` (a run the launcher decided not to start),
+    moved into place as a finished run is: never half-written."""
+    dest = Path(dest).resolve()
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    sweep_scratch_of(dest)
+    work = _scratch(dest)
+    try:
+        _write_record(work, record)
+        if dest.exists():
+            shutil.rmtree(dest)
+        work.rename(dest)
+    finally:
+        if work.exists():
+            shutil.rmtree(work, ignore_errors=True)
+    return dest
+
+
 def read_record(run_dir: Path) -> dict:
     """The ``run.json`` of a finished run directory."""
     path = Path(run_dir) / RUN_RECORD
@@ -415,8 +433,8 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     Dumps are gzipped in the scratch directory before the move (:func:`_compress_dumps`).
     A launch that fails before the run began (OpenMPI says MPI could not start: MPI_Init failed,
     no daemon could be started) is outside the run: it is retried, up to
-    ``LAUNCH_ATTEMPTS`` in all, each retry said on stderr and recorded in ``run.json``
-    (and ``launch.json``). A run that started and then failed (a deck error, a crash, NaN) fails at once.
+    ``LAUNCH_ATTEMPTS`` in all, each retry said on stderr and recorded in ``run.json["launch"]``.
+    A run that started and then failed (a deck error, a crash, NaN) fails at once.
     """
     if not (isinstance(ranks, int) and ranks >= 1):
         raise InputError(f"ranks = {ranks!r}: the number of MPI ranks must be an integer >= 1")
@@ -450,9 +468,9 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
             for name in ("screen.txt", log_name):
                 (work / name).unlink(missing_ok=True)
         launch = {"ranks": ranks, "attempts": attempt, "failed_launches": launches}
-        (work / "launch.json").write_text(json.dumps(launch, indent=2) + "\n")
         full = {**(record or {}), "deck": deck, "variables": _public_variables(variables), "mpi_ranks": ranks,
-                "launcher": launcher if ranks > 1 else None, "launch": launch, "engine_failure": None}
+                "launcher": resolve_launcher(launcher) if ranks > 1 else None, "launch": launch,
+                "engine_failure": None}
         if proc.returncode != 0:
             started = not launch_failed
             what = "failed" if started else f"could not be launched ({LAUNCH_ATTEMPTS} attempts)"

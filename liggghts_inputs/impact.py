@@ -17,18 +17,15 @@ side's: :mod:`postprocess.impact`.
 from __future__ import annotations
 
 import dataclasses
-import hashlib
-import json
 import math
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
 from . import theory
 from .bed import Bed, PouredBed
 from .collision import LAWS, MAX_DT_FRACTION
-from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, RUN_RECORD, EngineFailure, _scratch, materials_include,
-                     read_record, restitution_matrix, run_deck, sweep_scratch_of)
+from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, read_record, record_only,
+                     restitution_matrix, run_deck)
 from .materials import InputError, Material, Pair
 from .provenance import provenance
 from .surface import first_touch, settled_spheres
@@ -79,12 +76,9 @@ class Settling:
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
-        for name in ("pour_fall_times", "pour_damping_fall_times"):
-            if not getattr(self, name) > 0:
-                raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
-        for name in ("dt", "damping_time", "t_settle", "t_check"):
+        for name in ("dt", "damping_time", "t_settle", "t_check", "pour_fall_times", "pour_damping_fall_times"):
             if not getattr(self, name) > 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
         self.incident.radius
@@ -94,7 +88,7 @@ class Settling:
         return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
                 "container": "{run}/container.in", "wall_dump": "{run}/wall_dump.in", **b.domain_variables(),
                 "zhi": repr(self.box_top), "x_park": repr(self.park[0]), "y_park": repr(self.park[1]),
-                "d": repr(b.d), "rho": repr(b.material.rho),
+                "d": repr(b.d),
                 "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
                 "t_settle": repr(self.t_settle),
@@ -111,7 +105,7 @@ class Settling:
     def park(self) -> tuple[float, float]:
         """(x, y) where the incident waits, at the box's top: above the middle of the container."""
         xlo, xhi, ylo, yhi = self.bed.box()
-        return 0.5 * (xlo + xhi), (0.0 if self.bed.planar else 0.5 * (ylo + yhi))
+        return 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
 
     @property
     def fall_time(self) -> float:
@@ -135,7 +129,8 @@ class Settling:
 
     def parameters(self) -> dict:
         b = self.bed
-        return {"law": self.law, "bed": b.label, "depth": b.depth, "container": b.container, "gap": b.gap, "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
+        return {"law": self.law, "bed": b.label, "depth": b.depth, "container": b.container, "gap": b.gap,
+                "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
                 "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
                 "spin": self.spin, "stock_restitution": self.restitution,
                 "pour": ({"fall_times": self.pour_fall_times, "damping_fall_times": self.pour_damping_fall_times,
@@ -160,8 +155,7 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
     and ``valid``: whether impacts may run on the bed (finite energy, overlap < MAX_SETTLED_OVERLAP d)."""
     types, mu_m = _materials(s.bed, s.incident, mu)
     mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity)
-    prov = provenance("in.bed_settle", [f"laws/{s.law}.in"])
-    prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
+    prov = provenance("in.bed_settle", [f"laws/{s.law}.in"], materials=mats)
 
     def finish(work: Path) -> dict:
         ke, max_overlap, count = (float(x) for x in (work / "settle.txt").read_text().split()[:3])
@@ -263,7 +257,7 @@ class Impact:
         return x, y, (z + gap if z is not None else None)
 
     def variables(self, touch=None) -> dict:
-        s, b = self.settling, self.settling.bed
+        s = self.settling
         x0, y0, z0 = self.start(touch)
         return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
                 "container": "{run}/container.in", "x0": repr(x0), "y0": repr(y0),
@@ -299,9 +293,7 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
     types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
                              s.characteristic_velocity)
-    prov = provenance("in.bed_impact", [f"laws/{s.law}.in"])
-    prov["materials_include_sha256"] = hashlib.sha256(mats.encode()).hexdigest()
-    prov["bed_restart_sha256"] = hashlib.sha256(restart.read_bytes()).hexdigest()
+    prov = provenance("in.bed_impact", [f"laws/{s.law}.in"], materials=mats, restart=restart)
     touch = None
     if imp.poured and bed_record["engine"]["valid"]:
         x, y, _ = imp.start()
@@ -312,21 +304,10 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
     variables = {k: (str(restart.resolve()) if v == "{restart}" else v) for k, v in imp.variables(touch).items()}
     variables.update(_grid_variables(s.bed, ranks))
     if not bed_record["engine"]["valid"]:
-        eng = bed_record["engine"]
-        because = "; ".join(eng.get("not_valid_because") or [
-            f"largest overlap {eng['max_overlap_m']:.3g} m (> {MAX_SETTLED_OVERLAP} d) or kinetic energy "
-            f"{eng['kinetic_energy_J']}"])
-        why = f"the settled bed {restart} is not valid: {because}; not run"
-        dest = Path(dest)
-        sweep_scratch_of(dest)
-        work = _scratch(dest)
-        (work / RUN_RECORD).write_text(json.dumps({**record, "deck": "in.bed_impact", "variables": variables,
-                                                   "mpi_ranks": ranks, "not_run": why, "engine_failure": None},
-                                                  indent=2, sort_keys=True) + "\n")
-        if dest.exists():
-            shutil.rmtree(dest)
-        work.rename(dest)
-        return dest
+        because = "; ".join(bed_record["engine"]["not_valid_because"])
+        return record_only(dest, {**record, "deck": "in.bed_impact", "variables": variables, "mpi_ranks": ranks,
+                                  "not_run": f"the settled bed {restart} is not valid: {because}; not run",
+                                  "engine_failure": None})
     try:
         return run_deck("in.bed_impact", variables, {"materials.in": mats, "container.in": s.bed.container_include()},
                         Path(dest),

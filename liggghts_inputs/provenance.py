@@ -30,8 +30,9 @@ def engine_record() -> dict:
     return json.loads(rec.read_text())
 
 
-def provenance(deck: str, includes: list[str]) -> dict:
-    """Hashes of the engine source, the law source (as built and as checked out) and the decks."""
+def provenance(deck: str, includes: list[str], materials: str | None = None, restart: Path | None = None) -> dict:
+    """Hashes of the engine source, the law source (as built and as checked out), the decks, and of
+    a run's generated material include (``materials``, its text) and the restart it starts from."""
     eng = engine_record()
     law_now = law_source_sha256()
     if eng["law_source_sha256"] != law_now:
@@ -46,4 +47,6 @@ def provenance(deck: str, includes: list[str]) -> dict:
         "deck": deck,
         "deck_sha256": sha256_file(DECKS / deck),
         "includes_sha256": {name: sha256_file(DECKS / name) for name in includes},
+        **({"materials_include_sha256": hashlib.sha256(materials.encode()).hexdigest()} if materials else {}),
+        **({"bed_restart_sha256": sha256_file(restart)} if restart is not None else {}),
     }

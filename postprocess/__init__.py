@@ -9,6 +9,7 @@ Modules, one concept each:
 - :mod:`postprocess.dump`      -- reader of LIGGGHTS text dumps (plain or gzipped)
 - :mod:`postprocess.collision` -- a single collision's summary: contact time, restitution, energies
 - :mod:`postprocess.impact`    -- a settled bed's and an impact's summaries: velocity ratio, events
+- :mod:`postprocess.summary`   -- what every summary carries from its run record; writing it
 - :mod:`postprocess.twobody`   -- the two-body collision model (thesis 2.1, Appendix A)
 - :mod:`postprocess.figures`   -- the single-collision figures
 - :mod:`postprocess.render`    -- PyVista scenes of a bed, off screen

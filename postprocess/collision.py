@@ -10,7 +10,6 @@ linearly between the two steps around each crossing.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +19,7 @@ from liggghts_inputs.collision import Collision
 from liggghts_inputs.engine import read_record
 
 from .dump import Trajectory, dump_file, read_dump
+from .summary import from_record, write_json
 
 #: solid sphere: I = (2/5) m r^2
 INERTIA_FACTOR = 0.4
@@ -33,25 +33,15 @@ def summarise(col: Collision, run_dir: Path, dest: Path | None = None) -> dict:
     record = read_record(run_dir)
     traj = read_dump(dump_file(run_dir, "dump.collision"))
     summary, series = analyse(traj, col)
-    summary["parameters"] = record["parameters"]
-    summary["provenance"] = record["provenance"]
-    summary["run"] = {"dir": run_dir.name, "mpi_ranks": record["mpi_ranks"],
-                      "launch_attempts": record["launch"]["attempts"],
-                      "engine_restitution": record.get("engine", {}).get("restitution")}
+    from_record(summary, record, run_dir)
+    summary["run"]["engine_restitution"] = record.get("engine", {}).get("restitution")
     dest.mkdir(parents=True, exist_ok=True)
     rows = np.column_stack([series[k] for k in series])
     tmp = dest / ".timeseries.csv.partial"
     np.savetxt(tmp, rows, delimiter=",", header=",".join(series), comments="", fmt="%.10e")
     tmp.replace(dest / "timeseries.csv")
-    _write_json(dest / "summary.json", summary)
+    write_json(dest / "summary.json", summary)
     return summary
-
-
-def _write_json(path: Path, data: dict) -> None:
-    """Write ``data`` as JSON next to ``path`` and move it into place (never a half-written summary)."""
-    tmp = path.with_name(f".{path.name}.partial")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    tmp.replace(path)
 
 
 def _crossing(t, d, i):
@@ -104,7 +94,7 @@ def _non_finite_summary(traj: Trajectory, col: Collision):
     summary = {k: None for k in keys}
     summary.update({"separated": False, "yielded": False, "dt_s": col.dt, "hertz_contact_time_s": col.tau,
                     "engine_failure": f"non-finite values in the dump from t = {t_bad:.6e} s",
-                    "energy": {"closure_rel": None}, "parameters": col.parameters()})
+                    "energy": {"closure_rel": None}})
     t = traj.steps * col.dt
     series = {"t_s": t, "overlap_m": np.zeros_like(t), "normal_force_N": np.zeros_like(t),
               "kinetic_J": np.zeros_like(t), "elastic_J": np.zeros_like(t), "plastic_J": np.zeros_like(t)}
@@ -237,7 +227,6 @@ def analyse(traj: Trajectory, col: Collision):
                 "closure_J": "kinetic in + gravity work - kinetic out - plastic - adhesion - damping - friction",
             },
         },
-        "parameters": col.parameters(),
     }
     if col.law == "gaebler":
         el, pl = theory.energy_history(pair, delta)

@@ -21,8 +21,9 @@ from liggghts_inputs.engine import read_record
 from liggghts_inputs.impact import GRAVITY, Impact, Settling
 from liggghts_inputs.materials import Pair
 
-from .collision import _write_json, kinetic_energy
+from .collision import kinetic_energy
 from .dump import dump_file, read_dump, read_local_dump
+from .summary import from_record, write_json
 
 def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> dict:
     """Summarise the settled bed in ``run_dir`` into ``dest``/summary.json (default: its parent)."""
@@ -53,13 +54,8 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
         "max_abs_y_m": y_max,
         # the launcher's decision (impacts run on the bed only if it holds)
         "valid": eng["valid"], "valid_definition": eng["valid_definition"],
-        "parameters": record["parameters"],
-        "provenance": record["provenance"],
-        "mpi_ranks": record["mpi_ranks"],
-        "run": {"dir": run_dir.name, "launch_attempts": record["launch"]["attempts"]},
     }
-    dest.mkdir(parents=True, exist_ok=True)
-    _write_json(dest / "summary.json", summary)
+    write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
 
 
@@ -124,12 +120,7 @@ def summarise_impact(imp: Impact, run_dir: Path, dest: Path | None = None, bed_s
         b = json.loads(Path(bed_summary).read_text())
         summary["settled_bed_checks"] = {k: b[k] for k in ("valid", "yielded_contacts", "max_overlap_m",
                                                            "elastic_limit_overlap_m", "yielded_wall_contacts")}
-    summary["parameters"] = record["parameters"]
-    summary["provenance"] = record["provenance"]
-    summary["mpi_ranks"] = record["mpi_ranks"]
-    summary["run"] = {"dir": run_dir.name, "launch_attempts": (record.get("launch") or {}).get("attempts")}
-    dest.mkdir(parents=True, exist_ok=True)
-    _write_json(dest / "summary.json", summary)
+    write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
 
 
@@ -163,9 +154,7 @@ def failure_summary(imp: Impact, log_tail: list[str]) -> dict:
             "energy": {"incident_in_J": 0.5 * imp.projectile.mass * imp.v ** 2, "incident_out_J": None,
                        "bed_kinetic_end_J": None, "remainder_J": None},
             "incident_lateral_velocity_mps": None, "t_end_s": None, "dt_s": imp.dt,
-            "engine_failure": "\n".join(log_tail),
-            "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
-                           "incident": imp.projectile.as_dict(), "deck_variables": imp.variables()}}
+            "engine_failure": "\n".join(log_tail)}
 
 
 def analyse(imp: Impact, out: Path) -> dict:
@@ -219,9 +208,4 @@ def analyse(imp: Impact, out: Path) -> dict:
         "incident_lateral_velocity_mps": float(inc["vx"][-1, 0]),
         "t_end_s": float(t[-1]),
         "dt_s": imp.dt,
-        "parameters": {"law": s.law, "bed": s.bed.label, "case": imp.case, "v_mps": imp.v,
-                       "incident": imp.projectile.as_dict(), "bed_material": s.bed.material.as_dict(),
-                       "wall": s.bed.wall.as_dict(), "dt_fraction": imp.dt_fraction, "t_free_s": imp.t_free,
-                       "t_check_s": imp.t_check, "t_end_s": imp.t_end, "spin": s.spin,
-                       "deck_variables": imp.variables()},
     }

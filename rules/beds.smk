@@ -28,9 +28,9 @@ rule settle_bed_run:
         "logs/beds/{law}/{bed}.run.log",
     run:
         st = SETTINGS.settling(wildcards.law, wildcards.bed)
-        job_log = start_log(log[0], f"settling {wildcards.law}/{wildcards.bed} on {resources.tasks} rank(s)")
+        log_path = job_log(log[0], f"settling {wildcards.law}/{wildcards.bed} on {resources.tasks} rank(s)")
         simulate_settling(st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi,
-                          job_log=job_log)
+                          job_log=log_path)
 
 
 rule settle_bed:
@@ -45,7 +45,7 @@ rule settle_bed:
     run:
         st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
         s = summarise_settling(st, Path(input.record).parent)
-        end_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, max overlap {s['max_overlap_m']} m, "
+        job_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, max overlap {s['max_overlap_m']} m, "
                         f"{s['yielded_contacts']} yielded contacts, valid: {s['valid']}")
 
 

@@ -19,8 +19,8 @@ rule collision_run:
     run:
         w = wildcards
         col = SETTINGS.collision(w.law, w.kind, w.a, w.b, w.v)
-        job_log = start_log(log[0], f"collision {w.law}/{w.kind}/{w.a}-{w.b}/v{w.v}")
-        simulate_collision(col, Path(output.record).parent, job_log=job_log)
+        log_path = job_log(log[0], f"collision {w.law}/{w.kind}/{w.a}-{w.b}/v{w.v}")
+        simulate_collision(col, Path(output.record).parent, job_log=log_path)
 
 
 rule collision:
@@ -37,5 +37,5 @@ rule collision:
         w = wildcards
         col = SETTINGS.collision(w.law, w.kind, w.a, w.b, w.v, resolve=False)
         s = summarise_collision(col, Path(input.record).parent)
-        end_log(log[0], f"contact time {s['contact_time_s']} s, restitution {s['restitution']}, energy closure "
+        job_log(log[0], f"contact time {s['contact_time_s']} s, restitution {s['restitution']}, energy closure "
                         f"{s['energy']['closure_rel']}, engine failure: {s.get('engine_failure', 'none')}")

@@ -16,7 +16,7 @@ from liggghts_inputs.config import (  # noqa: E402
     sequence_path,
 )
 from liggghts_inputs import studies  # noqa: E402
-from liggghts_inputs.bed import LABEL_WILDCARD as BED_LABEL_WILDCARD  # noqa: E402
+from liggghts_inputs.bed import LABEL_WILDCARD as BED_NAME  # noqa: E402
 from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
 from liggghts_inputs.engine import ENGINE, sweep_scratch  # noqa: E402
 from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
@@ -27,7 +27,6 @@ from postprocess.impact import summarise_impact, summarise_settling  # noqa: E40
 SETTINGS = Settings(config, where="config/config.yaml")
 
 MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
-BED_NAME = BED_LABEL_WILDCARD  # liggghts_inputs.bed.LABEL
 SPEED = "[0-9]+(\\.[0-9]+)?"
 
 
@@ -51,8 +50,7 @@ def settle_calibration(wildcards):
 
 
 def impact_calibration(wildcards):
-    imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
-                          sequence=getattr(wildcards, "seq", None), resolve=False)
+    imp = _impact_plan(wildcards, resolve=False)
     types = imp.settling.bed.atom_types(imp.projectile)
     return SETTINGS.calibration_targets(imp.settling.law, types, SETTINGS.PAIRS["impact"])
 
@@ -65,21 +63,16 @@ RUN_SOURCES = sorted(
 )  # (not what a deck run by hand leaves there: log.liggghts, restarts, dumps)
 # what a summary depends on besides its run: the modules that read dumps and measure them (a
 # change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)
-SUMMARY_SOURCES = [str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py")]
+SUMMARY_SOURCES = [str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py", "summary.py")]
 
 
-def start_log(path, what):
-    """The job's log: what runs, then the launcher's progress lines (liggghts_inputs.engine)."""
+def job_log(path, what):
+    """The job's log, begun with what the job does (a simulation's then gets the launcher's progress
+    lines, liggghts_inputs.engine; an analysis's says what it measured)."""
     log = Path(path)
     log.parent.mkdir(parents=True, exist_ok=True)
     log.write_text(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {what}\n")
     return log
-
-
-def end_log(path, what):
-    log = Path(path)
-    log.parent.mkdir(parents=True, exist_ok=True)
-    log.write_text(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {what}\n")
 
 
 def _impact_plan(w, resolve=True):
@@ -89,15 +82,15 @@ def _impact_plan(w, resolve=True):
 
 def run_impact_job(w, input, output, resources, log):
     """Rules impact_run and sequence_run: one impact on a settled bed's run directory."""
-    job_log = start_log(log[0], f"impact {dict(w)} on {resources.tasks} rank(s)")
     simulate_impact(_impact_plan(w), Path(input.bed).parent, Path(output.record).parent,
-                    ranks=int(resources.tasks), launcher=resources.mpi, job_log=job_log)
+                    ranks=int(resources.tasks), launcher=resources.mpi,
+                    job_log=job_log(log[0], f"impact {dict(w)} on {resources.tasks} rank(s)"))
 
 
 def summarise_impact_job(w, input, log):
     """Rules impact and sequence: the summary of one impact run."""
     s = summarise_impact(_impact_plan(w, resolve=False), Path(input.record).parent, bed_summary=input.bed)
-    end_log(log[0], f"velocity ratio {s['velocity_ratio']}, {s['n_contacts']} contacts, run {s['t_end_s']} s, "
+    job_log(log[0], f"velocity ratio {s['velocity_ratio']}, {s['n_contacts']} contacts, run {s['t_end_s']} s, "
                     f"engine failure: {s.get('engine_failure', 'none')}")
 
 
@@ -116,19 +109,13 @@ def bed_launcher(wildcards):
 def settling_definition(wildcards):
     """Checks the bed a target names (material, size) and returns its full definition."""
     st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
-    mats = [m.as_dict() for m in (st.bed.material, st.bed.wall, st.bed.bottom_material, st.incident)]
-    return json.dumps({"variables": st.variables(), "materials": mats, "stacking": st.bed.stacking,
-                       "restitution": st.restitution, "hooke_characteristic_velocity": st.characteristic_velocity,
-                       "ranks": SETTINGS.ranks_for(wildcards.bed)},
-                      sort_keys=True)
+    return json.dumps({"parameters": st.parameters(), "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
 def impact_definition(wildcards):
     """Checks the impact a target names (case, speed, bed width) and returns its full definition."""
-    imp = SETTINGS.impact(wildcards.law, wildcards.bed, wildcards.incident, wildcards.case, wildcards.v,
-                          sequence=getattr(wildcards, "seq", None), resolve=False)
-    return json.dumps({"variables": imp.variables(), "incident": imp.projectile.as_dict(),
-                       "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
+    imp = _impact_plan(wildcards, resolve=False)
+    return json.dumps({"parameters": imp.parameters(), "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
 def impact_targets(layers_list, cases=None, speeds=None):
@@ -245,9 +232,7 @@ def study_definition(wildcards):
     """Checks the study impact a target names and returns its full definition."""
     imp = studies.variant_impact(SETTINGS, wildcards.bed, wildcards.variant, wildcards.spin, wildcards.case,
                                  wildcards.v)
-    mats = [m.as_dict() for m in (imp.settling.bed.material, imp.settling.bed.wall, imp.projectile)]
-    return json.dumps({"variables": imp.variables(), "materials": mats, "ranks": SETTINGS.ranks_for(wildcards.bed)},
-                      sort_keys=True)
+    return json.dumps({"parameters": imp.parameters(), "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
 def study_friction_inputs(wildcards):

@@ -25,9 +25,9 @@ rule study_friction_impact_run:
     run:
         w = wildcards
         imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
-        job_log = start_log(log[0], f"study impact {dict(w)} on {resources.tasks} rank(s)")
+        log_path = job_log(log[0], f"study impact {dict(w)} on {resources.tasks} rank(s)")
         simulate_impact(imp, Path(input.bed).parent, Path(output.record).parent, ranks=int(resources.tasks),
-                        launcher=resources.mpi, job_log=job_log)
+                        launcher=resources.mpi, job_log=log_path)
 
 
 rule study_friction_impact:
@@ -44,7 +44,7 @@ rule study_friction_impact:
         w = wildcards
         imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
         s = summarise_impact(imp, Path(input.record).parent, bed_summary=input.bed)
-        end_log(log[0], f"velocity ratio {s['velocity_ratio']}")
+        job_log(log[0], f"velocity ratio {s['velocity_ratio']}")
 
 
 rule study_friction:

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 from helpers import assert_settled, dump, impact, settle
-from liggghts_inputs.bed import Bed
 from liggghts_inputs.impact import Impact, Settling
 from liggghts_inputs.materials import InputError
 from postprocess.dump import read_dump

@@ -20,7 +20,7 @@ def test_serial_run_starts_no_daemon(engine, tmp_path):
     """A serial run is an isolated singleton: it finishes in one attempt and its log shows LIGGGHTS ran
     on one process; OpenMPI's singleton daemon (orted) is never forked (the environment says so)."""
     out = run_deck("in.two_spheres", SHORT, {}, tmp_path / "run")
-    launch = json.loads((out / "launch.json").read_text())
+    launch = json.loads((out / "run.json").read_text())["launch"]
     assert launch == {"ranks": 1, "attempts": 1, "failed_launches": []}
     env = engine_env(1, session_base=tmp_path)
     assert env["OMPI_MCA_orte_tmpdir_base"] == str(tmp_path)  # a session directory of its own

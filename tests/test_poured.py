@@ -38,7 +38,7 @@ def test_poured_bed_settles_with_the_guarantees(poured):
     contact yielded, particle-particle and particle-wall alike: the pour runs with the elastic stock
     hertz law, so nothing can yield while the particles fall; the thesis law then takes every
     contact on its virgin curve at rest. The largest overlap so far stays below 5 % of the elastic
-    limit (measured on this bed: about 1 %; a lattice bed's is below 1 %)."""
+    limit (measured on this bed: 0.75 %; a lattice bed's is below 1 %)."""
     st, root, s = poured
     assert s["particles"] == 40 and s["contacts"] > 40
     assert_settled(st, s, history_fraction=0.05)
