@@ -27,6 +27,8 @@ wildcard_constraints:
     seq="[A-Za-z0-9_]+",
     variant="|".join(studies.VARIANTS),
     spin="[01]",
+    entry="[A-Za-z][A-Za-z0-9_]*",
+    theta=SPEED,
 
 
 onstart:
@@ -38,11 +40,13 @@ onstart:
 
 include: "rules/engine.smk"
 include: "rules/collisions.smk"
+include: "rules/oblique.smk"
 include: "rules/beds.smk"
 include: "rules/figures.smk"
 include: "rules/bed_figures.smk"
 include: "rules/comparison.smk"
 include: "rules/studies.smk"
+include: "rules/ledger.smk"
 
 
 rule all:

@@ -38,6 +38,8 @@ from liggghts_inputs.engine import DECKS, engine_command, engine_env, materials_
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 MEMORY = re.compile(r"Memory usage per processor = ([0-9.eE+-]+) Mbytes")
+PAIR = re.compile(r"Pair  time \(%\) = ([0-9.eE+-]+)")
+NEIGHS = re.compile(r"Total # of neighbors = (\d+)")
 SQUEEZE = 1.0e-3
 
 
@@ -94,8 +96,14 @@ def run(law: str, bed: Bed, data: Path, container: Path, materials: Path, steps:
     t, _, n_steps, atoms = LOOP.findall(text)[-1]
     mem = float(MEMORY.findall(text)[-1])
     atoms, n_steps, t = int(atoms), int(n_steps), float(t)
+    # the pair style's share of the loop per neighbour pair (on one rank every pair is a contact
+    # here: the next hcp shell lies beyond the skin), the rest (integration, walls) per sphere
+    pair_s, pairs = float(PAIR.findall(text)[-1]), int(NEIGHS.findall(text)[-1])
     return {"law": law, "bed": bed.label, "ranks": ranks, "atoms": atoms, "steps": n_steps, "loop_s": t,
             "ns_per_particle_step": 1e9 * t / (atoms * n_steps),
+            "pairs_per_particle": pairs / atoms, "pair_s": pair_s,
+            "pair_ns_per_pair_step": 1e9 * pair_s / (pairs * n_steps),
+            "other_ns_per_particle_step": 1e9 * (t - pair_s) / (atoms * n_steps),
             "memory_MB_per_rank": mem, "bytes_per_particle": mem * 1e6 * ranks / atoms}
 
 
@@ -141,7 +149,10 @@ def main():
             best["loop_s_all"] = [r["loop_s"] for r in runs]
             rows.append(best)
             print(f"{label} ({best['atoms']} spheres) {law} on {ranks} rank(s): "
-                  f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}), "
+                  f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}; "
+                  f"{best['pairs_per_particle']:.3f} contacts per sphere, pair style "
+                  f"{best['pair_ns_per_pair_step']:.1f} ns per contact-step, the rest "
+                  f"{best['other_ns_per_particle_step']:.1f} ns per particle-step), "
                   f"{best['bytes_per_particle']:.0f} B per particle", flush=True)
     by = {(r["bed"], r["law"], r["ranks"]): r for r in rows}
     beds = list(dict.fromkeys(r["bed"] for r in rows))
@@ -158,8 +169,14 @@ def main():
     first, last = beds[0], beds[-1]
     for law in args.laws:
         if (first, law, 1) in by and (last, law, 1) in by:
-            summary[f"growth_{law}"] = (by[(last, law, 1)]["ns_per_particle_step"]
-                                        / by[(first, law, 1)]["ns_per_particle_step"])
+            a, b = by[(first, law, 1)], by[(last, law, 1)]
+            summary[f"growth_{law}"] = b["ns_per_particle_step"] / a["ns_per_particle_step"]
+            # what the growth is made of: more contacts per sphere in a bigger bed (fewer of its
+            # spheres at the surface and walls), and the cost of each contact
+            summary[f"growth_contacts_per_sphere_{law}"] = b["pairs_per_particle"] / a["pairs_per_particle"]
+            summary[f"growth_per_contact_{law}"] = b["pair_ns_per_pair_step"] / a["pair_ns_per_pair_step"]
+            summary[f"growth_rest_per_sphere_{law}"] = (b["other_ns_per_particle_step"]
+                                                        / a["other_ns_per_particle_step"])
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps({k: v for k, v in summary.items() if k != "runs"}, indent=2))

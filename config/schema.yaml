@@ -60,6 +60,11 @@ properties:
     description: "per-pair friction coefficient overrides, 'a-b' -> mu"
     additionalProperties: {type: number}
     default: {}
+  tangential:
+    type: string
+    enum: [kinetic_coulomb, history]
+    default: kinetic_coulomb
+    description: "the thesis law's friction: kinetic_coulomb (eq 4.18, purely kinetic, regularized; the thesis) or history (LIGGGHTS's Coulomb friction with sticking: a tangential spring 8 G* a up to mu |F_n|)"
   spin:
     type: boolean
     description: "integrate particle rotation (false reproduces the thesis, which had none)"
@@ -123,6 +128,28 @@ properties:
         items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
         description: "contact laws of the bed runs"
         default: [gaebler]
+      preparation:
+        type: string
+        enum: [settled, touching, unsettled]
+        default: settled
+        description: "how a lattice bed is prepared for its impacts: settled under gravity (the pipeline's), the ideal lattice just touching with no gravity at all (no preload; the impact runs without gravity too), or the lattice under gravity with no settling stage"
+      bottom:
+        type: [string, "null"]
+        default: null
+        description: "material of the container's bottom (a key of materials without d; null: the wall's)"
+      gap:
+        type: [number, "null"]
+        default: null
+        description: "null: side walls only (the bed stays in its plane); a number: the experiment's quasi-2D container, front and back walls this many particle diameters apart (>= 1), particles free to leave the plane"
+      imperfect:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "imperfect lattice beds (<bed>-sd<s>-jitter<j>-seed<k>): the diameters' relative standard deviation, in a gap container each centre's distance from the mid-plane (up to jitter d / 2), and the seeds of the ensemble (one bed each); both 0: the ideal lattice"
+        properties:
+          size_sd: {type: number, default: 0.0, description: "relative standard deviation of the diameters (normal, cut at 2.5 sd), in [0, 0.1]"}
+          jitter: {type: number, default: 0.0, description: "gap container only: largest distance of a centre from the mid-plane, in diameters, in [0, 1] (uniform, at most to the walls)"}
+          seeds: {type: array, items: {type: integer, minimum: 0}, default: [1], minItems: 1, description: "one bed per seed (the ensemble)"}
       settle:
         type: object
         additionalProperties: false
@@ -162,6 +189,14 @@ properties:
       dt_fraction: {type: number, default: 0.01, description: "time step / incident-bed Hertz contact time at the speed, at most 0.05"}
       t_free: {type: number, default: 2.0e-3, description: "contact-free time after the last contact that ends a run [s]"}
       t_check: {type: number, default: 2.5e-4, description: "interval of the contact check [s]"}
+      rebound:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "what the velocity ratio is: the incident's rebound after its last separation from the bed (the pipeline's) or its first, its vertical component or its speed, over the impact speed"
+        properties:
+          separation: {type: string, enum: [last, first], default: last}
+          component: {type: string, enum: [vertical, speed], default: vertical}
       points:
         type: object
         description: "poured beds: chosen impact points, case k -> [x, y] as fractions of the container's width and depth (a case not named here: 0 the middle, k >= 1 the k-th random point)"
@@ -315,3 +350,43 @@ properties:
         type: object
         default: {v: 4.5, layers: 9, case: 1}
         description: "the bed 8 ms after impact per law: speed [m/s], layers, case"
+  oblique:
+    type: object
+    description: "oblique single collisions against rigid-body theory (results/oblique/...; spin and tangential as configured)"
+    additionalProperties: false
+    default: {}
+    properties:
+      laws: {type: array, items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}, default: [gaebler], description: "contact laws"}
+      pairs:
+        type: object
+        additionalProperties: false
+        default: {sphere-wall: [steel-perspex], sphere-sphere: [nylon-nylon]}
+        description: "kind -> pairs 'a-b' (sphere-wall: b is the wall material)"
+        properties:
+          sphere-wall: {type: array, items: {$ref: "#/$defs/pair"}}
+          sphere-sphere: {type: array, items: {$ref: "#/$defs/pair"}}
+      v: {type: number, exclusiveMinimum: 0, default: 2.0, description: "impact speed |v| [m/s]"}
+      angles: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 90}, default: [5, 10, 20, 30, 40, 50, 60, 70, 80], description: "incidence angles from the normal [deg]"}
+  ledger:
+    type: object
+    description: "the gap ledger (liggghts_inputs/ledger.py): hypotheses for the difference between the thesis's DEM, its experiment and this package, each an entry of config changes, run on the nylon beds"
+    additionalProperties: false
+    default: {}
+    properties:
+      layers: {type: array, items: {type: integer, minimum: 1}, default: [9, 7, 5], description: "bed heights"}
+      cases: {type: array, items: {type: integer, enum: [1, 2, 3]}, default: [1, 2, 3], description: "impact cases"}
+      speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [1, 4.5, 8], description: "impact speeds [m/s]"}
+      entries:
+        type: object
+        default: {}
+        description: "entry name (letters, digits, '_') -> its ledger item (1-9, the issue's numbering), a label, the hypothesis, and `set`: the config changes (merged into this config: maps key by key, everything else replaced)"
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [item, label, hypothesis, set]
+          properties:
+            item: {type: integer, minimum: 0, maximum: 9}
+            label: {type: string}
+            hypothesis: {type: string}
+            set: {type: object}

@@ -31,13 +31,15 @@ Beds poured at random (:class:`PouredBed`): LIGGGHTS's own insertion with a seed
 size distribution (mean and standard deviation), then settled.
 
 Names, as in result paths (:attr:`Bed.label`, :attr:`PouredBed.label`):
-``<material>-<width>x<depth>x<layers>[-rect][-periodic | -gap<g>][-on-<bottom>]`` or
+``<material>-<width>x<depth>x<layers>[-rect][-sd<s>][-jitter<j>][-seed<k>][-periodic | -gap<g>][-on-<bottom>]``
+(an imperfect lattice: diameters and positions scattered, :class:`Bed`) or
 ``<material>-poured<particles>-<width>x<depth>[-sd<s>][-seed<k>][-periodic | -gap<g>][-on-<bottom>]``,
 e.g. ``nylon-42x1x9``, ``steel_100Cr6-5x1x3-rect``, ``nylon-12x12x6``, ``nylon-16x16x6-periodic``,
 ``nylon-42x1x9-gap1.1``, ``nylon-42x1x9-on-bottom_E1e6``, ``nylon-poured200-8x8-sd0.1-seed3``.
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass
@@ -56,6 +58,7 @@ CONTAINERS = ("walls", "periodic", "gap")
 LABEL = re.compile(
     r"^(?P<material>[A-Za-z][A-Za-z0-9_]*)-"
     r"(?:(?P<width>[0-9]+)x(?P<depth>[0-9]+)x(?P<layers>[0-9]+)(?P<rect>-rect)?"
+    r"(?:-sd(?P<lsd>[0-9]+(?:\.[0-9]+)?))?(?:-jitter(?P<jitter>[0-9]+(?:\.[0-9]+)?))?(?:-seed(?P<lseed>[0-9]+))?"
     r"|poured(?P<particles>[0-9]+)-(?P<pwidth>[0-9]+)x(?P<pdepth>[0-9]+)"
     r"(?:-sd(?P<sd>[0-9]+(?:\.[0-9]+)?))?(?:-seed(?P<seed>[0-9]+))?)"
     r"(?P<container>-periodic|-gap(?P<gap>[0-9]+(?:\.[0-9]+)?))?(?:-on-(?P<bottom>[A-Za-z][A-Za-z0-9_]*))?$")
@@ -228,6 +231,19 @@ class Bed(Container):
     depth : int           particle rows along y (1: a planar bed)
     container : str       'walls', 'periodic' or 'gap' (see the module docstring)
     gap : float           'gap' only: front-to-back wall distance in particle diameters (>= 1)
+    size_sd : float       an imperfect lattice: the diameters' relative standard deviation (normal,
+                          cut at 2.5 sd; 0: every particle d)
+    jitter : float        an imperfect lattice in the gap container: each centre's largest distance
+                          from the mid-plane, in d (uniform; at most to the front and back walls)
+    seed : int            the imperfections' random draw (numpy's default generator)
+
+    An imperfect lattice (planar, orthorhombic) is built row by row from the bottom, in a container
+    as wide as the widest full row (at least ``width`` d): the bottom row from the left wall, each
+    sphere of its drawn diameter touching its left neighbour; every row above in the hollows of the
+    row below (a full row's ends at the walls), moved sideways only as far as its neighbours need,
+    at the lowest height that overlaps nothing; 1e-6 d of clearance everywhere. settling under gravity closes the
+    clearances, and the positions then scatter as the sizes make them. Its impacts aim at the
+    settled target particle (:meth:`case_offset`), their height from the settled surface.
     """
 
     material: Material
@@ -239,6 +255,9 @@ class Bed(Container):
     depth: int = 1
     container: str = "walls"
     gap: float | None = None
+    size_sd: float = 0.0
+    jitter: float = 0.0
+    seed: int = 1
 
     def __post_init__(self):
         where = f"bed {self.material.name}-{self.width}x{self.depth}x{self.layers}"
@@ -250,7 +269,20 @@ class Bed(Container):
             raise InputError(f"{where}: width = {self.width}: a layer needs at least 2 particles along x")
         if not (isinstance(self.depth, int) and self.depth >= 1):
             raise InputError(f"{where}: depth = {self.depth}: a bed needs at least one row of particles")
-        self._check_container(where)
+        for name, top in (("size_sd", 0.1), ("jitter", 1.0)):
+            val = getattr(self, name)
+            if not (isinstance(val, (int, float)) and math.isfinite(val) and 0.0 <= val <= top):
+                raise InputError(f"{where}: {name} = {val}: an imperfect lattice's tolerance must lie in [0, {top:g}] "
+                                 "(a fraction of the diameter; a larger size scatter is a different bed, not a lattice)")
+        if not (isinstance(self.seed, int) and self.seed >= 0):
+            raise InputError(f"{where}: seed = {self.seed}: a seed is an integer >= 0")
+        if self.imperfect and (self.container == "periodic" or self.depth != 1 or self.stacking != "orthorhombic"):
+            raise InputError(f"{where}: an imperfect lattice is a planar orthorhombic bed between walls (or in "
+                             "the gap container)")
+        if self.jitter and self.container != "gap":
+            raise InputError(f"{where}: jitter = {self.jitter}: out-of-plane positions need the gap container "
+                             "(front and back walls)")
+        self._check_container(where, min_gap=float(self.diameters().max()) / self.d if self.imperfect else 1.0)
         if (self.container == "periodic" and self.depth > 1 and self.stacking == "orthorhombic"
                 and self.depth % 2):
             raise InputError(f"{where}: a periodic close-packed bed needs an even depth (its rows alternate), "
@@ -264,9 +296,80 @@ class Bed(Container):
 
     @property
     def label(self) -> str:
-        """<material>-<width>x<depth>x<layers>[-rect][-periodic|-gap<g>][-on-<bottom>], as in result paths."""
+        """<material>-<width>x<depth>x<layers>[-rect][-sd<s>][-jitter<j>][-seed<k>][-periodic|-gap<g>]
+        [-on-<bottom>], as in result paths."""
         lab = f"{self.material.name}-{self.width}x{self.depth}x{self.layers}"
-        return lab + ("-rect" if self.stacking == "rectangular" else "") + self._label_tail()
+        lab += "-rect" if self.stacking == "rectangular" else ""
+        if self.size_sd:
+            lab += f"-sd{self.size_sd:g}"
+        if self.jitter:
+            lab += f"-jitter{self.jitter:g}"
+        if self.imperfect and self.seed != 1:
+            lab += f"-seed{self.seed}"
+        return lab + self._label_tail()
+
+    # --- an imperfect lattice ------------------------------------------------------------
+    @property
+    def imperfect(self) -> bool:
+        return bool(self.size_sd or self.jitter)
+
+    @property
+    def from_surface(self) -> bool:
+        """Whether impacts take their height from the settled surface (an imperfect lattice)."""
+        return self.imperfect
+
+    @functools.cached_property
+    def _draw(self) -> tuple[np.ndarray, np.ndarray]:
+        """(diameters (n,), distances from the mid-plane y (n,)) of an imperfect lattice, from ``seed``."""
+        n = self._n_sites
+        rng = np.random.default_rng(self.seed)
+        diam = self.d * (1.0 + self.size_sd * np.clip(rng.standard_normal(n), -2.5, 2.5))
+        y = np.zeros(n)
+        if self.container == "gap":
+            y = rng.uniform(-1.0, 1.0, n) * np.minimum(0.5 * self.jitter * self.d, 0.5 * (self.gap * self.d - diam))
+        return diam, y
+
+    def diameters(self) -> np.ndarray:
+        """Every particle's diameter [m], in creation order."""
+        return self._draw[0].copy() if self.imperfect else np.full(self.n_particles, self.d)
+
+    @functools.cached_property
+    def _imperfect(self) -> tuple[np.ndarray, float]:
+        """(centres (n, 3), container width) of the imperfect lattice, built row by row (class doc)."""
+        diam, ys = self._draw
+        eps = 1.0e-6 * self.d
+        rows, k0 = [], 0
+        for k in range(self.layers):
+            n = self.layer_size(k)
+            rows.append(np.arange(k0, k0 + n))
+            k0 += n
+        full = [r for k, r in enumerate(rows) if k % 2 == 0]
+        width = max(self.width * self.d, max(float(diam[r].sum()) for r in full) + (self.width + 1) * eps)
+        p = np.zeros((self._n_sites, 3))
+        p[:, 1] = ys
+        for k, row in enumerate(rows):
+            below = rows[k - 1] if k else None
+            r = 0.5 * diam[row]
+            gaps = 0.5 * (diam[row][:-1] + diam[row][1:]) + eps  # least distances of neighbours in the row
+            if k == 0:    # the bottom row: from the left wall, each touching its left neighbour
+                x = r[0] + eps + np.concatenate([[0.0], np.cumsum(gaps)])
+            else:         # in the hollows of the row below (a full row: its ends at the walls)
+                hollows = 0.5 * (p[below[:-1], 0] + p[below[1:], 0])
+                x = hollows if k % 2 else np.concatenate([[r[0] + eps], hollows, [width - r[-1] - eps]])
+                for j in range(1, len(row)):              # no overlap with the left neighbour ...
+                    x[j] = max(x[j], x[j - 1] + gaps[j - 1])
+                x[-1] = min(x[-1], width - r[-1] - eps)   # ... nor with the right wall
+                for j in range(len(row) - 2, -1, -1):
+                    x[j] = min(x[j], x[j + 1] - gaps[j])
+            p[row, 0] = x
+            for i in row:  # the lowest height that overlaps no sphere of the row below
+                z = 0.5 * diam[i] + eps
+                if below is not None:
+                    dx, dy = p[i, 0] - p[below, 0], ys[i] - p[below, 1]
+                    h2 = (0.5 * (diam[below] + diam[i]) + eps) ** 2 - dx ** 2 - dy ** 2
+                    z = max(z, float(np.max(np.where(h2 > 0, p[below, 2] + np.sqrt(np.clip(h2, 0, None)), 0.0))))
+                p[i, 2] = z
+        return p, width
 
     @property
     def columns(self) -> tuple[int, int]:
@@ -302,7 +405,20 @@ class Bed(Container):
         return self.d * math.sqrt(3.0) / 2.0 if self.planar else self.d * math.sqrt(2.0 / 3.0)
 
     def positions(self) -> np.ndarray:
-        """Centres (n, 3) [m], layer by layer from the bottom, row by row, left to right."""
+        """Centres (n, 3) [m], layer by layer from the bottom, row by row, left to right (an
+        imperfect lattice's as its sizes place them)."""
+        return self._imperfect[0].copy() if self.imperfect else self._sites.copy()
+
+    @functools.cached_property
+    def _n_sites(self) -> int:
+        return sum(self.layer_size(k) for k in range(self.layers))
+
+    @functools.cached_property
+    def _sites(self) -> np.ndarray:
+        """The ideal lattice's sites (targets and impact points start from them), computed once."""
+        return self._ideal_lattice()
+
+    def _ideal_lattice(self) -> np.ndarray:
         r, d = 0.5 * self.d, self.d
         rows = []
         for k in range(self.layers):
@@ -330,7 +446,7 @@ class Bed(Container):
 
     @property
     def n_particles(self) -> int:
-        return sum(self.layer_size(k) for k in range(self.layers))
+        return self._n_sites
 
     # --- the container -------------------------------------------------------------------
     def box(self) -> tuple[float, float, float, float]:
@@ -339,9 +455,11 @@ class Bed(Container):
         d = self.d
         if self.container == "periodic":
             return (0.0, self.width * d) + ((-d, d) if self.planar else (0.0, self.depth * self.row_spacing))
-        p = self.positions()
+        p = self._sites
         r = 0.5 * d
         xhi = self.width * d if self.planar else float(p[:, 0].max() + r)
+        if self.imperfect:
+            xhi = self._imperfect[1]
         if self.container == "gap":
             return 0.0, xhi, -0.5 * self.gap * d, 0.5 * self.gap * d
         if self.planar:
@@ -352,26 +470,34 @@ class Bed(Container):
     def column_below_target(self) -> list[int]:
         """Atom ids (1-based, creation order) of the target and the particles straight below it
         (rectangular beds: the thesis's target, particle 2, ..., bottom-middle particle)."""
-        p = self.positions()
+        p = self._sites
         xt, yt = self.target()[:2]
         ids = [i + 1 for i in range(len(p)) if np.isclose(p[i, 0], xt) and np.isclose(p[i, 1], yt)]
         return sorted(ids, key=lambda i: -p[i - 1, 2])
 
     @property
     def top_z(self) -> float:
-        """Centre height of the top layer [m]."""
+        """Centre height of the top layer's sites [m]."""
         return 0.5 * self.d + (self.layers - 1) * self.layer_spacing
 
     def top_layer(self) -> np.ndarray:
-        """Centres of the top layer."""
-        p = self.positions()
+        """The top layer's sites."""
+        p = self._sites
         return p[np.isclose(p[:, 2], self.top_z)]
+
+    def target_id(self) -> int:
+        """Atom id (1-based, creation order) of the target particle."""
+        xt, yt, zt = self.target()
+        p = self._sites
+        return int(np.flatnonzero(np.isclose(p[:, 0], xt) & np.isclose(p[:, 1], yt) & np.isclose(p[:, 2], zt))[0]) + 1
 
     def target(self) -> np.ndarray:
         """The top-layer particle nearest the middle of the container (the left, then front, one of
         equally near ones)."""
         top = self.top_layer()
         xlo, xhi, ylo, yhi = self.box()
+        if self.imperfect:  # the ideal lattice's target (its container is a little wider)
+            xhi = self.width * self.d
         dist = np.abs(top[:, 0] - 0.5 * (xlo + xhi)) + np.abs(top[:, 1] - 0.5 * (ylo + yhi))
         return top[np.argmin(dist + 1e-12 * (top[:, 0] + 1e-3 * top[:, 1]))]
 
@@ -387,12 +513,7 @@ class Bed(Container):
         r, ri = 0.5 * self.d, incident.radius
         xt, yt, zt = (float(c) for c in self.target())
         contact = r + ri
-        if case == 1:
-            dx = 0.0
-        elif case == 2:
-            dx = r
-        else:
-            dx = 2.0 * r * math.cos(math.radians(CASE_ANGLE_DEG[3]))
+        dx = self.case_offset(case)
         top = self.top_layer()
         row = top[np.isclose(top[:, 1], yt)]
         neighbour_ok = case != 2 or np.any(np.isclose(row[:, 0], xt + self.d))
@@ -405,13 +526,22 @@ class Bed(Container):
         dz = math.sqrt(contact ** 2 - dx ** 2)
         return xt + dx, yt, zt + dz
 
+    def case_offset(self, case: int) -> float:
+        """The impact point's offset along x from the target's centre for case 1, 2 or 3 [m]."""
+        r = 0.5 * self.d
+        return {1: 0.0, 2: r, 3: 2.0 * r * math.cos(math.radians(CASE_ANGLE_DEG[3]))}[case]
+
     def create_atoms_include(self, atom_type: int = 1) -> str:
-        """LIGGGHTS commands creating the bed's particles (one `create_atoms single` each)."""
+        """LIGGGHTS commands creating the bed's particles (one `create_atoms single` each; an
+        imperfect lattice's diameters one `set atom` each: the bed's atoms are created first, ids 1..n)."""
         lines = [f"# {self.label}: {self.n_particles} particles of {self.material.name}, "
                  f"container {self.container_width!r} m x {self.container_depth!r} m"]
         lines += [f"create_atoms {atom_type} single {float(x)!r} {float(y)!r} {float(z)!r} units box"
                   for x, y, z in self.positions()]
         lines.append(f"set type {atom_type} diameter {self.d!r} density {self.material.rho!r}")
+        if self.imperfect:
+            lines += [f"set atom {i + 1} diameter {float(di)!r} density {self.material.rho!r}"
+                      for i, di in enumerate(self.diameters())]
         return "\n".join(lines) + "\n"
 
 
@@ -512,6 +642,11 @@ class PouredBed(Container):
     @property
     def planar(self) -> bool:
         return False
+
+    @property
+    def from_surface(self) -> bool:
+        """Impacts take their height from the settled surface (it is random)."""
+        return True
 
     @property
     def columns(self) -> tuple[int, int]:

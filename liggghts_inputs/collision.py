@@ -30,6 +30,22 @@ START_GAP_STEPS = 5.5  # half a step off, so no step lands on the first touch
 RUN_CONTACT_TIMES = 3.0
 
 
+#: the thesis law's tangential models (laws/gaebler.in ${tangential}): the thesis's kinetic Coulomb
+#: friction (eq 4.18, custom_contact/) and LIGGGHTS's stock Coulomb friction with sticking
+TANGENTIALS = ("kinetic_coulomb", "history")
+
+
+def check_tangential(tangential: str) -> None:
+    if tangential not in TANGENTIALS:
+        raise InputError(f"tangential {tangential!r}: known are {', '.join(TANGENTIALS)}")
+
+
+def tangential_variables(law: str, tangential: str) -> dict:
+    """The deck variable of the thesis law's tangential model, laws/gaebler.in's ``sticking`` (1:
+    history); stock laws bring their own."""
+    return {"sticking": int(tangential == "history")} if law == "gaebler" else {}
+
+
 @dataclass(frozen=True)
 class Collision:
     """One collision to run.
@@ -52,6 +68,8 @@ class Collision:
                         F = pull_rate * t [N/s]
     characteristic_velocity : float  stock hooke's stiffness is the Hertz stiffness of the pair at
                         this speed (LIGGGHTS's characteristicVelocity) [m/s]
+    tangential : str    the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history'
+                        (LIGGGHTS's Coulomb friction with sticking); the stock laws have 'history'
     """
 
     law: str
@@ -67,10 +85,12 @@ class Collision:
     dt_override: float | None = None
     pull_rate: float = 0.0
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
+    tangential: str = "kinetic_coulomb"
 
     def __post_init__(self):
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
+        check_tangential(self.tangential)
         if not (isinstance(self.v, (int, float)) and math.isfinite(self.v)):
             raise InputError(f"impact speed v = {self.v!r}: not a number")
         if self.dt_override is None and not self.v > 0:
@@ -121,6 +141,7 @@ class Collision:
         var = {"law": self.law, "materials": "{run}/materials.in", "d1": repr(a.d), "rho1": repr(a.rho),
                "v": repr(float(self.v)), "vt": repr(float(self.vt)), "dt": repr(self.dt),
                "tend": repr(tend), "gap": repr(gap), "spin": int(self.spin)}
+        var.update(tangential_variables(self.law, self.tangential))
         if self.pair.wall:
             var["g"] = repr(float(self.gravity))
         else:

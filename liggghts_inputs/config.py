@@ -14,6 +14,7 @@ Every run has a run directory, ``<target>/run/`` (the simulation job's output: d
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import math
 from pathlib import Path
@@ -61,15 +62,25 @@ def load(path: str | Path = CONFIG, overrides: dict | None = None) -> dict:
 
 def validate(cfg: dict, where: str = "config") -> dict:
     """Schema check with defaults, then :class:`Settings` checks; returns ``cfg``."""
+    Settings(schema_checked(cfg, where), where)
+    return cfg
+
+
+@functools.lru_cache(maxsize=1)
+def _validator():
     with open(SCHEMA) as fh:
         schema = yaml.safe_load(fh)
-    validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
+    return _with_defaults(jsonschema.Draft202012Validator)(schema)
+
+
+def schema_checked(cfg: dict, where: str = "config") -> dict:
+    """The JSON schema's check of ``cfg``, filling its defaults in; returns ``cfg``."""
+    validator = _validator()
     errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.path))
     if errors:
         e = errors[0]
         key = ".".join(str(p) for p in e.path) or "(top level)"
         raise InputError(f"{where}: {key}: {e.message}")
-    Settings(cfg, where)
     return cfg
 
 
@@ -110,6 +121,20 @@ class Settings:
                 raise InputError(f"{where}: comparison.laws[{i}]: unknown contact law {law!r}")
         self._check_beds()
         self._check_mpi()
+        ob = cfg.get("oblique")
+        if ob:
+            for kind, pairs in ob["pairs"].items():
+                for i, label in enumerate(pairs):
+                    a, b = label.split("-")
+                    for law in ob["laws"]:
+                        for th in ob["angles"]:
+                            try:
+                                self.oblique(law, kind, a, b, ob["v"], th, resolve=False)
+                            except InputError as err:
+                                raise InputError(f"{where}: oblique.pairs.{kind}[{i}]: {err}") from None
+        self._entries: dict[str, Settings] = {}
+        for name in cfg.get("ledger", {}).get("entries", {}):
+            self.entry(name)
 
     def _check_mpi(self):
         """Every bed the config names a rank count for must exist and be splittable into that many."""
@@ -225,6 +250,19 @@ class Settings:
         where, beds, imp = self.where, self.cfg["beds"], self.cfg["impacts"]
         for key in ("material", "wall", "incident"):
             self.material(beds[key], where=f"beds.{key}")
+        imperfect = beds["imperfect"]
+        for key, top in (("size_sd", 0.1), ("jitter", 1.0)):
+            if not (math.isfinite(imperfect[key]) and 0.0 <= imperfect[key] <= top):
+                raise InputError(f"{where}: beds.imperfect.{key} = {imperfect[key]}: a tolerance is a fraction of "
+                                 f"the diameter in [0, {top:g}] (0: none)")
+        if len(set(imperfect["seeds"])) != len(imperfect["seeds"]):
+            raise InputError(f"{where}: beds.imperfect.seeds = {imperfect['seeds']}: every seed once (each is one bed)")
+        if beds["gap"] is not None and not (math.isfinite(beds["gap"]) and beds["gap"] >= 1.0):
+            raise InputError(f"{where}: beds.gap = {beds['gap']}: the front and back walls must stand at least one "
+                             "particle diameter apart (the experiment's: a little more than one, thesis 3.2.1)")
+        if beds["bottom"] is not None and self.material(beds["bottom"], where="beds.bottom").d is not None:
+            raise InputError(f"{where}: beds.bottom = {beds['bottom']!r}: a particle material (it has a diameter "
+                             "d); a bottom needs d: null")
         for i, n in enumerate(beds["layers"]):
             if n < 1:
                 raise InputError(f"{where}: beds.layers[{i}] = {n}: a bed needs at least one layer")
@@ -269,6 +307,33 @@ class Settings:
             self.impact("gaebler", self.bed_label(comp["layers"], bottom=name), beds["incident"],
                         comp["case"], comp["v"])
 
+    # --- the gap ledger: entries of config changes -------------------------------------------
+    def entry(self, name: str) -> "Settings":
+        """The settings of ledger entry ``name``: this config with the entry's ``set`` merged into it
+        (:func:`merged`), checked as a whole; an entry's bad change is reported with its name."""
+        if name not in self._entries:
+            entries = self.cfg["ledger"]["entries"]
+            where = f"{self.where}: ledger.entries.{name}"
+            if name not in entries:
+                raise InputError(f"{self.where}: ledger entry {name!r}: not in ledger.entries "
+                                 f"(defined: {', '.join(entries) or 'none'})")
+            changes = entries[name]["set"]
+            if "ledger" in changes:
+                raise InputError(f"{where}.set: an entry cannot change the ledger itself")
+            cfg = merged({k: v for k, v in self.cfg.items() if k != "ledger"}, changes)
+            settings = Settings(schema_checked(cfg, where=where), where)
+            led = self.cfg["ledger"]
+            for n in led["layers"]:
+                for label in settings.bed_labels(n):
+                    for c in led["cases"]:
+                        try:
+                            settings.impact("gaebler", label, settings.cfg["beds"]["incident"], c,
+                                            led["speeds"][0], resolve=False)
+                        except InputError as err:
+                            raise InputError(f"{where}: {err}") from None
+            self._entries[name] = settings
+        return self._entries[name]
+
     def material(self, name: str, where: str = "") -> Material:
         if not NAME_RE.match(name):
             raise InputError(f"{self.where}: {where or 'material'}: {name!r} is not a valid material name "
@@ -301,24 +366,68 @@ class Settings:
         pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
         try:
             col = Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"], dt_fraction=self.cfg["dt_fraction"],
+                            tangential=self.cfg["tangential"],
                             characteristic_velocity=self.cfg["hooke_characteristic_velocity"])
             return dataclasses.replace(col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind],
                                                                              resolve=resolve))
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 
-    def bed_label(self, layers: int, width: int | None = None, bottom: str | None = None) -> str:
-        """'nylon-42x1x9': bed material, particles per odd layer, layers (and '-on-<bottom>')."""
+    def oblique(self, law: str, kind: str, a: str, b: str, v, theta, resolve: bool = True) -> Collision:
+        """The oblique collision a result path names, results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{deg}:
+        speed v at theta degrees from the contact normal (normal v cos theta, tangential v sin theta),
+        spin and friction as configured."""
+        where = f"oblique collision {law}/{kind}/{a}-{b}/v{v}/theta{theta}"
+        try:
+            theta = float(theta)
+        except ValueError:
+            raise InputError(f"{self.where}: {where}: theta {theta!r} is not a number of degrees") from None
+        if not 0.0 <= theta < 90.0:
+            raise InputError(f"{self.where}: {where}: theta = {theta:g} deg: the incidence angle from the normal "
+                             "must lie in [0, 90)")
+        col = self.collision(law, kind, a, b, v, resolve=resolve)
+        speed = float(v)
+        return dataclasses.replace(col, v=speed * math.cos(math.radians(theta)),
+                                   vt=speed * math.sin(math.radians(theta)))
+
+    def bed_label(self, layers: int, width: int | None = None, bottom: str | None = None,
+                  seed: int | None = None) -> str:
+        """'nylon-42x1x9': bed material, particles per odd layer, layers, then the configured
+        imperfections ('-sd<s>-jitter<j>-seed<k>', beds.imperfect; its first seed unless ``seed``),
+        container ('-gap<g>', beds.gap) and bottom ('-on-<bottom>'; ``bottom`` or beds.bottom)."""
         b = self.cfg["beds"]
         lab = f"{b['material']}-{width or b['width']}x1x{layers}"
+        imp = b["imperfect"]
+        if imp["size_sd"] or imp["jitter"]:
+            lab += f"-sd{float(imp['size_sd']):g}" if imp["size_sd"] else ""
+            lab += f"-jitter{float(imp['jitter']):g}" if imp["jitter"] else ""
+            seed = imp["seeds"][0] if seed is None else seed
+            lab += f"-seed{seed}" if seed != 1 else ""
+        if b["gap"] is not None:
+            lab += f"-gap{float(b['gap']):g}"
+        bottom = bottom if bottom is not None else b["bottom"]
         return lab if bottom in (None, b["wall"]) else f"{lab}-on-{bottom}"
+
+    def bed_labels(self, layers: int) -> list[str]:
+        """The configured beds of ``layers`` layers: one, or an ensemble of imperfect lattices (one per
+        seed of beds.imperfect)."""
+        imp = self.cfg["beds"]["imperfect"]
+        if not (imp["size_sd"] or imp["jitter"]):
+            return [self.bed_label(layers)]
+        return [self.bed_label(layers, seed=k) for k in imp["seeds"]]
 
     def bed(self, label: str) -> Bed | PouredBed:
         """The bed a result path names (:data:`liggghts_inputs.bed.LABEL`)."""
+        beds = self.__dict__.setdefault("_beds", {})
+        if label not in beds:
+            beds[label] = self._bed(label)
+        return beds[label]
+
+    def _bed(self, label: str) -> Bed | PouredBed:
         m = BED_LABEL.match(label)
         if not m:
             raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x<depth>x<layers>[-rect]"
-                             "[-periodic|-gap<g>][-on-<bottom>] or <material>-poured<particles>-<width>x<depth>"
+                             "[-sd<s>][-jitter<j>][-seed<k>][-periodic|-gap<g>][-on-<bottom>] or <material>-poured<particles>-<width>x<depth>"
                              "[-sd<s>][-seed<k>][-periodic|-gap<g>][-on-<bottom>]")
         g = m.groupdict()
         mat = self.material(g["material"], where=f"bed {label}")
@@ -339,7 +448,8 @@ class Settings:
                                  insert_fraction=pour["insert_fraction"])
             return Bed(mat, wall, layers=int(g["layers"]), width=int(g["width"]), depth=int(g["depth"]),
                        stacking="rectangular" if g["rect"] else "orthorhombic", bottom=bottom,
-                       container=container, gap=gap)
+                       container=container, gap=gap, size_sd=float(g["lsd"] or 0.0),
+                       jitter=float(g["jitter"] or 0.0), seed=int(g["lseed"] or 1))
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 
@@ -350,7 +460,8 @@ class Settings:
         bed, parked = self.bed(label), self.material(self.cfg["beds"]["incident"])
         rest = self.restitution_for(law, bed.atom_types(parked), self.PAIRS["settle"], resolve=resolve)
         pour = self.cfg["beds"]["pour"]
-        return Settling(law=law, bed=bed, incident=parked,
+        return Settling(law=law, bed=bed, incident=parked, preparation=self.cfg["beds"]["preparation"],
+                        tangential=self.cfg["tangential"],
                         dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
                         pour_fall_times=pour["fall_times"], pour_damping_fall_times=pour["damping_fall_times"],
                         spin=self.cfg["spin"], restitution=rest,
@@ -380,9 +491,22 @@ class Settings:
                      else None)
             return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
                           dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"],
+                          rebound=(imp["rebound"]["separation"], imp["rebound"]["component"]),
                           point=tuple(point) if point is not None else None, **extra)
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None
+
+
+def merged(base: dict, changes: dict) -> dict:
+    """``base`` with ``changes`` merged in: maps key by key (recursively), everything else replaced;
+    ``base`` is not modified."""
+    out = copy.deepcopy(base)
+    for key, value in changes.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merged(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
 
 
 def speed_token(v: float) -> str:
@@ -398,6 +522,11 @@ def run_record_path(summary_path: str) -> str:
 def collision_path(law: str, kind: str, pair_label: str, v: float) -> str:
     """results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json"""
     return f"results/collisions/{law}/{kind}/{pair_label}/v{speed_token(v)}/summary.json"
+
+
+def oblique_path(law: str, kind: str, pair_label: str, v: float, theta: float) -> str:
+    """results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{deg}/summary.json"""
+    return f"results/oblique/{law}/{kind}/{pair_label}/v{speed_token(v)}/theta{speed_token(theta)}/summary.json"
 
 
 def bed_path(law: str, label: str) -> str:

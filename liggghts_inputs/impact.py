@@ -21,9 +21,11 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from . import theory
 from .bed import Bed, PouredBed
-from .collision import LAWS, MAX_DT_FRACTION
+from .collision import LAWS, MAX_DT_FRACTION, check_tangential, tangential_variables
 from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, read_record, record_only,
                      restitution_matrix, run_deck)
 from .materials import InputError, Material, Pair
@@ -31,9 +33,17 @@ from .provenance import provenance
 from .surface import first_touch, settled_spheres
 
 GRAVITY = 9.81
+#: how a lattice bed is prepared for its impacts (Settling.preparation)
+PREPARATIONS = ("settled", "touching", "unsettled")
+#: what the velocity ratio is (Impact.rebound): after which separation, which component
+REBOUND_SEPARATIONS = ("last", "first")
+REBOUND_COMPONENTS = ("vertical", "speed")
 #: a settled bed whose largest contact overlap exceeds this fraction of d has collapsed (particles
 #: interpenetrating: seen with LIGGGHTS's thornton_ning); its impacts are not run
 MAX_SETTLED_OVERLAP = 0.05
+#: a settled bed is at rest: its kinetic energy below this fraction of N m g d (its weight lifted by
+#: one diameter; the pipeline's beds settle to 1e-10 of it, a bed still falling into place is at 1e-2)
+MAX_SETTLED_KINETIC_ENERGY = 1.0e-5
 #: start gap between incident and target surfaces, in steps of approach
 START_GAP_STEPS = 5.5
 
@@ -59,6 +69,11 @@ class Settling:
     pour_fall_times : float  a poured bed's pour: its duration, in fall times sqrt(d/g) of one diameter
     pour_damping_fall_times : float  the pour's drag: relaxation time m / c in fall times (its
                       terminal speed g m / c is that many times sqrt(g d))
+    tangential : str   the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history' (LIGGGHTS's
+                      Coulomb friction with sticking)
+    preparation : str  'settled' (under gravity, as above), 'touching' (the ideal lattice, just
+                      touching, written as built: no gravity, no preload; its impacts run without
+                      gravity too) or 'unsettled' (the lattice as built, its impacts under gravity)
     """
 
     law: str
@@ -73,9 +88,18 @@ class Settling:
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
     pour_fall_times: float = 100.0
     pour_damping_fall_times: float = 0.5
+    preparation: str = "settled"
+    tangential: str = "kinetic_coulomb"
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
+        check_tangential(self.tangential)
+        if self.preparation not in PREPARATIONS:
+            raise InputError(f"bed {self.bed.label}: preparation {self.preparation!r}: known are "
+                             f"{', '.join(PREPARATIONS)}")
+        if self.preparation != "settled" and isinstance(self.bed, PouredBed):
+            raise InputError(f"bed {self.bed.label}: a poured bed has no lattice to start from: its "
+                             f"preparation must be 'settled', not {self.preparation!r}")
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
         for name in ("dt", "damping_time", "t_settle", "t_check", "pour_fall_times", "pour_damping_fall_times"):
@@ -83,16 +107,23 @@ class Settling:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
         self.incident.radius
 
+    @property
+    def gravity(self) -> float:
+        """Gravity of the bed's runs [m/s^2]: none for the touching lattice."""
+        return 0.0 if self.preparation == "touching" else GRAVITY
+
     def variables(self) -> dict:
         b = self.bed
+        # a lattice written as built runs no step (LIGGGHTS's `run 0` of each stage)
+        t_settle, t_check = (self.t_settle, self.t_check) if self.preparation == "settled" else (0.0, 0.0)
         return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
                 "container": "{run}/container.in", "wall_dump": "{run}/wall_dump.in", **b.domain_variables(),
                 "zhi": repr(self.box_top), "x_park": repr(self.park[0]), "y_park": repr(self.park[1]),
                 "d": repr(b.d),
-                "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(GRAVITY),
+                "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(self.gravity),
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
-                "t_settle": repr(self.t_settle),
-                "t_check": repr(self.t_check), "spin": int(self.spin)}
+                "t_settle": repr(t_settle),
+                "t_check": repr(t_check), "spin": int(self.spin), **tangential_variables(self.law, self.tangential)}
 
     @property
     def box_top(self) -> float:
@@ -132,7 +163,8 @@ class Settling:
         return {"law": self.law, "bed": b.label, "depth": b.depth, "container": b.container, "gap": b.gap,
                 "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
                 "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
-                "spin": self.spin, "stock_restitution": self.restitution,
+                "spin": self.spin, "stock_restitution": self.restitution, "preparation": self.preparation,
+                "tangential": self.tangential,
                 "pour": ({"fall_times": self.pour_fall_times, "damping_fall_times": self.pour_damping_fall_times,
                           "diameters_m": b.diameters(), "seeds": b.seeds(), "insert_fraction": b.insert_fraction}
                          if isinstance(b, PouredBed) else None),
@@ -164,12 +196,18 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
         if not (math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d):
             reasons.append(f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or "
                            f"kinetic energy {ke}")
+        ke_limit = MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass * GRAVITY * s.bed.d
+        if math.isfinite(ke) and ke >= ke_limit:
+            reasons.append(f"not at rest: kinetic energy {ke:.3g} J >= {MAX_SETTLED_KINETIC_ENERGY} N m g d = "
+                           f"{ke_limit:.3g} J (a longer beds.settle.t_settle, or a weaker drag: a larger "
+                           "beds.settle.damping_time, lets it fall into place)")
         if int(count) != s.bed.n_particles:
             reasons.append(f"only {int(count)} of {s.bed.n_particles} particles in the bed (the random insertion "
                            "found no room for the others: a lower beds.pour.insert_fraction or a wider container)")
         return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "particles": int(count),
                 "valid": not reasons, "not_valid_because": reasons,
-                "valid_definition": f"every particle there, finite kinetic energy, largest overlap < {MAX_SETTLED_OVERLAP} d"}
+                "valid_definition": f"every particle there, at rest (kinetic energy < {MAX_SETTLED_KINETIC_ENERGY} "
+                                    f"N m g d), largest overlap < {MAX_SETTLED_OVERLAP} d"}
     return run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
                     {"materials.in": mats, **s.includes()}, Path(dest),
                     ranks=ranks, launcher=launcher, finish=finish, job_log=job_log,
@@ -197,6 +235,8 @@ class Impact:
     restitution : float or 4x4 matrix  for stock laws (default: the settling's)
     point : (float, float)  a poured bed's chosen point for this case, as fractions of the
                           container's width and depth (config impacts.points; default: the case's own)
+    rebound : (str, str)  what the analysis calls the velocity ratio: after the 'last' or 'first'
+                          separation, the 'vertical' component or the 'speed' (not a run parameter)
     """
 
     settling: Settling
@@ -213,9 +253,14 @@ class Impact:
     incident: Material | None = None
     restitution: float | tuple | None = None
     point: tuple[float, float] | None = None
+    rebound: tuple[str, str] = ("last", "vertical")
 
     def __post_init__(self):
         where = f"impact on {self.settling.bed.label}"
+        if not (len(self.rebound) == 2 and self.rebound[0] in REBOUND_SEPARATIONS
+                and self.rebound[1] in REBOUND_COMPONENTS):
+            raise InputError(f"{where}: rebound {self.rebound!r}: (separation, component) with separation in "
+                             f"{REBOUND_SEPARATIONS} and component in {REBOUND_COMPONENTS}")
         if not (isinstance(self.v, (int, float)) and math.isfinite(self.v) and self.v > 0):
             raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
         if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
@@ -246,13 +291,23 @@ class Impact:
             return bed.impact_point(self.case, self.projectile, self.point)
         return bed.impact_point(self.case, self.projectile)
 
+    def aim(self, ids, centres) -> tuple[float, float]:
+        """(x, y) the incident comes down over, on the settled bed (atom ids, centres): a poured bed's
+        point (:meth:`PouredBed.impact_point`); an imperfect lattice's case offset from its settled
+        target particle (:meth:`Bed.case_offset`), so that case 1 stays centre-on."""
+        bed = self.settling.bed
+        if self.poured:
+            return self._point()[:2]
+        k = int(np.flatnonzero(ids == bed.target_id())[0])
+        return float(centres[k, 0] + bed.case_offset(self.case)), float(centres[k, 1])
+
     def start(self, touch=None) -> tuple[float, float, float]:
         """The incident's centre at the start: START_GAP_STEPS steps of approach above its first touch
         (a poured bed's from its settled surface, ``touch``: :func:`liggghts_inputs.surface.first_touch`;
         before the bed has settled its height is None)."""
         x, y, z = self._point()
-        if self.poured:
-            z = touch.z if touch is not None else None
+        if self.settling.bed.from_surface:
+            x, y, z = (touch.x, touch.y, touch.z) if touch is not None else (x, y, None)
         gap = START_GAP_STEPS * self.dt * self.v
         return x, y, (z + gap if z is not None else None)
 
@@ -263,10 +318,11 @@ class Impact:
                 "container": "{run}/container.in", "x0": repr(x0), "y0": repr(y0),
                 "z0": repr(z0) if z0 is not None else "{surface}",
                 "v": repr(float(self.v)),
-                "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(GRAVITY),
+                "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(s.gravity),
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
                 "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
-                "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin)}
+                "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin),
+                **tangential_variables(s.law, s.tangential)}
 
     def parameters(self) -> dict:
         s, b = self.settling, self.settling.bed
@@ -274,6 +330,7 @@ class Impact:
                 "incident": self.projectile.as_dict(), "bed_material": b.material.as_dict(),
                 "wall": b.wall.as_dict(), "bottom": b.bottom_material.as_dict(), "dt_fraction": self.dt_fraction,
                 "t_free_s": self.t_free, "t_check_s": self.t_check, "t_end_s": self.t_end, "spin": s.spin,
+                "gravity_mps2": s.gravity, "tangential": s.tangential,
                 "stock_restitution": self.restitution if self.restitution is not None else s.restitution,
                 "deck_variables": self.variables()}
 
@@ -295,9 +352,10 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
                              s.characteristic_velocity)
     prov = provenance("in.bed_impact", [f"laws/{s.law}.in"], materials=mats, restart=restart)
     touch = None
-    if imp.poured and bed_record["engine"]["valid"]:
-        x, y, _ = imp.start()
-        touch = first_touch(*settled_spheres(bed_run), x, y, imp.projectile.radius, period=s.bed.period())
+    if s.bed.from_surface and bed_record["engine"]["valid"]:
+        ids, centres, radii = settled_spheres(bed_run)
+        x, y = imp.aim(ids, centres)
+        touch = first_touch(ids, centres, radii, x, y, imp.projectile.radius, period=s.bed.period())
     record = {"kind": "impact", "parameters": imp.parameters(), "provenance": prov, "dt_s": imp.dt,
               "settled_bed": bed_record["engine"],
               "first_touch": dataclasses.asdict(touch) if touch is not None else None}

@@ -6,7 +6,8 @@ settled bed must carry no plastic deformation), the wall contacts, and whether i
 
 Impact (:func:`summarise_impact`): the rebound velocity is the incident's vertical velocity right
 after the last separation, v_z(t_end) + g (t_end - t_sep) (free flight under gravity in between);
-the velocity ratio is that over the impact speed.
+the velocity ratio is that over the impact speed. Config ``impacts.rebound`` may define it after
+the first separation instead, or as the speed |v|; every definition is in the summary's ``ratios``.
 """
 from __future__ import annotations
 
@@ -124,6 +125,15 @@ def summarise_impact(imp: Impact, run_dir: Path, dest: Path | None = None, bed_s
     return summary
 
 
+#: what the velocity ratio is, by config impacts.rebound (separation_component)
+REBOUND_DEFINITIONS = {
+    "last_vertical": "vertical: v_z right after the last separation / impact speed",
+    "last_speed": "speed: |v| right after the last separation / impact speed",
+    "first_vertical": "vertical: v_z right after the first separation / impact speed",
+    "first_speed": "speed: |v| right after the first separation / impact speed",
+}
+
+
 class NonFinite(RuntimeError):
     """The engine finished, but its dump holds NaN or inf (seen with LIGGGHTS's thornton_ning)."""
 
@@ -147,7 +157,7 @@ def failure_summary(imp: Impact, log_tail: list[str]) -> dict:
     s = imp.settling
     return {"law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
             "incident": imp.projectile.name, "velocity_ratio": None, "rebound_velocity_mps": None,
-            "speed_ratio": None, "rebound_speed_mps": None,
+            "speed_ratio": None, "rebound_speed_mps": None, "ratios": None,
             "rebound_resolved": False, "first_contact_s": None, "last_separation_s": None, "contacts": [],
             "n_contacts": 0, "incident_kinetic_energy_J": 0.5 * imp.projectile.mass * imp.v ** 2,
             "bed_kinetic_energy_end_J": None, "bed_kinetic_energy_ratio": None,
@@ -164,7 +174,8 @@ def analyse(imp: Impact, out: Path) -> dict:
         raise NonFinite(f"{out}: non-finite values (NaN) in the incident particle's dump")
     t = (inc.steps - inc.steps[0]) * imp.dt
     m = inc["mass"][0, 0]
-    fc = inc.vector("f")[:, 0] - np.array([0.0, 0.0, -GRAVITY * m])
+    g = s.gravity  # none for a touching lattice (Settling.preparation)
+    fc = inc.vector("f")[:, 0] - np.array([0.0, 0.0, -g * m])
     touching = np.linalg.norm(fc, axis=1) > 1e-9 * m * GRAVITY
     intervals = contact_intervals(t, touching)
     vz = inc["vz"][:, 0]
@@ -172,7 +183,7 @@ def analyse(imp: Impact, out: Path) -> dict:
         raise RuntimeError(f"{out}: the incident particle never touched the bed")
     t_sep = intervals[-1][1]
     free = t_sep is not None and (t[-1] - t_sep) >= imp.t_free - 1e-12
-    v_rebound = float(vz[-1] + GRAVITY * (t[-1] - t_sep)) if t_sep is not None else None
+    v_rebound = float(vz[-1] + g * (t[-1] - t_sep)) if t_sep is not None else None
     final = read_dump(dump_file(out, "dump.final"))
     ke_bed = kinetic_energy(final, 0, mask=final["type"][0] == 1)
     ke_inc = 0.5 * m * imp.v ** 2
@@ -180,13 +191,25 @@ def analyse(imp: Impact, out: Path) -> dict:
     v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))
     rebound_speed = float(np.hypot(v_rebound, v_lateral)) if t_sep is not None else None
     ke_out = 0.5 * m * rebound_speed ** 2 if free else None
+    # the rebound right after the first separation (the frame it is free; dump.incident has every step)
+    t_first = intervals[0][1]
+    i_first = int(np.searchsorted(t, t_first)) if t_first is not None else None
+    v_first = float(vz[i_first]) if i_first is not None else None
+    speed_first = (float(np.linalg.norm([inc["vx"][i_first, 0], inc["vy"][i_first, 0], vz[i_first]]))
+                   if i_first is not None else None)
+    ratios = {"last_vertical": v_rebound, "last_speed": rebound_speed, "first_vertical": v_first,
+              "first_speed": speed_first}
+    ratios = {k: (u / imp.v if (free and u is not None) else None) for k, u in ratios.items()}
+    definition = "_".join(imp.rebound)
     return {
         "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
         "incident": imp.projectile.name,
         # the ratio the figures draw: the vertical rebound velocity over the (vertical) impact
         # speed; the thesis says "rebound velocity divided by the incident velocity" (§4.2.2)
-        "velocity_ratio": (v_rebound / imp.v) if free else None,
-        "velocity_ratio_definition": "vertical: v_z right after the last separation / impact speed",
+        # (config impacts.rebound: after the last separation, vertical, unless it says otherwise)
+        "velocity_ratio": ratios[definition],
+        "velocity_ratio_definition": REBOUND_DEFINITIONS[definition],
+        "ratios": ratios,  # every definition (REBOUND_DEFINITIONS)
         "rebound_velocity_mps": v_rebound if free else None,
         # the same with the full rebound speed |v| (vertical and sideways motion)
         "speed_ratio": (rebound_speed / imp.v) if free else None,

@@ -13,15 +13,18 @@ from liggghts_inputs.config import (  # noqa: E402
     Settings,
     collision_path,
     impact_path,
+    oblique_path,
     sequence_path,
 )
-from liggghts_inputs import studies  # noqa: E402
+from liggghts_inputs import ledger, studies  # noqa: E402
 from liggghts_inputs.bed import LABEL_WILDCARD as BED_NAME  # noqa: E402
 from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
 from liggghts_inputs.engine import ENGINE, sweep_scratch  # noqa: E402
 from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
 from postprocess.collision import summarise as summarise_collision  # noqa: E402
 from postprocess.impact import summarise_impact, summarise_settling  # noqa: E402
+from postprocess.oblique import summarise as summarise_oblique  # noqa: E402
+from postprocess.summary import write_json  # noqa: E402
 
 # physical checks of the configuration (materials, speeds, time step) before any run
 SETTINGS = Settings(config, where="config/config.yaml")
@@ -239,6 +242,21 @@ def study_friction_inputs(wildcards):
     return studies.study_targets(SETTINGS)
 
 
+def ledger_inputs(wildcards):
+    return ledger.targets(SETTINGS)
+
+
+def add_ledger_entry(summary_path, entry, record):
+    """A ledger impact's summary with its entry (item, label, hypothesis, changes) and the run it
+    analysed (the entry's own, or the pipeline's or an earlier entry's when it is the same run)."""
+    s = json.loads(Path(summary_path).read_text())
+    e = config["ledger"]["entries"][entry]
+    s["ledger"] = {"entry": entry, "item": e["item"], "label": e["label"], "hypothesis": e["hypothesis"],
+                   "set": e["set"], "run_record": str(record),
+                   "shared_run": str(Path(record).parent.parent) != str(Path(summary_path).parent)}
+    write_json(Path(summary_path), s)
+
+
 def paraview_targets():
     """Every picture sequence the figures use (not `history`, which dumps every step for Fig 4.11's
     force curves) as a ParaView time series: results/paraview/.../{seq}/series.pvd."""
@@ -260,7 +278,9 @@ def all_figures():
             + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
                "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
             + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
-            + ["results/figures/bed3d.png"]
+            + ["results/tables/oblique.csv", "results/figures/oblique.png"]
+            + ["results/figures/bed3d.png", "results/tables/ledger.csv", "results/tables/ledger_vs_thesis.csv",
+               "results/figures/ledger.png"]
             + paraview_targets()
             + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
                "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",

@@ -14,7 +14,10 @@
      adhesion while overlapping   F_adh = -(3/2) pi R_c Gamma          (4.17, 4.19)
 
    sidata.Fn carries the net normal force F_cn + F_adh, on which a tangential
-   model (e.g. `kinetic_coulomb`) bases its Coulomb limit (eq 4.18).
+   model (e.g. `kinetic_coulomb`) bases its Coulomb limit (eq 4.18). sidata.kt
+   carries Mindlin's tangential stiffness 8 G* a at the contact radius of the
+   current Hertz curve, a = sqrt(R_c (delta - delta_p)), for LIGGGHTS's stock
+   `tangential history` (Coulomb friction with sticking: not in the thesis).
 
    Deck syntax:   pair_style gran model gaebler tangential kinetic_coulomb
                   fix ... wall/gran model gaebler tangential kinetic_coulomb ...
@@ -97,6 +100,12 @@ namespace Gaebler {
   inline double adhesion_force(double R_c, double Gamma)
   { return ADHESION_FACTOR * M_PI * R_c * Gamma; }
 
+  // k_t = 8 G* a, a = sqrt(R_c (delta - delta_p)): Mindlin's tangential stiffness at the contact
+  // radius of the Hertz curve the force lies on (R_c = R*, delta_p = 0 while elastic); only
+  // LIGGGHTS's `tangential history` (Coulomb friction with sticking) uses it, not eq 4.18
+  inline double tangential_stiffness(double Gstar, double R_c, double delta, double delta_p)
+  { return delta > delta_p ? 8.0 * Gstar * std::sqrt(R_c * (delta - delta_p)) : 0.0; }
+
 } // namespace Gaebler
 
 template<>
@@ -105,7 +114,7 @@ class NormalModel<GAEBLER> : public NormalModelBase
 public:
   NormalModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase *) :
     NormalModelBase(lmp, hsetup, 0),
-    Yeff(NULL), yieldPressure(NULL), elasticLimitCoeff(NULL), workOfAdhesion(NULL)
+    Yeff(NULL), Geff(NULL), yieldPressure(NULL), elasticLimitCoeff(NULL), workOfAdhesion(NULL)
   {
     // "0": a scalar of the contact, the same seen from i or from j
     delta_max_offset = hsetup->add_history_value("gaebler_delta_max", "0");
@@ -119,9 +128,11 @@ public:
   void connectToProperties(PropertyRegistry & registry)
   {
     registry.registerProperty("Yeff", &MODEL_PARAMS::createYeff, "model gaebler");
+    registry.registerProperty("Geff", &MODEL_PARAMS::createGeff, "model gaebler");
     registry.registerProperty("gaeblerYieldPressure", &createYieldPressure, "model gaebler");
     registry.registerProperty("gaeblerWorkOfAdhesion", &createWorkOfAdhesion, "model gaebler");
     registry.connect("Yeff", Yeff, "model gaebler");
+    registry.connect("Geff", Geff, "model gaebler");
     registry.connect("gaeblerYieldPressure", yieldPressure, "model gaebler");
     registry.connect("gaeblerWorkOfAdhesion", workOfAdhesion, "model gaebler");
 
@@ -177,6 +188,9 @@ public:
     }
     const double Fn = F_cn - adhesion_force(R_c, workOfAdhesion[it][jt]);
     sidata.Fn = Fn;
+    // for a tangential model with a spring (`tangential history`): no damping (the law has none)
+    sidata.kt = tangential_stiffness(Geff[it][jt], R_c, delta, delta_p);
+    sidata.gammat = 0.0;
 
     const double Fn_ = sidata.is_wall ? Fn * sidata.area_ratio : Fn;
     i_forces.delta_F[0] += Fn_ * sidata.en[0];
@@ -247,6 +261,7 @@ private:
   }
 
   double ** Yeff;
+  double ** Geff;
   double ** yieldPressure;
   double ** elasticLimitCoeff;
   double ** workOfAdhesion;
