@@ -12,6 +12,12 @@ columns (Bed.processor_grid). Targets: the per particle-step cost grows by at mo
 to 100 000 spheres, 2 ranks at 40 000 spheres are >= 1.6 times as fast as one, the thesis law costs
 <= 1.10 times stock Hertz at every size. Writes results/bench/scale.json.
 
+What the growth is made of (each run's log: LIGGGHTS's "Pair time" and its neighbour count): the
+pair style's time per contact-step, the rest of the loop (integration, walls, gravity) per
+particle-step, and the contacts per sphere, which grow with the bed (the 16 x 16 x 16 bed has more of
+its spheres at the walls and the free surface, with fewer neighbours: 5.45 contacts a sphere
+against 5.81 at 100 000). summary growth_* holds all three.
+
 What the cost depends on (measured, thesis law, 1 rank): the order of the atoms in memory. At random
 (--order random) the 99 405-sphere bed costs 823 ns per particle-step against 299 in the lattice's
 own order (layer by layer, row by row); a Morton order is no better than that, and LIGGGHTS's atom

@@ -180,17 +180,20 @@ ledger:
     reference:
       item: 0
       label: "this package"
+      speeds: [1, 2, 3, 4, 4.5, 5, 6, 7, 8]
       hypothesis: "the pipeline as configured: settled bed, Appendix C data, kinetic friction, no spin"
       set: {}
     mu0:
       item: 1
       label: "mu = 0"
       hypothesis: "the thesis's code had no friction (eq 4.18 may not have been used in the bed runs): friction takes energy out of the rebound, so without it the ratios rise"
+      speeds: [1, 2, 3, 4, 4.5, 5, 6, 7, 8]
       set: {materials: {steel: {mu: 0.0}, nylon: {mu: 0.0}, perspex: {mu: 0.0}}}
     coulomb_sticking:
       item: 1
       label: "Coulomb friction with sticking"
       hypothesis: "friction that sticks below mu |F_n| (a tangential spring, LIGGGHTS's history model) instead of eq 4.18's purely kinetic friction: a sticking contact stores tangential elastic energy and gives part of it back, so the ratio may rise; it also holds an imperfect bed at rest"
+      speeds: [1, 2, 3, 4, 4.5, 5, 6, 7, 8]
       set: {tangential: history}
     spin:
       item: 2
@@ -283,12 +286,20 @@ ledger:
       item: 9
       label: "elastic bed (no nylon yield)"
       hypothesis: "the thesis's bed particles never yielded (a yield stress not used, or much higher): the speed dependence of the ratio comes from plastic dissipation in the bed, so it flattens"
+      speeds: [1, 2, 3, 4, 4.5, 5, 6, 7, 8]
       set: {materials: {nylon: {sigma_y: 1.0e+12}}}
     elastic_bed_mu0:
       item: 9
       label: "elastic bed, mu = 0"
       hypothesis: "both of the largest levers together: no yield in the bed and no friction"
+      speeds: [1, 2, 3, 4, 4.5, 5, 6, 7, 8]
       set: {materials: {nylon: {sigma_y: 1.0e+12, mu: 0.0}, steel: {mu: 0.0}, perspex: {mu: 0.0}}}
+    elastic_bed_sticking:
+      item: 9
+      label: "elastic bed, sticking friction"
+      hypothesis: "a 2007 DEM code with the common spring-slider friction and beds that never yield: the two entries that raise the 5-layer ratio and flatten its fall with speed, together"
+      speeds: [1, 2, 3, 4, 4.5, 5, 6, 7, 8]
+      set: {tangential: history, materials: {nylon: {sigma_y: 1.0e+12}}}
     incident_rho:
       item: 9
       label: "incident rho = 7850"
@@ -299,6 +310,12 @@ ledger:
       label: "imperfect beds (10)"
       hypothesis: "a real bed is not a perfect lattice: diameters scatter (assumed: standard deviation 0.5 % of d, 25 um, the order of commercial plastic balls' tolerance), and the spheres then sit where their sizes put them, with gaps; force chains branch, the ratio of each impact scatters as the experiment's do, and its mean may move"
       set: {beds: {imperfect: {size_sd: 0.005, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
+                    settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+    imperfect_fine:
+      item: 6
+      label: "imperfect beds, sd 0.1 % (10)"
+      hypothesis: "how the imperfect beds' ratios depend on the tolerance: a five times tighter one (5 um on 5 mm, precision-ground balls); if the ratio returns to the lattice's, the perfect lattice is only the limit of a tight tolerance"
+      set: {beds: {imperfect: {size_sd: 0.001, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
                     settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
     gap105:
       item: 5
@@ -312,11 +329,3 @@ ledger:
       hypothesis: "a wider gap: more room to leave the plane, a looser bed"
       set: {beds: {gap: 1.2, imperfect: {size_sd: 0.005, jitter: 0.2, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
                     settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
-    gap105_smooth:
-      item: 5
-      label: "quasi-2D, gap 1.05 d, frictionless walls (10)"
-      hypothesis: "the same container with frictionless walls: what the front and back walls' friction takes"
-      set:
-        materials: {perspex: {mu: 0.0}}
-        beds: {gap: 1.05, imperfect: {size_sd: 0.005, jitter: 0.05, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
-               settle: {t_settle: 0.2, damping_time: 3.0e-3}}

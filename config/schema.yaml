@@ -390,3 +390,4 @@ properties:
             label: {type: string}
             hypothesis: {type: string}
             set: {type: object}
+            speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "this entry's speeds [m/s] (default: the ledger's), e.g. all eight for the entries that matter"}

@@ -87,14 +87,22 @@ def beds(settings: Settings, entry: str, layers: int) -> list[str]:
 
 
 @_cached
+def _own_beds(settings: Settings, entry: str | None) -> frozenset:
+    """The beds an entry (None: the pipeline) itself runs on the ledger's grid."""
+    s = settings if entry is None else settings.entry(entry)
+    return frozenset(label for n in settings.cfg["ledger"]["layers"] for label in s.bed_labels(n))
+
+
+@_cached
 def bed_run(settings: Settings, entry: str, label: str) -> str:
     """The run record of the settled bed the entry's impacts on bed ``label`` use: the pipeline's
-    (results/beds/...) if it is defined the same, else the first entry's with the same definition."""
+    (results/beds/...) if the pipeline has that bed defined the same, else the first entry's that has
+    it defined the same (every run lives with an entry that names its bed)."""
     key = _settling_key(settings, entry, label)
-    if _settling_key(settings, None, label) == key:
+    if label in _own_beds(settings, None) and _settling_key(settings, None, label) == key:
         return run_record_path(bed_path(LAW, label))
     for other in entries(settings):
-        if _settling_key(settings, other, label) == key:
+        if label in _own_beds(settings, other) and _settling_key(settings, other, label) == key:
             return f"results/ledger/{other}/beds/{label}/run/run.json"
     raise AssertionError("unreachable: the entry itself matches")
 
@@ -105,11 +113,11 @@ def impact_run(settings: Settings, entry: str, label: str, case, v) -> str:
     definition on the same settled bed, else its own."""
     key = (bed_run(settings, entry, label), _impact_key(settings, entry, label, case, v))
     incident = settings.cfg["beds"]["incident"]
-    if _settling_key(settings, None, label) is not None:
+    if label in _own_beds(settings, None):
         if (run_record_path(bed_path(LAW, label)), _impact_key(settings, None, label, case, v)) == key:
             return run_record_path(impact_path(LAW, label, incident, case, v))
     for other in entries(settings):
-        if _settling_key(settings, other, label) is None:
+        if label not in _own_beds(settings, other):
             continue
         if (bed_run(settings, other, label), _impact_key(settings, other, label, case, v)) == key:
             return run_record_path(impact_summary_path(other, label, case, v))
@@ -120,7 +128,13 @@ def impact_summary_path(entry: str, bed: str, case, v) -> str:
     return f"results/ledger/{entry}/impacts/{bed}/case{int(case)}/v{speed_token(v)}/summary.json"
 
 
+def speeds(settings: Settings, entry: str) -> list[float]:
+    """The entry's impact speeds: its own ``speeds``, else the ledger's."""
+    led = settings.cfg["ledger"]
+    return led["entries"][entry].get("speeds") or led["speeds"]
+
+
 def targets(settings: Settings) -> list[str]:
     led = settings.cfg["ledger"]
     return [impact_summary_path(e, label, c, v) for e in entries(settings) for n in led["layers"]
-            for label in beds(settings, e, n) for c in led["cases"] for v in led["speeds"]]
+            for label in beds(settings, e, n) for c in led["cases"] for v in speeds(settings, e)]

@@ -98,10 +98,11 @@ def versus_thesis(t: pd.DataFrame) -> pd.DataFrame:
 SPEED_MARKERS = ["o", "^", "s", "D", "v", "P", "X", "*"]
 
 
-def figure(t: pd.DataFrame, png: Path, case: int = 1) -> None:
+def figure(t: pd.DataFrame, png: Path, case: int = 1, speeds=None) -> None:
+    """``speeds``: the ones drawn (default: every speed in the table)."""
     layers = sorted(t.layers.unique(), reverse=True)
     entries = list(dict.fromkeys(zip(t.item, t.entry, t.label)))
-    speeds = sorted(t.v_mps.unique())
+    speeds = sorted(float(v) for v in (speeds or t.v_mps.unique()))
     colours = plt.get_cmap("viridis")(np.linspace(0.0, 0.85, len(speeds)))
     fig, axes = plt.subplots(1, len(layers), figsize=(3.6 * len(layers) + 2.4, 0.28 * len(entries) + 1.6),
                              sharey=True, layout="constrained", squeeze=False)
@@ -135,12 +136,12 @@ def figure(t: pd.DataFrame, png: Path, case: int = 1) -> None:
     plt.close(fig)
 
 
-def outputs(paths, csv: Path, versus: Path, png: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+def outputs(paths, csv: Path, versus: Path, png: Path, speeds=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     t = table(load(paths))
     Path(csv).parent.mkdir(parents=True, exist_ok=True)
     t.to_csv(csv, index=False, float_format="%.4f")
     vs = versus_thesis(t)
     vs.to_csv(versus, index=False, float_format="%.4f")
     Path(png).parent.mkdir(parents=True, exist_ok=True)
-    figure(t, png)
+    figure(t, png, speeds=speeds)
     return t, vs

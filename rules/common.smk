@@ -58,11 +58,15 @@ def impact_calibration(wildcards):
     return SETTINGS.calibration_targets(imp.settling.law, types, SETTINGS.PAIRS["impact"])
 
 
+# modules that only decide which runs exist and which they share (a run's definition, its params,
+# holds everything they pass on): editing them reruns no simulation
+PLANNING_ONLY = {"ledger.py"}
 # what a simulation depends on besides the engine and its config entries: liggghts_inputs/, its
 # decks and the code that writes their variables and launches them (never the analysis)
 RUN_SOURCES = sorted(
     str(p) for p in Path(workflow.basedir, "liggghts_inputs").rglob("*")
     if p.is_file() and (p.name.startswith("in.") or p.suffix in (".in", ".py")) and "__pycache__" not in p.parts
+    and p.name not in PLANNING_ONLY
 )  # (not what a deck run by hand leaves there: log.liggghts, restarts, dumps)
 # what a summary depends on besides its run: the modules that read dumps and measure them (a
 # change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)
