@@ -362,13 +362,14 @@ class Bed(Container):
                 for j in range(len(row) - 2, -1, -1):
                     x[j] = min(x[j], x[j + 1] - gaps[j])
             p[row, 0] = x
-            for i in row:  # the lowest height that overlaps no sphere of the row below
-                z = 0.5 * diam[i] + eps
-                if below is not None:
-                    dx, dy = p[i, 0] - p[below, 0], ys[i] - p[below, 1]
-                    h2 = (0.5 * (diam[below] + diam[i]) + eps) ** 2 - dx ** 2 - dy ** 2
-                    z = max(z, float(np.max(np.where(h2 > 0, p[below, 2] + np.sqrt(np.clip(h2, 0, None)), 0.0))))
-                p[i, 2] = z
+            z = 0.5 * diam[row] + eps
+            if below is not None:  # the lowest height that overlaps no sphere of the row below
+                dx = p[row, 0][:, None] - p[below, 0][None, :]
+                dy = ys[row][:, None] - p[below, 1][None, :]
+                h2 = (0.5 * (diam[below][None, :] + diam[row][:, None]) + eps) ** 2 - dx ** 2 - dy ** 2
+                z = np.maximum(z, np.max(np.where(h2 > 0, p[below, 2][None, :] + np.sqrt(np.clip(h2, 0, None)), 0.0),
+                                         axis=1))
+            p[row, 2] = z
         return p, width
 
     @property
