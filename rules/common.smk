@@ -102,15 +102,17 @@ def summarise_impact_job(w, input, log):
 
 
 def bed_ranks(wildcards):
-    """MPI ranks of a bed's runs (config mpi), checked against the bed (Snakemake resources.tasks)."""
-    return SETTINGS.ranks_for(wildcards.bed)
+    """MPI ranks of a bed's runs (config mpi, under a ledger entry's changes when the target names
+    one), checked against the bed (Snakemake resources.tasks)."""
+    settings = SETTINGS.entry(wildcards.entry) if "entry" in wildcards.keys() else SETTINGS
+    return settings.ranks_for(wildcards.bed)
 
 
 def bed_launcher(wildcards):
     """Snakemake's resources.mpi of a bed run: the MPI launcher (config mpi.launcher) of a run on
     several ranks, nothing for a serial one (a cluster executor treats a job with `mpi` as an MPI
     job, which needs tasks > 1)."""
-    return config["mpi"]["launcher"] if SETTINGS.ranks_for(wildcards.bed) > 1 else ""
+    return config["mpi"]["launcher"] if bed_ranks(wildcards) > 1 else ""
 
 
 def settling_definition(wildcards):

@@ -7,25 +7,16 @@
 #   results/tables/ledger.csv, results/figures/ledger.png
 
 
-def ledger_ranks(wildcards):
-    """MPI ranks of an entry's bed runs (config mpi, under the entry's changes)."""
-    return SETTINGS.entry(wildcards.entry).ranks_for(wildcards.bed)
-
-
-def ledger_launcher(wildcards):
-    return config["mpi"]["launcher"] if ledger_ranks(wildcards) > 1 else ""
-
-
 def ledger_settling_definition(wildcards):
     s = SETTINGS.entry(wildcards.entry)
     return json.dumps({"parameters": s.settling(ledger.LAW, wildcards.bed, resolve=False).parameters(),
-                       "ranks": ledger_ranks(wildcards)}, sort_keys=True)
+                       "ranks": bed_ranks(wildcards)}, sort_keys=True)
 
 
 def ledger_impact_definition(wildcards):
     imp = ledger.impact(SETTINGS, wildcards.entry, wildcards.bed, wildcards.case, wildcards.v)
     return json.dumps({"parameters": imp.parameters(), "rebound": imp.rebound,
-                       "ranks": ledger_ranks(wildcards)}, sort_keys=True)
+                       "ranks": bed_ranks(wildcards)}, sort_keys=True)
 
 
 def ledger_impact_inputs(wildcards):
@@ -42,10 +33,10 @@ rule ledger_bed_run:
         record="results/ledger/{entry}/beds/{bed}/run/run.json",
     params:
         definition=ledger_settling_definition,
-    threads: ledger_ranks
+    threads: bed_ranks
     resources:
-        mpi=ledger_launcher,
-        tasks=ledger_ranks,
+        mpi=bed_launcher,
+        tasks=bed_ranks,
         cpus_per_task=1,
     log:
         "logs/ledger/{entry}/beds/{bed}.run.log",
@@ -81,10 +72,10 @@ rule ledger_impact_run:
         record="results/ledger/{entry}/impacts/{bed}/case{case}/v{v}/run/run.json",
     params:
         definition=ledger_impact_definition,
-    threads: ledger_ranks
+    threads: bed_ranks
     resources:
-        mpi=ledger_launcher,
-        tasks=ledger_ranks,
+        mpi=bed_launcher,
+        tasks=bed_ranks,
         cpus_per_task=1,
     log:
         "logs/ledger/{entry}/impacts/{bed}/case{case}/v{v}.run.log",
