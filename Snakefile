@@ -29,6 +29,10 @@ wildcard_constraints:
     spin="[01]",
     entry="[A-Za-z][A-Za-z0-9_]*",
     theta=SPEED,
+    fbed="[A-Za-z][A-Za-z0-9_]*",
+    fvariant="[A-Za-z][A-Za-z0-9_]*",
+    batch="[A-Za-z][A-Za-z0-9_]*",
+    k="[0-9]+",
 
 
 onstart:
@@ -47,6 +51,7 @@ include: "rules/bed_figures.smk"
 include: "rules/comparison.smk"
 include: "rules/studies.smk"
 include: "rules/ledger.smk"
+include: "rules/fouling.smk"
 
 
 rule all:

@@ -19,6 +19,10 @@ materials:
   bottom_E1e7:  {E: 1.0e+7,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
   bottom_E3e6:  {E: 3.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
   bottom_E1e6:  {E: 1.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
+  # micron bronze (thesis Appendix C, 3.1; the fouling study): rho from Table 3.1's kinetic energies
+  # (Appendix C prints perspex's 1180, SPEC 2); gamma calibrated, mu assumed (fouling below)
+  bronze:       {E: 1.29e+11, nu: 0.35, sigma_y: 3.0e+8, rho: 8960, gamma: 0.027, mu: 0.3, d: 29.0e-6}
+  bronze_plate: {E: 1.29e+11, nu: 0.35, sigma_y: 3.0e+8, rho: 8960, gamma: 0.027, mu: 0.3, d: null}
 
 # Contact laws of the single-collision figures (Figs 4.1, 4.4, 4.5, restitution): the thesis
 # law (`gaebler`, custom_contact/) and LIGGGHTS's stock `hertz`; `hooke` and `thornton_ning` are
@@ -329,3 +333,135 @@ ledger:
       hypothesis: "a wider gap: more room to leave the plane, a looser bed"
       set: {beds: {gap: 1.2, imperfect: {size_sd: 0.005, jitter: 0.2, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
                     settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+
+# The fouling layer (thesis 3.1, liggghts_inputs/fouling.py, postprocess/fouling.py): micron bronze
+# particles of three sieved batches hitting a powdery bed poured from batch b1, straight down, an
+# ensemble of random points and drawn diameters at each speed; each impact classified as stick,
+# bounce and removal (results/tables/fouling_*.csv, results/figures/fouling_*.png).
+fouling:
+  law: gaebler
+  tangential: kinetic_coulomb
+  # the load of the Coulomb limit: `net` (eq 4.18: mu |F_cn + F_adh|, which vanishes at an adhesive
+  # contact at rest, so that an adhesive bed has no friction and flows like a liquid) or `repulsive`
+  # (mu F_cn, as the JKR-based DEM of adhesive powders; not the thesis): README, "the fouling layer"
+  friction_load: repulsive
+  spin: false
+  # bronze (thesis Appendix C; rho 8960 from Table 3.1's energies, SPEC 2). Its surface energy and
+  # friction are not given: gamma is calibrated on one experiment (the 52 um sticking limit, variants
+  # gamma_* below; README), mu = 0.3 is assumed (dry metal on metal is 0.2-0.5)
+  material: bronze
+  bottom: bronze_plate
+  # the batches of thesis 3.1.2: mean and standard deviation of the diameter [m]
+  batches:
+    b1: {mean: 29.0e-6, sd: 3.3e-6}
+    b2: {mean: 52.0e-6, sd: 4.7e-6}
+    b3: {mean: 75.0e-6, sd: 4.6e-6}
+  bed_batch: b1
+  # poured beds, periodic in x and y: particles, width (and depth) of the periodic cell in mean diameters
+  beds:
+    w12: {particles: 1200, width: 12}
+  bed: w12
+  # the pour (stock elastic hertz, a drag): gravity [m/s^2], duration and drag relaxation time in fall
+  # times sqrt(d / gravity); then relax_fall_times with the gravity lowered geometrically to
+  # relax_gravity (the contacts unload quasi-statically, to overlaps below the law's elastic limit but
+  # above the 1e-12 m at which a micron bed's contacts under 9.81 m/s^2 open by noise; the settling's
+  # adhesion then holds them) with the same drag (relax_damping_steps > 0: a drag of that relaxation
+  # time in time steps)
+  pour: {gravity: 9.81e+5, fall_times: 60.0, damping_fall_times: 2.0, relax_fall_times: 5.0, relax_gravity: 300.0,
+         relax_damping_steps: 0, classes: 7, insert_fraction: 0.3}
+  # the thesis law's settling under 9.81 m/s^2: drag relaxation time (a few times a contact's critical
+  # one: its adhesion pulls the contacts in with little overshoot), damped and undamped durations [s];
+  # the bed is at rest if its kinetic energy is below rest_fraction of the smallest incident's
+  settle: {damping_time: 1.0e-7, t_settle: 1.0e-4, t_check: 2.0e-5, rest_fraction: 0.1}
+  # impact speeds [m/s]: log-spaced from min to max (or a list)
+  speeds: {min: 0.05, max: 5.0, n: 9}
+  ensemble: 20
+  # one time step: this fraction of the Hertz contact time of two of the bed's smallest particles at
+  # dt_speed [m/s] (at least the highest impact speed of every map)
+  dt_fraction: 0.05
+  dt_speed: 5.0
+  # a run ends t_free [s] after the incident's last contact (checked every t_check), at most t_max
+  impact: {t_free: 1.0e-5, t_check: 5.0e-7, t_max: 5.0e-5, incident_every: 20}
+  # a body out of contact with the bed leaves it if it moves up fast enough to rise `rise` bed
+  # diameters (ballistically, under gravity; no force acts out of contact)
+  classify: {rise: 1.0}
+  # the calibration of gamma (variants gamma* below): the surface energy at which `phenomenon`'s
+  # probability for `batch` at `speed` is `probability` (interpolated in log gamma between variants)
+  calibration: {batch: b2, speed: 0.53, phenomenon: removal, probability: 0.1}
+  # the picture of a removal (results/figures/fouling_removal.png): the first member of this batch at
+  # the map's highest speed that removed particles
+  picture: {batch: b3}
+  # the batches of the regime map (null: all)
+  map_batches: null
+  # MPI ranks of each run (1: the two cores run two impacts at a time)
+  ranks: 1
+  # variants: config changes (materials and fouling keys) under a name, each its own regime map
+  # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
+  # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the
+  # configured gamma is where the removal probability at 0.53 m/s falls to 0.1
+  # (results/tables/fouling_calibration.csv); the other batches are then predictions.
+  variants:
+    gamma0005:
+      label: "gamma = 0.005 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.005}, bronze_plate: {gamma: 0.005}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    gamma001:
+      label: "gamma = 0.01 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.01}, bronze_plate: {gamma: 0.01}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    gamma002:
+      label: "gamma = 0.02 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.02}, bronze_plate: {gamma: 0.02}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    gamma005:
+      label: "gamma = 0.05 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.05}, bronze_plate: {gamma: 0.05}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    # the reference of the variants below: the configured study, 52 um at 0.53 and 0.96 m/s
+    reference:
+      label: "as configured"
+      purpose: "the reference of the size and parameter variants"
+      set:
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # the bed's size: doubling its width (4 x the particles) or its depth changes no outcome
+    # probability by more than its statistical error (52 um at 0.53 m/s, where removal begins: the
+    # map's most sensitive point)
+    wide:
+      label: "bed twice as wide (24 x 24 diameters, 4800 particles)"
+      purpose: "size convergence"
+      set:
+        fouling: {beds: {w24: {particles: 4800, width: 24}}, bed: w24, map_batches: [b2], speeds: [0.53]}
+    deep:
+      label: "bed twice as deep (2400 particles)"
+      purpose: "size convergence"
+      set:
+        fouling: {beds: {w12deep: {particles: 2400, width: 12}}, bed: w12deep, map_batches: [b2], speeds: [0.53]}
+    # parameter study: bronze's friction, which the thesis does not give
+    mu01:
+      label: "mu = 0.1"
+      purpose: "parameter study: friction"
+      set:
+        materials: {bronze: {mu: 0.1}, bronze_plate: {mu: 0.1}}
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    mu05:
+      label: "mu = 0.5"
+      purpose: "parameter study: friction"
+      set:
+        materials: {bronze: {mu: 0.5}, bronze_plate: {mu: 0.5}}
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # parameter study: a bronze that yields later (micron particles are often harder than the bulk;
+    # the thesis's 300 MPa is a bulk value): does the incident then bounce?
+    sigma3:
+      label: "sigma_y x 3 (0.9 GPa)"
+      purpose: "parameter study: yield stress"
+      set:
+        materials: {bronze: {sigma_y: 9.0e+8}, bronze_plate: {sigma_y: 9.0e+8}}
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}

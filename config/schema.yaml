@@ -391,3 +391,125 @@ properties:
             hypothesis: {type: string}
             set: {type: object}
             speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "this entry's speeds [m/s] (default: the ledger's), e.g. all eight for the entries that matter"}
+  fouling:
+    type: object
+    description: "the fouling study (thesis 3.1; liggghts_inputs/fouling.py): micron bronze incidents of sieved batches on a poured powdery bed, regime maps of stick / bounce / removal"
+    additionalProperties: false
+    required: [law, tangential, friction_load, spin, material, bottom, batches, bed_batch, beds, bed, pour, settle, speeds, ensemble, dt_fraction, dt_speed, impact, classify, calibration, picture]
+    properties:
+      law: {type: string, description: "contact law (gaebler: the thesis's)"}
+      tangential: {type: string, description: "the thesis law's friction: kinetic_coulomb or history"}
+      friction_load: {type: string, description: "load of the Coulomb limit: net (eq 4.18, F_cn + F_adh) or repulsive (F_cn alone)"}
+      spin: {type: boolean, description: "integrate rotation"}
+      material: {type: string, description: "material of the bed's and the incidents' particles (its d is replaced by the batches')"}
+      bottom: {type: string, description: "the plate under the bed (a material with d: null)"}
+      batches:
+        type: object
+        description: "batch name -> mean and standard deviation of the diameter [m] (thesis 3.1.2)"
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [mean, sd]
+          properties:
+            mean: {type: number}
+            sd: {type: number}
+      bed_batch: {type: string, description: "the batch the bed is poured from"}
+      beds:
+        type: object
+        description: "bed name -> particles, width (and depth, default the width) of the periodic cell in mean diameters, seed"
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [particles, width]
+          properties:
+            particles: {type: integer}
+            width: {type: integer}
+            depth: {type: integer}
+            seed: {type: integer}
+      bed: {type: string, description: "the bed of the regime map (a name in beds)"}
+      pour:
+        type: object
+        additionalProperties: false
+        required: [gravity, fall_times, damping_fall_times, relax_fall_times, relax_gravity, relax_damping_steps, classes, insert_fraction]
+        description: "the pour: gravity [m/s^2], its duration and drag in fall times sqrt(d/gravity), the relaxation under 9.81 m/s^2 after it, size classes, insertion solid fraction"
+        properties:
+          gravity: {type: number}
+          fall_times: {type: number}
+          damping_fall_times: {type: number}
+          relax_fall_times: {type: number}
+          relax_damping_steps: {type: number}
+          relax_gravity: {type: number}
+          classes: {type: integer}
+          insert_fraction: {type: number}
+      settle:
+        type: object
+        additionalProperties: false
+        required: [damping_time, t_settle, t_check, rest_fraction]
+        properties:
+          rest_fraction: {type: number, description: "the bed is at rest below this fraction of the smallest incident kinetic energy of the map"}
+          damping_time: {type: number, description: "relaxation time m/c of the settling drag [s]"}
+          t_settle: {type: number, description: "damped settling [s]"}
+          t_check: {type: number, description: "undamped stretch after it [s]"}
+      speeds:
+        description: "impact speeds [m/s]: {min, max, n} log-spaced, or a list"
+        oneOf:
+          - {type: array, items: {type: number}}
+          - type: object
+            additionalProperties: false
+            required: [min, max, n]
+            properties: {min: {type: number}, max: {type: number}, n: {type: integer}}
+      ensemble: {type: integer, description: "impacts per batch and speed"}
+      dt_fraction: {type: number, description: "time step / Hertz contact time of two of the bed's smallest particles at dt_speed"}
+      dt_speed: {type: number, description: "the speed the time step is set at [m/s], at least the highest impact speed"}
+      impact:
+        type: object
+        additionalProperties: false
+        required: [t_free, t_check, t_max, incident_every]
+        properties:
+          t_free: {type: number, description: "contact-free time of the incident that ends a run [s]"}
+          t_check: {type: number, description: "interval of the contact check [s]"}
+          t_max: {type: number, description: "longest run [s]"}
+          incident_every: {type: integer, minimum: 1, description: "interval of the incident's dump [steps]"}
+      classify:
+        type: object
+        additionalProperties: false
+        required: [rise]
+        properties:
+          rise: {type: number, description: "a body out of contact with the bed has left it if its upward speed lifts it this many bed diameters"}
+      calibration:
+        type: object
+        additionalProperties: false
+        required: [batch, speed, phenomenon, probability]
+        description: "the experiment gamma is calibrated on: the surface energy at which phenomenon's probability for batch at speed is probability"
+        properties:
+          batch: {type: string}
+          speed: {type: number}
+          phenomenon: {type: string, enum: [stick, bounce, removal]}
+          probability: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      picture:
+        type: object
+        additionalProperties: false
+        required: [batch]
+        properties:
+          batch: {type: string, description: "the batch whose impact at the highest speed is drawn"}
+      map_batches:
+        type: [array, "null"]
+        items: {type: string}
+        default: null
+        description: "the batches of the regime map (null: every batch)"
+      ranks: {type: integer, default: 1, description: "MPI ranks of each run"}
+      variants:
+        type: object
+        default: {}
+        description: "variant name -> label, hypothesis or purpose, and `set`: changes of the materials and fouling keys"
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [label, set]
+          properties:
+            label: {type: string}
+            purpose: {type: string}
+            set: {type: object}

@@ -718,10 +718,15 @@ class PouredBed(Container):
         return out
 
     def create_atoms_include(self, atom_type: int = 1, pour_steps: int = 1, damping: float = 0.0,
-                             gravity: float = 9.81) -> str:
+                             gravity: float = 9.81, relax_steps: int = 0, relax_gravity: float = 9.81,
+                             relax_damping: float | None = None) -> str:
         """The pour (LIGGGHTS commands): stock hertz, templates, insertion, ``pour_steps`` under
-        gravity with a drag ``damping`` [kg/s], then the pour's fixes removed and the settling's
-        own law and walls restored (``${contact_model}``)."""
+        ``gravity`` with a drag ``damping`` [kg/s], then (``relax_steps`` > 0) as many steps under
+        a gravity lowered geometrically from ``gravity`` to ``relax_gravity``, with the drag
+        ``relax_damping`` (default: the pour's) and the same law, so that the contacts of a pour under a
+        gravity stronger than the settling's unload quasi-statically to the settling's weight (released
+        at once, they would spring apart); then the pour's
+        fixes removed and the settling's own law and walls restored (``${contact_model}``)."""
         diam = self.diameters()
         seeds = self.seeds()
         xlo, xhi, ylo, yhi, zlo = self.insert_region()
@@ -734,13 +739,15 @@ class PouredBed(Container):
         for w in self.walls():
             lines += [f"unfix          {w.name}", w.fix().replace("${contact_model}", hertz)]
         names = []
+        # volume_limit (here and on the region): LIGGGHTS refuses templates below 1e-12 m^3 and regions below
+        # 1e-10 m^3 unless told (micron particles)
         for i, (x, sd) in enumerate(zip(diam, seeds)):
             names.append(f"pour_t{i}")
             lines.append(f"fix            pour_t{i} all particletemplate/sphere {sd} atom_type {atom_type} "
-                         f"density constant {self.material.rho!r} radius constant {0.5 * x!r}")
+                         f"density constant {self.material.rho!r} volume_limit 1e-24 radius constant {0.5 * x!r}")
         frac = " ".join(f"{n} {1.0 / len(diam)!r}" for n in names)
         lines += [f"fix            pour_dist all particledistribution/discrete/numberbased {seeds[-2]} {len(diam)} {frac}",
-                  f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} units box",
+                  f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} units box volume_limit 1e-24",
                   f"fix            pour all insert/pack seed {seeds[-1]} distributiontemplate pour_dist "
                   f"maxattempt 10000 vel constant 0.0 0.0 0.0 insert_every once overlapcheck yes all_in yes "
                   f"particles_in_region {self.particles} region pour_region ntry_mc 100000",
@@ -749,8 +756,20 @@ class PouredBed(Container):
                   f"fix            pour_drag all viscous {damping!r}",
                   "thermo_style   custom step time atoms ke",
                   f"thermo         {max(1, int(pour_steps) // 50)}",
-                  f"run            {int(pour_steps)}",
-                  "unfix          pour_drag", "unfix          pour_integr", "unfix          pour_grav",
+                  f"run            {int(pour_steps)}"]
+        if relax_steps > 0:
+            # geometric ramp from the pour's gravity to the settling's over the relax_steps (the stage's length)
+            ratio = relax_gravity / gravity
+            lines += ["# the pour ran under a stronger gravity: it is lowered step by step to the settling's "
+                      "(geometric ramp), so that the contacts unload quasi-statically to the settling's weight",
+                      "unfix          pour_grav",
+                      f"variable       pour_g equal {gravity!r}*exp({math.log(ratio)!r}*(step-{int(pour_steps)})/{int(relax_steps)})",
+                      "fix            pour_grav all gravity v_pour_g vector 0 0 -1"]
+            if relax_damping is not None:
+                lines += ["unfix          pour_drag", f"fix            pour_drag all viscous {relax_damping!r}"]
+            lines += [
+                      f"run            {int(relax_steps)}"]
+        lines += ["unfix          pour_drag", "unfix          pour_integr", "unfix          pour_grav",
                   "unfix          pour", "unfix          pour_dist",
                   "# what motion the pour left (its spin: the settling may not integrate rotation) is removed",
                   "velocity       all set 0.0 0.0 0.0 units box", "set            group all omegax 0.0 omegay 0.0 omegaz 0.0"]

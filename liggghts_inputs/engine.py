@@ -85,7 +85,8 @@ HOOKE_CHARACTERISTIC_VELOCITY = 4.5
 
 
 def materials_include(types: list[Material], mu: list[list[float]], restitution=1.0,
-                      characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY) -> str:
+                      characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY,
+                      repulsive_friction: bool = False) -> str:
     """The `fix property/global` lines for atom types 1..n, for every law the decks can run.
 
     Per type: youngsModulus, poissonsRatio, yieldStress, surfaceFreeEnergy (the thesis law mixes
@@ -93,7 +94,8 @@ def materials_include(types: list[Material], mu: list[list[float]], restitution=
     coefficientYieldRatio (:func:`tn_yield_ratio`). Per type pair: coefficientFriction ``mu``,
     coefficientRestitution (stock laws: one number or a matrix) and surfaceEnergy = Gamma
     (thornton_ning's pull-off 1.5 pi R* gamma_s is then the thesis's). Scalar:
-    characteristicVelocity (stock hooke's stiffness) [m/s].
+    characteristicVelocity (stock hooke's stiffness) [m/s]; repulsiveFriction (the thesis law's
+    Coulomb limit on the net normal force of eq 4.18, 0, or on its repulsive part alone, 1).
     """
     n = len(types)
     e = restitution_matrix(restitution, n)
@@ -116,6 +118,7 @@ def materials_include(types: list[Material], mu: list[list[float]], restitution=
     per_type("coefficientYieldRatio", [tn_yield_ratio(m) for m in types])
     lines.append(f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
                  f"{_fmt(characteristic_velocity)}")
+    lines.append(f"fix mat_repulsiveFriction all property/global repulsiveFriction scalar {int(bool(repulsive_friction))}")
     return "\n".join(lines) + "\n"
 
 

@@ -35,6 +35,9 @@ from .surface import first_touch, settled_spheres
 GRAVITY = 9.81
 #: how a lattice bed is prepared for its impacts (Settling.preparation)
 PREPARATIONS = ("settled", "touching", "unsettled")
+#: the load of the thesis law's Coulomb limit (Settling.friction_load): the net normal force of eq
+#: 4.18, or the repulsive force alone (the law's setting repulsive_friction)
+FRICTION_LOADS = ("net", "repulsive")
 #: what the velocity ratio is (Impact.rebound): after which separation, which component
 REBOUND_SEPARATIONS = ("last", "first")
 REBOUND_COMPONENTS = ("vertical", "speed")
@@ -69,8 +72,22 @@ class Settling:
     pour_fall_times : float  a poured bed's pour: its duration, in fall times sqrt(d/g) of one diameter
     pour_damping_fall_times : float  the pour's drag: relaxation time m / c in fall times (its
                       terminal speed g m / c is that many times sqrt(g d))
+    pour_gravity : float  the pour's gravity [m/s^2] (its fall time is sqrt(d / pour_gravity)): a
+                      micron bed is poured under a stronger gravity than the settling's, in fewer steps
+    pour_relax_fall_times : float  after such a pour, this many of its fall times with the gravity lowered
+                      geometrically to ``pour_relax_gravity`` (its contacts unload; 0: none)
+    pour_relax_gravity : float  the gravity that stage ends at [m/s^2] (0: the settling's); above the
+                      settling's, the contacts stay closed (a micron bed's under 9.81 m/s^2 open
+                      at the 1e-12 m of thermal-like noise) and the settling's adhesion holds them
+    pour_relax_damping_time : float  the drag of that stage: relaxation time m / c [s] (0: the pour's;
+                      a few time steps overdamp the contacts, which then unload without springing apart)
     tangential : str   the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history' (LIGGGHTS's
                       Coulomb friction with sticking)
+    friction_load : str  the thesis law's Coulomb limit mu |F|: 'net' F = F_cn + F_adh (eq 4.18), or
+                      'repulsive' F = F_cn (an adhesive contact at rest keeps friction; not the thesis)
+    rest_energy : float  > 0: the bed is at rest if its kinetic energy is below this [J] (a micron bed,
+                      held by adhesion 1e4 times its weight, measures rest against its impacts' energy);
+                      0: below MAX_SETTLED_KINETIC_ENERGY N m g d
     preparation : str  'settled' (under gravity, as above), 'touching' (the ideal lattice, just
                       touching, written as built: no gravity, no preload; its impacts run without
                       gravity too) or 'unsettled' (the lattice as built, its impacts under gravity)
@@ -88,12 +105,24 @@ class Settling:
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
     pour_fall_times: float = 100.0
     pour_damping_fall_times: float = 0.5
+    pour_gravity: float = GRAVITY
+    pour_relax_fall_times: float = 0.0
+    pour_relax_damping_time: float = 0.0
+    pour_relax_gravity: float = 0.0
+    rest_energy: float = 0.0
+    friction_load: str = "net"
     preparation: str = "settled"
     tangential: str = "kinetic_coulomb"
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
         check_tangential(self.tangential)
+        if self.friction_load not in FRICTION_LOADS:
+            raise InputError(f"bed {self.bed.label}: friction_load {self.friction_load!r}: known are "
+                             f"{', '.join(FRICTION_LOADS)}")
+        if self.friction_load != "net" and self.law != "gaebler":
+            raise InputError(f"bed {self.bed.label}: friction_load {self.friction_load!r} is a setting of the thesis "
+                             f"law (gaebler), not of {self.law!r}")
         if self.preparation not in PREPARATIONS:
             raise InputError(f"bed {self.bed.label}: preparation {self.preparation!r}: known are "
                              f"{', '.join(PREPARATIONS)}")
@@ -102,10 +131,22 @@ class Settling:
                              f"preparation must be 'settled', not {self.preparation!r}")
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
-        for name in ("dt", "damping_time", "t_settle", "t_check", "pour_fall_times", "pour_damping_fall_times"):
+        for name in ("dt", "damping_time", "t_settle", "t_check", "pour_fall_times", "pour_damping_fall_times",
+                     "pour_gravity"):
             if not getattr(self, name) > 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
+        for name in ("pour_relax_fall_times", "pour_relax_damping_time", "pour_relax_gravity"):
+            if not getattr(self, name) >= 0:
+                raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be >= 0")
+        if 0 < self.pour_relax_damping_time < 2 * self.dt:
+            raise InputError(f"bed settling: pour_relax_damping_time = {self.pour_relax_damping_time} s: a drag's "
+                             f"relaxation time below two time steps ({2 * self.dt:.3g} s) is unstable")
         self.incident.radius
+
+    def law_variables(self) -> dict:
+        """The law include's variables: its friction (laws/gaebler.in's ``sticking``; the load of the
+        Coulomb limit is a material property, :func:`materials_include`)."""
+        return tangential_variables(self.law, self.tangential)
 
     @property
     def gravity(self) -> float:
@@ -123,7 +164,7 @@ class Settling:
                 "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(self.gravity),
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
                 "t_settle": repr(t_settle),
-                "t_check": repr(t_check), "spin": int(self.spin), **tangential_variables(self.law, self.tangential)}
+                "t_check": repr(t_check), "spin": int(self.spin), **self.law_variables()}
 
     @property
     def box_top(self) -> float:
@@ -140,8 +181,8 @@ class Settling:
 
     @property
     def fall_time(self) -> float:
-        """sqrt(d/g) of the bed's (mean) diameter [s]."""
-        return math.sqrt(self.bed.d / GRAVITY)
+        """sqrt(d/g) of the bed's (mean) diameter under the pour's gravity [s]."""
+        return math.sqrt(self.bed.d / self.pour_gravity)
 
     def bed_include(self) -> str:
         """The lattice's atoms, or the pour of a poured bed (its duration and drag from the fall time)."""
@@ -149,7 +190,11 @@ class Settling:
         if isinstance(b, PouredBed):
             tau = self.pour_damping_fall_times * self.fall_time
             return b.create_atoms_include(pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
-                                          damping=b.material.mass / tau, gravity=GRAVITY)
+                                          damping=b.material.mass / tau, gravity=self.pour_gravity,
+                                          relax_steps=math.ceil(self.pour_relax_fall_times * self.fall_time / self.dt),
+                                          relax_gravity=self.pour_relax_gravity or self.gravity,
+                                          relax_damping=(b.material.mass / self.pour_relax_damping_time
+                                                         if self.pour_relax_damping_time else None))
         return b.create_atoms_include()
 
     def includes(self) -> dict[str, str]:
@@ -164,8 +209,12 @@ class Settling:
                 "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
                 "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
                 "spin": self.spin, "stock_restitution": self.restitution, "preparation": self.preparation,
-                "tangential": self.tangential,
+                "tangential": self.tangential, "friction_load": self.friction_load,
                 "pour": ({"fall_times": self.pour_fall_times, "damping_fall_times": self.pour_damping_fall_times,
+                          **({"gravity_mps2": self.pour_gravity, "relax_fall_times": self.pour_relax_fall_times,
+                              "relax_damping_time_s": self.pour_relax_damping_time,
+                              "relax_gravity_mps2": self.pour_relax_gravity}
+                             if self.pour_gravity != GRAVITY or self.pour_relax_fall_times else {}),
                           "diameters_m": b.diameters(), "seeds": b.seeds(), "insert_fraction": b.insert_fraction}
                          if isinstance(b, PouredBed) else None),
                 "hooke_characteristic_velocity_mps": self.characteristic_velocity, "deck_variables": self.variables()}
@@ -186,7 +235,8 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
     MPI ranks. ``run.json["engine"]`` holds the deck's residual kinetic energy and largest overlap,
     and ``valid``: whether impacts may run on the bed (finite energy, overlap < MAX_SETTLED_OVERLAP d)."""
     types, mu_m = _materials(s.bed, s.incident, mu)
-    mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity)
+    mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity,
+                             repulsive_friction=s.friction_load == "repulsive")
     prov = provenance("in.bed_settle", [f"laws/{s.law}.in"], materials=mats)
 
     def finish(work: Path) -> dict:
@@ -196,9 +246,10 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
         if not (math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d):
             reasons.append(f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or "
                            f"kinetic energy {ke}")
-        ke_limit = MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass * GRAVITY * s.bed.d
+        ke_limit = s.rest_energy or MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass * GRAVITY * s.bed.d
+        limit_text = "the configured rest energy" if s.rest_energy else f"{MAX_SETTLED_KINETIC_ENERGY} N m g d"
         if math.isfinite(ke) and ke >= ke_limit:
-            reasons.append(f"not at rest: kinetic energy {ke:.3g} J >= {MAX_SETTLED_KINETIC_ENERGY} N m g d = "
+            reasons.append(f"not at rest: kinetic energy {ke:.3g} J >= {limit_text} = "
                            f"{ke_limit:.3g} J (a longer beds.settle.t_settle, or a weaker drag: a larger "
                            "beds.settle.damping_time, lets it fall into place)")
         if int(count) != s.bed.n_particles:
@@ -206,8 +257,8 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
                            "found no room for the others: a lower beds.pour.insert_fraction or a wider container)")
         return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "particles": int(count),
                 "valid": not reasons, "not_valid_because": reasons,
-                "valid_definition": f"every particle there, at rest (kinetic energy < {MAX_SETTLED_KINETIC_ENERGY} "
-                                    f"N m g d), largest overlap < {MAX_SETTLED_OVERLAP} d"}
+                "valid_definition": f"every particle there, at rest (kinetic energy < {limit_text}, {ke_limit:.3g} J), "
+                                    f"largest overlap < {MAX_SETTLED_OVERLAP} d"}
     return run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
                     {"materials.in": mats, **s.includes()}, Path(dest),
                     ranks=ranks, launcher=launcher, finish=finish, job_log=job_log,
@@ -322,7 +373,7 @@ class Impact:
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
                 "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
                 "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin),
-                **tangential_variables(s.law, s.tangential)}
+                **s.law_variables()}
 
     def parameters(self) -> dict:
         s, b = self.settling, self.settling.bed
@@ -330,7 +381,7 @@ class Impact:
                 "incident": self.projectile.as_dict(), "bed_material": b.material.as_dict(),
                 "wall": b.wall.as_dict(), "bottom": b.bottom_material.as_dict(), "dt_fraction": self.dt_fraction,
                 "t_free_s": self.t_free, "t_check_s": self.t_check, "t_end_s": self.t_end, "spin": s.spin,
-                "gravity_mps2": s.gravity, "tangential": s.tangential,
+                "gravity_mps2": s.gravity, "tangential": s.tangential, "friction_load": s.friction_load,
                 "stock_restitution": self.restitution if self.restitution is not None else s.restitution,
                 "deck_variables": self.variables()}
 
@@ -349,7 +400,7 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
     restart = Path(bed_run) / "bed.restart"
     types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
-                             s.characteristic_velocity)
+                             s.characteristic_velocity, repulsive_friction=s.friction_load == "repulsive")
     prov = provenance("in.bed_impact", [f"laws/{s.law}.in"], materials=mats, restart=restart)
     touch = None
     if s.bed.from_surface and bed_record["engine"]["valid"]:

@@ -60,7 +60,7 @@ def impact_calibration(wildcards):
 
 # modules that only decide which runs exist and which they share (a run's definition, its params,
 # holds everything they pass on): editing them reruns no simulation
-PLANNING_ONLY = {"ledger.py"}
+PLANNING_ONLY = {"ledger.py", "fouling.py"}
 # what a simulation depends on besides the engine and its config entries: liggghts_inputs/, its
 # decks and the code that writes their variables and launches them (never the analysis)
 RUN_SOURCES = sorted(
@@ -290,4 +290,8 @@ def all_figures():
             + paraview_targets()
             + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
                "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",
-               "results/tables/law_comparison.csv"])
+               "results/tables/law_comparison.csv"]
+            + ["results/figures/fouling_regimes.png", "results/figures/fouling_overview.png",
+               "results/tables/fouling_regimes.csv", "results/tables/fouling_ranges.csv",
+               "results/tables/fouling_removal_energy.csv", "results/tables/fouling_variants.csv",
+               "results/tables/fouling_calibration.csv", "results/figures/fouling_removal.png"])

@@ -14,7 +14,8 @@
      adhesion while overlapping   F_adh = -(3/2) pi R_c Gamma          (4.17, 4.19)
 
    sidata.Fn carries the net normal force F_cn + F_adh, on which a tangential
-   model (e.g. `kinetic_coulomb`) bases its Coulomb limit (eq 4.18). sidata.kt
+   model (e.g. `kinetic_coulomb`) bases its Coulomb limit (eq 4.18); with the
+   property repulsiveFriction = 1 it carries F_cn alone (not the thesis). sidata.kt
    carries Mindlin's tangential stiffness 8 G* a at the contact radius of the
    current Hertz curve, a = sqrt(R_c (delta - delta_p)), for LIGGGHTS's stock
    `tangential history` (Coulomb friction with sticking: not in the thesis).
@@ -26,6 +27,7 @@
      poissonsRatio       peratomtype  nu     [-]
      yieldStress         peratomtype  sigma_y [Pa]; pair: the lower of the two
      surfaceFreeEnergy   peratomtype  gamma  [J/m^2]; pair: Gamma = 2 sqrt(gamma_i gamma_j)
+     repulsiveFriction   scalar       0: the Coulomb limit on F_cn + F_adh (eq 4.18), 1: on F_cn
    History (one slot per quantity): gaebler_delta_max, gaebler_delta_p,
    gaebler_R_c (R_c = 0 while the contact has not yielded). The history is
    per collision: it is cleared on the first step the surfaces are apart
@@ -114,7 +116,8 @@ class NormalModel<GAEBLER> : public NormalModelBase
 public:
   NormalModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase *) :
     NormalModelBase(lmp, hsetup, 0),
-    Yeff(NULL), Geff(NULL), yieldPressure(NULL), elasticLimitCoeff(NULL), workOfAdhesion(NULL)
+    Yeff(NULL), Geff(NULL), yieldPressure(NULL), elasticLimitCoeff(NULL), workOfAdhesion(NULL),
+    repulsiveFriction(0.0)
   {
     // "0": a scalar of the contact, the same seen from i or from j
     delta_max_offset = hsetup->add_history_value("gaebler_delta_max", "0");
@@ -135,6 +138,12 @@ public:
     registry.connect("Geff", Geff, "model gaebler");
     registry.connect("gaeblerYieldPressure", yieldPressure, "model gaebler");
     registry.connect("gaeblerWorkOfAdhesion", workOfAdhesion, "model gaebler");
+    // repulsiveFriction (property/global scalar) 1: sidata.Fn, the load of the Coulomb limit, is the
+    // repulsive force F_cn alone instead of the net F_cn + F_adh of eq 4.18, so that an adhesive
+    // contact at rest (F_cn = F_adh) keeps a friction limit mu F_cn, as in the JKR-based DEM of
+    // adhesive powders (Thornton & Yin 1991); 0: the thesis
+    registry.registerProperty("gaeblerRepulsiveFriction", &createRepulsiveFriction, "model gaebler");
+    registry.connect("gaeblerRepulsiveFriction", repulsiveFriction, "model gaebler");
 
     const int n = registry.max_type();
     memory->destroy(elasticLimitCoeff);
@@ -187,7 +196,7 @@ public:
       F_cn = unloading_force(Estar, R_c, delta, delta_p);
     }
     const double Fn = F_cn - adhesion_force(R_c, workOfAdhesion[it][jt]);
-    sidata.Fn = Fn;
+    sidata.Fn = repulsiveFriction != 0.0 ? F_cn : Fn;
     // for a tangential model with a spring (`tangential history`): no damping (the law has none)
     sidata.kt = tangential_stiffness(Geff[it][jt], R_c, delta, delta_p);
     sidata.gammat = 0.0;
@@ -236,6 +245,14 @@ public:
     return m;
   }
 
+  static ScalarProperty * createRepulsiveFriction(PropertyRegistry & registry, const char * caller, bool)
+  {
+    ScalarProperty * p = MODEL_PARAMS::createScalarProperty(registry, "repulsiveFriction", caller);
+    if (p->data != 0.0 && p->data != 1.0)
+      registry.getLAMMPS()->error->all(FLERR, "model gaebler: repulsiveFriction must be 0 (eq 4.18) or 1");
+    return p;
+  }
+
   // Gamma_ij = 2 sqrt(gamma_i gamma_j): the work of adhesion (thesis Appendix A, after A.3)
   static MatrixProperty * createWorkOfAdhesion(PropertyRegistry & registry, const char * caller, bool)
   {
@@ -266,6 +283,7 @@ private:
   double ** elasticLimitCoeff;
   double ** workOfAdhesion;
   int delta_max_offset, delta_p_offset, R_c_offset;
+  double repulsiveFriction;
 };
 
 } // namespace ContactModels

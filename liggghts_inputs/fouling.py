@@ -1,0 +1,355 @@
+"""The fouling layer (thesis 3.1): micron bronze particles hitting a powdery bronze bed, as regime maps.
+
+The thesis's experiments (3.1.3, Figs 3.7, 3.8, Table 3.1) shot bronze particles of three sieved
+batches (29, 52 and 75 um mean diameter, 3.1.2) straight down onto a powdery bed of batch-1
+particles and saw them stick, bounce, or knock bed particles out, with overlapping speed ranges.
+Its DEM never reached that scale. This module plans the counterpart runs; what each outcome is,
+is the analysis's (:mod:`postprocess.fouling`).
+
+- The bed (:meth:`Study.bed`): a :class:`~liggghts_inputs.bed.PouredBed` of the bed material,
+  poured from batch ``fouling.bed_batch`` (its mean diameter and relative spread; config
+  ``fouling.beds``: particles, container width and depth in mean diameters, seed), periodic in x and y (an unbounded layer) on a plate (``fouling.bottom``).
+  It is poured with LIGGGHTS's elastic hertz law under a gravity ``fouling.pour.gravity`` many
+  times the earth's (a micron bed under 9.81 m/s^2 would need 10^6 steps to fall into place),
+  relaxed under 9.81 m/s^2 until its contacts unload, and then settled with the thesis law, its
+  adhesion included, under 9.81 m/s^2 (``in.bed_settle``).
+- An impact (:meth:`Study.impact`): ensemble member k >= 1 of a batch at speed v comes straight
+  down over the bed's k-th random point (:meth:`PouredBed.impact_xy`), with a diameter drawn from
+  the batch's normal distribution truncated at +-2.5 sd (:meth:`Batch.diameter`, seeded by the
+  bed's seed, the batch and k). Points and diameters do not depend on the speed: every speed of a
+  batch sees the same ensemble (common random numbers, so that the map's speed dependence is not
+  sampling noise).
+- One time step for the whole study: ``fouling.dt_fraction`` of the Hertz contact time (eq 4.4)
+  of two of the bed's smallest particles at ``fouling.dt_speed``, at least the highest speed (the
+  stiffest contact it meets).
+- Variants (``fouling.variants``): config changes (``materials`` and ``fouling`` keys, merged as
+  the gap ledger merges them) under a name; the calibration of the surface energy and the
+  parameter study are variants. ``main`` is the study as configured.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import theory
+from .bed import PouredBed
+from .collision import LAWS, MAX_DT_FRACTION, check_tangential
+from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling
+from .materials import InputError, Material, Pair
+
+#: the study as configured (results/fouling/main/...)
+MAIN = "main"
+#: a drawn diameter stays within this many standard deviations of the batch's mean
+TRUNCATION_SD = 2.5
+
+
+@dataclass(frozen=True)
+class Batch:
+    """A sieved powder (thesis 3.1.2): its name, mean diameter and standard deviation [m]."""
+
+    name: str
+    mean: float
+    sd: float
+
+    def __post_init__(self):
+        where = f"fouling.batches.{self.name}"
+        if not (math.isfinite(self.mean) and self.mean > 0):
+            raise InputError(f"{where}: mean = {self.mean} m: a mean diameter must be > 0")
+        if not (math.isfinite(self.sd) and 0 <= self.sd < self.mean / TRUNCATION_SD):
+            raise InputError(f"{where}: sd = {self.sd} m: the standard deviation must lie in [0, mean / "
+                             f"{TRUNCATION_SD:g}) (a truncated draw must stay positive)")
+
+    @property
+    def largest(self) -> float:
+        return self.mean + TRUNCATION_SD * self.sd
+
+    def diameter(self, seed: int, index: int, k: int) -> float:
+        """Ensemble member k's diameter [m]: N(mean, sd) truncated at +-2.5 sd, drawn from a
+        generator seeded by (bed seed, batch index, k) (redrawn while outside)."""
+        if self.sd == 0.0:
+            return self.mean
+        rng = np.random.default_rng([seed, index, k])
+        while True:
+            z = rng.standard_normal()
+            if abs(z) <= TRUNCATION_SD:
+                return float(self.mean + self.sd * z)
+
+
+@dataclass(frozen=True)
+class FoulingImpact(Impact):
+    """An impact of the fouling study: :class:`Impact` with the study's one time step ``time_step``
+    [s] and the incident's dump every ``incident_every`` steps (the analysis needs the final state)."""
+
+    time_step: float = 0.0
+    incident_every: int = 1
+    batch: str = ""
+    member: int = 0
+
+    @property
+    def dt(self) -> float:
+        return self.time_step
+
+    def variables(self, touch=None) -> dict:
+        return {**super().variables(touch), "incident_every": int(self.incident_every)}
+
+    def parameters(self) -> dict:
+        return {**super().parameters(), "batch": self.batch, "member": self.member,
+                "incident_diameter_m": self.projectile.d, "time_step_s": self.time_step}
+
+
+def log_speeds(lo: float, hi: float, n: int) -> list[float]:
+    """n speeds from lo to hi [m/s], evenly spaced in log v, each to 3 significant figures."""
+    if n == 1:
+        return [float(f"{lo:.3g}")]
+    return [float(f"{v:.3g}") for v in np.geomspace(lo, hi, n)]
+
+
+def _merged(base: dict, changes: dict) -> dict:
+    out = dict(base)
+    for k, v in changes.items():
+        out[k] = _merged(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
+    return out
+
+
+class Study:
+    """The checked ``fouling`` section of the config (with the ``materials`` it names): the bed, its
+    settling and every impact of the regime map. ``where`` says where a bad value is."""
+
+    def __init__(self, cfg: dict, where: str = "config", variant: str = MAIN):
+        self.cfg = cfg
+        self.variant = variant
+        f = cfg["fouling"]
+        self.f = f
+        self.where = f"{where}: fouling" + (f".variants.{variant}" if variant != MAIN else "")
+        w = self.where
+        if f["law"] not in LAWS:
+            raise InputError(f"{w}: law {f['law']!r}: unknown contact law (known: {', '.join(LAWS)})")
+        check_tangential(f["tangential"])
+        if f["friction_load"] not in FRICTION_LOADS:
+            raise InputError(f"{w}: friction_load {f['friction_load']!r}: known are {', '.join(FRICTION_LOADS)}")
+        self.material = self._material(f["material"], "material")
+        if self.material.d is None:
+            raise InputError(f"{w}: material {self.material.name!r} has no diameter d: the bed's particles need one")
+        self.bottom = self._material(f["bottom"], "bottom")
+        if self.bottom.d is not None:
+            raise InputError(f"{w}: bottom {self.bottom.name!r} is a particle material (it has a diameter d); "
+                             "the plate under the bed needs d: null")
+        if not f["batches"]:
+            raise InputError(f"{w}: batches: no incident batch (at least one is needed)")
+        self.batches = {}
+        for name, b in f["batches"].items():
+            try:
+                self.batches[name] = Batch(name, float(b["mean"]), float(b["sd"]))
+            except InputError as err:
+                raise InputError(f"{where}: {err}") from None
+        self.speeds = self._speeds(f["speeds"])
+        n = f["ensemble"]
+        if not (isinstance(n, int) and n >= 1):
+            raise InputError(f"{w}: ensemble = {n!r}: an ensemble needs at least one impact per speed")
+        self.ensemble = n
+        if not (math.isfinite(f["dt_speed"]) and f["dt_speed"] >= max(self.speeds)):
+            raise InputError(f"{w}: dt_speed = {f['dt_speed']} m/s: the time step must resolve the fastest impact, "
+                             f"{max(self.speeds):g} m/s (dt_speed >= it)")
+        if not 0 < f["dt_fraction"] <= MAX_DT_FRACTION:
+            raise InputError(f"{w}: dt_fraction = {f['dt_fraction']}: must lie in (0, {MAX_DT_FRACTION}]")
+        for key in ("t_free", "t_check", "t_max"):
+            if not f["impact"][key] > 0:
+                raise InputError(f"{w}: impact.{key} = {f['impact'][key]} s: must be > 0")
+        if not f["impact"]["t_max"] > f["impact"]["t_free"]:
+            raise InputError(f"{w}: impact.t_max = {f['impact']['t_max']} s must exceed t_free = "
+                             f"{f['impact']['t_free']} s")
+        for key, val in f["settle"].items():
+            if not val > 0:
+                raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
+        if not f["pour"]["gravity"] >= GRAVITY:
+            raise InputError(f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
+                             f"least the settling's, {GRAVITY}")
+        c = f["classify"]
+        if not c["rise"] >= 0:
+            raise InputError(f"{w}: classify.rise = {c['rise']}: a height in bed diameters, >= 0")
+        cal = f["calibration"]
+        self.batch(cal["batch"])
+        if not (math.isfinite(cal["speed"]) and cal["speed"] > 0):
+            raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
+        self.batch(f["picture"]["batch"])
+        self.map_batches = list(f.get("map_batches") or self.batches)
+        for name in self.map_batches:
+            self.batch(name)
+        r = f.get("ranks", 1)
+        if not (isinstance(r, int) and r >= 1):
+            raise InputError(f"{w}: ranks = {r!r}: the number of MPI ranks must be an integer >= 1")
+        self.beds = {name: self._bed(name, spec) for name, spec in f["beds"].items()}
+        if f["bed"] not in self.beds:
+            raise InputError(f"{w}: bed {f['bed']!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
+        for name, bed in self.beds.items():
+            self._check_fits(name, bed)
+        self._variants: dict[str, Study] = {}
+        if variant == MAIN:
+            for name in f.get("variants", {}):
+                self.variant_study(name)
+
+    # --- pieces ---------------------------------------------------------------------------
+    def _material(self, name: str, key: str) -> Material:
+        props = self.cfg["materials"].get(name)
+        if props is None:
+            raise InputError(f"{self.where}: {key}: unknown material {name!r} "
+                             f"(defined: {', '.join(sorted(self.cfg['materials']))})")
+        try:
+            return Material(name=name, **props)
+        except InputError as err:
+            raise InputError(f"{self.where}: {key}: {err}") from None
+
+    def _speeds(self, spec) -> list[float]:
+        if isinstance(spec, dict):
+            lo, hi, n = spec["min"], spec["max"], spec["n"]
+            if not (isinstance(n, int) and n >= 1):
+                raise InputError(f"{self.where}: speeds.n = {n!r}: at least one speed")
+            if not (math.isfinite(lo) and lo > 0):
+                raise InputError(f"{self.where}: speeds.min = {lo} m/s: an impact speed must be > 0")
+            if not (math.isfinite(hi) and hi >= lo):
+                raise InputError(f"{self.where}: speeds.max = {hi} m/s: must be >= speeds.min = {lo} m/s")
+            return log_speeds(lo, hi, n)
+        if not spec:
+            raise InputError(f"{self.where}: speeds: no impact speed")
+        for i, v in enumerate(spec):
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise InputError(f"{self.where}: speeds[{i}] = {v} m/s: an impact speed must be > 0")
+        return [float(v) for v in spec]
+
+    def _bed(self, name: str, spec: dict) -> PouredBed:
+        pb = self.batch(self.f["bed_batch"])
+        try:
+            return PouredBed(dataclasses.replace(self.material, d=pb.mean), self.bottom, particles=spec["particles"],
+                             width=spec["width"], depth=spec.get("depth", spec["width"]), size_sd=pb.sd / pb.mean,
+                             seed=spec.get("seed", 1), container="periodic",
+                             classes=self.f["pour"]["classes"], insert_fraction=self.f["pour"]["insert_fraction"])
+        except InputError as err:
+            raise InputError(f"{self.where}: beds.{name}: {err}") from None
+
+    def _check_fits(self, name: str, bed: PouredBed) -> None:
+        """An incident must be smaller than half the periodic cell (it would meet its own image)."""
+        narrow = min(bed.container_width, bed.container_depth)
+        for b in self.batches.values():
+            if b.largest >= 0.5 * narrow:
+                raise InputError(f"{self.where}: beds.{name}: batch {b.name}'s largest incident "
+                                 f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half the bed's "
+                                 f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
+                                 "as the incident")
+
+    def variant_study(self, name: str) -> "Study":
+        """The study of variant ``name`` (``fouling.variants``; ``main``: this one)."""
+        if name == MAIN or name == self.variant:
+            return self
+        if name not in self._variants:
+            variants = self.f.get("variants", {})
+            if name not in variants:
+                raise InputError(f"{self.where}: variant {name!r}: not in fouling.variants "
+                                 f"(defined: {', '.join([MAIN, *variants])})")
+            changes = variants[name]["set"]
+            bad = set(changes) - {"materials", "fouling"}
+            if bad or "variants" in changes.get("fouling", {}):
+                raise InputError(f"{self.where}: variants.{name}.set: a variant changes materials and fouling "
+                                 f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})")
+            cfg = _merged({"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items()
+                                                                          if k != "variants"}}, changes)
+            self._variants[name] = Study(cfg, self.where.rsplit(": fouling", 1)[0], variant=name)
+        return self._variants[name]
+
+    @property
+    def variants(self) -> list[str]:
+        return [MAIN, *self.f.get("variants", {})]
+
+    # --- what the workflow runs ----------------------------------------------------------------
+    def bed(self, name: str | None = None) -> PouredBed:
+        name = name or self.f["bed"]
+        if name not in self.beds:
+            raise InputError(f"{self.where}: bed {name!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
+        return self.beds[name]
+
+    @property
+    def time_step(self) -> float:
+        """dt_fraction of the Hertz contact time of two of the bed's smallest particles at ``dt_speed``
+        [s] (one speed for every map, so that variants that change only the speeds share the bed)."""
+        small = dataclasses.replace(self.material, d=min(self.bed().diameters()))
+        return self.f["dt_fraction"] * theory.hertz_contact_time(Pair(small, small), self.f["dt_speed"])
+
+    def settling(self, name: str | None = None) -> Settling:
+        s, p = self.f["settle"], self.f["pour"]
+        bed = self.bed(name)
+        parked = self.incident(max(self.batches.values(), key=lambda b: b.mean).mean)
+        return Settling(law=self.f["law"], bed=bed, incident=parked, tangential=self.f["tangential"],
+                        spin=self.f["spin"], dt=self.time_step, damping_time=s["damping_time"],
+                        t_settle=s["t_settle"], t_check=s["t_check"], pour_fall_times=p["fall_times"],
+                        pour_damping_fall_times=p["damping_fall_times"], pour_gravity=p["gravity"],
+                        pour_relax_fall_times=p["relax_fall_times"],
+                        pour_relax_damping_time=p["relax_damping_steps"] * self.time_step,
+                        pour_relax_gravity=p["relax_gravity"], rest_energy=self.rest_energy,
+                        friction_load=self.f["friction_load"])
+
+    @property
+    def rest_energy(self) -> float:
+        """The settled bed is at rest below this kinetic energy [J]: ``settle.rest_fraction`` of the
+        smallest incident kinetic energy of the map (the smallest batch's smallest diameter, mean -
+        2.5 sd, at the lowest speed)."""
+        b = min(self.batches.values(), key=lambda b: b.mean - TRUNCATION_SD * b.sd)
+        m = self.incident(b.mean - TRUNCATION_SD * b.sd).mass
+        return self.f["settle"]["rest_fraction"] * 0.5 * m * min(self.speeds) ** 2
+
+    def incident(self, d: float) -> Material:
+        return dataclasses.replace(self.material, name=f"{self.material.name}_incident", d=float(d))
+
+    def batch(self, name: str) -> Batch:
+        if name not in self.batches:
+            raise InputError(f"{self.where}: batch {name!r}: not in fouling.batches "
+                             f"(defined: {', '.join(self.batches)})")
+        return self.batches[name]
+
+    def impact(self, batch: str, v, k, name: str | None = None) -> FoulingImpact:
+        """Ensemble member ``k`` (1 .. ensemble) of ``batch`` at ``v`` m/s on bed ``name``."""
+        b = self.batch(batch)
+        where = f"{self.where}: impact {batch}/v{v}/k{k}"
+        try:
+            v, k = float(v), int(k)
+        except ValueError:
+            raise InputError(f"{where}: speed and member must be numbers") from None
+        if not (math.isfinite(v) and v > 0):
+            raise InputError(f"{where}: impact speed {v} m/s: must be > 0")
+        if not 1 <= k <= self.ensemble:
+            raise InputError(f"{where}: member {k}: the ensemble counts 1 .. {self.ensemble}")
+        st = self.settling(name)
+        d = b.diameter(st.bed.seed, list(self.batches).index(batch), k)
+        imp = self.f["impact"]
+        try:
+            return FoulingImpact(settling=st, case=k, v=v, incident=self.incident(d), time_step=self.time_step,
+                                 t_free=imp["t_free"], t_check=imp["t_check"], t_max=imp["t_max"],
+                                 incident_every=imp["incident_every"], batch=batch, member=k)
+        except InputError as err:
+            raise InputError(f"{where}: {err}") from None
+
+    def members(self) -> range:
+        return range(1, self.ensemble + 1)
+
+    def targets(self, root: str = "results/fouling") -> list[str]:
+        """Every impact summary of this variant's regime map on its bed."""
+        return [impact_path(self.variant, self.f["bed"], b, v, k, root)
+                for b in self.map_batches for v in self.speeds for k in self.members()]
+
+    def ranks(self, name: str | None = None) -> int:
+        """MPI ranks of the study's runs (config fouling.ranks), checked against the bed."""
+        r = self.f.get("ranks", 1)
+        try:
+            self.bed(name).processor_grid(r)
+        except InputError as err:
+            raise InputError(f"{self.where}: ranks: {err}") from None
+        return r
+
+
+def bed_path(variant: str, bed: str, root: str = "results/fouling") -> str:
+    return f"{root}/{variant}/beds/{bed}/summary.json"
+
+
+def impact_path(variant: str, bed: str, batch: str, v: float, k: int, root: str = "results/fouling") -> str:
+    return f"{root}/{variant}/impacts/{bed}/{batch}/v{float(v):g}/k{int(k)}/summary.json"

@@ -1,0 +1,36 @@
+"""Snakemake script of rule fouling_figures: the fouling study's tables and figures."""
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821 (Snakemake's object)
+
+from postprocess import fouling as pf  # noqa: E402
+
+sm = snakemake  # noqa: F821
+frames = {name: pd.read_csv(path) for name, path in sm.input.items()}
+main = frames["main"]
+reg = pf.regimes(main)
+reg.to_csv(sm.output.regimes_csv, index=False)
+ranges = pf.observed_ranges(reg)
+ranges.to_csv(sm.output.ranges_csv, index=False)
+pf.removal_onset(main).to_csv(sm.output.energy_csv, index=False)
+rows = []
+for name, df in frames.items():
+    r = pf.regimes(df)
+    r.insert(0, "variant", name)
+    rows.append(r)
+pd.concat(rows).to_csv(sm.output.variants_csv, index=False)
+pf.plot_regimes(reg, sm.output.regimes)
+pf.plot_overview(ranges, sm.output.overview)
+cal = pf.calibrate(frames, sm.params.gammas, **sm.params.calibration)
+rows = [{"variant": p["variant"], "gamma_J_m2": p["gamma_J_m2"], "probability": p["probability"], "n": p["n"]}
+        for p in cal["points"]]
+rows.append({"variant": "calibrated (interpolated)", "gamma_J_m2": cal["gamma_J_m2"],
+             "probability": cal["target_probability"], "n": None})
+rows.append({"variant": "configured (materials.bronze.gamma)", "gamma_J_m2": sm.params.gamma,
+             "probability": None, "n": None})
+table = pd.DataFrame(rows)
+table.insert(0, "target", f"p({cal['phenomenon']}) of {cal['batch']} at {cal['speed_mps']} m/s")
+table.to_csv(sm.output.calibration_csv, index=False)
