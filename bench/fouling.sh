@@ -4,7 +4,7 @@
 #      each classified): results/fouling/main/outcomes.csv                    target <= 60 min
 #   2. the quick map (config/fouling_quick.yaml)                              target <= 5 min
 #   and, from the map's run records, one impact: particles, steps, seconds.
-#   bash bench/fouling.sh [quick]  -> results/bench/fouling.json (fouling_quick.json)
+#   bash bench/fouling.sh [quick]  -> results/bench/fouling.json (fouling_quick.json; *_slurm.json through SLURM)
 # Through the SLURM profile (a running cluster: SLURM_CONF set, e.g. the local one of
 # profiles/slurm/local_cluster.sh start), every simulation an sbatch job:
 #   BENCH_ARGS="--profile profiles/slurm --slurm-no-account --default-resources slurm_partition=local -j 4" \
@@ -14,6 +14,7 @@ read -r -a extra <<< "${BENCH_ARGS:-}"
 for i in "${!extra[@]}"; do if [ -e "$root/${extra[$i]}" ]; then extra[$i]="$root/${extra[$i]}"; fi; done
 name=fouling; configs=("$root/config/config.yaml"); target=3600
 if [ "${1:-}" = quick ]; then name=fouling_quick; configs+=("$root/config/fouling_quick.yaml"); target=300; fi
+case "${BENCH_ARGS:-}" in *slurm*) name=${name}_slurm ;; esac
 t0=$(now)
 "$root/.venv/bin/snakemake" results/fouling/main/outcomes.csv "${extra[@]}" --snakefile "$root/Snakefile" \
   --directory "$tmp" --configfile "${configs[@]}" --cores "$cores" > "$tmp.log" 2>&1 || { tail -50 "$tmp.log"; exit 1; }

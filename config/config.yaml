@@ -387,10 +387,11 @@ fouling:
   classify: {rise: 1.0}
   # the calibration of gamma (variants gamma* below): the surface energy at which `phenomenon`'s
   # probability for `batch` at `speed` is `probability` (interpolated in log gamma between variants)
-  calibration: {batch: b2, speed: 0.53, phenomenon: removal, probability: 0.1}
+  calibration: {batch: b2, speed: 0.53, phenomenon: removal, probability: 0.1,
+                variants: [gamma0005, gamma001, gamma002, gamma005]}
   # the picture of a removal (results/figures/fouling_removal.png): the first member of this batch at
   # the map's highest speed that removed particles
-  picture: {batch: b3}
+  picture: {batch: b2}
   # the batches of the regime map (null: all)
   map_batches: null
   # MPI ranks of each run (1: the two cores run two impacts at a time)
@@ -444,6 +445,19 @@ fouling:
       purpose: "size convergence"
       set:
         fouling: {beds: {w12deep: {particles: 2400, width: 12}}, bed: w12deep, map_batches: [b2], speeds: [0.53]}
+    # the same two with the pour's relaxation four times as slow (20 fall times): the deep bed's
+    # contacts open in the configured 5 (its bed summary's connected fraction says so)
+    ref_relax20:
+      label: "as configured, relaxation over 20 fall times"
+      purpose: "size convergence: reference of deep_relax20"
+      set:
+        fouling: {pour: {relax_fall_times: 20.0}, map_batches: [b2], speeds: [0.53]}
+    deep_relax20:
+      label: "bed twice as deep, relaxation over 20 fall times"
+      purpose: "size convergence"
+      set:
+        fouling: {pour: {relax_fall_times: 20.0}, beds: {w12deep: {particles: 2400, width: 12}}, bed: w12deep,
+                  map_batches: [b2], speeds: [0.53]}
     # parameter study: bronze's friction, which the thesis does not give
     mu01:
       label: "mu = 0.1"

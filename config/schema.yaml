@@ -481,13 +481,14 @@ properties:
       calibration:
         type: object
         additionalProperties: false
-        required: [batch, speed, phenomenon, probability]
+        required: [batch, speed, phenomenon, probability, variants]
         description: "the experiment gamma is calibrated on: the surface energy at which phenomenon's probability for batch at speed is probability"
         properties:
           batch: {type: string}
           speed: {type: number}
           phenomenon: {type: string, enum: [stick, bounce, removal]}
           probability: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          variants: {type: array, items: {type: string}, description: "the variants that calibrate (each its own gamma)"}
       picture:
         type: object
         additionalProperties: false

@@ -175,6 +175,10 @@ class Study:
         if not (math.isfinite(cal["speed"]) and cal["speed"] > 0):
             raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
         self.batch(f["picture"]["batch"])
+        if variant == MAIN:
+            for name in cal["variants"]:
+                if name not in f.get("variants", {}):
+                    raise InputError(f"{w}: calibration.variants: {name!r} is not in fouling.variants")
         self.map_batches = list(f.get("map_batches") or self.batches)
         for name in self.map_batches:
             self.batch(name)

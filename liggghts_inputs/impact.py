@@ -86,7 +86,7 @@ class Settling:
     friction_load : str  the thesis law's Coulomb limit mu |F|: 'net' F = F_cn + F_adh (eq 4.18), or
                       'repulsive' F = F_cn (an adhesive contact at rest keeps friction; not the thesis)
     rest_energy : float  > 0: the bed is at rest if its kinetic energy is below this [J] (a micron bed,
-                      held by adhesion 1e4 times its weight, measures rest against its impacts' energy);
+                      held by adhesion over 1e3 times its weight, measures rest against its impacts' energy);
                       0: below MAX_SETTLED_KINETIC_ENERGY N m g d
     preparation : str  'settled' (under gravity, as above), 'touching' (the ideal lattice, just
                       touching, written as built: no gravity, no preload; its impacts run without

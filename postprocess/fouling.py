@@ -116,6 +116,24 @@ def classify(final: dict, period: tuple, gravity: float, rise_height: float, inc
     }
 
 
+def add_connectivity(summary_path: Path, period: tuple) -> dict:
+    """Add to a settled bed's summary how connected it is: the fraction of its particles in the
+    clusters that touch the plate (``connected_fraction``; a bed whose contacts opened while it was
+    prepared has particles lying loose, and its impacts say little) and the number of clusters."""
+    summary_path = Path(summary_path)
+    s = json.loads(summary_path.read_text())
+    tr = read_dump(dump_file(summary_path.parent / "run", "dump.settled"))
+    st = {c: tr[c][0] for c in ("type", "radius", "x", "y", "z")}
+    bed = st["type"] == 1
+    pos = np.column_stack([st["x"], st["y"], st["z"]])[bed]
+    k, labels, _ = _clusters(pos, st["radius"][bed], period)
+    grounded = np.unique(labels[pos[:, 2] < st["radius"][bed]])
+    s["connected_fraction"] = float(np.isin(labels, grounded).mean())
+    s["clusters"] = int(k)
+    write_json(summary_path, s)
+    return s
+
+
 def final_state(run_dir: Path) -> dict:
     """The last frame of ``dump.final`` as a dict of 1-D arrays."""
     tr = read_dump(dump_file(run_dir, "dump.final"))
@@ -252,7 +270,8 @@ def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
     for ax, b in zip(axes[0], batches):
         g = reg[reg["batch"] == b].sort_values("v_mps")
         for name, c in COLOURS.items():
-            ax.plot(g["v_mps"], g[f"p_{name}"], "o-", color=c, label=f"DEM {name}")
+            ax.plot(g["v_mps"], g[f"p_{name}"], "o-", color=c,
+                    label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""))
             ax.fill_between(g["v_mps"], g[f"p_{name}_lo"], g[f"p_{name}_hi"], color=c, alpha=0.15, lw=0)
         vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
         for i, (name, (lo, hi)) in enumerate(EXPERIMENT_POWDERY.get(b, {}).items()):
@@ -359,10 +378,10 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
             pl.add_mesh(cloud.glyph(scale="d", orient=False, geom=pv.Sphere(radius=0.5, theta_resolution=16,
                                                                           phi_resolution=16)),
                         color=colour, smooth_shading=True)
-    centre = pos[types == 2][0]
-    span = float(np.ptp(pos[:, 0]))
-    pl.camera_position = [(centre[0] + 0.2 * span, centre[1] - 1.6 * span, centre[2] + 0.5 * span),
-                          (centre[0], centre[1], 0.6 * centre[2]), (0, 0, 1)]
+    lo, hi = pos.min(axis=0), pos.max(axis=0)
+    focus = np.array([0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.45 * hi[2]])
+    span = float(hi[0] - lo[0])
+    pl.camera_position = [tuple(focus + np.array([0.35 * span, -1.9 * span, 1.0 * span])), tuple(focus), (0, 0, 1)]
     pl.add_text(title, position="upper_left", font_size=11, color="black")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -82,8 +82,10 @@ rule fouling_bed:
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
         s = summarise_settling(st, Path(input.record).parent)
+        s = fouling_analysis.add_connectivity(Path(output.summary), st.bed.period())
         job_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, {s['contacts']} contacts, "
-                        f"{s['yielded_contacts']} yielded, valid: {s['valid']}")
+                        f"{s['yielded_contacts']} yielded, {s['connected_fraction']:.3f} of the particles "
+                        f"on the plate's cluster, valid: {s['valid']}")
 
 
 rule fouling_impact_run:
@@ -112,7 +114,7 @@ rule fouling_impact:
     input:
         record="results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/run/run.json",
         bed="results/fouling/{fvariant}/beds/{fbed}/summary.json",
-        sources=SUMMARY_SOURCES + ["postprocess/fouling.py"],
+        sources=SUMMARY_SOURCES + [str(Path(workflow.basedir, "postprocess", "fouling.py"))],
     output:
         summary="results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/summary.json",
     localrule: True
@@ -152,8 +154,8 @@ rule fouling_figures:
         variants_csv="results/tables/fouling_variants.csv",
         calibration_csv="results/tables/fouling_calibration.csv",
     params:
-        gammas={v: FOULING.variant_study(v).material.gamma for v in FOULING.variants},
-        calibration=config["fouling"]["calibration"],
+        gammas={v: FOULING.variant_study(v).material.gamma for v in config["fouling"]["calibration"]["variants"]},
+        calibration={k: v for k, v in config["fouling"]["calibration"].items() if k != "variants"},
         gamma=FOULING.material.gamma,
     localrule: True
     log:

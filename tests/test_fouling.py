@@ -29,6 +29,7 @@ def small_config(gamma=0.01, **fouling_changes):
               "ensemble": 2, "variants": {}, "map_batches": None})
     f["batches"] = {k: f["batches"][k] for k in ("b1", "b2")}
     f["picture"] = {"batch": "b2"}
+    f["calibration"] = {**f["calibration"], "variants": []}
     f.update(fouling_changes)
     return cfg
 
@@ -204,6 +205,9 @@ def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
     ({"batches": {"b1": {"mean": 29e-6, "sd": 20e-6}}}, "sd = 2e-05 m"),
     ({"friction_load": "half"}, "friction_load 'half'"),
     ({"map_batches": ["b7"]}, "batch 'b7': not in fouling.batches"),
+    ({"calibration": {"batch": "b2", "speed": 0.53, "phenomenon": "removal", "probability": 0.1,
+                      "variants": ["nope"]}}, "calibration.variants: 'nope' is not in fouling.variants"),
+    ({"dt_speed": 1.0}, "dt_speed = 1.0 m/s: the time step must resolve the fastest impact, 5 m/s"),
 ])
 def test_bad_input_is_refused_before_any_run(change, message):
     with pytest.raises(InputError) as err:
@@ -239,3 +243,25 @@ def test_the_calibration_interpolates_between_the_bracketing_variants():
     assert cal["gamma_J_m2"] == pytest.approx(0.01 * 5 ** (2 / 3), rel=1e-9)
     assert [p["variant"] for p in cal["points"]] == ["a", "b"]
     assert pf.calibrate(frames, {"a": 0.01, "b": 0.05}, "b2", 0.53, "removal", 0.6)["gamma_J_m2"] is None
+
+
+def test_snakemake_refuses_a_bad_fouling_section_before_any_run(tmp_path):
+    """The workflow checks the fouling section when it starts: a negative speed stops it, with the
+    key, and nothing is written."""
+    import os
+    import subprocess
+    import sys
+
+    import yaml
+    from conftest import ROOT
+    cfg = copy.deepcopy(configuration.load())
+    cfg["fouling"]["speeds"] = [0.5, -1.0]
+    cfgfile = tmp_path / "config.yaml"
+    cfgfile.write_text(yaml.safe_dump(cfg))
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "results/fouling/main/outcomes.csv", "-c1", "-n",
+                           "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path / "work"),
+                           "--configfile", str(cfgfile)], capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0 and "fouling: speeds[1] = -1.0 m/s: an impact speed must be > 0" in out
+    assert not (tmp_path / "work" / "results").exists()

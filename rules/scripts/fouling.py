@@ -1,4 +1,5 @@
 """Snakemake script of rule fouling_figures: the fouling study's tables and figures."""
+import json
 import sys
 from pathlib import Path
 
@@ -20,6 +21,9 @@ rows = []
 for name, df in frames.items():
     r = pf.regimes(df)
     r.insert(0, "variant", name)
+    bed = json.loads(Path(sm.input[name]).parent.glob("beds/*/summary.json").__next__().read_text())
+    r.insert(1, "bed", bed["bed"])
+    r.insert(2, "bed_connected_fraction", bed.get("connected_fraction"))
     rows.append(r)
 pd.concat(rows).to_csv(sm.output.variants_csv, index=False)
 pf.plot_regimes(reg, sm.output.regimes)
