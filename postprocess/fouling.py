@@ -135,9 +135,11 @@ def add_connectivity(summary_path: Path, period: tuple) -> dict:
 
 
 def final_state(run_dir: Path) -> dict:
-    """The last frame of ``dump.final`` as a dict of 1-D arrays."""
+    """The last frame of ``dump.final`` as a dict of 1-D arrays, and its time step (``step``)."""
     tr = read_dump(dump_file(run_dir, "dump.final"))
-    return {c: tr[c][-1] for c in ("id", "type", "mass", "radius", "x", "y", "z", "vx", "vy", "vz")}
+    out = {c: tr[c][-1] for c in ("id", "type", "mass", "radius", "x", "y", "z", "vx", "vy", "vz")}
+    out["step"] = int(tr.steps[-1])
+    return out
 
 
 def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None) -> dict:
@@ -155,7 +157,6 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None) -> dict
                                                       + final["vz"][bed] ** 2)))
     inc = imp.projectile
     ke_in = 0.5 * inc.mass * imp.v ** 2
-    steps = int(record.get("engine", {}).get("steps", 0) or 0) if isinstance(record.get("engine"), dict) else 0
     summary = {
         "batch": imp.batch, "member": imp.member, "v_mps": imp.v, "incident_diameter_m": inc.d,
         "incident_mass_kg": inc.mass, "incident_kinetic_energy_J": ke_in,
@@ -163,17 +164,12 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None) -> dict
         "rebound_ratio": (out["incident_vz_mps"] / imp.v) if out["incident"] == "bounce" else None,
         "bed_kinetic_energy_end_J": ke_bed,
         "first_touch": record.get("first_touch"),
-        "t_end_s": float(_t_end(run_dir, imp.dt)), "dt_s": imp.dt, "steps": steps or None,
+        "t_end_s": final["step"] * imp.dt, "dt_s": imp.dt, "steps": final["step"],
         "classification": {"rise_bed_diameters": rise, "rise_height_m": rise * d_bed,
                            "definition": __doc__.split("Classification of one impact", 1)[1].split("\n\n")[0]},
     }
     write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
-
-
-def _t_end(run_dir: Path, dt: float) -> float:
-    tr = read_dump(dump_file(run_dir, "dump.final"))
-    return float(tr.steps[-1]) * dt
 
 
 # --- ensembles --------------------------------------------------------------------------------
@@ -259,6 +255,16 @@ COLOURS = {"stick": "#1f77b4", "bounce": "#2ca02c", "removal": "#d62728"}
 BATCH_LABEL = {"b1": "29 um (batch 1)", "b2": "52 um (batch 2)", "b3": "75 um (batch 3)"}
 
 
+def _save(fig, path: Path) -> Path:
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path
+
+
 def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
     """For each batch: the probability of stick, bounce and removal against the impact speed (95 %
     Wilson bands), with the experiment's ranges (3.1.3) as bars above."""
@@ -287,12 +293,7 @@ def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
     axes[0][-1].legend(fontsize=7, loc="center right")
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
@@ -326,12 +327,7 @@ def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
     ax.set_title("speeds at which each phenomenon was seen: experiment (light, thesis 3.1.3) and DEM (dark)", fontsize=9)
     ax.invert_yaxis()
     ax.grid(alpha=0.3, axis="x")
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 # --- calibration ---------------------------------------------------------------------------------
