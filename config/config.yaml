@@ -20,7 +20,8 @@ materials:
   bottom_E3e6:  {E: 3.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
   bottom_E1e6:  {E: 1.0e+6,  nu: 0.35, sigma_y: 76.0e+6, rho: 1180, gamma: 0.04, mu: 0.15, d: null}
   # micron bronze (thesis Appendix C, 3.1; the fouling study): rho from Table 3.1's kinetic energies
-  # (Appendix C prints perspex's 1180, SPEC 2); gamma calibrated, mu assumed (fouling below)
+  # (Appendix C prints perspex's 1180, SPEC 2); gamma 0.027 J/m^2 calibrated on one experiment
+  # (fouling.calibration; results/tables/fouling_calibration.csv), mu 0.3 assumed (fouling below)
   bronze:       {E: 1.29e+11, nu: 0.35, sigma_y: 3.0e+8, rho: 8960, gamma: 0.027, mu: 0.3, d: 29.0e-6}
   bronze_plate: {E: 1.29e+11, nu: 0.35, sigma_y: 3.0e+8, rho: 8960, gamma: 0.027, mu: 0.3, d: null}
 
