@@ -36,7 +36,7 @@ GRAVITY = 9.81
 #: how a lattice bed is prepared for its impacts (Settling.preparation)
 PREPARATIONS = ("settled", "touching", "unsettled")
 #: the load of the thesis law's Coulomb limit (Settling.friction_load): the net normal force of eq
-#: 4.18, or the repulsive force alone (the law's setting repulsive_friction)
+#: 4.18, or the repulsive force alone (the engine property repulsiveFriction, materials_include)
 FRICTION_LOADS = ("net", "repulsive")
 #: what the velocity ratio is (Impact.rebound): after which separation, which component
 REBOUND_SEPARATIONS = ("last", "first")
