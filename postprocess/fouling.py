@@ -360,7 +360,7 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
     """The final state of an impact that removed particles (PyVista, off screen): the bed's particles
     grey, the removed ones red, the incident dark; seen from the side, slightly above."""
     import pyvista as pv
-    pv.OFF_SCREEN = True
+    from .render import screenshot, spheres
     st = final_state(Path(run_dir))
     pos = np.column_stack([st["x"], st["y"], st["z"]])
     types = st["type"].astype(int)
@@ -369,18 +369,10 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
     pl.set_background("white")
     for sel, colour in ((types == 1) & ~removed, "#c9c3b5"), (removed, "#c0392b"), (types == 2, "#2c3e50"):
         if sel.any():
-            cloud = pv.PolyData(pos[sel])
-            cloud["d"] = 2.0 * st["radius"][sel]
-            pl.add_mesh(cloud.glyph(scale="d", orient=False, geom=pv.Sphere(radius=0.5, theta_resolution=16,
-                                                                          phi_resolution=16)),
-                        color=colour, smooth_shading=True)
+            pl.add_mesh(spheres(pos[sel], st["radius"][sel]), color=colour, smooth_shading=True)
     lo, hi = pos.min(axis=0), pos.max(axis=0)
     focus = np.array([0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.45 * hi[2]])
     span = float(hi[0] - lo[0])
     pl.camera_position = [tuple(focus + np.array([0.35 * span, -1.9 * span, 1.0 * span])), tuple(focus), (0, 0, 1)]
     pl.add_text(title, position="upper_left", font_size=11, color="black")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    pl.screenshot(str(path))
-    pl.close()
-    return path
+    return screenshot(pl, path)

@@ -20,7 +20,16 @@ COLOURS = {1: "#e8e4d8", 2: "#b03a2e"}   # atom type 1: bed (nylon), 2: incident
 WINDOW = (1400, 420)
 
 
-def _spheres(points: np.ndarray, radii: np.ndarray) -> pv.PolyData:
+def screenshot(pl: pv.Plotter, path: Path) -> Path:
+    """Write the plotter's picture to ``path`` (its directory made) and close it."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    pl.screenshot(str(path))
+    pl.close()
+    return path
+
+
+def spheres(points: np.ndarray, radii: np.ndarray) -> pv.PolyData:
     cloud = pv.PolyData(points)
     cloud["diameter"] = 2.0 * radii
     return cloud.glyph(scale="diameter", orient=False, geom=pv.Sphere(radius=0.5, theta_resolution=20,
@@ -38,7 +47,7 @@ def render_frame(traj: Trajectory, frame: int, t_ms: float, path: Path, width: f
     for t, colour in COLOURS.items():
         sel = types == t
         if sel.any():
-            pl.add_mesh(_spheres(x[sel], r[sel]), color=colour, smooth_shading=True)
+            pl.add_mesh(spheres(x[sel], r[sel]), color=colour, smooth_shading=True)
     # container: bottom and side walls as thin lines in the plane
     walls = pv.MultipleLines(points=[[0, 0, height], [0, 0, 0], [width, 0, 0], [width, 0, height]])
     pl.add_mesh(walls, color="black", line_width=3)
@@ -46,11 +55,7 @@ def render_frame(traj: Trajectory, frame: int, t_ms: float, path: Path, width: f
     pl.enable_parallel_projection()
     pl.camera.parallel_scale = 0.5 * max(height, width * WINDOW[1] / WINDOW[0]) * 1.05
     pl.add_text(f"t = {t_ms:5.1f} ms  {title}", position="upper_left", font_size=12, color="black")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    pl.screenshot(str(path))
-    pl.close()
-    return path
+    return screenshot(pl, path)
 
 
 def render_sequence(traj: Trajectory, times_ms, out_dir: Path, width: float, height: float,
@@ -84,7 +89,7 @@ def render_cutaway(traj: Trajectory, frames: list[int], times_ms, path: Path, bo
         keep = x[:, 1] >= cut_y - 0.25 * r  # the back half, and the row the cut runs through
         bed = keep & (types == 1)
         if bed.any():
-            cloud = _spheres(x[bed], r[bed])
+            cloud = spheres(x[bed], r[bed])
             speed = np.repeat(np.clip(np.linalg.norm(v_all[f][bed], axis=1), clim[0], None),
                               cloud.n_points // int(bed.sum()))
             cloud["speed [m/s]"] = speed
@@ -93,7 +98,7 @@ def render_cutaway(traj: Trajectory, frames: list[int], times_ms, path: Path, bo
                         scalar_bar_args={"color": "black", "title_font_size": 14, "label_font_size": 12})
         inc = types == 2
         if inc.any():
-            pl.add_mesh(_spheres(x[inc], r[inc]), color=COLOURS[2], smooth_shading=True)
+            pl.add_mesh(spheres(x[inc], r[inc]), color=COLOURS[2], smooth_shading=True)
         floor = pv.Plane(center=(0.5 * (xlo + xhi), 0.5 * (cut_y + yhi), 0.0), direction=(0, 0, 1),
                          i_size=xhi - xlo, j_size=yhi - cut_y)
         pl.add_mesh(floor, color="#cccccc", opacity=0.6)
@@ -106,8 +111,4 @@ def render_cutaway(traj: Trajectory, frames: list[int], times_ms, path: Path, bo
     if title:
         pl.subplot(rows - 1, 0)
         pl.add_text(title, position="lower_left", font_size=8, color="black")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    pl.screenshot(str(path))
-    pl.close()
-    return path
+    return screenshot(pl, path)
