@@ -366,10 +366,9 @@ fouling:
   # times sqrt(d / gravity); then relax_fall_times with the gravity lowered geometrically to
   # relax_gravity (the contacts unload quasi-statically, to overlaps below the law's elastic limit but
   # above the 1e-12 m at which a micron bed's contacts under 9.81 m/s^2 open by noise; the settling's
-  # adhesion then holds them) with the same drag (relax_damping_steps > 0: a drag of that relaxation
-  # time in time steps)
+  # adhesion then holds them) with the same drag
   pour: {gravity: 9.81e+5, fall_times: 60.0, damping_fall_times: 2.0, relax_fall_times: 5.0, relax_gravity: 300.0,
-         relax_damping_steps: 0, classes: 7, insert_fraction: 0.3}
+         classes: 7, insert_fraction: 0.3}
   # the thesis law's settling under 9.81 m/s^2: drag relaxation time (a few times a contact's critical
   # one: its adhesion pulls the contacts in with little overshoot), damped and undamped durations [s];
   # the bed is at rest if its kinetic energy is below rest_fraction of the smallest incident's

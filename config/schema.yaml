@@ -432,14 +432,13 @@ properties:
       pour:
         type: object
         additionalProperties: false
-        required: [gravity, fall_times, damping_fall_times, relax_fall_times, relax_gravity, relax_damping_steps, classes, insert_fraction]
+        required: [gravity, fall_times, damping_fall_times, relax_fall_times, relax_gravity, classes, insert_fraction]
         description: "the pour: gravity [m/s^2], its duration and drag in fall times sqrt(d/gravity), the relaxation under 9.81 m/s^2 after it, size classes, insertion solid fraction"
         properties:
           gravity: {type: number}
           fall_times: {type: number}
           damping_fall_times: {type: number}
           relax_fall_times: {type: number}
-          relax_damping_steps: {type: number}
           relax_gravity: {type: number}
           classes: {type: integer}
           insert_fraction: {type: number}

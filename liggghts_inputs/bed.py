@@ -718,14 +718,12 @@ class PouredBed(Container):
         return out
 
     def create_atoms_include(self, atom_type: int = 1, pour_steps: int = 1, damping: float = 0.0,
-                             gravity: float = 9.81, relax_steps: int = 0, relax_gravity: float = 9.81,
-                             relax_damping: float | None = None) -> str:
+                             gravity: float = 9.81, relax_steps: int = 0, relax_gravity: float = 9.81) -> str:
         """The pour (LIGGGHTS commands): stock hertz, templates, insertion, ``pour_steps`` under
         ``gravity`` with a drag ``damping`` [kg/s], then (``relax_steps`` > 0) as many steps under
-        a gravity lowered geometrically from ``gravity`` to ``relax_gravity``, with the drag
-        ``relax_damping`` (default: the pour's) and the same law, so that the contacts of a pour under a
-        gravity stronger than the settling's unload quasi-statically to the settling's weight (released
-        at once, they would spring apart); then the pour's
+        a gravity lowered geometrically from ``gravity`` to ``relax_gravity``, with the same drag and
+        law, so that the contacts of a pour under a gravity stronger than the settling's unload
+        quasi-statically (released at once, they would spring apart); then the pour's
         fixes removed and the settling's own law and walls restored (``${contact_model}``)."""
         diam = self.diameters()
         seeds = self.seeds()
@@ -764,10 +762,7 @@ class PouredBed(Container):
                       "(geometric ramp), so that the contacts unload quasi-statically to the settling's weight",
                       "unfix          pour_grav",
                       f"variable       pour_g equal {gravity!r}*exp({math.log(ratio)!r}*(step-{int(pour_steps)})/{int(relax_steps)})",
-                      "fix            pour_grav all gravity v_pour_g vector 0 0 -1"]
-            if relax_damping is not None:
-                lines += ["unfix          pour_drag", f"fix            pour_drag all viscous {relax_damping!r}"]
-            lines += [
+                      "fix            pour_grav all gravity v_pour_g vector 0 0 -1",
                       f"run            {int(relax_steps)}"]
         lines += ["unfix          pour_drag", "unfix          pour_integr", "unfix          pour_grav",
                   "unfix          pour", "unfix          pour_dist",

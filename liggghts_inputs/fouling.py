@@ -38,6 +38,7 @@ from . import theory
 from .bed import PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_tangential
 from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling
+from .config import merged
 from .materials import InputError, Material, Pair
 
 #: the study as configured (results/fouling/main/...)
@@ -105,13 +106,6 @@ def log_speeds(lo: float, hi: float, n: int) -> list[float]:
     if n == 1:
         return [float(f"{lo:.3g}")]
     return [float(f"{v:.3g}") for v in np.geomspace(lo, hi, n)]
-
-
-def _merged(base: dict, changes: dict) -> dict:
-    out = dict(base)
-    for k, v in changes.items():
-        out[k] = _merged(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
-    return out
 
 
 class Study:
@@ -257,7 +251,7 @@ class Study:
             if bad or "variants" in changes.get("fouling", {}):
                 raise InputError(f"{self.where}: variants.{name}.set: a variant changes materials and fouling "
                                  f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})")
-            cfg = _merged({"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items()
+            cfg = merged({"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items()
                                                                           if k != "variants"}}, changes)
             self._variants[name] = Study(cfg, self.where.rsplit(": fouling", 1)[0], variant=name)
         return self._variants[name]
@@ -276,7 +270,8 @@ class Study:
     @property
     def time_step(self) -> float:
         """dt_fraction of the Hertz contact time of two of the bed's smallest particles at ``dt_speed``
-        [s] (one speed for every map, so that variants that change only the speeds share the bed)."""
+        [s] (one speed for every map, so that a variant that changes only the speeds settles the same
+        bed, bit for bit; it settles it again, under its own name)."""
         small = dataclasses.replace(self.material, d=min(self.bed().diameters()))
         return self.f["dt_fraction"] * theory.hertz_contact_time(Pair(small, small), self.f["dt_speed"])
 
@@ -289,7 +284,6 @@ class Study:
                         t_settle=s["t_settle"], t_check=s["t_check"], pour_fall_times=p["fall_times"],
                         pour_damping_fall_times=p["damping_fall_times"], pour_gravity=p["gravity"],
                         pour_relax_fall_times=p["relax_fall_times"],
-                        pour_relax_damping_time=p["relax_damping_steps"] * self.time_step,
                         pour_relax_gravity=p["relax_gravity"], rest_energy=self.rest_energy,
                         friction_load=self.f["friction_load"])
 

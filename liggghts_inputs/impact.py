@@ -79,8 +79,6 @@ class Settling:
     pour_relax_gravity : float  the gravity that stage ends at [m/s^2] (0: the settling's); above the
                       settling's, the contacts stay closed (a micron bed's under 9.81 m/s^2 open
                       at the 1e-12 m of thermal-like noise) and the settling's adhesion holds them
-    pour_relax_damping_time : float  the drag of that stage: relaxation time m / c [s] (0: the pour's;
-                      a few time steps overdamp the contacts, which then unload without springing apart)
     tangential : str   the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history' (LIGGGHTS's
                       Coulomb friction with sticking)
     friction_load : str  the thesis law's Coulomb limit mu |F|: 'net' F = F_cn + F_adh (eq 4.18), or
@@ -107,7 +105,6 @@ class Settling:
     pour_damping_fall_times: float = 0.5
     pour_gravity: float = GRAVITY
     pour_relax_fall_times: float = 0.0
-    pour_relax_damping_time: float = 0.0
     pour_relax_gravity: float = 0.0
     rest_energy: float = 0.0
     friction_load: str = "net"
@@ -135,18 +132,10 @@ class Settling:
                      "pour_gravity"):
             if not getattr(self, name) > 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
-        for name in ("pour_relax_fall_times", "pour_relax_damping_time", "pour_relax_gravity"):
+        for name in ("pour_relax_fall_times", "pour_relax_gravity"):
             if not getattr(self, name) >= 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be >= 0")
-        if 0 < self.pour_relax_damping_time < 2 * self.dt:
-            raise InputError(f"bed settling: pour_relax_damping_time = {self.pour_relax_damping_time} s: a drag's "
-                             f"relaxation time below two time steps ({2 * self.dt:.3g} s) is unstable")
         self.incident.radius
-
-    def law_variables(self) -> dict:
-        """The law include's variables: its friction (laws/gaebler.in's ``sticking``; the load of the
-        Coulomb limit is a material property, :func:`materials_include`)."""
-        return tangential_variables(self.law, self.tangential)
 
     @property
     def gravity(self) -> float:
@@ -164,7 +153,8 @@ class Settling:
                 "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(self.gravity),
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
                 "t_settle": repr(t_settle),
-                "t_check": repr(t_check), "spin": int(self.spin), **self.law_variables()}
+                "t_check": repr(t_check), "spin": int(self.spin),
+                **tangential_variables(self.law, self.tangential)}
 
     @property
     def box_top(self) -> float:
@@ -192,9 +182,7 @@ class Settling:
             return b.create_atoms_include(pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
                                           damping=b.material.mass / tau, gravity=self.pour_gravity,
                                           relax_steps=math.ceil(self.pour_relax_fall_times * self.fall_time / self.dt),
-                                          relax_gravity=self.pour_relax_gravity or self.gravity,
-                                          relax_damping=(b.material.mass / self.pour_relax_damping_time
-                                                         if self.pour_relax_damping_time else None))
+                                          relax_gravity=self.pour_relax_gravity or self.gravity)
         return b.create_atoms_include()
 
     def includes(self) -> dict[str, str]:
@@ -212,7 +200,6 @@ class Settling:
                 "tangential": self.tangential, "friction_load": self.friction_load,
                 "pour": ({"fall_times": self.pour_fall_times, "damping_fall_times": self.pour_damping_fall_times,
                           **({"gravity_mps2": self.pour_gravity, "relax_fall_times": self.pour_relax_fall_times,
-                              "relax_damping_time_s": self.pour_relax_damping_time,
                               "relax_gravity_mps2": self.pour_relax_gravity}
                              if self.pour_gravity != GRAVITY or self.pour_relax_fall_times else {}),
                           "diameters_m": b.diameters(), "seeds": b.seeds(), "insert_fraction": b.insert_fraction}
@@ -373,7 +360,7 @@ class Impact:
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
                 "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
                 "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin),
-                **s.law_variables()}
+                **tangential_variables(s.law, s.tangential)}
 
     def parameters(self) -> dict:
         s, b = self.settling, self.settling.bed

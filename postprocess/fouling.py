@@ -49,21 +49,10 @@ def _clusters(pos: np.ndarray, radius: np.ndarray, period: tuple) -> tuple[int, 
     """(number of clusters, cluster of each atom, contacts) of the spheres at ``pos`` (n, 3) with
     ``radius``; ``period``: periodic cell lengths in x and y (None: not periodic)."""
     n = len(radius)
-    p = pos.copy()
-    box = []
-    for ax in (0, 1):
-        L = period[ax]
-        if L:
-            p[:, ax] = np.mod(p[:, ax], L)
-            box.append(L)
-        else:
-            p[:, ax] -= p[:, ax].min()
-            box.append(0.0)
-    p[:, 2] -= p[:, 2].min()
-    span = float(np.ptp(pos, axis=0).max() + 4 * radius.max())
-    boxsize = [b if b else 10 * span for b in box] + [10 * span]
-    p[:, 0] = np.mod(p[:, 0], boxsize[0])
-    p[:, 1] = np.mod(p[:, 1], boxsize[1])
+    # cKDTree's periodic box: the cell's period where it has one, else a length no pair can span
+    span = 10.0 * float(np.ptp(pos, axis=0).max() + 4 * radius.max())
+    boxsize = [period[0] or span, period[1] or span, span]
+    p = np.mod(pos - pos.min(axis=0), boxsize)
     tree = cKDTree(p, boxsize=boxsize)
     pairs = tree.query_pairs(2.0 * radius.max(), output_type="ndarray")
     if len(pairs):

@@ -21,7 +21,7 @@ rows = []
 for name, df in frames.items():
     r = pf.regimes(df)
     r.insert(0, "variant", name)
-    bed = json.loads(Path(sm.input[name]).parent.glob("beds/*/summary.json").__next__().read_text())
+    bed = json.loads(next(Path(sm.input[name]).parent.glob("beds/*/summary.json")).read_text())
     r.insert(1, "bed", bed["bed"])
     r.insert(2, "bed_connected_fraction", bed.get("connected_fraction"))
     rows.append(r)
