@@ -40,6 +40,14 @@ def check_tangential(tangential: str) -> None:
         raise InputError(f"tangential {tangential!r}: known are {', '.join(TANGENTIALS)}")
 
 
+def check_neck_ratio(ratio, where: str) -> float:
+    """A sintered neck's X/D (neck diameter over particle diameter, thesis 3.1.4): in (0, 1)."""
+    if isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or not 0.0 < ratio < 1.0:
+        raise InputError(f"{where}: neck ratio X/D = {ratio!r} must lie in (0, 1) (neck diameter "
+                         "over particle diameter)")
+    return float(ratio)
+
+
 def tangential_variables(law: str, tangential: str) -> dict:
     """The deck variable of the thesis law's tangential model, laws/gaebler.in's ``sticking`` (1:
     history); stock laws bring their own."""
@@ -70,6 +78,8 @@ class Collision:
                         this speed (LIGGGHTS's characteristicVelocity) [m/s]
     tangential : str    the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history'
                         (LIGGGHTS's Coulomb friction with sticking); the stock laws have 'history'
+    neck : float        thesis law, sphere-sphere: > 0 starts the spheres joined by a sintered neck
+                        of this X/D (:func:`liggghts_inputs.theory.neck_state`; give a gap < 0)
     """
 
     law: str
@@ -86,6 +96,7 @@ class Collision:
     pull_rate: float = 0.0
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
     tangential: str = "kinetic_coulomb"
+    neck: float = 0.0
 
     def __post_init__(self):
         if self.law not in LAWS:
@@ -107,6 +118,11 @@ class Collision:
             raise InputError("pull_rate is only supported by the sphere-sphere deck")
         if not self.characteristic_velocity > 0:
             raise InputError(f"hooke_characteristic_velocity = {self.characteristic_velocity}: must be > 0")
+        if self.neck:
+            check_neck_ratio(self.neck, "neck")
+            if self.law != "gaebler" or self.pair.wall:
+                raise InputError(f"neck = {self.neck}: a sintered neck needs the thesis law (gaebler) "
+                                 "between two spheres")
         if self.dt_override is not None and not self.dt_override > 0:
             raise InputError(f"dt = {self.dt_override} s: must be > 0")
 
@@ -146,7 +162,7 @@ class Collision:
             var["g"] = repr(float(self.gravity))
         else:
             var.update({"d2": repr(self.pair.b.d), "rho2": repr(self.pair.b.rho),
-                        "pull_rate": repr(float(self.pull_rate))})
+                        "pull_rate": repr(float(self.pull_rate)), "neck": repr(float(self.neck))})
         return var
 
     def parameters(self) -> dict:
@@ -156,7 +172,7 @@ class Collision:
                 "spin": self.spin, "dt_fraction": self.dt_fraction, "mu": self.pair.mu,
                 "stock_restitution": self.restitution, "gravity_mps2": self.gravity,
                 "pull_rate_Nps": self.pull_rate, "hooke_characteristic_velocity_mps": self.characteristic_velocity,
-                "deck_variables": self.variables()}
+                "neck_ratio": self.neck, "deck_variables": self.variables()}
 
 
 def simulate(col: Collision, dest: Path, job_log: Path | None = None) -> Path:

@@ -86,6 +86,30 @@ def unloading_state(pair: Pair, delta_max: float) -> tuple[float, float, float]:
     return F_max, R_c, delta_p
 
 
+def neck_state(pair: Pair, ratio: float, delta_0: float = 0.0) -> dict:
+    """A sintered neck of X/D = ``ratio`` in model gaebler (custom_contact/src, header comment).
+
+    The neck is a contact that starts yielded with the contact radius a_n = ratio 2 R* (X/2 for
+    equal spheres): the unloading curve of a virgin contact loaded to delta_max = a_n^2 / R*
+    (eqs 4.13, 4.15, 4.16), shifted so that it rests (F_cn = F_adh) at the geometric overlap
+    ``delta_0`` where it forms. It breaks at the tension F_adh = 1.5 pi R_c Gamma, when the shifted
+    overlap falls to delta_p. At rest its contact radius is a_r = sqrt(R_c delta_r) and its normal
+    stiffness dF/d(delta) = 2 E* a_r.
+    """
+    a_n = 2.0 * ratio * pair.Rstar
+    delta_max = a_n ** 2 / pair.Rstar
+    F_max, R_c, delta_p = unloading_state(pair, delta_max)
+    F_adh = adhesion_force(pair, R_c)
+    delta_r = (F_adh / hertz_k(pair, R_c)) ** (2.0 / 3.0)
+    a_r = math.sqrt(R_c * delta_r)
+    return {"a_n": a_n, "delta_max": delta_max, "F_max": F_max, "R_c": R_c, "delta_p": delta_p,
+            "F_adh": F_adh, "delta_r": delta_r, "a_rest": a_r, "stiffness": 2.0 * pair.Estar * a_r,
+            "offset": delta_p + delta_r - delta_0,
+            # the geometric overlap at which it breaks, and the work to pull it from rest to there
+            "delta_break": delta_0 - delta_r,
+            "break_work": F_adh * delta_r - 0.4 * hertz_k(pair, R_c) * delta_r ** 2.5}
+
+
 def adhesion_force(pair: Pair, R_c: float | None = None) -> float:
     """F_adh = (3/2) pi R_c Gamma [N], attractive while overlapping (eqs 4.17, 4.19)."""
     return ADHESION_FACTOR * math.pi * (pair.Rstar if R_c is None else R_c) * pair.Gamma

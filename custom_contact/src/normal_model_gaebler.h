@@ -29,11 +29,26 @@
      surfaceFreeEnergy   peratomtype  gamma  [J/m^2]; pair: Gamma = 2 sqrt(gamma_i gamma_j)
      repulsiveFriction   scalar       0: the Coulomb limit on F_cn + F_adh (eq 4.18), 1: on F_cn
    History (one slot per quantity): gaebler_delta_max, gaebler_delta_p,
-   gaebler_R_c (R_c = 0 while the contact has not yielded). The history is
+   gaebler_R_c (R_c = 0 while the contact has not yielded), gaebler_offset
+   (0 but for a sintered neck, below). The history is
    per collision: it is cleared on the first step the surfaces are apart
    (delta <= 0), for particle pairs (patch 0004, surfacesClose) as for walls
    (fix wall/gran), so a new contact starts on the virgin curve and the
    result does not depend on when the neighbour list is rebuilt.
+
+   Sintered necks (not in the thesis; its section 3.1.4, X/D = 0.24): a neck is a contact
+   that starts yielded with the neck's contact radius a_n = (X/D) 2 R* (X/2 for equal
+   spheres). It forms, on its first step with the overlap delta_0 at which it is found,
+   between two particles whose per-atom property neckRatio (fix property/atom, scalar,
+   optional: absent = no necks) is > 0, with the smaller ratio as X/D: its history is that
+   of a virgin contact loaded to delta_max' = a_n^2/R* (R_c', delta_p' by eqs 4.15-4.16),
+   shifted by offset = delta_p' + delta_r' - delta_0 so that the law sees
+   delta + offset and the neck is at rest where it forms (delta_r' = (F_adh'/k(R_c'))^(2/3),
+   F_cn = F_adh'). The bed keeps its geometry (the real sintering's shrinkage is not
+   modelled). The neck breaks, and the contact goes on as a virgin one, when the law's
+   overlap falls to delta_p': at the tension F_adh' = 1.5 pi R_c' Gamma. A deck that sets
+   neckRatio for one step and then clears it sinters the contacts of that moment only.
+   Necks form between particles only, not with walls.
 
    Written in the manner of LAMMPS's GRANULAR sub-models: one small pure
    function per equation; per-type-pair constants resolved once.
@@ -52,6 +67,8 @@ NORMAL_MODEL(GAEBLER,gaebler,20)
 #include "normal_model_base.h"
 #include "global_properties.h"
 #include "fix_property_global.h"
+#include "fix_property_atom.h"
+#include "modify.h"
 #include "error.h"
 #include <cmath>
 
@@ -65,6 +82,9 @@ namespace Gaebler {
   static const double YIELD_PRESSURE_FACTOR = 1.59;
   // F_adh = ADHESION_FACTOR * pi * R_c * Gamma (eq 4.17)
   static const double ADHESION_FACTOR = 1.5;
+  // a stretched sintered neck acts until the surfaces are NECK_REACH (R_i + R_j) apart; a neck
+  // that would break farther out is refused where it forms
+  static const double NECK_REACH = 1.0e-3;
 
   // k = (4/3) E* sqrt(R)                                              (eq 4.12)
   inline double hertz_stiffness(double Estar, double R)
@@ -117,12 +137,13 @@ public:
   NormalModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase *) :
     NormalModelBase(lmp, hsetup, 0),
     Yeff(NULL), Geff(NULL), yieldPressure(NULL), elasticLimitCoeff(NULL), workOfAdhesion(NULL),
-    repulsiveFriction(0.0)
+    repulsiveFriction(0.0), neckRatio(NULL)
   {
     // "0": a scalar of the contact, the same seen from i or from j
     delta_max_offset = hsetup->add_history_value("gaebler_delta_max", "0");
     delta_p_offset   = hsetup->add_history_value("gaebler_delta_p", "0");
     R_c_offset       = hsetup->add_history_value("gaebler_R_c", "0");
+    offset_offset    = hsetup->add_history_value("gaebler_offset", "0");
   }
 
   void registerSettings(Settings &) {}
@@ -145,6 +166,11 @@ public:
     registry.registerProperty("gaeblerRepulsiveFriction", &createRepulsiveFriction, "model gaebler");
     registry.connect("gaeblerRepulsiveFriction", repulsiveFriction, "model gaebler");
 
+    // per-atom X/D of sintered necks (optional; looked up at every init, as the deck may
+    // define it after the pair style)
+    neckRatio = static_cast<FixPropertyAtom*>(modify->find_fix_property("neckRatio", "property/atom", "scalar", 0, 0, "model gaebler", false));
+    if (neckRatio) neighbor->register_contact_dist_factor(1.0 + Gaebler::NECK_REACH);
+
     const int n = registry.max_type();
     memory->destroy(elasticLimitCoeff);
     memory->create(elasticLimitCoeff, n+1, n+1, "gaebler:elasticLimitCoeff");
@@ -166,19 +192,35 @@ public:
     const int it = sidata.itype, jt = sidata.jtype;
     const double Rstar = sidata.is_wall ? sidata.radi : sidata.radi*sidata.radj/(sidata.radi+sidata.radj);
     const double Estar = Yeff[it][jt];
-    const double delta = sidata.deltan;
     double * const hist = sidata.contact_history;
     const bool update_history = sidata.computeflag && sidata.shearupdate;
+    const double delta_el = elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar);
+
+    if (neckRatio && !sidata.is_wall && update_history && hist[offset_offset] == 0.0) {
+      const double ri = neckRatio->vector_atom[sidata.i], rj = neckRatio->vector_atom[sidata.j];
+      if (ri > 0.0 && rj > 0.0)
+        form_neck(Estar, yieldPressure[it][jt], Rstar, delta_el, workOfAdhesion[it][jt],
+                  std::min(ri, rj), sidata.deltan, sidata.radsum, hist);
+    }
+    double delta_max = hist[delta_max_offset], delta_p = hist[delta_p_offset];
+    double R_c = hist[R_c_offset] > 0.0 ? hist[R_c_offset] : Rstar;
+    // the law's overlap: the geometric one, shifted for a neck
+    double delta = sidata.deltan + hist[offset_offset];
+    if (hist[offset_offset] != 0.0 && delta <= delta_p) {
+      // the neck has unloaded to its plastic overlap, at the tension F_adh': it breaks, and
+      // the pair goes on as a virgin contact at its geometric overlap
+      delta = sidata.deltan;
+      delta_max = delta_p = 0.0;
+      R_c = Rstar;
+      if (update_history) clear_history(hist);
+    }
 
     // R_c and delta_p of the curve this step's force lies on. A step that loads beyond
     // delta_max moves them (eq 4.15-4.16 at the new delta_max) whether or not it may write
     // the history (set-up and compute pair/gran/local calls may not), so every call sees
     // the same force and adhesion for the same state.
-    const double delta_el = elastic_limit_overlap(elasticLimitCoeff[it][jt], Rstar);
-    double R_c = hist[R_c_offset] > 0.0 ? hist[R_c_offset] : Rstar;
-    double delta_p = hist[delta_p_offset];
     double F_cn;
-    if (delta >= hist[delta_max_offset]) {
+    if (delta >= delta_max) {
       F_cn = loading_force(Estar, yieldPressure[it][jt], Rstar, delta_el, delta);
       if (delta > delta_el) {
         // yielded: the unloading curve through (delta_max, F_max), eq 4.15-4.16
@@ -216,14 +258,30 @@ public:
   // (the thesis fixes R_c and delta_p per collision, "at the end of the approach phase").
   // LIGGGHTS calls this only for pairs within a contact distance factor > 1; pairs farther
   // apart have their whole history cleared by patch 0004, walls by fix wall/gran itself.
-  void surfacesClose(SurfacesCloseData & scdata, ForceData &, ForceData &)
+  // A stretched neck holds on past the geometric contact until it breaks (header comment):
+  // decks with necks have the contact distance factor NECK_REACH registered below.
+  void surfacesClose(SurfacesCloseData & scdata, ForceData & i_forces, ForceData & j_forces)
   {
-    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
-    if (scdata.contact_history) {
-      scdata.contact_history[delta_max_offset] = 0.0;
-      scdata.contact_history[delta_p_offset] = 0.0;
-      scdata.contact_history[R_c_offset] = 0.0;
+    double * const hist = scdata.contact_history;
+    if (hist && hist[offset_offset] != 0.0 && !scdata.is_wall) {
+      const double r = std::sqrt(scdata.rsq);
+      const double delta = scdata.radsum - r + hist[offset_offset];
+      if (delta > hist[delta_p_offset]) {
+        const int it = scdata.itype, jt = scdata.jtype;
+        const double R_c = hist[R_c_offset] > 0.0 ? hist[R_c_offset] : scdata.radi*scdata.radj/scdata.radsum;
+        const double Fn = Gaebler::unloading_force(Yeff[it][jt], R_c, delta, hist[delta_p_offset])
+                        - Gaebler::adhesion_force(R_c, workOfAdhesion[it][jt]);
+        for (int k = 0; k < 3; k++) {
+          i_forces.delta_F[k] += Fn * scdata.delta[k] / r;
+          j_forces.delta_F[k] -= Fn * scdata.delta[k] / r;
+        }
+        scdata.has_force_update = true;
+        return;
+      }
+      // broken: falls through and clears
     }
+    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
+    if (hist) clear_history(hist);
   }
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -269,6 +327,41 @@ public:
   }
 
 private:
+  void clear_history(double * hist) const
+  {
+    hist[delta_max_offset] = 0.0;
+    hist[delta_p_offset] = 0.0;
+    hist[R_c_offset] = 0.0;
+    hist[offset_offset] = 0.0;
+  }
+
+  // a sintered neck of X/D = ratio found at the geometric overlap delta_0 (header comment):
+  // the history of a virgin contact loaded to contact radius a_n = ratio 2 R*, shifted so that
+  // the neck is at rest, F_cn = F_adh', where it forms
+  void form_neck(double Estar, double y, double Rstar, double delta_el, double Gamma,
+                 double ratio, double delta_0, double radsum, double * hist)
+  {
+    using namespace Gaebler;
+    if (!(ratio < 1.0)) error->one(FLERR, "model gaebler: neckRatio (X/D) must be < 1");
+    const double a_n = 2.0 * ratio * Rstar;
+    const double delta_max = a_n * a_n / Rstar;
+    const double F_max = loading_force(Estar, y, Rstar, delta_el, delta_max);
+    double R_c = Rstar, delta_p = 0.0;
+    if (delta_max > delta_el) {
+      R_c = unloading_radius(Estar, Rstar, delta_max, F_max);
+      delta_p = plastic_overlap(Estar, R_c, delta_max, F_max);
+    }
+    const double delta_r = std::cbrt(std::pow(adhesion_force(R_c, Gamma) / hertz_stiffness(Estar, R_c), 2));
+    const double offset = delta_p + delta_r - delta_0;
+    if (delta_r - delta_0 > NECK_REACH * radsum)
+      error->one(FLERR, "model gaebler: a sintered neck would break beyond the contact distance it is "
+                        "computed to (NECK_REACH); its particles are too small or its adhesion too large");
+    hist[delta_max_offset] = delta_max;
+    hist[delta_p_offset] = delta_p;
+    hist[R_c_offset] = delta_max > delta_el ? R_c : 0.0;
+    hist[offset_offset] = offset != 0.0 ? offset : 1e-300;  // a neck's offset is never 0
+  }
+
   // virgin loading curve: Hertz to delta_el, then linear (eq 4.9, 4.13)
   static inline double loading_force(double Estar, double y, double Rstar, double delta_el, double delta)
   {
@@ -282,8 +375,9 @@ private:
   double ** yieldPressure;
   double ** elasticLimitCoeff;
   double ** workOfAdhesion;
-  int delta_max_offset, delta_p_offset, R_c_offset;
+  int delta_max_offset, delta_p_offset, R_c_offset, offset_offset;
   double repulsiveFriction;
+  FixPropertyAtom * neckRatio;
 };
 
 } // namespace ContactModels
