@@ -396,6 +396,12 @@ fouling:
   map_batches: null
   # MPI ranks of each run (1: the two cores run two impacts at a time)
   ranks: 1
+  # sintered necks (thesis 3.1.4; model gaebler's neckRatio, custom_contact/README): the X/D of the
+  # necks every contact of the settled bed becomes at the impact's start (null: a powdery bed), and
+  # the thickness of the sintered top layer in bed mean diameters (null: the whole bed)
+  sinter: {neck_ratio: null, layer: null}
+  # the sintered bed's figure (results/figures/fouling_sintered.png): these variants beside 3.1.4
+  sintered_figure: {variants: [sintered, sintered_top, powdery52]}
   # variants: config changes (materials and fouling keys) under a name, each its own regime map
   # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
   # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the
@@ -479,3 +485,25 @@ fouling:
       set:
         materials: {bronze: {sigma_y: 9.0e+8}, bronze_plate: {sigma_y: 9.0e+8}}
         fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # the sintered bed of thesis 3.1.4: 52 um particles joined by necks of X/D = 0.24, hit by 52 um
+    # particles; gamma as calibrated above (a prediction). The thesis suspects its sample was
+    # sintered only on top (a hole after the impacts): sintered_top has necks in the top two
+    # diameters only, on a powdery bed; powdery52 is the same bed without necks
+    sintered:
+      label: "sintered bed (52 um, X/D = 0.24)"
+      purpose: "sintered bed (thesis 3.1.4)"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, sinter: {neck_ratio: 0.24},
+                  map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
+    sintered_top:
+      label: "sintered top layer (2 diameters) on a powdery bed"
+      purpose: "sintered bed (thesis 3.1.4): the sample the thesis suspects"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12,
+                  sinter: {neck_ratio: 0.24, layer: 2.0}, map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
+    powdery52:
+      label: "powdery bed of 52 um particles"
+      purpose: "sintered bed (thesis 3.1.4): the same bed without necks"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12,
+                  map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}

@@ -500,6 +500,21 @@ properties:
         default: null
         description: "the batches of the regime map (null: every batch)"
       ranks: {type: integer, default: 1, description: "MPI ranks of each run"}
+      sinter:
+        type: object
+        additionalProperties: false
+        default: {neck_ratio: null, layer: null}
+        description: "sintered necks between the bed's particles (thesis 3.1.4; model gaebler's neckRatio)"
+        properties:
+          neck_ratio: {type: [number, "null"], default: null, description: "X/D of the necks, in (0, 1) (null: a powdery bed)"}
+          layer: {type: [number, "null"], default: null, description: "thickness of the sintered top layer in bed mean diameters (null: the whole bed)"}
+      sintered_figure:
+        type: object
+        additionalProperties: false
+        default: {variants: []}
+        description: "the sintered-bed figure and table (results/figures/fouling_sintered.png): these variants' maps beside thesis 3.1.4's ranges"
+        properties:
+          variants: {type: array, items: {type: string}}
       variants:
         type: object
         default: {}

@@ -183,7 +183,7 @@ def simulate(col: Collision, dest: Path, job_log: Path | None = None) -> Path:
     end of the run (head on, no gravity: what calibrates the stock laws, :mod:`liggghts_inputs.config`).
     """
     mats = materials_include(col.types(), col.friction_matrix(), col.restitution, col.characteristic_velocity)
-    prov = provenance(col.deck, [f"laws/{col.law}.in"], materials=mats)
+    prov = provenance(col.deck, [f"laws/{col.law}.in"] + ([] if col.pair.wall else ["sinter.in"]), materials=mats)
 
     def finish(work: Path) -> dict:
         printed = work / "restitution.txt"  # not printed at rest (v = 0)

@@ -22,6 +22,10 @@ is the analysis's (:mod:`postprocess.fouling`).
 - One time step for the whole study: ``fouling.dt_fraction`` of the Hertz contact time (eq 4.4)
   of two of the bed's smallest particles at ``fouling.dt_speed``, at least the highest speed (the
   stiffest contact it meets).
+- A sintered bed (``fouling.sinter``, thesis 3.1.4): the settled bed's contacts become sintered
+  necks of X/D = ``neck_ratio`` at the impact's start (model gaebler's neckRatio; ``in.bed_impact``,
+  ``sinter.in``), in the whole bed or in its top ``layer`` mean diameters only. The neck is a contact
+  that starts yielded with the neck's contact radius (:func:`liggghts_inputs.theory.neck_state`).
 - Variants (``fouling.variants``): config changes (``materials`` and ``fouling`` keys, merged as
   the gap ledger merges them) under a name; the calibration of the surface energy and the
   parameter study are variants. ``main`` is the study as configured.
@@ -36,7 +40,7 @@ import numpy as np
 
 from . import theory
 from .bed import PouredBed
-from .collision import LAWS, MAX_DT_FRACTION, check_tangential
+from .collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
 from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling
 from .config import merged
 from .materials import InputError, Material, Pair
@@ -82,23 +86,35 @@ class Batch:
 @dataclass(frozen=True)
 class FoulingImpact(Impact):
     """An impact of the fouling study: :class:`Impact` with the study's one time step ``time_step``
-    [s] and the incident's dump every ``incident_every`` steps (the analysis needs the final state)."""
+    [s], the incident's dump every ``incident_every`` steps (the analysis needs the final state), and
+    the sintered necks the bed's contacts become at the start: X/D ``neck_ratio`` (0: none) in the
+    particles whose centres lie within ``neck_layer`` [m] of the bed's highest (inf: all)."""
 
     time_step: float = 0.0
     incident_every: int = 1
     batch: str = ""
     member: int = 0
+    neck_ratio: float = 0.0
+    neck_layer: float = math.inf
 
     @property
     def dt(self) -> float:
         return self.time_step
 
     def variables(self, touch=None) -> dict:
-        return {**super().variables(touch), "incident_every": int(self.incident_every)}
+        var = {**super().variables(touch), "incident_every": int(self.incident_every)}
+        if self.neck_ratio:
+            # the deck's layer is a length; a whole bed's is one no bed reaches (1 m)
+            var.update({"neck": repr(float(self.neck_ratio)),
+                        "neck_layer": repr(float(self.neck_layer if math.isfinite(self.neck_layer) else 1.0))})
+        return var
 
     def parameters(self) -> dict:
         return {**super().parameters(), "batch": self.batch, "member": self.member,
-                "incident_diameter_m": self.projectile.d, "time_step_s": self.time_step}
+                "incident_diameter_m": self.projectile.d, "time_step_s": self.time_step,
+                **({"neck_ratio": self.neck_ratio,
+                    "neck_layer_m": self.neck_layer if math.isfinite(self.neck_layer) else None}
+                   if self.neck_ratio else {})}
 
 
 def log_speeds(lo: float, hi: float, n: int) -> list[float]:
@@ -170,12 +186,27 @@ class Study:
             raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
         self.batch(f["picture"]["batch"])
         if variant == MAIN:
-            for name in cal["variants"]:
-                if name not in f.get("variants", {}):
-                    raise InputError(f"{w}: calibration.variants: {name!r} is not in fouling.variants")
+            for key, names in (("calibration.variants", cal["variants"]),
+                               ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", []))):
+                for name in names:
+                    if name not in f.get("variants", {}):
+                        raise InputError(f"{w}: {key}: {name!r} is not in fouling.variants")
         self.map_batches = list(f.get("map_batches") or self.batches)
         for name in self.map_batches:
             self.batch(name)
+        sinter = f.get("sinter") or {}
+        self.neck_ratio = 0.0
+        if sinter.get("neck_ratio") is not None:
+            self.neck_ratio = check_neck_ratio(sinter["neck_ratio"], f"{w}: sinter.neck_ratio")
+            if f["law"] != "gaebler":
+                raise InputError(f"{w}: sinter.neck_ratio: sintered necks are model gaebler's; law is {f['law']!r}")
+        layer = sinter.get("layer")
+        if layer is not None and not (isinstance(layer, (int, float)) and math.isfinite(layer) and layer > 0):
+            raise InputError(f"{w}: sinter.layer = {layer!r}: the sintered top layer's thickness in bed "
+                             "diameters must be > 0 (null: the whole bed)")
+        if layer is not None and not self.neck_ratio:
+            raise InputError(f"{w}: sinter.layer = {layer}: a sintered layer needs sinter.neck_ratio")
+        self.sinter_layer = float(layer) if layer is not None else None
         r = f.get("ranks", 1)
         if not (isinstance(r, int) and r >= 1):
             raise InputError(f"{w}: ranks = {r!r}: the number of MPI ranks must be an integer >= 1")
@@ -320,10 +351,12 @@ class Study:
         st = self.settling(name)
         d = b.diameter(st.bed.seed, list(self.batches).index(batch), k)
         imp = self.f["impact"]
+        layer = self.sinter_layer * st.bed.d if self.sinter_layer is not None else math.inf
         try:
             return FoulingImpact(settling=st, case=k, v=v, incident=self.incident(d), time_step=self.time_step,
                                  t_free=imp["t_free"], t_check=imp["t_check"], t_max=imp["t_max"],
-                                 incident_every=imp["incident_every"], batch=batch, member=k)
+                                 incident_every=imp["incident_every"], batch=batch, member=k,
+                                 neck_ratio=self.neck_ratio, neck_layer=layer)
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 

@@ -388,7 +388,7 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
     types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
                              s.characteristic_velocity, repulsive_friction=s.friction_load == "repulsive")
-    prov = provenance("in.bed_impact", [f"laws/{s.law}.in"], materials=mats, restart=restart)
+    prov = provenance("in.bed_impact", [f"laws/{s.law}.in", "sinter.in"], materials=mats, restart=restart)
     touch = None
     if s.bed.from_surface and bed_record["engine"]["valid"]:
         ids, centres, radii = settled_spheres(bed_run)

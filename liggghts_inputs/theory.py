@@ -86,6 +86,11 @@ def unloading_state(pair: Pair, delta_max: float) -> tuple[float, float, float]:
     return F_max, R_c, delta_p
 
 
+#: a stretched neck acts until its surfaces are this fraction of R_i + R_j apart (model gaebler's
+#: Gaebler::NECK_REACH, custom_contact/src/normal_model_gaebler.h)
+NECK_REACH = 1.0e-3
+
+
 def neck_state(pair: Pair, ratio: float, delta_0: float = 0.0) -> dict:
     """A sintered neck of X/D = ``ratio`` in model gaebler (custom_contact/src, header comment).
 

@@ -6,7 +6,8 @@ incident's last contact or at ``t_max``):
 
 - Two bodies touch when their surfaces overlap (centre distance < r_i + r_j, periodic images in x
   and y), exactly where the thesis law's forces act (adhesion too acts only in contact, eq 4.17);
-  a particle touches the bottom plate when z < r. The contacts split the atoms into clusters.
+  a particle touches the bottom plate when z < r. In a sintered bed a stretched neck holds on a
+  little past touching: there the distance is (r_i + r_j)(1 + NECK_REACH). The contacts split the atoms into clusters.
 - The bed is every cluster that touches the plate. A cluster that does not has left the bed if
   its centre of mass moves up fast enough to rise ``rise`` mean bed diameters (v_z^2 / 2g >= rise
   d): out of contact no force but gravity acts on it, so its flight is known; a slower one falls
@@ -28,6 +29,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
+from liggghts_inputs.theory import NECK_REACH
+
 from .dump import dump_file, read_dump
 from .summary import from_record, write_json
 
@@ -45,9 +48,10 @@ EXPERIMENT_SINTERED = {"bounce": (0.26, 2.50), "bounce+1 removed": (0.39, 4.02),
 OUTCOMES = ("stick", "bounce", "stick+removal", "bounce+removal")
 
 
-def _clusters(pos: np.ndarray, radius: np.ndarray, period: tuple) -> tuple[int, np.ndarray, int]:
+def _clusters(pos: np.ndarray, radius: np.ndarray, period: tuple, reach: float = 0.0) -> tuple[int, np.ndarray, int]:
     """(number of clusters, cluster of each atom, contacts) of the spheres at ``pos`` (n, 3) with
-    ``radius``; ``period``: periodic cell lengths in x and y (None: not periodic)."""
+    ``radius``; ``period``: periodic cell lengths in x and y (None: not periodic). Two spheres touch
+    when their centres are closer than (r_i + r_j)(1 + ``reach``)."""
     n = len(radius)
     # cKDTree's periodic box: the cell's period where it has one, else a length no pair can span
     span = 10.0 * float(np.ptp(pos, axis=0).max() + 4 * radius.max())
@@ -59,7 +63,7 @@ def _clusters(pos: np.ndarray, radius: np.ndarray, period: tuple) -> tuple[int, 
         d = p[pairs[:, 0]] - p[pairs[:, 1]]
         for ax in (0, 1):
             d[:, ax] -= boxsize[ax] * np.round(d[:, ax] / boxsize[ax])
-        touch = np.linalg.norm(d, axis=1) < radius[pairs[:, 0]] + radius[pairs[:, 1]]
+        touch = np.linalg.norm(d, axis=1) < (radius[pairs[:, 0]] + radius[pairs[:, 1]]) * (1.0 + reach)
         pairs = pairs[touch]
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else \
         coo_matrix((n, n))
@@ -68,16 +72,17 @@ def _clusters(pos: np.ndarray, radius: np.ndarray, period: tuple) -> tuple[int, 
 
 
 def classify(final: dict, period: tuple, gravity: float, rise_height: float, incident_type: int = 2,
-             bed_type: int = 1) -> dict:
+             bed_type: int = 1, reach: float = 0.0) -> dict:
     """Classify one impact's final state (module doc). ``final``: arrays id, type, mass, radius,
     x, y, z, vx, vy, vz of every atom; ``rise_height`` [m]: how high a detached cluster must be able
-    to rise to have left."""
+    to rise to have left; ``reach``: contacts reach this fraction of r_i + r_j past touching (a
+    sintered bed's stretched necks, :data:`liggghts_inputs.theory.NECK_REACH`)."""
     pos = np.column_stack([final["x"], final["y"], final["z"]])
     r = np.asarray(final["radius"], dtype=float)
     m = np.asarray(final["mass"], dtype=float)
     vz = np.asarray(final["vz"], dtype=float)
     types = np.asarray(final["type"]).astype(int)
-    k, labels, n_contacts = _clusters(pos, r, period)
+    k, labels, n_contacts = _clusters(pos, r, period, reach)
     grounded = np.zeros(k, dtype=bool)
     grounded[np.unique(labels[pos[:, 2] < r])] = True
     mass = np.bincount(labels, weights=m, minlength=k)
@@ -140,7 +145,8 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None) -> dict
     s = imp.settling
     d_bed = s.bed.d
     final = final_state(run_dir)
-    out = classify(final, s.bed.period(), s.gravity, rise * d_bed)
+    out = classify(final, s.bed.period(), s.gravity, rise * d_bed,
+                   reach=NECK_REACH if getattr(imp, "neck_ratio", 0.0) else 0.0)
     bed = final["type"] == 1
     ke_bed = float(0.5 * np.sum(final["mass"][bed] * (final["vx"][bed] ** 2 + final["vy"][bed] ** 2
                                                       + final["vz"][bed] ** 2)))

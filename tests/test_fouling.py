@@ -30,6 +30,7 @@ def small_config(gamma=0.01, **fouling_changes):
     f["batches"] = {k: f["batches"][k] for k in ("b1", "b2")}
     f["picture"] = {"batch": "b2"}
     f["calibration"] = {**f["calibration"], "variants": []}
+    f["sintered_figure"] = {"variants": []}
     f.update(fouling_changes)
     return cfg
 
