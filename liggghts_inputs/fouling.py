@@ -215,6 +215,8 @@ class Study:
             raise InputError(f"{w}: bed {f['bed']!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
         for name, bed in self.beds.items():
             self._check_fits(name, bed)
+            if self.neck_ratio:
+                self._check_necks(name, bed)
         self._variants: dict[str, Study] = {}
         if variant == MAIN:
             for name in f.get("variants", {}):
@@ -267,6 +269,17 @@ class Study:
                                  f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half the bed's "
                                  f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
                                  "as the incident")
+
+    def _check_necks(self, name: str, bed: PouredBed) -> None:
+        """The engine computes a stretched neck out to NECK_REACH (R_i + R_j) past touching: a neck of
+        the bed's smallest particles must break before that (it refuses the run otherwise)."""
+        small = dataclasses.replace(self.material, d=min(bed.diameters()))
+        stretch = theory.neck_state(Pair(small, small), self.neck_ratio)["delta_r"]
+        if stretch >= theory.NECK_REACH * small.d:
+            raise InputError(f"{self.where}: beds.{name}: a neck of X/D {self.neck_ratio} between its smallest "
+                             f"particles ({small.d * 1e6:.3g} um) stretches {stretch:.3g} m before it breaks, more "
+                             f"than the {theory.NECK_REACH:g} (R_i + R_j) the engine computes necks to: "
+                             "particles this small cannot be sintered")
 
     def variant_study(self, name: str) -> "Study":
         """The study of variant ``name`` (``fouling.variants``; ``main``: this one)."""
@@ -326,6 +339,17 @@ class Study:
         b = min(self.batches.values(), key=lambda b: b.mean - TRUNCATION_SD * b.sd)
         m = self.incident(b.mean - TRUNCATION_SD * b.sd).mass
         return self.f["settle"]["rest_fraction"] * 0.5 * m * min(self.speeds) ** 2
+
+    @property
+    def classify_reach(self) -> float:
+        """How far past touching the classification counts two particles as joined, as a fraction of
+        r_i + r_j: 0 on a powdery bed; on a sintered one twice the stretch at which a neck of two mean
+        bed particles breaks (delta_r of :func:`liggghts_inputs.theory.neck_state`; necks between
+        smaller particles stretch a little farther)."""
+        if not self.neck_ratio:
+            return 0.0
+        mean = dataclasses.replace(self.material, d=self.bed().d)
+        return 2.0 * theory.neck_state(Pair(mean, mean), self.neck_ratio)["delta_r"] / self.bed().d
 
     def incident(self, d: float) -> Material:
         return dataclasses.replace(self.material, name=f"{self.material.name}_incident", d=float(d))

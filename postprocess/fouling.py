@@ -7,7 +7,8 @@ incident's last contact or at ``t_max``):
 - Two bodies touch when their surfaces overlap (centre distance < r_i + r_j, periodic images in x
   and y), exactly where the thesis law's forces act (adhesion too acts only in contact, eq 4.17);
   a particle touches the bottom plate when z < r. In a sintered bed a stretched neck holds on a
-  little past touching: there the distance is (r_i + r_j)(1 + NECK_REACH). The contacts split the atoms into clusters.
+  little past touching: there the distance is (r_i + r_j)(1 + reach), reach twice a neck's
+  stretch at breaking (``Study.classify_reach``). The contacts split the atoms into clusters.
 - The bed is every cluster that touches the plate. A cluster that does not has left the bed if
   its centre of mass moves up fast enough to rise ``rise`` mean bed diameters (v_z^2 / 2g >= rise
   d): out of contact no force but gravity acts on it, so its flight is known; a slower one falls
@@ -28,8 +29,6 @@ import pandas as pd
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
-
-from liggghts_inputs.theory import NECK_REACH
 
 from .dump import dump_file, read_dump
 from .summary import from_record, write_json
@@ -76,7 +75,7 @@ def classify(final: dict, period: tuple, gravity: float, rise_height: float, inc
     """Classify one impact's final state (module doc). ``final``: arrays id, type, mass, radius,
     x, y, z, vx, vy, vz of every atom; ``rise_height`` [m]: how high a detached cluster must be able
     to rise to have left; ``reach``: contacts reach this fraction of r_i + r_j past touching (a
-    sintered bed's stretched necks, :data:`liggghts_inputs.theory.NECK_REACH`)."""
+    sintered bed's stretched necks)."""
     pos = np.column_stack([final["x"], final["y"], final["z"]])
     r = np.asarray(final["radius"], dtype=float)
     m = np.asarray(final["mass"], dtype=float)
@@ -136,17 +135,17 @@ def final_state(run_dir: Path) -> dict:
     return out
 
 
-def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None) -> dict:
+def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None, reach: float = 0.0) -> dict:
     """Classify the impact ``imp`` (:class:`liggghts_inputs.fouling.FoulingImpact`) run in
-    ``run_dir`` and write ``summary.json`` beside it (default ``dest``: its parent)."""
+    ``run_dir`` and write ``summary.json`` beside it (default ``dest``: its parent); ``reach``: as
+    :func:`classify`'s (:attr:`liggghts_inputs.fouling.Study.classify_reach`)."""
     run_dir = Path(run_dir)
     dest = Path(dest) if dest is not None else run_dir.parent
     record = json.loads((run_dir / "run.json").read_text())
     s = imp.settling
     d_bed = s.bed.d
     final = final_state(run_dir)
-    out = classify(final, s.bed.period(), s.gravity, rise * d_bed,
-                   reach=NECK_REACH if getattr(imp, "neck_ratio", 0.0) else 0.0)
+    out = classify(final, s.bed.period(), s.gravity, rise * d_bed, reach=reach)
     bed = final["type"] == 1
     ke_bed = float(0.5 * np.sum(final["mass"][bed] * (final["vx"][bed] ** 2 + final["vy"][bed] ** 2
                                                       + final["vz"][bed] ** 2)))
@@ -160,7 +159,7 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None) -> dict
         "bed_kinetic_energy_end_J": ke_bed,
         "first_touch": record.get("first_touch"),
         "t_end_s": final["step"] * imp.dt, "dt_s": imp.dt, "steps": final["step"],
-        "classification": {"rise_bed_diameters": rise, "rise_height_m": rise * d_bed,
+        "classification": {"rise_bed_diameters": rise, "rise_height_m": rise * d_bed, "contact_reach": reach,
                            "definition": __doc__.split("Classification of one impact", 1)[1].split("\n\n")[0]},
     }
     write_json(dest / "summary.json", from_record(summary, record, run_dir))

@@ -123,7 +123,7 @@ rule fouling_impact:
     run:
         study = fouling_study(wildcards)
         s = fouling_analysis.summarise(fouling_impact_plan(wildcards), Path(input.record).parent,
-                                       rise=study.f["classify"]["rise"])
+                                       rise=study.f["classify"]["rise"], reach=study.classify_reach)
         job_log(log[0], f"{s['outcome']}, {s['removed']} removed")
 
 
