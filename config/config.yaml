@@ -477,6 +477,18 @@ fouling:
       set:
         materials: {bronze: {mu: 0.5}, bronze_plate: {mu: 0.5}}
         fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # parameter study: the bed's porosity. The pour's friction sets how loosely the particles pile
+    # (the impacts keep bronze's mu = 0.3): frictionless they pack densest, with mu = 1 loosest
+    pour_mu0:
+      label: "bed poured without friction (denser)"
+      purpose: "parameter study: porosity"
+      set:
+        fouling: {pour: {mu: 0.0}, map_batches: [b2], speeds: [0.53, 0.96]}
+    pour_mu1:
+      label: "bed poured with mu = 1 (looser)"
+      purpose: "parameter study: porosity"
+      set:
+        fouling: {pour: {mu: 1.0}, map_batches: [b2], speeds: [0.53, 0.96]}
     # parameter study: a bronze that yields later (micron particles are often harder than the bulk;
     # the thesis's 300 MPa is a bulk value): does the incident then bounce?
     sigma3:

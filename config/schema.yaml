@@ -442,6 +442,7 @@ properties:
           relax_gravity: {type: number}
           classes: {type: integer}
           insert_fraction: {type: number}
+          mu: {type: [number, "null"], default: null, description: "the friction coefficient of every contact during the pour (null: the materials'): the bed's porosity follows it"}
       settle:
         type: object
         additionalProperties: false

@@ -718,13 +718,16 @@ class PouredBed(Container):
         return out
 
     def create_atoms_include(self, atom_type: int = 1, pour_steps: int = 1, damping: float = 0.0,
-                             gravity: float = 9.81, relax_steps: int = 0, relax_gravity: float = 9.81) -> str:
+                             gravity: float = 9.81, relax_steps: int = 0, relax_gravity: float = 9.81,
+                             pour_friction: str | None = None) -> str:
         """The pour (LIGGGHTS commands): stock hertz, templates, insertion, ``pour_steps`` under
         ``gravity`` with a drag ``damping`` [kg/s], then (``relax_steps`` > 0) as many steps under
         a gravity lowered geometrically from ``gravity`` to ``relax_gravity``, with the same drag and
         law, so that the contacts of a pour under a gravity stronger than the settling's unload
         quasi-statically (released at once, they would spring apart); then the pour's
-        fixes removed and the settling's own law and walls restored (``${contact_model}``)."""
+        fixes removed and the settling's own law and walls restored (``${contact_model}``).
+        ``pour_friction``: a ``fix mat_coefficientFriction ...`` line the pour runs with instead of
+        the materials' (a looser or denser bed); the deck's ``${materials}`` are included again after it."""
         diam = self.diameters()
         seeds = self.seeds()
         xlo, xhi, ylo, yhi, zlo = self.insert_region()
@@ -734,6 +737,8 @@ class PouredBed(Container):
                  f"{self.seed}), diameters N({self.d!r}, {self.size_sd * self.d!r}) in {len(diam)} classes",
                  "# the pour: LIGGGHTS's elastic hertz law (no contact can yield) with a drag",
                  f"pair_style     gran {hertz}", "pair_coeff     * *"]
+        if pour_friction:
+            lines += ["# the pour's own friction (the bed's porosity follows it)", pour_friction]
         for w in self.walls():
             lines += [f"unfix          {w.name}", w.fix().replace("${contact_model}", hertz)]
         names = []
@@ -769,6 +774,8 @@ class PouredBed(Container):
                   "# what motion the pour left (its spin: the settling may not integrate rotation) is removed",
                   "velocity       all set 0.0 0.0 0.0 units box", "set            group all omegax 0.0 omegay 0.0 omegaz 0.0"]
         lines += [f"unfix          {n}" for n in names]
+        if pour_friction:
+            lines += ["include        ${materials}   # the materials' own friction again"]
         lines += ["# at rest: the settling's own law takes over (every contact on its virgin curve)",
                   "pair_style     gran ${contact_model}", "pair_coeff     * *"]
         for w in self.walls():

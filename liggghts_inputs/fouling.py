@@ -174,6 +174,10 @@ class Study:
         for key, val in f["settle"].items():
             if not val > 0:
                 raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
+        mu = f["pour"].get("mu")
+        if mu is not None and not (isinstance(mu, (int, float)) and not isinstance(mu, bool) and math.isfinite(mu)
+                                   and mu >= 0):
+            raise InputError(f"{w}: pour.mu = {mu!r}: the pour's friction coefficient must be >= 0 (null: the materials')")
         if not f["pour"]["gravity"] >= GRAVITY:
             raise InputError(f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
                              f"least the settling's, {GRAVITY}")
@@ -328,7 +332,7 @@ class Study:
                         t_settle=s["t_settle"], t_check=s["t_check"], pour_fall_times=p["fall_times"],
                         pour_damping_fall_times=p["damping_fall_times"], pour_gravity=p["gravity"],
                         pour_relax_fall_times=p["relax_fall_times"],
-                        pour_relax_gravity=p["relax_gravity"], rest_energy=self.rest_energy,
+                        pour_relax_gravity=p["relax_gravity"], pour_mu=p.get("mu"), rest_energy=self.rest_energy,
                         friction_load=self.f["friction_load"])
 
     @property

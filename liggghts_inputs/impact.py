@@ -79,6 +79,8 @@ class Settling:
     pour_relax_gravity : float  the gravity that stage ends at [m/s^2] (0: the settling's); above the
                       settling's, the contacts stay closed (a micron bed's under 9.81 m/s^2 open
                       at the 1e-12 m of thermal-like noise) and the settling's adhesion holds them
+    pour_mu : float | None  a poured bed's friction coefficient during the pour, between every pair of
+                      bodies (None: the materials'): the bed's porosity follows it
     tangential : str   the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history' (LIGGGHTS's
                       Coulomb friction with sticking)
     friction_load : str  the thesis law's Coulomb limit mu |F|: 'net' F = F_cn + F_adh (eq 4.18), or
@@ -106,6 +108,7 @@ class Settling:
     pour_gravity: float = GRAVITY
     pour_relax_fall_times: float = 0.0
     pour_relax_gravity: float = 0.0
+    pour_mu: float | None = None
     rest_energy: float = 0.0
     friction_load: str = "net"
     preparation: str = "settled"
@@ -135,6 +138,11 @@ class Settling:
         for name in ("pour_relax_fall_times", "pour_relax_gravity"):
             if not getattr(self, name) >= 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be >= 0")
+        if self.pour_mu is not None and not (isinstance(self.pour_mu, (int, float)) and math.isfinite(self.pour_mu)
+                                             and self.pour_mu >= 0):
+            raise InputError(f"bed settling: pour_mu = {self.pour_mu!r}: a friction coefficient must be >= 0")
+        if self.pour_mu is not None and not isinstance(self.bed, PouredBed):
+            raise InputError(f"bed {self.bed.label}: pour_mu is a poured bed's (a lattice is not poured)")
         self.incident.radius
 
     @property
@@ -179,10 +187,16 @@ class Settling:
         b = self.bed
         if isinstance(b, PouredBed):
             tau = self.pour_damping_fall_times * self.fall_time
+            friction = None
+            if self.pour_mu is not None:
+                n = len(_materials(b, self.incident, _mu_min)[0])
+                friction = (f"fix mat_coefficientFriction all property/global coefficientFriction peratomtypepair {n} "
+                            + " ".join([repr(float(self.pour_mu))] * n * n))
             return b.create_atoms_include(pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
                                           damping=b.material.mass / tau, gravity=self.pour_gravity,
                                           relax_steps=math.ceil(self.pour_relax_fall_times * self.fall_time / self.dt),
-                                          relax_gravity=self.pour_relax_gravity or self.gravity)
+                                          relax_gravity=self.pour_relax_gravity or self.gravity,
+                                          pour_friction=friction)
         return b.create_atoms_include()
 
     def includes(self) -> dict[str, str]:
@@ -202,6 +216,7 @@ class Settling:
                           **({"gravity_mps2": self.pour_gravity, "relax_fall_times": self.pour_relax_fall_times,
                               "relax_gravity_mps2": self.pour_relax_gravity}
                              if self.pour_gravity != GRAVITY or self.pour_relax_fall_times else {}),
+                          **({"mu": self.pour_mu} if self.pour_mu is not None else {}),
                           "diameters_m": b.diameters(), "seeds": b.seeds(), "insert_fraction": b.insert_fraction}
                          if isinstance(b, PouredBed) else None),
                 "hooke_characteristic_velocity_mps": self.characteristic_velocity, "deck_variables": self.variables()}

@@ -109,10 +109,25 @@ def classify(final: dict, period: tuple, gravity: float, rise_height: float, inc
     }
 
 
-def add_connectivity(summary_path: Path, period: tuple) -> dict:
+def bulk_solid_fraction(z: np.ndarray, r: np.ndarray, area: float, skip: float) -> float:
+    """The solid fraction of a bed of spheres (centre heights ``z``, radii ``r``) over a floor of
+    ``area``, in the slab from ``skip`` above the floor to ``skip`` below its highest sphere top (the
+    bulk, without the ordered layer on the plate and the ragged surface): the spheres' exact volume
+    in the slab over the slab's."""
+    a, b = skip, float(np.max(z + r)) - skip
+    if not b > a:
+        return math.nan
+    u1, u2 = np.clip(a - z, -r, r), np.clip(b - z, -r, r)
+    vol = np.pi * ((r ** 2 * u2 - u2 ** 3 / 3) - (r ** 2 * u1 - u1 ** 3 / 3))
+    return float(vol.sum() / (area * (b - a)))
+
+
+def add_connectivity(summary_path: Path, period: tuple, d: float | None = None) -> dict:
     """Add to a settled bed's summary how connected it is: the fraction of its particles in the
     clusters that touch the plate (``connected_fraction``; a bed whose contacts opened while it was
-    prepared has particles lying loose, and its impacts say little) and the number of clusters."""
+    prepared has particles lying loose, and its impacts say little) and the number of clusters; and
+    with the mean diameter ``d`` its porosity: the bulk solid fraction (:func:`bulk_solid_fraction`,
+    2 d from the plate and the top) and the coordination number (2 contacts / particles)."""
     summary_path = Path(summary_path)
     s = json.loads(summary_path.read_text())
     tr = read_dump(dump_file(summary_path.parent / "run", "dump.settled"))
@@ -123,6 +138,9 @@ def add_connectivity(summary_path: Path, period: tuple) -> dict:
     grounded = np.unique(labels[pos[:, 2] < st["radius"][bed]])
     s["connected_fraction"] = float(np.isin(labels, grounded).mean())
     s["clusters"] = int(k)
+    if d is not None and period[0] and period[1]:
+        s["solid_fraction"] = bulk_solid_fraction(pos[:, 2], st["radius"][bed], period[0] * period[1], 2.0 * d)
+        s["coordination_number"] = 2.0 * s["contacts"] / int(bed.sum())
     write_json(summary_path, s)
     return s
 
@@ -321,6 +339,72 @@ def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
     ax.set_title("speeds at which each phenomenon was seen: experiment (light, thesis 3.1.3) and DEM (dark)", fontsize=9)
     ax.invert_yaxis()
     ax.grid(alpha=0.3, axis="x")
+    return _save(fig, path)
+
+
+# --- the sintered bed (thesis 3.1.4) ------------------------------------------------------------
+#: the sintered bed's classes (Fig 3.11): the incident bounces and removes none, one, or two or more
+SINTERED_CLASSES = {"bounce": (0, 0), "bounce+1 removed": (1, 1), "bounce+2 or more removed": (2, None)}
+SINTERED_COLOURS = {"bounce": "#2ca02c", "bounce+1 removed": "#ff7f0e", "bounce+2 or more removed": "#d62728",
+                    "stick": "#1f77b4"}
+
+
+def sintered_regimes(df: pd.DataFrame) -> pd.DataFrame:
+    """Per speed: the probabilities of Fig 3.11's classes (the incident bounces and removes 0, 1, or 2
+    or more bed particles) and of a stick (whatever is removed, a class the experiment never saw),
+    with 95 % Wilson intervals."""
+    rows = []
+    for v, g in df.groupby("v_mps"):
+        n = len(g)
+        row = {"v_mps": v, "n": n, "mean_removed": g["removed"].mean(), "max_removed": int(g["removed"].max())}
+        bounce = g["incident"].eq("bounce")
+        sel = {name: bounce & g["removed"].ge(lo) & (g["removed"].le(hi) if hi is not None else True)
+               for name, (lo, hi) in SINTERED_CLASSES.items()}
+        sel["stick"] = g["incident"].eq("stick")
+        for name, m in sel.items():
+            k = int(m.sum())
+            lo, hi = wilson(k, n)
+            row.update({f"p_{name}": k / n, f"p_{name}_lo": lo, f"p_{name}_hi": hi})
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def sintered_ranges(reg: pd.DataFrame) -> pd.DataFrame:
+    """Per class: the lowest and highest speed at which the ensembles saw it, beside 3.1.4's."""
+    rows = []
+    for name in (*SINTERED_CLASSES, "stick"):
+        seen = reg.loc[reg[f"p_{name}"] > 0, "v_mps"]
+        exp = EXPERIMENT_SINTERED.get(name, (None, None))
+        rows.append({"class": name, "dem_lowest_mps": float(seen.min()) if len(seen) else None,
+                     "dem_highest_mps": float(seen.max()) if len(seen) else None,
+                     "experiment_lowest_mps": exp[0], "experiment_highest_mps": exp[1]})
+    return pd.DataFrame(rows)
+
+
+def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
+    """One panel per variant (variant -> :func:`sintered_regimes` table, variant -> its label): the
+    probability of each class against the impact speed, with 3.1.4's ranges as bars above."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(regs), figsize=(4.6 * len(regs), 4.2), sharey=True, squeeze=False)
+    for ax, (name, reg) in zip(axes[0], regs.items()):
+        g = reg.sort_values("v_mps")
+        for cls, c in SINTERED_COLOURS.items():
+            ax.plot(g["v_mps"], g[f"p_{cls}"], "o-", color=c, label=f"DEM {cls}")
+            ax.fill_between(g["v_mps"], g[f"p_{cls}_lo"], g[f"p_{cls}_hi"], color=c, alpha=0.15, lw=0)
+        vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
+        for i, (cls, (lo, hi)) in enumerate(EXPERIMENT_SINTERED.items()):
+            y = 1.08 + 0.07 * i
+            ax.plot([lo or vmin * 0.8, hi or vmax * 1.25], [y, y], color=SINTERED_COLOURS[cls], lw=5, alpha=0.6,
+                    solid_capstyle="butt", label=f"experiment {cls}")
+        ax.set_xscale("log")
+        ax.set_xlabel("impact speed [m/s]")
+        ax.set_title(f"{labels.get(name, name)}\n52 um incidents, {int(g['n'].iloc[0])} impacts a speed", fontsize=9)
+        ax.set_ylim(-0.03, 1.3)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("probability (bars: speeds seen in the experiment, 3.1.4)")
+    axes[0][-1].legend(fontsize=7, loc="center right")
     return _save(fig, path)
 
 

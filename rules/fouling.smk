@@ -82,10 +82,10 @@ rule fouling_bed:
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
         s = summarise_settling(st, Path(input.record).parent)
-        s = fouling_analysis.add_connectivity(Path(output.summary), st.bed.period())
+        s = fouling_analysis.add_connectivity(Path(output.summary), st.bed.period(), st.bed.d)
         job_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, {s['contacts']} contacts, "
                         f"{s['yielded_contacts']} yielded, {s['connected_fraction']:.3f} of the particles "
-                        f"on the plate's cluster, valid: {s['valid']}")
+                        f"on the plate's cluster, solid fraction {s['solid_fraction']:.3f}, valid: {s['valid']}")
 
 
 rule fouling_impact_run:
@@ -153,10 +153,14 @@ rule fouling_figures:
         energy_csv="results/tables/fouling_removal_energy.csv",
         variants_csv="results/tables/fouling_variants.csv",
         calibration_csv="results/tables/fouling_calibration.csv",
+        sintered=report("results/figures/fouling_sintered.png", caption="report/fouling_sintered.rst",
+                        category="Fouling layer"),
+        sintered_csv="results/tables/fouling_sintered.csv",
     params:
         gammas={v: FOULING.variant_study(v).material.gamma for v in config["fouling"]["calibration"]["variants"]},
         calibration={k: v for k, v in config["fouling"]["calibration"].items() if k != "variants"},
         gamma=FOULING.material.gamma,
+        sintered={v: FOULING.f["variants"][v].get("label", v) for v in FOULING.f["sintered_figure"]["variants"]},
     localrule: True
     log:
         "logs/figures/fouling.log",

@@ -181,6 +181,30 @@ def test_slow_impact_sticks_and_fast_one_removes(small):
     assert out[5.0]["parameters"]["batch"] == "b2" and out[5.0]["provenance"]
 
 
+def test_sintered_necks_change_the_impact_on_the_same_bed(small, tmp_path):
+    """The same settled bed and the same 5 m/s impact, once powdery and once with every contact of the
+    bed sintered at the start (X/D 0.24, sinter.in): every bed particle is flagged for the one step,
+    and the outcome differs (in this 100-particle bed the necks hold the struck region together and
+    more particles leave with it). Fails if the deck's sintering or the law's necks do nothing; the
+    neck itself is checked against its closed form in tests/test_neck.py."""
+    study, root, _ = small
+    sintered = fouling.Study(small_config(sinter={"neck_ratio": 0.24, "layer": None}))
+    assert sintered.settling().parameters() == study.settling().parameters()  # the same bed
+    out = {}
+    for name, st in (("powdery", study), ("sintered", sintered)):
+        imp = st.impact("b2", 5.0, 1)
+        run = simulate_impact(imp, root / "bed" / "run", tmp_path / name / "run")
+        out[name] = pf.summarise(imp, run, rise=st.f["classify"]["rise"], reach=st.classify_reach)
+    assert out["sintered"]["parameters"]["neck_ratio"] == 0.24
+    assert out["sintered"]["classification"]["contact_reach"] > 0
+    log = (tmp_path / "sintered" / "run" / "log.liggghts").read_text()
+    assert f"{study.bed().n_particles} settings made for property/atom" in log
+    assert "settings made for property/atom" not in (tmp_path / "powdery" / "run" / "log.liggghts").read_text()
+    assert out["powdery"]["removed"] >= 1
+    assert (out["sintered"]["removed"], out["sintered"]["loosened"]) != (out["powdery"]["removed"],
+                                                                        out["powdery"]["loosened"])
+
+
 def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
     study, root, _ = small
     imp = study.impact("b1", 0.05, 2)
@@ -209,11 +233,34 @@ def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
     ({"calibration": {"batch": "b2", "speed": 0.53, "phenomenon": "removal", "probability": 0.1,
                       "variants": ["nope"]}}, "calibration.variants: 'nope' is not in fouling.variants"),
     ({"dt_speed": 1.0}, "dt_speed = 1.0 m/s: the time step must resolve the fastest impact, 5 m/s"),
+    ({"sinter": {"neck_ratio": 1.2, "layer": None}}, "sinter.neck_ratio: neck ratio X/D = 1.2 must lie in (0, 1)"),
+    ({"sinter": {"neck_ratio": 0.0, "layer": None}}, "sinter.neck_ratio: neck ratio X/D = 0.0 must lie in (0, 1)"),
+    ({"sinter": {"neck_ratio": 0.24, "layer": -1.0}}, "sinter.layer = -1.0: the sintered top layer's thickness"),
+    ({"sinter": {"neck_ratio": None, "layer": 2.0}}, "sinter.layer = 2.0: a sintered layer needs sinter.neck_ratio"),
+    ({"sintered_figure": {"variants": ["nope"]}}, "sintered_figure.variants: 'nope' is not in fouling.variants"),
 ])
 def test_bad_input_is_refused_before_any_run(change, message):
     with pytest.raises(InputError) as err:
         fouling.Study(small_config(**change), where="test.yaml")
     assert message in str(err.value) and "test.yaml: fouling" in str(err.value)
+
+
+def test_a_bad_pour_friction_is_refused():
+    cfg = small_config()
+    cfg["fouling"]["pour"]["mu"] = -0.1
+    with pytest.raises(InputError, match="pour.mu = -0.1: the pour's friction coefficient must be >= 0"):
+        fouling.Study(cfg, where="test.yaml")
+
+
+def test_the_bulk_solid_fraction_of_a_simple_cubic_packing_is_pi_over_6():
+    """Spheres of radius r on a simple cubic lattice of spacing 2r fill pi/6 of space; the slab 2r
+    from the floor and the top spans whole lattice periods, so the exact sphere-slab volumes give
+    pi/6 to 1e-12."""
+    r, n = 1.0e-5, 6
+    g = (2 * np.arange(n) + 1) * r
+    x, y, z = np.meshgrid(g, g, g, indexing="ij")
+    frac = pf.bulk_solid_fraction(z.ravel(), np.full(z.size, r), (2 * r * n) ** 2, 2 * r)
+    assert frac == pytest.approx(np.pi / 6, rel=1e-12)
 
 
 def test_a_bad_impact_or_variant_is_refused(small):

@@ -24,6 +24,8 @@ for name, df in frames.items():
     bed = json.loads(next(Path(sm.input[name]).parent.glob("beds/*/summary.json")).read_text())
     r.insert(1, "bed", bed["bed"])
     r.insert(2, "bed_connected_fraction", bed.get("connected_fraction"))
+    r.insert(3, "bed_solid_fraction", bed.get("solid_fraction"))
+    r.insert(4, "bed_coordination_number", bed.get("coordination_number"))
     rows.append(r)
 pd.concat(rows).to_csv(sm.output.variants_csv, index=False)
 pf.plot_regimes(reg, sm.output.regimes)
@@ -38,3 +40,13 @@ rows.append({"variant": "configured (materials.bronze.gamma)", "gamma_J_m2": sm.
 table = pd.DataFrame(rows)
 table.insert(0, "target", f"p({cal['phenomenon']}) of {cal['batch']} at {cal['speed_mps']} m/s")
 table.to_csv(sm.output.calibration_csv, index=False)
+
+# the sintered bed (thesis 3.1.4): Fig 3.11's classes for each variant of fouling.sintered_figure
+sintered = {name: pf.sintered_regimes(frames[name]) for name in sm.params.sintered}
+rows = []
+for name, reg in sintered.items():
+    r = pf.sintered_ranges(reg)
+    r.insert(0, "variant", name)
+    rows.append(r)
+pd.concat(rows).to_csv(sm.output.sintered_csv, index=False)
+pf.plot_sintered(sintered, dict(sm.params.sintered), sm.output.sintered)
