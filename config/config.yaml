@@ -500,22 +500,24 @@ fouling:
     # the sintered bed of thesis 3.1.4: 52 um particles joined by necks of X/D = 0.24, hit by 52 um
     # particles; gamma as calibrated above (a prediction). The thesis suspects its sample was
     # sintered only on top (a hole after the impacts): sintered_top has necks in the top two
-    # diameters only, on a powdery bed; powdery52 is the same bed without necks
+    # diameters only, on a powdery bed; powdery52 is the same bed without necks. The bed of 52 um
+    # particles relaxes over 20 fall times: over the configured 5, a tenth of its particles end
+    # apart from the plate's cluster (and would not be sintered to anything)
     sintered:
       label: "sintered bed (52 um, X/D = 0.24)"
       purpose: "sintered bed (thesis 3.1.4)"
       set:
-        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, sinter: {neck_ratio: 0.24},
-                  map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  sinter: {neck_ratio: 0.24}, map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
     sintered_top:
       label: "sintered top layer (2 diameters) on a powdery bed"
       purpose: "sintered bed (thesis 3.1.4): the sample the thesis suspects"
       set:
-        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12,
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
                   sinter: {neck_ratio: 0.24, layer: 2.0}, map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
     powdery52:
       label: "powdery bed of 52 um particles"
       purpose: "sintered bed (thesis 3.1.4): the same bed without necks"
       set:
-        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12,
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
                   map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
