@@ -7,11 +7,15 @@ it breaks at the tension F_adh = 1.5 pi R_c Gamma (eq 4.17 with the neck's R_c).
 :func:`liggghts_inputs.theory.neck_state` is the closed form; each test states its tolerance.
 """
 import math
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
 
 from helpers import run
+from liggghts_inputs.engine import DECKS
+from postprocess.dump import read_dump
 from liggghts_inputs import fouling, theory
 from liggghts_inputs.collision import Collision, check_neck_ratio
 from liggghts_inputs.materials import InputError, Pair
@@ -87,3 +91,38 @@ def test_a_neck_ratio_outside_zero_one_is_refused(ratio, bronze_pair):
 def test_a_neck_needs_the_thesis_law_between_spheres(bronze_pair):
     with pytest.raises(InputError, match="needs the thesis law"):
         Collision("hertz", bronze_pair, 0.0, gap=-DELTA_0, dt_override=1e-9, tend=1e-8, neck=RATIO)
+
+
+@pytest.mark.skipif(shutil.which("mpirun") is None, reason="OpenMPI's mpirun not installed")
+def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
+    """A neck whose two spheres lie on two MPI ranks (`processors 2 1 1` cuts the box at x = 0,
+    `shift` puts the contact there): each rank sees the other's sphere as a ghost, whose neckRatio
+    must be communicated (ghosts of periodic images need the same). The pulled neck's trajectory
+    equals the serial run's to 1e-10 and breaks at the same F_adh (1e-3)."""
+    p = settings.pair("steel-nylon")   # in.two_spheres's default materials: steel (1) and nylon (2)
+    ns = theory.neck_state(p, RATIO, 1e-7)
+    period = 2 * math.pi / math.sqrt(ns["stiffness"] / p.mstar)
+    var = [("v", 0.0), ("gap", -1e-7), ("neck", RATIO), ("dt", period / 200), ("tend", 30 * period),
+           ("pull_rate", ns["F_adh"] / (20 * period)), ("dump_every", 20), ("shift", p.b.d / 2)]
+    serial = _liggghts(engine, tmp_path / "s", *var)
+    par = _liggghts(engine, tmp_path / "p", *var, ("px", 2), ("py", 1), ("pz", 1), mpi=2)
+    assert "2 by 1 by 1 MPI processor grid" in (par / "log").read_text()
+    a, b = read_dump(serial / "dump.collision"), read_dump(par / "dump.collision")
+    assert a["x"][:, 0].max() < 0 < a["x"][:, 1].min()
+    for col in ("x", "vx", "fx"):
+        assert np.allclose(a[col], b[col], rtol=1e-10, atol=1e-10 * np.abs(a[col]).max())
+    t = a.steps * period / 200
+    tension = -(a["fx"][:, 1] - ns["F_adh"] / (20 * period) * t)   # the contact's pull on sphere 2
+    assert tension.max() == pytest.approx(ns["F_adh"], rel=1e-3)
+
+
+def _liggghts(engine, out, *var, mpi=0):
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = [str(engine), "-in", "in.two_spheres", "-echo", "none", "-screen", "none", "-log", str(out / "log"),
+           "-var", "out", str(out)]
+    for k, v in var:
+        cmd += ["-var", k, str(v)]
+    if mpi:
+        cmd = [shutil.which("mpirun"), "--allow-run-as-root", "--oversubscribe", "-np", str(mpi)] + cmd
+    subprocess.run(cmd, cwd=DECKS, check=True, capture_output=True, timeout=120)
+    return out

@@ -283,7 +283,10 @@ public:
     if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     if (hist) clear_history(hist);
   }
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  // ghost atoms (other ranks' and periodic images) carry neckRatio only when it is communicated:
+  // fix property/atom has no border exchange
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &)
+  { if (neckRatio) neckRatio->do_forward_comm(); }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
   // ---- property creators (one address across translation units: static members)
