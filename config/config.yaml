@@ -455,9 +455,9 @@ fouling:
     # contacts open in the configured 5 (its bed summary's connected fraction says so)
     ref_relax20:
       label: "as configured, relaxation over 20 fall times"
-      purpose: "size convergence: reference of deep_relax20"
+      purpose: "size convergence: reference of deep_relax20; porosity: reference of dense and loose"
       set:
-        fouling: {pour: {relax_fall_times: 20.0}, map_batches: [b2], speeds: [0.53]}
+        fouling: {pour: {relax_fall_times: 20.0}, map_batches: [b2], speeds: [0.53, 0.96]}
     deep_relax20:
       label: "bed twice as deep, relaxation over 20 fall times"
       purpose: "size convergence"
@@ -477,18 +477,20 @@ fouling:
       set:
         materials: {bronze: {mu: 0.5}, bronze_plate: {mu: 0.5}}
         fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
-    # parameter study: the bed's porosity. The pour's friction sets how loosely the particles pile
-    # (the impacts keep bronze's mu = 0.3): frictionless they pack densest, with mu = 1 loosest
-    pour_mu0:
-      label: "bed poured without friction (denser)"
+    # parameter study: the bed's porosity, set by how it is poured (the impacts keep bronze's mu = 0.3;
+    # both relax over 20 fall times, as ref_relax20, their reference): poured without friction
+    # the particles pack densest; with mu = 1 and a drag that lets them arrive slowly, loosest
+    dense:
+      label: "denser bed: poured without friction"
       purpose: "parameter study: porosity"
       set:
-        fouling: {pour: {mu: 0.0}, map_batches: [b2], speeds: [0.53, 0.96]}
-    pour_mu1:
-      label: "bed poured with mu = 1 (looser)"
+        fouling: {pour: {mu: 0.0, relax_fall_times: 20.0}, map_batches: [b2], speeds: [0.53, 0.96]}
+    loose:
+      label: "looser bed: poured with mu = 1 and a strong drag"
       purpose: "parameter study: porosity"
       set:
-        fouling: {pour: {mu: 1.0}, map_batches: [b2], speeds: [0.53, 0.96]}
+        fouling: {pour: {mu: 1.0, damping_fall_times: 0.2, relax_fall_times: 20.0}, map_batches: [b2],
+                  speeds: [0.53, 0.96]}
     # parameter study: a bronze that yields later (micron particles are often harder than the bulk;
     # the thesis's 300 MPa is a bulk value): does the incident then bounce?
     sigma3:
