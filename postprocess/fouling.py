@@ -346,13 +346,16 @@ def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
 #: the sintered bed's classes (Fig 3.11): the incident bounces and removes none, one, or two or more
 SINTERED_CLASSES = {"bounce": (0, 0), "bounce+1 removed": (1, 1), "bounce+2 or more removed": (2, None)}
 SINTERED_COLOURS = {"bounce": "#2ca02c", "bounce+1 removed": "#ff7f0e", "bounce+2 or more removed": "#d62728",
-                    "stick": "#1f77b4"}
+                    "stick": "#1f77b4", "removal": "#555555"}
+#: marker and line style of each class (two classes often have the same probability)
+SINTERED_STYLES = {"bounce": "o-", "bounce+1 removed": "s--", "bounce+2 or more removed": "^:", "stick": "o-",
+                   "removal": "x-"}
 
 
 def sintered_regimes(df: pd.DataFrame) -> pd.DataFrame:
     """Per speed: the probabilities of Fig 3.11's classes (the incident bounces and removes 0, 1, or 2
-    or more bed particles) and of a stick (whatever is removed, a class the experiment never saw),
-    with 95 % Wilson intervals."""
+    or more bed particles), of a stick (whatever is removed, a class the experiment never saw) and
+    of removal (whatever the incident does), with 95 % Wilson intervals."""
     rows = []
     for v, g in df.groupby("v_mps"):
         n = len(g)
@@ -361,6 +364,7 @@ def sintered_regimes(df: pd.DataFrame) -> pd.DataFrame:
         sel = {name: bounce & g["removed"].ge(lo) & (g["removed"].le(hi) if hi is not None else True)
                for name, (lo, hi) in SINTERED_CLASSES.items()}
         sel["stick"] = g["incident"].eq("stick")
+        sel["removal"] = g["removed"].gt(0)
         for name, m in sel.items():
             k = int(m.sum())
             lo, hi = wilson(k, n)
@@ -372,7 +376,7 @@ def sintered_regimes(df: pd.DataFrame) -> pd.DataFrame:
 def sintered_ranges(reg: pd.DataFrame) -> pd.DataFrame:
     """Per class: the lowest and highest speed at which the ensembles saw it, beside 3.1.4's."""
     rows = []
-    for name in (*SINTERED_CLASSES, "stick"):
+    for name in (*SINTERED_CLASSES, "stick", "removal"):
         seen = reg.loc[reg[f"p_{name}"] > 0, "v_mps"]
         exp = EXPERIMENT_SINTERED.get(name, (None, None))
         rows.append({"class": name, "dem_lowest_mps": float(seen.min()) if len(seen) else None,
@@ -391,7 +395,9 @@ def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
     for ax, (name, reg) in zip(axes[0], regs.items()):
         g = reg.sort_values("v_mps")
         for cls, c in SINTERED_COLOURS.items():
-            ax.plot(g["v_mps"], g[f"p_{cls}"], "o-", color=c, label=f"DEM {cls}")
+            ax.plot(g["v_mps"], g[f"p_{cls}"], SINTERED_STYLES[cls], color=c, mfc="none" if "removed" in cls else c,
+                    ms=8 if cls == "bounce+1 removed" else 6, lw=0.8 if cls == "removal" else 1.5,
+                    label=f"DEM {cls}" + {"stick": " (whatever is removed)", "removal": " (whatever the incident does)"}.get(cls, ""))
             ax.fill_between(g["v_mps"], g[f"p_{cls}_lo"], g[f"p_{cls}_hi"], color=c, alpha=0.15, lw=0)
         vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
         for i, (cls, (lo, hi)) in enumerate(EXPERIMENT_SINTERED.items()):
