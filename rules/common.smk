@@ -294,4 +294,5 @@ def all_figures():
             + ["results/figures/fouling_regimes.png", "results/figures/fouling_overview.png",
                "results/tables/fouling_regimes.csv", "results/tables/fouling_ranges.csv",
                "results/tables/fouling_removal_energy.csv", "results/tables/fouling_variants.csv",
-               "results/tables/fouling_calibration.csv", "results/figures/fouling_removal.png"])
+               "results/tables/fouling_calibration.csv", "results/figures/fouling_removal.png",
+               "results/figures/fouling_sintered.png", "results/tables/fouling_sintered.csv"])
