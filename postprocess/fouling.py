@@ -277,6 +277,21 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def _experiment_panel(ax, g: pd.DataFrame, ranges: dict, colours: dict, title: str) -> None:
+    """The experiment's speed ranges (name -> (lowest, highest), None: open) as bars above a
+    probability panel over the speeds of ``g``, and the panel's axes."""
+    vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
+    for i, (name, (lo, hi)) in enumerate(ranges.items()):
+        y = 1.08 + 0.07 * i
+        ax.plot([lo or vmin * 0.8, hi or vmax * 1.25], [y, y], color=colours[name], lw=5, alpha=0.6,
+                solid_capstyle="butt", label=f"experiment {name}")
+    ax.set_xscale("log")
+    ax.set_xlabel("impact speed [m/s]")
+    ax.set_title(title, fontsize=9)
+    ax.set_ylim(-0.03, 1.3)
+    ax.grid(alpha=0.3)
+
+
 def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
     """For each batch: the probability of stick, bounce and removal against the impact speed (95 %
     Wilson bands), with the experiment's ranges (3.1.3) as bars above."""
@@ -291,16 +306,8 @@ def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
             ax.plot(g["v_mps"], g[f"p_{name}"], "o-", color=c,
                     label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""))
             ax.fill_between(g["v_mps"], g[f"p_{name}_lo"], g[f"p_{name}_hi"], color=c, alpha=0.15, lw=0)
-        vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
-        for i, (name, (lo, hi)) in enumerate(EXPERIMENT_POWDERY.get(b, {}).items()):
-            y = 1.08 + 0.07 * i
-            ax.plot([lo or vmin * 0.8, hi or vmax * 1.25], [y, y], color=COLOURS[name], lw=5, alpha=0.6,
-                    solid_capstyle="butt", label=f"experiment {name}")
-        ax.set_xscale("log")
-        ax.set_xlabel("impact speed [m/s]")
-        ax.set_title(f"{BATCH_LABEL.get(b, b)} on 29 um bed ({int(g['n'].iloc[0])} impacts a speed)", fontsize=9)
-        ax.set_ylim(-0.03, 1.3)
-        ax.grid(alpha=0.3)
+        _experiment_panel(ax, g, EXPERIMENT_POWDERY.get(b, {}), COLOURS,
+                          f"{BATCH_LABEL.get(b, b)} on 29 um bed ({int(g['n'].iloc[0])} impacts a speed)")
     axes[0][0].set_ylabel("probability (bars: speeds seen in the experiment)")
     axes[0][-1].legend(fontsize=7, loc="center right")
     if title:
@@ -399,16 +406,8 @@ def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
                     ms=8 if cls == "bounce+1 removed" else 6, lw=0.8 if cls == "removal" else 1.5,
                     label=f"DEM {cls}" + {"stick": " (whatever is removed)", "removal": " (whatever the incident does)"}.get(cls, ""))
             ax.fill_between(g["v_mps"], g[f"p_{cls}_lo"], g[f"p_{cls}_hi"], color=c, alpha=0.15, lw=0)
-        vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
-        for i, (cls, (lo, hi)) in enumerate(EXPERIMENT_SINTERED.items()):
-            y = 1.08 + 0.07 * i
-            ax.plot([lo or vmin * 0.8, hi or vmax * 1.25], [y, y], color=SINTERED_COLOURS[cls], lw=5, alpha=0.6,
-                    solid_capstyle="butt", label=f"experiment {cls}")
-        ax.set_xscale("log")
-        ax.set_xlabel("impact speed [m/s]")
-        ax.set_title(f"{labels.get(name, name)}\n52 um incidents, {int(g['n'].iloc[0])} impacts a speed", fontsize=9)
-        ax.set_ylim(-0.03, 1.3)
-        ax.grid(alpha=0.3)
+        _experiment_panel(ax, g, EXPERIMENT_SINTERED, SINTERED_COLOURS,
+                          f"{labels.get(name, name)}\n52 um incidents, {int(g['n'].iloc[0])} impacts a speed")
     axes[0][0].set_ylabel("probability (bars: speeds seen in the experiment, 3.1.4)")
     axes[0][-1].legend(fontsize=7, loc="center right")
     return _save(fig, path)

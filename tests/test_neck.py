@@ -8,14 +8,13 @@ it breaks at the tension F_adh = 1.5 pi R_c Gamma (eq 4.17 with the neck's R_c).
 """
 import math
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
 from helpers import run
-from liggghts_inputs.engine import DECKS
 from postprocess.dump import read_dump
+from test_decks import _liggghts
 from liggghts_inputs import fouling, theory
 from liggghts_inputs.collision import Collision, check_neck_ratio
 from liggghts_inputs.materials import InputError, Pair
@@ -104,8 +103,10 @@ def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
     period = 2 * math.pi / math.sqrt(ns["stiffness"] / p.mstar)
     var = [("v", 0.0), ("gap", -1e-7), ("neck", RATIO), ("dt", period / 200), ("tend", 30 * period),
            ("pull_rate", ns["F_adh"] / (20 * period)), ("dump_every", 20), ("shift", p.b.d / 2)]
-    serial = _liggghts(engine, tmp_path / "s", *var)
-    par = _liggghts(engine, tmp_path / "p", *var, ("px", 2), ("py", 1), ("pz", 1), mpi=2)
+    for d in ("s", "p"):
+        (tmp_path / d).mkdir()
+    serial = _liggghts(engine, "in.two_spheres", tmp_path / "s", *var)
+    par = _liggghts(engine, "in.two_spheres", tmp_path / "p", *var, ("px", 2), ("py", 1), ("pz", 1), mpi=2)
     assert "2 by 1 by 1 MPI processor grid" in (par / "log").read_text()
     a, b = read_dump(serial / "dump.collision"), read_dump(par / "dump.collision")
     assert a["x"][:, 0].max() < 0 < a["x"][:, 1].min()
@@ -115,14 +116,3 @@ def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
     tension = -(a["fx"][:, 1] - ns["F_adh"] / (20 * period) * t)   # the contact's pull on sphere 2
     assert tension.max() == pytest.approx(ns["F_adh"], rel=1e-3)
 
-
-def _liggghts(engine, out, *var, mpi=0):
-    out.mkdir(parents=True, exist_ok=True)
-    cmd = [str(engine), "-in", "in.two_spheres", "-echo", "none", "-screen", "none", "-log", str(out / "log"),
-           "-var", "out", str(out)]
-    for k, v in var:
-        cmd += ["-var", k, str(v)]
-    if mpi:
-        cmd = [shutil.which("mpirun"), "--allow-run-as-root", "--oversubscribe", "-np", str(mpi)] + cmd
-    subprocess.run(cmd, cwd=DECKS, check=True, capture_output=True, timeout=120)
-    return out
