@@ -25,7 +25,7 @@ import numpy as np
 
 from . import theory
 from .bed import Bed, PouredBed
-from .collision import LAWS, MAX_DT_FRACTION, check_tangential, tangential_variables
+from .collision import LAWS, MAX_DT_FRACTION, check_tangential, history_values, tangential_variables
 from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, read_record, record_only,
                      restitution_matrix, run_deck)
 from .materials import InputError, Material, Pair
@@ -162,6 +162,8 @@ class Settling:
                 "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
                 "t_settle": repr(t_settle),
                 "t_check": repr(t_check), "spin": int(self.spin),
+                # compute pair/gran/local's columns: ids (3), the history, then the overlap
+                "overlap_column": 4 + history_values(self.law, self.tangential),
                 **tangential_variables(self.law, self.tangential)}
 
     @property

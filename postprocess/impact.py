@@ -32,11 +32,12 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
     dest = Path(dest) if dest is not None else run_dir.parent
     record = read_record(run_dir)
     eng = record["engine"]
-    # in.bed_settle dumps: ids [1-3], the law's history [4-6] (gaebler: delta_max, delta_p, R_c), overlap [7]
+    # in.bed_settle dumps: ids [1-3], the law's first three history values [4-6] (gaebler: delta_max,
+    # delta_p, R_c), the overlap (last; its column follows the law's history, overlap_column)
     contacts = read_local_dump(dump_file(run_dir, "dump.contacts"))
     pair = Pair(s.bed.material, s.bed.material)
     d_el = theory.elastic_limit_overlap(pair)
-    overlaps = contacts["c_contacts[7]"].to_numpy()
+    overlaps = contacts[[c for c in contacts.columns if c != "step"][6]].to_numpy()
     hist_max = contacts["c_contacts[4]"].to_numpy()
     yielded = int(np.sum(contacts["c_contacts[6]"].to_numpy() > 0)) if s.law == "gaebler" else 0
     traj = read_dump(dump_file(run_dir, "dump.settled"))

@@ -4,6 +4,8 @@
 """
 from pathlib import Path
 
+import pytest
+
 from liggghts_inputs.collision import simulate as simulate_collision
 from liggghts_inputs.impact import simulate_impact, simulate_settling
 from postprocess.collision import summarise as summarise_collision
@@ -17,8 +19,10 @@ def run(col, dest: Path) -> dict:
 
 
 def settle(st, dest: Path, **kw) -> dict:
-    """Settle a bed into dest/run, summarise into dest."""
-    return summarise_settling(st, simulate_settling(st, Path(dest) / "run", **kw))
+    """Settle a bed into dest/run, summarise into dest; the returned summary also names the run
+    directory (``run_dir``, not in summary.json)."""
+    run_dir = simulate_settling(st, Path(dest) / "run", **kw)
+    return {**summarise_settling(st, run_dir), "run_dir": str(run_dir)}
 
 
 def impact(imp, bed: Path, dest: Path, **kw) -> dict:
@@ -44,3 +48,20 @@ def assert_settled(st, s: dict, history_fraction: float = 0.01) -> None:
     assert s["max_wall_history_overlap_fraction"] < history_fraction
     assert s["max_wall_overlap_fraction"] < history_fraction
     assert s["yielded_contacts"] == 0 and s["yielded_wall_contacts"] == 0
+    assert_overlap_is_the_geometry(s)
+
+
+def assert_overlap_is_the_geometry(s: dict) -> None:
+    """The settled bed's largest particle-particle overlap (``max_overlap_m``, the engine's contact
+    compute) is the largest r_i + r_j - |x_i - x_j| of the settled positions (1e-6 relative): the
+    overlap column is the overlap, whatever history the law keeps."""
+    import numpy as np
+    from scipy.spatial.distance import pdist
+    from postprocess.dump import read_dump
+    tr = read_dump(dump_file(Path(s["run_dir"]), "dump.settled"))
+    bed = tr["type"][0] == 1
+    x = np.column_stack([tr[c][0][bed] for c in ("x", "y", "z")])
+    r = tr["radius"][0][bed]
+    overlap = (r[:, None] + r[None, :])[np.triu_indices(len(r), 1)] - pdist(x)
+    assert s["max_overlap_m"] > 0
+    assert s["max_overlap_m"] == pytest.approx(float(overlap.max()), rel=1e-6)

@@ -8,7 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
-from helpers import assert_settled, dump, impact, settle
+from helpers import assert_overlap_is_the_geometry, assert_settled, dump, impact, settle
 from liggghts_inputs.bed import Bed
 from liggghts_inputs.impact import GRAVITY, Impact, Settling
 from liggghts_inputs.materials import InputError, Pair
@@ -23,6 +23,18 @@ def small(settings, tmp_path_factory):
     root = tmp_path_factory.mktemp("small")
     summary = settle(st, root / "bed")
     return st, root, summary
+
+
+@pytest.mark.parametrize("law,tangential", [("gaebler", "history"), ("hertz", "kinetic_coulomb"),
+                                            ("thornton_ning", "kinetic_coulomb")])
+def test_the_settled_overlap_is_the_geometry_with_every_history(settings, tmp_path, law, tangential):
+    """The bed summary's largest overlap is read from the contact compute's column after the law's
+    history, whose length differs from law to law (liggghts_inputs.collision.history_values):
+    gaebler with LIGGGHTS's sticking friction (7 values), stock hertz (3), thornton_ning (15). It
+    must equal the largest overlap of the settled positions (1e-6)."""
+    bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=2, width=4)
+    st = Settling(law, bed, settings.materials["steel"], tangential=tangential, t_settle=0.02, t_check=0.005)
+    assert_overlap_is_the_geometry(settle(st, tmp_path / "bed"))
 
 
 def test_settled_bed_is_at_rest_planar_and_elastic(small):
