@@ -7,8 +7,10 @@
 #   bash bench/fouling.sh [quick]  -> results/bench/fouling.json (fouling_quick.json; *_slurm.json through SLURM)
 # Through the SLURM profile (a running cluster: SLURM_CONF set, e.g. the local one of
 # profiles/slurm/local_cluster.sh start), every simulation an sbatch job:
-#   BENCH_ARGS="--profile profiles/slurm --slurm-no-account --default-resources slurm_partition=local -j 4" \
-#     bash bench/fouling.sh quick
+#   BENCH_ARGS="--profile profiles/slurm --slurm-no-account --default-resources slurm_partition=local -j 8 \
+#     --seconds-between-status-checks 2" bash bench/fouling.sh quick
+# (8 jobs queued keep the 2 cores busy while Snakemake notices finished ones; on a shared cluster keep
+# the default 10 s between status checks)
 source "$(dirname "$0")/common.sh"
 read -r -a extra <<< "${BENCH_ARGS:-}"
 for i in "${!extra[@]}"; do if [ -e "$root/${extra[$i]}" ]; then extra[$i]="$root/${extra[$i]}"; fi; done
