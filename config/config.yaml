@@ -348,7 +348,7 @@ fouling:
   friction_load: repulsive
   spin: false
   # bronze (thesis Appendix C; rho 8960 from Table 3.1's energies, SPEC 2). Its surface energy and
-  # friction are not given: gamma is calibrated on one experiment (the 52 um sticking limit, variants
+  # friction are not given: gamma is calibrated on one experiment (the 52 um removal onset, variants
   # gamma_* below; README), mu = 0.3 is assumed (dry metal on metal is 0.2-0.5)
   material: bronze
   bottom: bronze_plate
