@@ -84,6 +84,14 @@ def tn_yield_ratio(m: Material) -> float:
 HOOKE_CHARACTERISTIC_VELOCITY = 4.5
 
 
+def per_pair_line(prop: str, matrix) -> str:
+    """The materials include's `fix mat_<prop> ... peratomtypepair n` line of an n x n matrix (a
+    deck that redefines one property, e.g. the pour's friction, writes the same line)."""
+    n = len(matrix)
+    return (f"fix mat_{prop} all property/global {prop} peratomtypepair {n} "
+            + " ".join(_fmt(matrix[i][j]) for i in range(n) for j in range(n)))
+
+
 def materials_include(types: list[Material], mu: list[list[float]], restitution=1.0,
                       characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY,
                       repulsive_friction: bool = False) -> str:
@@ -105,8 +113,7 @@ def materials_include(types: list[Material], mu: list[list[float]], restitution=
         lines.append(f"fix mat_{prop} all property/global {prop} peratomtype " + " ".join(_fmt(v) for v in values))
 
     def per_pair(prop: str, matrix):
-        lines.append(f"fix mat_{prop} all property/global {prop} peratomtypepair {n} "
-                     + " ".join(_fmt(matrix[i][j]) for i in range(n) for j in range(n)))
+        lines.append(per_pair_line(prop, matrix))
 
     per_type("youngsModulus", [m.E for m in types])
     per_type("poissonsRatio", [m.nu for m in types])

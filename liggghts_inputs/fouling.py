@@ -41,7 +41,7 @@ import numpy as np
 from . import theory
 from .bed import PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
-from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling
+from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
 from .config import merged
 from .materials import InputError, Material, Pair
 
@@ -174,10 +174,8 @@ class Study:
         for key, val in f["settle"].items():
             if not val > 0:
                 raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
-        mu = f["pour"].get("mu")
-        if mu is not None and not (isinstance(mu, (int, float)) and not isinstance(mu, bool) and math.isfinite(mu)
-                                   and mu >= 0):
-            raise InputError(f"{w}: pour.mu = {mu!r}: the pour's friction coefficient must be >= 0 (null: the materials')")
+        if f["pour"].get("mu") is not None:
+            check_pour_mu(f["pour"]["mu"], f"{w}: pour.mu")
         if not f["pour"]["gravity"] >= GRAVITY:
             raise InputError(f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
                              f"least the settling's, {GRAVITY}")

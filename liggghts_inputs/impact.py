@@ -26,8 +26,8 @@ import numpy as np
 from . import theory
 from .bed import Bed, PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_tangential, history_values, tangential_variables
-from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, read_record, record_only,
-                     restitution_matrix, run_deck)
+from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, per_pair_line, read_record,
+                     record_only, restitution_matrix, run_deck)
 from .materials import InputError, Material, Pair
 from .provenance import provenance
 from .surface import first_touch, settled_spheres
@@ -38,6 +38,13 @@ PREPARATIONS = ("settled", "touching", "unsettled")
 #: the load of the thesis law's Coulomb limit (Settling.friction_load): the net normal force of eq
 #: 4.18, or the repulsive force alone (the engine property repulsiveFriction, materials_include)
 FRICTION_LOADS = ("net", "repulsive")
+def check_pour_mu(mu, where: str) -> float:
+    """A poured bed's friction coefficient during the pour (Settling.pour_mu): a number >= 0."""
+    if isinstance(mu, bool) or not isinstance(mu, (int, float)) or not (math.isfinite(mu) and mu >= 0):
+        raise InputError(f"{where} = {mu!r}: the pour's friction coefficient must be >= 0")
+    return float(mu)
+
+
 #: what the velocity ratio is (Impact.rebound): after which separation, which component
 REBOUND_SEPARATIONS = ("last", "first")
 REBOUND_COMPONENTS = ("vertical", "speed")
@@ -138,9 +145,8 @@ class Settling:
         for name in ("pour_relax_fall_times", "pour_relax_gravity"):
             if not getattr(self, name) >= 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be >= 0")
-        if self.pour_mu is not None and not (isinstance(self.pour_mu, (int, float)) and math.isfinite(self.pour_mu)
-                                             and self.pour_mu >= 0):
-            raise InputError(f"bed settling: pour_mu = {self.pour_mu!r}: a friction coefficient must be >= 0")
+        if self.pour_mu is not None:
+            check_pour_mu(self.pour_mu, "bed settling: pour_mu")
         if self.pour_mu is not None and not isinstance(self.bed, PouredBed):
             raise InputError(f"bed {self.bed.label}: pour_mu is a poured bed's (a lattice is not poured)")
         self.incident.radius
@@ -192,8 +198,7 @@ class Settling:
             friction = None
             if self.pour_mu is not None:
                 n = len(_materials(b, self.incident, _mu_min)[0])
-                friction = (f"fix mat_coefficientFriction all property/global coefficientFriction peratomtypepair {n} "
-                            + " ".join([repr(float(self.pour_mu))] * n * n))
+                friction = per_pair_line("coefficientFriction", [[self.pour_mu] * n for _ in range(n)])
             return b.create_atoms_include(pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
                                           damping=b.material.mass / tau, gravity=self.pour_gravity,
                                           relax_steps=math.ceil(self.pour_relax_fall_times * self.fall_time / self.dt),

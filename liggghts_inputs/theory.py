@@ -110,9 +110,8 @@ def neck_state(pair: Pair, ratio: float, delta_0: float = 0.0) -> dict:
     return {"a_n": a_n, "delta_max": delta_max, "F_max": F_max, "R_c": R_c, "delta_p": delta_p,
             "F_adh": F_adh, "delta_r": delta_r, "a_rest": a_r, "stiffness": 2.0 * pair.Estar * a_r,
             "offset": delta_p + delta_r - delta_0,
-            # the geometric overlap at which it breaks, and the work to pull it from rest to there
-            "delta_break": delta_0 - delta_r,
-            "break_work": F_adh * delta_r - 0.4 * hertz_k(pair, R_c) * delta_r ** 2.5}
+            # the geometric overlap at which it breaks
+            "delta_break": delta_0 - delta_r}
 
 
 def adhesion_force(pair: Pair, R_c: float | None = None) -> float:

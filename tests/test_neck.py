@@ -7,6 +7,7 @@ it breaks at the tension F_adh = 1.5 pi R_c Gamma (eq 4.17 with the neck's R_c).
 :func:`liggghts_inputs.theory.neck_state` is the closed form; each test states its tolerance.
 """
 import math
+import re
 import shutil
 
 import numpy as np
@@ -116,3 +117,12 @@ def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
     tension = -(a["fx"][:, 1] - ns["F_adh"] / (20 * period) * t)   # the contact's pull on sphere 2
     assert tension.max() == pytest.approx(ns["F_adh"], rel=1e-3)
 
+
+
+def test_the_python_neck_reach_is_the_engines():
+    """liggghts_inputs.theory.NECK_REACH (the bad-input check and the closed form) mirrors the law's
+    Gaebler::NECK_REACH (how far past touching the engine computes a neck): they must agree."""
+    from conftest import ROOT
+    header = (ROOT / "custom_contact" / "src" / "normal_model_gaebler.h").read_text()
+    m = re.search(r"static const double NECK_REACH = ([0-9.eE+-]+);", header)
+    assert m and float(m.group(1)) == theory.NECK_REACH
