@@ -9,11 +9,17 @@ SNAKE  := $(VENV)/bin/snakemake
 # Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
 RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
 
-.PHONY: figures test engine venv render-libs report bench clean
+.PHONY: figures studies test engine venv render-libs report bench clean
 
+# every figure and table of the thesis's own study (minutes), then the HTML report
 figures: venv engine render-libs
-	$(SNAKE) --cores $(CORES)
+	$(VENV)/bin/python tools/run.py all --cores $(CORES)
 	$(SNAKE) --cores $(CORES) --report results/report.html
+
+# the two large studies, the gap ledger and the fouling study (says how long before it starts)
+studies: venv engine render-libs
+	$(VENV)/bin/python tools/run.py studies --cores $(CORES)
+	$(SNAKE) studies --cores $(CORES) --report results/report_studies.html
 
 test: venv engine
 	$(VENV)/bin/pytest tests

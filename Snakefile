@@ -54,6 +54,13 @@ include: "rules/ledger.smk"
 include: "rules/fouling.smk"
 
 
+# `make figures`: the thesis's own study, in minutes
 rule all:
     input:
-        all_figures(),
+        thesis_figures(),
+
+
+# `make studies`: the gap ledger and the fouling study at full resolution (an hour)
+rule studies:
+    input:
+        study_figures(),

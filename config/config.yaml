@@ -55,6 +55,10 @@ spin: false
 # Time step as a fraction of the pair's Hertz contact time at the impact speed (eq 4.4).
 dt_fraction: 0.002
 
+# The highest impact speed [m/s] a run may be asked for, in a target path or a speed list (a guard
+# against a mistyped target; the thesis's speeds reach 10 m/s).
+max_speed: 50.0
+
 # Single collisions behind Figs 4.1, 4.4, 4.5 and the restitution figure.
 collisions:
   # Fig 4.1 and restitution: pairs "a-b", speeds [m/s]

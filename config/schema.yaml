@@ -73,6 +73,10 @@ properties:
     type: number
     description: "time step as a fraction of the Hertz contact time at the impact speed (eq 4.4); at most 0.05"
     default: 0.002
+  max_speed:
+    type: number
+    description: "the highest impact speed [m/s] any run may be asked for (a target path's v<speed>, a speed list): a guard against a mistyped target. The thesis's speeds reach 10 m/s, the fouling study's 5 m/s; the law is quasi-static (thesis 4.1), so far faster impacts are outside it"
+    default: 50.0
   collisions:
     type: object
     description: "single collisions behind Figs 4.1, 4.4, 4.5 and the restitution figure"
@@ -472,6 +476,8 @@ properties:
           t_check: {type: number, description: "interval of the contact check [s]"}
           t_max: {type: number, description: "longest run [s]"}
           incident_every: {type: integer, minimum: 1, description: "interval of the incident's dump [steps]"}
+          quiet_fraction: {type: number, default: 0.0, description: "a run whose outcome is decided ends (docs: the end of a fouling impact): an atom is at rest below this fraction of the speed sqrt(2 g rise d) that lifts a cluster classify.rise mean bed diameters; 0: off"}
+          quiet_time: {type: number, default: 0.0, description: "after the incident's first contact, the run ends once every atom has been at rest, or above the bed (one mean bed diameter over its highest centre) moving up, for this long [s]; 0: off"}
       classify:
         type: object
         additionalProperties: false

@@ -495,6 +495,10 @@ class Bed(Container):
     def target(self) -> np.ndarray:
         """The top-layer particle nearest the middle of the container (the left, then front, one of
         equally near ones)."""
+        return self._target.copy()
+
+    @functools.cached_property
+    def _target(self) -> np.ndarray:
         top = self.top_layer()
         xlo, xhi, ylo, yhi = self.box()
         if self.imperfect:  # the ideal lattice's target (its container is a little wider)
@@ -503,6 +507,15 @@ class Bed(Container):
         return top[np.argmin(dist + 1e-12 * (top[:, 0] + 1e-3 * top[:, 1]))]
 
     def impact_point(self, case: int, incident: Material) -> tuple[float, float, float]:
+        """(x, y, z) of the incident centre at first touch for impact case 1, 2 or 3 (:meth:`_impact_point`,
+        remembered per case and incident radius: the workflow asks for it many times)."""
+        memo = self.__dict__.setdefault("_impact_points", {})
+        key = (case, incident.radius)
+        if key not in memo:
+            memo[key] = self._impact_point(case, incident)
+        return memo[key]
+
+    def _impact_point(self, case: int, incident: Material) -> tuple[float, float, float]:
         """(x, y, z) of the incident centre at first touch for impact case 1, 2 or 3.
 
         Case 1: centre-on the target (alpha = 90 deg); case 2: into the hollow between the target
@@ -560,8 +573,13 @@ def normal_classes(mean: float, sd: float, k: int) -> list[float]:
     number-weighted mean diameter of each of k classes of equal probability (equal number
     fractions 1/k), so that the classes' mean is the distribution's mean and their spread its
     standard deviation less the truncation (sd = 0: one class)."""
+    return list(_normal_classes(float(mean), float(sd), int(k)))
+
+
+@functools.lru_cache(maxsize=None)
+def _normal_classes(mean: float, sd: float, k: int) -> tuple[float, ...]:
     if sd == 0.0:
-        return [mean]
+        return (mean,)
     from math import erf, exp, sqrt, pi
     lo, hi = -2.5, 2.5
     cdf = lambda x: 0.5 * (1.0 + erf(x / sqrt(2.0)))  # noqa: E731
@@ -580,7 +598,7 @@ def normal_classes(mean: float, sd: float, k: int) -> list[float]:
     for a, b in zip(edges[:-1], edges[1:]):
         z_mean = (pdf(a) - pdf(b)) / (cdf(b) - cdf(a))  # mean of the standard normal on [a, b]
         out.append(mean + sd * z_mean)
-    return out
+    return tuple(out)
 
 
 @dataclass(frozen=True)

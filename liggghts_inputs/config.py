@@ -356,9 +356,15 @@ class Settings:
         except InputError as err:
             raise InputError(f"{self.where}: {where or 'pair'} {label!r}: {err}") from None
 
+    def speed(self, v, where: str) -> float:
+        """The impact speed ``v`` [m/s] a target or a config list names, checked: a number in
+        (0, max_speed]."""
+        return check_speed(v, self.cfg["max_speed"], f"{self.where}: {where}")
+
     def collision(self, law: str, kind: str, a: str, b: str, v: float, resolve: bool = True) -> Collision:
         """The collision a result path names: results/collisions/{law}/{kind}/{a}-{b}/v{v}."""
         where = f"collision {law}/{kind}/{a}-{b}/v{v}"
+        v = self.speed(v, where)
         if law not in LAWS:
             raise InputError(f"{where}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
         if kind not in KINDS:
@@ -472,6 +478,7 @@ class Settings:
                resolve: bool = True) -> Impact:
         """The impact a result path names: results/impacts/{law}/{bed}/{incident}/case{case}/v{v}."""
         where = f"impact {law}/{label}/{incident}/case{case}/v{v}"
+        v = self.speed(v, where)
         imp = self.cfg["impacts"]
         extra = {}
         if sequence is not None:
@@ -495,6 +502,19 @@ class Settings:
                           point=tuple(point) if point is not None else None, **extra)
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None
+
+
+def check_speed(v, limit: float, where: str) -> float:
+    """``v`` as an impact speed [m/s]: a finite number in (0, ``limit``] (config max_speed), or an
+    InputError that names the bound and ``where`` it was asked for."""
+    try:
+        speed = float(v)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: impact speed {v!r} is not a number of m/s") from None
+    if not (math.isfinite(speed) and 0.0 < speed <= limit):
+        raise InputError(f"{where}: impact speed {v} m/s: must lie in (0, {limit:g}] m/s "
+                         f"(config max_speed = {limit:g})")
+    return speed
 
 
 def merged(base: dict, changes: dict) -> dict:

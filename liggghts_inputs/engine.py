@@ -465,6 +465,7 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
             args += ["-var", k, str(v).replace("{run}", str(work))]
         (work / "command.txt").write_text(" ".join(args) + "\n")
         launches = []
+        t_start = time.monotonic()
         for attempt in range(1, LAUNCH_ATTEMPTS + 1):
             proc = _launch(args, engine_env(ranks, session_base=session), deck, work / log_name,
                            _run_total_time(variables), job_log)
@@ -477,7 +478,8 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
                  f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}", job_log)
             for name in ("screen.txt", log_name):
                 (work / name).unlink(missing_ok=True)
-        launch = {"ranks": ranks, "attempts": attempt, "failed_launches": launches}
+        launch = {"ranks": ranks, "attempts": attempt, "failed_launches": launches,
+                  "wall_s": round(time.monotonic() - t_start, 3)}
         full = {**(record or {}), "deck": deck, "variables": _public_variables(variables), "mpi_ranks": ranks,
                 "launcher": resolve_launcher(launcher) if ranks > 1 else None, "launch": launch,
                 "engine_failure": None}

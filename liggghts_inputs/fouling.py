@@ -33,6 +33,7 @@ is the analysis's (:mod:`postprocess.fouling`).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
@@ -42,7 +43,7 @@ from . import theory
 from .bed import PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
 from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
-from .config import merged
+from .config import check_speed, merged
 from .materials import InputError, Material, Pair
 
 #: the study as configured (results/fouling/main/...)
@@ -92,6 +93,8 @@ class FoulingImpact(Impact):
 
     time_step: float = 0.0
     incident_every: int = 1
+    quiet_speed: float = 0.0
+    quiet_time: float = 0.0
     batch: str = ""
     member: int = 0
     neck_ratio: float = 0.0
@@ -103,6 +106,9 @@ class FoulingImpact(Impact):
 
     def variables(self, touch=None) -> dict:
         var = {**super().variables(touch), "incident_every": int(self.incident_every)}
+        if self.quiet_time > 0:
+            var.update({"t_quiet": repr(float(self.quiet_time)), "v_quiet": repr(float(self.quiet_speed)),
+                        "z_escape": repr(float(self.settling.bed.d))})
         if self.neck_ratio:
             # the deck's layer is a length; a whole bed's is one no bed reaches (1 m)
             var.update({"neck": repr(float(self.neck_ratio)),
@@ -112,6 +118,8 @@ class FoulingImpact(Impact):
     def parameters(self) -> dict:
         return {**super().parameters(), "batch": self.batch, "member": self.member,
                 "incident_diameter_m": self.projectile.d, "time_step_s": self.time_step,
+                **({"quiet_speed_mps": self.quiet_speed, "quiet_time_s": self.quiet_time}
+                   if self.quiet_time > 0 else {}),
                 **({"neck_ratio": self.neck_ratio,
                     "neck_layer_m": self.neck_layer if math.isfinite(self.neck_layer) else None}
                    if self.neck_ratio else {})}
@@ -171,6 +179,14 @@ class Study:
         if not f["impact"]["t_max"] > f["impact"]["t_free"]:
             raise InputError(f"{w}: impact.t_max = {f['impact']['t_max']} s must exceed t_free = "
                              f"{f['impact']['t_free']} s")
+        for key in ("quiet_fraction", "quiet_time"):
+            val = f["impact"].get(key, 0.0)
+            if not (math.isfinite(val) and val >= 0):
+                raise InputError(f"{w}: impact.{key} = {val}: must be >= 0 (0: every run goes to t_free after the "
+                                 "incident's last contact, or t_max)")
+        if (f["impact"].get("quiet_time", 0.0) > 0) != (f["impact"].get("quiet_fraction", 0.0) > 0):
+            raise InputError(f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both "
+                             "> 0, or both 0")
         for key, val in f["settle"].items():
             if not val > 0:
                 raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
@@ -299,6 +315,7 @@ class Study:
                                  f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})")
             cfg = merged({"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items()
                                                                           if k != "variants"}}, changes)
+            cfg["max_speed"] = self.cfg["max_speed"]
             self._variants[name] = Study(cfg, self.where.rsplit(": fouling", 1)[0], variant=name)
         return self._variants[name]
 
@@ -313,7 +330,7 @@ class Study:
             raise InputError(f"{self.where}: bed {name!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
         return self.beds[name]
 
-    @property
+    @functools.cached_property
     def time_step(self) -> float:
         """dt_fraction of the Hertz contact time of two of the bed's smallest particles at ``dt_speed``
         [s] (one speed for every map, so that a variant that changes only the speeds settles the same
@@ -322,6 +339,13 @@ class Study:
         return self.f["dt_fraction"] * theory.hertz_contact_time(Pair(small, small), self.f["dt_speed"])
 
     def settling(self, name: str | None = None) -> Settling:
+        """The settling of bed ``name`` (default: the study's), the same object each time."""
+        memo = self.__dict__.setdefault("_settlings", {})
+        if name not in memo:
+            memo[name] = self._settling(name)
+        return memo[name]
+
+    def _settling(self, name: str | None = None) -> Settling:
         s, p = self.f["settle"], self.f["pour"]
         bed = self.bed(name)
         parked = self.incident(max(self.batches.values(), key=lambda b: b.mean).mean)
@@ -366,12 +390,11 @@ class Study:
         """Ensemble member ``k`` (1 .. ensemble) of ``batch`` at ``v`` m/s on bed ``name``."""
         b = self.batch(batch)
         where = f"{self.where}: impact {batch}/v{v}/k{k}"
+        v = check_speed(v, self.cfg["max_speed"], where)
         try:
-            v, k = float(v), int(k)
+            k = int(k)
         except ValueError:
-            raise InputError(f"{where}: speed and member must be numbers") from None
-        if not (math.isfinite(v) and v > 0):
-            raise InputError(f"{where}: impact speed {v} m/s: must be > 0")
+            raise InputError(f"{where}: member {k!r} is not a number") from None
         if not 1 <= k <= self.ensemble:
             raise InputError(f"{where}: member {k}: the ensemble counts 1 .. {self.ensemble}")
         st = self.settling(name)
@@ -382,9 +405,16 @@ class Study:
             return FoulingImpact(settling=st, case=k, v=v, incident=self.incident(d), time_step=self.time_step,
                                  t_free=imp["t_free"], t_check=imp["t_check"], t_max=imp["t_max"],
                                  incident_every=imp["incident_every"], batch=batch, member=k,
+                                 quiet_speed=self.quiet_speed(st), quiet_time=imp.get("quiet_time", 0.0),
                                  neck_ratio=self.neck_ratio, neck_layer=layer)
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
+
+    def quiet_speed(self, st) -> float:
+        """The speed [m/s] below which an atom is at rest when a run ends early (fouling.impact
+        quiet_fraction of sqrt(2 g rise d), the speed that lifts a cluster the classification's rise)."""
+        rise = self.f["classify"]["rise"] * st.bed.d
+        return self.f["impact"].get("quiet_fraction", 0.0) * math.sqrt(2.0 * st.gravity * rise)
 
     def members(self) -> range:
         return range(1, self.ensemble + 1)

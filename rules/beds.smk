@@ -13,7 +13,7 @@
 rule settle_bed_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
         calibration=settle_calibration,
     output:
         record="results/beds/{law}/{bed}/run/run.json",
@@ -36,7 +36,7 @@ rule settle_bed_run:
 rule settle_bed:
     input:
         record="results/beds/{law}/{bed}/run/run.json",
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/beds/{law}/{bed}/summary.json",
     localrule: True
@@ -52,7 +52,7 @@ rule settle_bed:
 rule impact_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
         calibration=impact_calibration,
         bed="results/beds/{law}/{bed}/run/run.json",
     output:
@@ -74,7 +74,7 @@ rule impact:
     input:
         record="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/run/run.json",
         bed="results/beds/{law}/{bed}/summary.json",
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json",
     localrule: True
@@ -87,7 +87,7 @@ rule impact:
 rule sequence_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
         calibration=impact_calibration,
         bed="results/beds/{law}/{bed}/run/run.json",
     output:
@@ -109,7 +109,7 @@ rule sequence:
     input:
         record="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/run/run.json",
         bed="results/beds/{law}/{bed}/summary.json",
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",
     localrule: True
@@ -117,3 +117,69 @@ rule sequence:
         "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.log",
     run:
         summarise_impact_job(wildcards, input, log)
+
+
+def impact_figure_targets():
+    """Every impact summary the figures of `make figures` read."""
+    none = SimpleNamespace()
+    return (ratio_table_inputs(none) + laws_bed_inputs(none) + list(steel_bed_inputs(none).values())
+            + list(compliant_bottom_inputs(none).values()))
+
+
+# The figures' impacts on one bed (every case and speed they need, with one law and incident) as
+# one engine job and one analysis job (common.smk ensembles); any other impact runs alone (above).
+for _name, _members in ensembles(impact_figure_targets(), IMPACT_TARGET, ("law", "bed", "incident")).items():
+    _w0 = _members[0][1]
+    _ranks = SETTINGS.ranks_for(_w0.bed)
+
+    rule:
+        name:
+            f"impacts_run__{_name}"
+        input:
+            engine=ENGINE,
+            sources=RUN_STAMP,
+            calibration=sorted({t for _, w in _members for t in impact_calibration(w)}),
+            bed=f"results/beds/{_w0.law}/{_w0.bed}/run/run.json",
+        output:
+            records=[run_record_path(p) for p, _ in _members],
+        params:
+            members=[vars(w) for _, w in _members],
+            definition=lambda _w, d=json.dumps([impact_definition(w) for _, w in _members]): d,
+        threads: _ranks
+        resources:
+            mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
+            tasks=_ranks,
+            cpus_per_task=1,
+        log:
+            f"logs/impacts/{_name}.run.log",
+        run:
+            log_path = job_log(log[0], f"{len(params.members)} impacts on {resources.tasks} rank(s)")
+            for w, record in zip(params.members, output.records):
+                simulate_impact(_impact_plan(Wildcards(**w)), Path(input.bed).parent, Path(record).parent,
+                                ranks=int(resources.tasks), launcher=resources.mpi, job_log=log_path)
+
+    rule:
+        name:
+            f"impacts__{_name}"
+        input:
+            records=[run_record_path(p) for p, _ in _members],
+            bed=f"results/beds/{_w0.law}/{_w0.bed}/summary.json",
+            sources=SUMMARY_STAMP,
+        output:
+            summaries=[p for p, _ in _members],
+        params:
+            members=[vars(w) for _, w in _members],
+        localrule: True
+        log:
+            f"logs/impacts/{_name}.log",
+        run:
+            lines = []
+            for w, record in zip(params.members, input.records):
+                s = summarise_impact(_impact_plan(Wildcards(**w), resolve=False), Path(record).parent,
+                                     bed_summary=input.bed)
+                lines.append(f"case{w['case']} v{w['v']}: velocity ratio {s['velocity_ratio']}, engine failure: "
+                             f"{s.get('engine_failure', 'none')}")
+            job_log(log[0], "\n".join(lines))
+
+    workflow.ruleorder(f"impacts_run__{_name}", "impact_run")
+    workflow.ruleorder(f"impacts__{_name}", "impact")

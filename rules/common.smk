@@ -2,6 +2,7 @@
 # liggghts_inputs/ turns the config into runs and launches them (the simulation jobs);
 # postprocess/ reads their run directories (the analysis jobs, and the figures).
 import json
+import re
 import sys
 import time
 from types import SimpleNamespace
@@ -14,6 +15,7 @@ from liggghts_inputs.config import (  # noqa: E402
     collision_path,
     impact_path,
     oblique_path,
+    run_record_path,
     sequence_path,
 )
 from liggghts_inputs import ledger, studies  # noqa: E402
@@ -30,7 +32,7 @@ from postprocess.summary import write_json  # noqa: E402
 SETTINGS = Settings(config, where="config/config.yaml")
 
 MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
-SPEED = "[0-9]+(\\.[0-9]+)?"
+SPEED = "-?[0-9]+(\\.[0-9]+)?"
 
 
 def collision_definition(wildcards):
@@ -71,6 +73,55 @@ RUN_SOURCES = sorted(
 # what a summary depends on besides its run: the modules that read dumps and measure them (a
 # change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)
 SUMMARY_SOURCES = [str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py", "summary.py")]
+# Each run and summary job depends on one stamp of those sources (rules/engine.smk: their hashes),
+# not on the thirty files themselves: the same reruns when a source changes, a thirtieth of the
+# files for Snakemake to check for every job (with thousands of jobs, its scheduling time).
+RUN_STAMP = "results/.sources/run.json"
+SUMMARY_STAMP = "results/.sources/summary.json"
+
+
+class Wildcards(SimpleNamespace):
+    """One run's wildcards, as Snakemake's wildcards object offers them to the helpers below (by
+    attribute, and keys())."""
+
+    def keys(self):
+        return vars(self).keys()
+
+
+class LazyModule:
+    """A module imported when a job first uses it, not when the workflow is parsed (every
+    `snakemake` call, a dry run too, would pay for its imports)."""
+
+    def __init__(self, name):
+        self._name = name
+
+    def __getattr__(self, attr):
+        import importlib
+        return getattr(importlib.import_module(self._name), attr)
+
+
+def ensembles(paths, pattern, key):
+    """The target summaries ``paths`` that ``pattern`` (a regex with named groups, the wildcards of
+    one run) matches, as ensembles that share the groups named in ``key``: {name: [(path,
+    wildcards)]}, in the order given, ensembles of two or more only (one run alone is a job of its
+    own rule). Each ensemble is one engine job and one analysis job (the ``*_run_<name>`` and
+    ``*_<name>`` rules): a job per run would make Snakemake's own scheduling, not the engine, the
+    larger part of a sweep's time."""
+    groups = {}
+    for p in dict.fromkeys(paths):
+        m = re.fullmatch(pattern, p)
+        if m:
+            groups.setdefault(tuple(m.group(k) for k in key), []).append((p, Wildcards(**m.groupdict())))
+    return {re.sub(r"[^A-Za-z0-9]+", "_", "_".join(k)): members for k, members in groups.items() if len(members) > 1}
+
+
+#: what a run's summary path is made of (liggghts_inputs.config's collision_path, impact_path, ...)
+_SPEED_TOKEN = r"v(?P<v>[0-9.]+)"
+COLLISION_TARGET = rf"results/collisions/(?P<law>\w+)/(?P<kind>[\w-]+)/(?P<a>\w+)-(?P<b>\w+)/{_SPEED_TOKEN}/summary\.json"
+IMPACT_TARGET = (rf"results/impacts/(?P<law>\w+)/(?P<bed>[^/]+)/(?P<incident>\w+)/case(?P<case>[0-9]+)/{_SPEED_TOKEN}"
+                 r"/summary\.json")
+OBLIQUE_TARGET = (rf"results/oblique/(?P<law>\w+)/(?P<kind>[\w-]+)/(?P<a>\w+)-(?P<b>\w+)/{_SPEED_TOKEN}"
+                  r"/theta(?P<theta>[0-9.]+)/summary\.json")
 
 
 def job_log(path, what):
@@ -274,7 +325,10 @@ def paraview_targets():
     return sorted({str(Path(p).parent).replace("results/sequences/", "results/paraview/", 1) for p in seqs})
 
 
-def all_figures():
+def thesis_figures():
+    """Every figure and table of the thesis's own study (`make figures`, rule all): single and
+    oblique collisions, the nylon and steel beds, the bottoms, the friction study, the 3D bed, the
+    laws side by side, and the ParaView series of every picture sequence."""
     names = ["fig4_1_contact_time", "fig4_4_force_overlap", "fig4_5_energies", "restitution_vs_speed",
              "fig4_9_velocity_ratio_9_layers", "fig4_10_velocity_ratio_7_5_layers"]
     cases = config["figures"]["positions"]["cases"]
@@ -285,14 +339,23 @@ def all_figures():
                "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
             + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
             + ["results/tables/oblique.csv", "results/figures/oblique.png"]
-            + ["results/figures/bed3d.png", "results/tables/ledger.csv", "results/tables/ledger_vs_thesis.csv",
-               "results/figures/ledger.png"]
+            + ["results/figures/bed3d.png"]
             + paraview_targets()
             + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
                "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",
-               "results/tables/law_comparison.csv"]
-            + ["results/figures/fouling_regimes.png", "results/figures/fouling_overview.png",
-               "results/tables/fouling_regimes.csv", "results/tables/fouling_ranges.csv",
-               "results/tables/fouling_removal_energy.csv", "results/tables/fouling_variants.csv",
-               "results/tables/fouling_calibration.csv", "results/figures/fouling_removal.png",
-               "results/figures/fouling_sintered.png", "results/tables/fouling_sintered.csv"])
+               "results/tables/law_comparison.csv"])
+
+
+#: the fouling study's tables and figures (rules/fouling.smk: one rule each)
+FOULING_PRODUCTS = ["results/figures/fouling_regimes.png", "results/figures/fouling_overview.png",
+                    "results/tables/fouling_regimes.csv", "results/tables/fouling_ranges.csv",
+                    "results/tables/fouling_removal_energy.csv", "results/tables/fouling_variants.csv",
+                    "results/tables/fouling_calibration.csv", "results/figures/fouling_removal.png",
+                    "results/figures/fouling_sintered.png", "results/tables/fouling_sintered.csv"]
+
+
+def study_figures():
+    """The two large studies beyond the thesis (`make studies`, rule studies): the gap ledger and
+    the fouling study (regime maps, their variants, the sintered beds)."""
+    return (["results/tables/ledger.csv", "results/tables/ledger_vs_thesis.csv", "results/figures/ledger.png"]
+            + FOULING_PRODUCTS)

@@ -7,7 +7,7 @@
 #   results/tables/fouling_*.csv, results/figures/fouling_*.png            the regime maps
 # {fvariant} is `main` (config fouling) or a name of fouling.variants; {fbed} a name of fouling.beds.
 from liggghts_inputs import fouling  # noqa: E402
-from postprocess import fouling as fouling_analysis  # noqa: E402
+fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the jobs that classify)
 
 # bad input in the fouling section (material, batch, speed, ensemble, bed width) stops here
 FOULING = fouling.Study(config, where="config/config.yaml")
@@ -50,7 +50,7 @@ def fouling_variants_outcomes(wildcards):
 rule fouling_bed_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
     output:
         record="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
     params:
@@ -73,7 +73,7 @@ rule fouling_bed_run:
 rule fouling_bed:
     input:
         record="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/fouling/{fvariant}/beds/{fbed}/summary.json",
     localrule: True
@@ -88,43 +88,80 @@ rule fouling_bed:
                         f"on the plate's cluster, solid fraction {s['solid_fraction']:.3f}, valid: {s['valid']}")
 
 
-rule fouling_impact_run:
-    input:
-        engine=ENGINE,
-        sources=RUN_SOURCES,
-        bed="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
-    output:
-        record="results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/run/run.json",
-    params:
-        definition=fouling_impact_definition,
-    threads: fouling_ranks
-    resources:
-        mpi=fouling_launcher,
-        tasks=fouling_ranks,
-        cpus_per_task=1,
-    log:
-        "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}.run.log",
-    run:
-        simulate_impact(fouling_impact_plan(wildcards), Path(input.bed).parent, Path(output.record).parent,
-                        ranks=int(resources.tasks), launcher=resources.mpi,
-                        job_log=job_log(log[0], f"fouling impact {dict(wildcards)} on {resources.tasks} rank(s)"))
+# The impacts of one speed of a batch (every member k of its ensemble) are one engine job and one
+# analysis job: a job per impact would make the full study thousands of jobs, and Snakemake's own
+# scheduling of them, not the engine, the larger part of its time. Every impact keeps its own run
+# directory and summary; asking for one member's summary runs its speed's ensemble.
+def fouling_members(variant):
+    return list(FOULING.variant_study(variant).members())
 
 
-rule fouling_impact:
-    input:
-        record="results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/run/run.json",
-        bed="results/fouling/{fvariant}/beds/{fbed}/summary.json",
-        sources=SUMMARY_SOURCES + [str(Path(workflow.basedir, "postprocess", "fouling.py"))],
-    output:
-        summary="results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/summary.json",
-    localrule: True
-    log:
-        "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}.log",
-    run:
-        study = fouling_study(wildcards)
-        s = fouling_analysis.summarise(fouling_impact_plan(wildcards), Path(input.record).parent,
-                                       rise=study.f["classify"]["rise"], reach=study.classify_reach)
-        job_log(log[0], f"{s['outcome']}, {s['removed']} removed")
+def fouling_member(wildcards, k):
+    return Wildcards(fvariant=wildcards.fvariant, fbed=wildcards.fbed, batch=wildcards.batch, v=wildcards.v,
+                           k=str(k))
+
+
+def fouling_ensemble_definition(wildcards):
+    return json.dumps({"parameters": [fouling_impact_plan(fouling_member(wildcards, k)).parameters()
+                                      for k in fouling_members(wildcards.fvariant)],
+                       "ranks": fouling_ranks(wildcards)}, sort_keys=True)
+
+
+for _fv in FOULING.variants:
+
+    rule:
+        name:
+            f"fouling_impacts_run__{_fv}"
+        input:
+            engine=ENGINE,
+            sources=RUN_STAMP,
+            bed="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
+        output:
+            records=[f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
+                     for k in fouling_members(_fv)],
+        wildcard_constraints:
+            fvariant=_fv,
+        params:
+            definition=fouling_ensemble_definition,
+        threads: fouling_ranks
+        resources:
+            mpi=fouling_launcher,
+            tasks=fouling_ranks,
+            cpus_per_task=1,
+        log:
+            "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.run.log",
+        run:
+            log_path = job_log(log[0], f"fouling ensemble {dict(wildcards)}: {len(output.records)} impacts on "
+                                       f"{resources.tasks} rank(s)")
+            for k, record in enumerate(output.records, start=1):
+                simulate_impact(fouling_impact_plan(fouling_member(wildcards, k)), Path(input.bed).parent,
+                                Path(record).parent, ranks=int(resources.tasks), launcher=resources.mpi,
+                                job_log=log_path)
+
+    rule:
+        name:
+            f"fouling_impacts__{_fv}"
+        input:
+            records=[f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
+                     for k in fouling_members(_fv)],
+            bed="results/fouling/{fvariant}/beds/{fbed}/summary.json",
+            sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "fouling.py"))],
+        output:
+            summaries=[f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/summary.json"
+                       for k in fouling_members(_fv)],
+        wildcard_constraints:
+            fvariant=_fv,
+        localrule: True
+        log:
+            "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.log",
+        run:
+            study = fouling_study(wildcards)
+            lines = []
+            for k, record in enumerate(input.records, start=1):
+                s = fouling_analysis.summarise(fouling_impact_plan(fouling_member(wildcards, k)), Path(record).parent,
+                                               rise=study.f["classify"]["rise"], reach=study.classify_reach)
+                lines.append(f"k{k}: {s['outcome']}, {s['removed']} removed, {s['steps']} steps")
+            job_log(log[0], "; ".join(lines))
 
 
 rule fouling_outcomes:
@@ -142,28 +179,94 @@ rule fouling_outcomes:
         job_log(log[0], f"{len(df)} impacts")
 
 
-rule fouling_figures:
+def fouling_calibration_outcomes(wildcards):
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in config["fouling"]["calibration"]["variants"]}
+
+
+def fouling_sintered_outcomes(wildcards):
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.f["sintered_figure"]["variants"]}
+
+
+# The fouling study's tables and figures: one rule each, each from the ensembles it needs (the main
+# map's from results/fouling/main/ alone); rules/scripts/fouling.py draws them.
+rule fouling_regimes:
+    input:
+        main="results/fouling/main/outcomes.csv",
+    output:
+        csv="results/tables/fouling_regimes.csv",
+        png=report("results/figures/fouling_regimes.png", caption="report/fouling.rst", category="Fouling layer"),
+    localrule: True
+    log:
+        "logs/figures/fouling_regimes.log",
+    script:
+        "scripts/fouling.py"
+
+
+rule fouling_ranges:
+    input:
+        main="results/fouling/main/outcomes.csv",
+    output:
+        csv="results/tables/fouling_ranges.csv",
+        png=report("results/figures/fouling_overview.png", caption="report/fouling.rst", category="Fouling layer"),
+    localrule: True
+    log:
+        "logs/figures/fouling_ranges.log",
+    script:
+        "scripts/fouling.py"
+
+
+rule fouling_removal_energy:
+    input:
+        main="results/fouling/main/outcomes.csv",
+    output:
+        csv="results/tables/fouling_removal_energy.csv",
+    localrule: True
+    log:
+        "logs/figures/fouling_removal_energy.log",
+    script:
+        "scripts/fouling.py"
+
+
+rule fouling_variants:
     input:
         unpack(fouling_variants_outcomes),
     output:
-        regimes=report("results/figures/fouling_regimes.png", caption="report/fouling.rst", category="Fouling layer"),
-        overview=report("results/figures/fouling_overview.png", caption="report/fouling.rst", category="Fouling layer"),
-        regimes_csv="results/tables/fouling_regimes.csv",
-        ranges_csv="results/tables/fouling_ranges.csv",
-        energy_csv="results/tables/fouling_removal_energy.csv",
-        variants_csv="results/tables/fouling_variants.csv",
-        calibration_csv="results/tables/fouling_calibration.csv",
-        sintered=report("results/figures/fouling_sintered.png", caption="report/fouling_sintered.rst",
-                        category="Fouling layer"),
-        sintered_csv="results/tables/fouling_sintered.csv",
+        csv="results/tables/fouling_variants.csv",
+    localrule: True
+    log:
+        "logs/figures/fouling_variants.log",
+    script:
+        "scripts/fouling.py"
+
+
+rule fouling_calibration:
+    input:
+        unpack(fouling_calibration_outcomes),
+    output:
+        csv="results/tables/fouling_calibration.csv",
     params:
         gammas={v: FOULING.variant_study(v).material.gamma for v in config["fouling"]["calibration"]["variants"]},
         calibration={k: v for k, v in config["fouling"]["calibration"].items() if k != "variants"},
         gamma=FOULING.material.gamma,
+    localrule: True
+    log:
+        "logs/figures/fouling_calibration.log",
+    script:
+        "scripts/fouling.py"
+
+
+rule fouling_sintered:
+    input:
+        unpack(fouling_sintered_outcomes),
+    output:
+        csv="results/tables/fouling_sintered.csv",
+        png=report("results/figures/fouling_sintered.png", caption="report/fouling_sintered.rst",
+                   category="Fouling layer"),
+    params:
         sintered={v: FOULING.f["variants"][v].get("label", v) for v in FOULING.f["sintered_figure"]["variants"]},
     localrule: True
     log:
-        "logs/figures/fouling.log",
+        "logs/figures/fouling_sintered.log",
     script:
         "scripts/fouling.py"
 

@@ -28,7 +28,7 @@ def ledger_impact_inputs(wildcards):
 rule ledger_bed_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
     output:
         record="results/ledger/{entry}/beds/{bed}/run/run.json",
     params:
@@ -50,7 +50,7 @@ rule ledger_bed_run:
 rule ledger_bed:
     input:
         record="results/ledger/{entry}/beds/{bed}/run/run.json",
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/ledger/{entry}/beds/{bed}/summary.json",
     localrule: True
@@ -66,7 +66,7 @@ rule ledger_bed:
 rule ledger_impact_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
         bed=lambda w: ledger.bed_run(SETTINGS, w.entry, w.bed),
     output:
         record="results/ledger/{entry}/impacts/{bed}/case{case}/v{v}/run/run.json",
@@ -90,7 +90,7 @@ rule ledger_impact_run:
 rule ledger_impact:
     input:
         unpack(ledger_impact_inputs),
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/ledger/{entry}/impacts/{bed}/case{case}/v{v}/summary.json",
     params:
@@ -118,3 +118,99 @@ rule ledger:
         "logs/ledger/ledger.log",
     script:
         "scripts/ledger.py"
+
+
+def ledger_ensembles():
+    """{entry: {bed: [(case, v), ...]}}: every impact each entry runs itself (not shared with the
+    pipeline or an earlier entry), by bed."""
+    out = {}
+    led = config["ledger"]
+    for e in ledger.entries(SETTINGS):
+        for n in led["layers"]:
+            for label in ledger.beds(SETTINGS, e, n):
+                for c in led["cases"]:
+                    for v in ledger.speeds(SETTINGS, e):
+                        own = run_record_path(ledger.impact_summary_path(e, label, c, v))
+                        if ledger.impact_run(SETTINGS, e, label, c, v) == own:
+                            out.setdefault(e, {}).setdefault(label, []).append((c, v))
+    return out
+
+
+# An entry's own impacts on one bed (every case and speed) are one engine job, and every impact of
+# an entry on one bed (its own and those it shares) one analysis job (common.smk ensembles); any
+# other ledger target runs alone (rules above).
+for _entry, _beds in ledger_ensembles().items():
+    for _bed, _members in _beds.items():
+        if len(_members) < 2:
+            continue
+        _name = re.sub(r"[^A-Za-z0-9]+", "_", f"{_entry}_{_bed}")
+        _ranks = SETTINGS.entry(_entry).ranks_for(_bed)
+
+        rule:
+            name:
+                f"ledger_impacts_run__{_name}"
+            input:
+                engine=ENGINE,
+                sources=RUN_STAMP,
+                bed=ledger.bed_run(SETTINGS, _entry, _bed),
+            output:
+                records=[run_record_path(ledger.impact_summary_path(_entry, _bed, c, v)) for c, v in _members],
+            params:
+                entry=_entry,
+                bed=_bed,
+                members=[[c, v] for c, v in _members],
+                definition=lambda _w, d=json.dumps([ledger_impact_definition(Wildcards(
+                    entry=_entry, bed=_bed, case=str(c), v=str(v))) for c, v in _members]): d,
+            threads: _ranks
+            resources:
+                mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
+                tasks=_ranks,
+                cpus_per_task=1,
+            log:
+                f"logs/ledger/{_entry}/impacts/{_bed}.run.log",
+            run:
+                log_path = job_log(log[0], f"ledger {params.entry}: {len(params.members)} impacts on {params.bed} "
+                                           f"on {resources.tasks} rank(s)")
+                for (c, v), record in zip(params.members, output.records):
+                    imp = ledger.impact(SETTINGS, params.entry, params.bed, c, v)
+                    simulate_impact(imp, Path(input.bed).parent, Path(record).parent, ranks=int(resources.tasks),
+                                    launcher=resources.mpi, job_log=log_path)
+
+        workflow.ruleorder(f"ledger_impacts_run__{_name}", "ledger_impact_run")
+
+# every impact of an entry on a bed, analysed in one job
+for _entry in ledger.entries(SETTINGS):
+    _led = config["ledger"]
+    for _bed in sorted({label for n in _led["layers"] for label in ledger.beds(SETTINGS, _entry, n)}):
+        _members = [(c, v) for c in _led["cases"] for v in ledger.speeds(SETTINGS, _entry)]
+        _name = re.sub(r"[^A-Za-z0-9]+", "_", f"{_entry}_{_bed}")
+        _bed_summary = str(Path(ledger.bed_run(SETTINGS, _entry, _bed)).parent.parent / "summary.json")
+
+        rule:
+            name:
+                f"ledger_impacts__{_name}"
+            input:
+                records=[ledger.impact_run(SETTINGS, _entry, _bed, c, v) for c, v in _members],
+                bed=_bed_summary,
+                sources=SUMMARY_STAMP,
+            output:
+                summaries=[ledger.impact_summary_path(_entry, _bed, c, v) for c, v in _members],
+            params:
+                entry=_entry,
+                bed=_bed,
+                members=[[c, v] for c, v in _members],
+                definition=lambda _w, d=json.dumps([ledger_impact_definition(Wildcards(
+                    entry=_entry, bed=_bed, case=str(c), v=str(v))) for c, v in _members]): d,
+            localrule: True
+            log:
+                f"logs/ledger/{_entry}/impacts/{_bed}.log",
+            run:
+                lines = []
+                for (c, v), record, summary in zip(params.members, input.records, output.summaries):
+                    imp = ledger.impact(SETTINGS, params.entry, params.bed, c, v)
+                    s = summarise_impact(imp, Path(record).parent, dest=Path(summary).parent, bed_summary=input.bed)
+                    add_ledger_entry(summary, params.entry, record)
+                    lines.append(f"case{c} v{v}: velocity ratio {s['velocity_ratio']} (run {record})")
+                job_log(log[0], "\n".join(lines))
+
+        workflow.ruleorder(f"ledger_impacts__{_name}", "ledger_impact")

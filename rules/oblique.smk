@@ -27,7 +27,7 @@ def oblique_inputs(wildcards):
 rule oblique_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
         calibration=oblique_calibration,
     output:
         record="results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}/run/run.json",
@@ -45,7 +45,7 @@ rule oblique_run:
 rule oblique:
     input:
         record="results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}/run/run.json",
-        sources=SUMMARY_SOURCES + [str(Path(workflow.basedir, "postprocess", "oblique.py"))],
+        sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "oblique.py"))],
     output:
         summary="results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}/summary.json",
     localrule: True
@@ -69,3 +69,52 @@ rule oblique_figure:
         "logs/oblique/figure.log",
     script:
         "scripts/oblique.py"
+
+
+# The sweep's angles of one pair and law as one engine job and one analysis job (common.smk
+# ensembles); any other oblique target runs alone (rules above).
+for _name, _members in ensembles(oblique_inputs(None), OBLIQUE_TARGET, ("law", "kind", "a", "b")).items():
+
+    rule:
+        name:
+            f"oblique_run__{_name}"
+        input:
+            engine=ENGINE,
+            sources=RUN_STAMP,
+            calibration=sorted({t for _, w in _members for t in oblique_calibration(w)}),
+        output:
+            records=[run_record_path(p) for p, _ in _members],
+        params:
+            members=[vars(w) for _, w in _members],
+            definition=lambda _w, d=json.dumps([oblique_definition(w) for _, w in _members]): d,
+        log:
+            f"logs/oblique/{_name}.run.log",
+        run:
+            log_path = job_log(log[0], f"{len(params.members)} oblique collisions")
+            for w, record in zip(params.members, output.records):
+                col = SETTINGS.oblique(w["law"], w["kind"], w["a"], w["b"], w["v"], w["theta"])
+                simulate_collision(col, Path(record).parent, job_log=log_path)
+
+    rule:
+        name:
+            f"oblique__{_name}"
+        input:
+            records=[run_record_path(p) for p, _ in _members],
+            sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "oblique.py"))],
+        output:
+            summaries=[p for p, _ in _members],
+        params:
+            members=[vars(w) for _, w in _members],
+        localrule: True
+        log:
+            f"logs/oblique/{_name}.log",
+        run:
+            lines = []
+            for w, record in zip(params.members, input.records):
+                col = SETTINGS.oblique(w["law"], w["kind"], w["a"], w["b"], w["v"], w["theta"], resolve=False)
+                s = summarise_oblique(col, float(w["theta"]), Path(record).parent)
+                lines.append(f"theta {w['theta']}: e_n {s['normal_restitution']}, e_t {s['tangential_restitution']}")
+            job_log(log[0], "\n".join(lines))
+
+    workflow.ruleorder(f"oblique_run__{_name}", "oblique_run")
+    workflow.ruleorder(f"oblique__{_name}", "oblique")

@@ -9,7 +9,7 @@
 rule study_friction_impact_run:
     input:
         engine=ENGINE,
-        sources=RUN_SOURCES,
+        sources=RUN_STAMP,
         bed="results/beds/gaebler/{bed}/run/run.json",
     output:
         record="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json",
@@ -34,7 +34,7 @@ rule study_friction_impact:
     input:
         record="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json",
         bed="results/beds/gaebler/{bed}/summary.json",
-        sources=SUMMARY_SOURCES,
+        sources=SUMMARY_STAMP,
     output:
         summary="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json",
     localrule: True
@@ -65,3 +65,63 @@ rule study_friction:
         "logs/studies/friction_adhesion.log",
     script:
         "scripts/study.py"
+
+
+# The study's impacts on one bed (every variant, spin and speed) as one engine job and one analysis
+# job (common.smk ensembles); any other study target runs alone (rules above).
+STUDY_TARGET = (r"results/studies/friction/(?P<bed>[^/]+)/(?P<variant>\w+)/spin(?P<spin>[01])/case(?P<case>[0-9]+)/"
+                r"v(?P<v>[0-9.]+)/summary\.json")
+for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, ("bed",)).items():
+    _bed = _members[0][1].bed
+    _ranks = SETTINGS.ranks_for(_bed)
+
+    rule:
+        name:
+            f"study_friction_impacts_run__{_name}"
+        input:
+            engine=ENGINE,
+            sources=RUN_STAMP,
+            bed=f"results/beds/gaebler/{_bed}/run/run.json",
+        output:
+            records=[run_record_path(p) for p, _ in _members],
+        params:
+            members=[vars(w) for _, w in _members],
+            definition=lambda _w, d=json.dumps([study_definition(w) for _, w in _members]): d,
+        threads: _ranks
+        resources:
+            mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
+            tasks=_ranks,
+            cpus_per_task=1,
+        log:
+            f"logs/studies/friction/{_name}.run.log",
+        run:
+            log_path = job_log(log[0], f"{len(params.members)} study impacts on {resources.tasks} rank(s)")
+            for w, record in zip(params.members, output.records):
+                imp = studies.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
+                simulate_impact(imp, Path(input.bed).parent, Path(record).parent, ranks=int(resources.tasks),
+                                launcher=resources.mpi, job_log=log_path)
+
+    rule:
+        name:
+            f"study_friction_impacts__{_name}"
+        input:
+            records=[run_record_path(p) for p, _ in _members],
+            bed=f"results/beds/gaebler/{_bed}/summary.json",
+            sources=SUMMARY_STAMP,
+        output:
+            summaries=[p for p, _ in _members],
+        params:
+            members=[vars(w) for _, w in _members],
+        localrule: True
+        log:
+            f"logs/studies/friction/{_name}.log",
+        run:
+            lines = []
+            for w, record in zip(params.members, input.records):
+                imp = studies.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
+                s = summarise_impact(imp, Path(record).parent, bed_summary=input.bed)
+                lines.append(f"{w['variant']} spin{w['spin']} v{w['v']}: velocity ratio {s['velocity_ratio']}")
+            job_log(log[0], "\n".join(lines))
+
+    workflow.ruleorder(f"study_friction_impacts_run__{_name}", "study_friction_impact_run")
+    workflow.ruleorder(f"study_friction_impacts__{_name}", "study_friction_impact")

@@ -123,3 +123,21 @@ def test_impossible_rank_counts_are_rejected_before_any_run(tmp_path, cfg, beds,
     out = proc.stderr + proc.stdout
     assert proc.returncode != 0 and message in out
     assert not (tmp_path / "work" / "results").exists()
+
+
+@pytest.mark.parametrize("target,message", [
+    ("results/impacts/gaebler/nylon-42x1x9/steel/case1/v100000/summary.json",
+     "impact speed 100000 m/s: must lie in (0, 50] m/s (config max_speed = 50)"),
+    ("results/impacts/gaebler/nylon-42x1x9/steel/case1/v-1/summary.json",
+     "impact speed -1 m/s: must lie in (0, 50] m/s"),
+    ("results/collisions/gaebler/sphere-sphere/steel-nylon/v0/summary.json",
+     "collision gaebler/sphere-sphere/steel-nylon/v0: impact speed 0 m/s"),
+    ("results/fouling/main/impacts/w12/b2/v60/k1/summary.json", "impact b2/v60/k1: impact speed 60 m/s"),
+])
+def test_a_target_speed_outside_the_configured_bound_is_refused(tmp_path, cfg, target, message):
+    """A speed in a target path outside (0, max_speed] stops Snakemake before any run with the bound
+    and the target it came from (not a run planned at 100 km/s, not a generic 'No rule')."""
+    proc = _snakemake(tmp_path, cfg, target)
+    out = proc.stderr + proc.stdout
+    assert proc.returncode != 0 and message in out, out[-3000:]
+    assert not (tmp_path / "work" / "results").exists()

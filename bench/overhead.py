@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Snakemake's own share of a workflow's wall time: the wall time against what the engines did.
+
+    .venv/bin/python bench/overhead.py RESULTS_DIR WALL_SECONDS [CORES]
+
+Sums, over every run directory under RESULTS_DIR, LIGGGHTS's ``Loop time of T on N procs`` lines
+(the time steps themselves, T x N core-seconds) and the engine processes' wall time (``run.json``
+``launch.wall_s``: start-up, reading the restart, the loops, writing the dumps). Of the cores'
+WALL_SECONDS x CORES the rest is the workflow's: Snakemake (DAG, scheduling, job start), the
+analysis jobs, gzip of the dumps. Prints one JSON line.
+"""
+import json
+import re
+import sys
+from pathlib import Path
+
+LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs")
+
+
+def main(root: Path, wall: float, cores: int) -> dict:
+    loops = engine = 0.0
+    runs = 0
+    for record in root.rglob("run.json"):
+        run = record.parent
+        if run.name.startswith("."):
+            continue
+        rec = json.loads(record.read_text())
+        runs += 1
+        ranks = int(rec.get("mpi_ranks") or 1)
+        engine += float((rec.get("launch") or {}).get("wall_s") or 0.0) * ranks
+        for log in run.glob("log.liggghts*"):
+            for line in log.read_text(errors="replace").splitlines():
+                m = LOOP.match(line)
+                if m:
+                    loops += float(m.group(1)) * int(m.group(2))
+    budget = wall * cores
+    return {"runs": runs, "wall_s": wall, "cores": cores, "engine_loop_core_s": round(loops, 1),
+            "engine_process_core_s": round(engine, 1),
+            "loop_share": round(loops / budget, 3), "engine_share": round(engine / budget, 3),
+            "workflow_share": round(1.0 - engine / budget, 3)}
+
+
+if __name__ == "__main__":
+    root = Path(sys.argv[1])
+    print(json.dumps(main(root, float(sys.argv[2]), int(sys.argv[3]) if len(sys.argv) > 3 else 2)))

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""Run a Snakemake target of the workflow with an estimate first and progress with the time left.
+
+    .venv/bin/python tools/run.py studies --cores 2        # what `make studies` runs
+    .venv/bin/python tools/run.py all --cores 2 -- --forceall   # anything after -- goes to Snakemake
+
+Snakemake prints, before it runs anything, how many jobs of each rule it will run (its "Job stats"
+table). This script reads that table and says how many engine runs that is and about how long they
+take on this machine: each rule's jobs times the measured seconds one job of that rule takes
+(``bench/job_costs.json``, written by this script from a finished run: ``--save-costs``), over the
+cores. While Snakemake runs it prints, at most every ``--every`` seconds, the jobs and runs done and
+the time left: the measured cost of what is left, scaled by how fast this run has gone so far.
+
+Snakemake's own output goes to ``logs/<target>.snakemake.log``; on a failure its error lines are
+printed too. The exit status is Snakemake's.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+COSTS = ROOT / "bench" / "job_costs.json"
+#: a job of a rule the cost table does not know (analysis jobs take milliseconds to a second)
+UNKNOWN_COST = 0.5
+RULE = re.compile(r"^(?:local)?rule (\w+):$")
+JOBID = re.compile(r"^\s+jobid: (\d+)$")
+FINISHED = re.compile(r"^Finished jobid: (\d+) \(Rule: (\w+)\)")
+STATS_ROW = re.compile(r"^(\w+)\s+(\d+)$")
+
+
+def minutes(seconds: float) -> str:
+    return f"{seconds / 60:.0f} min" if seconds >= 90 else f"{seconds:.0f} s"
+
+
+def family(rule: str) -> str:
+    """The rule a generated ensemble rule (<family>__<ensemble>, rules/common.smk ensembles) belongs to."""
+    return rule.split("__", 1)[0]
+
+
+def is_run(rule: str) -> bool:
+    """A rule whose jobs start the engine (the workflow's convention: its name ends in _run)."""
+    return family(rule).endswith("_run")
+
+
+class Progress:
+    def __init__(self, target: str, cores: int, costs: dict, every: float, out=sys.stdout):
+        self.target, self.cores, self.costs, self.every, self.out = target, cores, costs, every, out
+        self.counts: dict[str, int] = {}
+        self.started: dict[str, tuple[str, float]] = {}
+        self.durations: dict[str, list[float]] = defaultdict(list)
+        self.done: dict[str, int] = defaultdict(int)
+        self.t0 = time.monotonic()
+        self.t_first = None
+        self.last_report = 0.0
+        self._rule = None
+        self._in_stats = False
+
+    def cost(self, rule: str) -> float:
+        return float(self.costs.get(rule, UNKNOWN_COST))
+
+    def say(self, text: str) -> None:
+        print(f"[{self.target}] {text}", file=self.out, flush=True)
+
+    def estimate(self) -> None:
+        jobs = sum(self.counts.values())
+        runs = sum(n for r, n in self.counts.items() if is_run(r))
+        total = sum(n * self.cost(r) for r, n in self.counts.items()) / self.cores
+        unknown = sorted(r for r in self.counts if r not in self.costs)
+        self.say(f"{jobs} jobs to run, {runs} of them engine runs: about {minutes(total)} on {self.cores} cores "
+                 f"(measured seconds per job: {COSTS.relative_to(ROOT)})"
+                 + (f"; no measured cost for {', '.join(unknown)}" if unknown else ""))
+
+    def line(self, text: str) -> None:
+        now = time.monotonic()
+        s = text.rstrip("\n")
+        if s.startswith("Job stats:"):
+            self._in_stats, self.counts = True, {}
+            return
+        if self._in_stats:
+            m = STATS_ROW.match(s.strip())
+            if m and m.group(1) == "total":
+                self._in_stats = False
+                self.estimate()
+            elif m and m.group(1) != "job":
+                self.counts[m.group(1)] = int(m.group(2))
+            return
+        m = RULE.match(s)
+        if m:
+            self._rule = m.group(1)
+            return
+        m = JOBID.match(s)
+        if m and self._rule is not None:
+            self.started[m.group(1)] = (self._rule, now)
+            self.t_first = self.t_first or now
+            self._rule = None
+            return
+        m = FINISHED.match(s)
+        if m:
+            jobid, rule = m.groups()
+            begun = self.started.pop(jobid, None)
+            if begun is not None:
+                self.durations[rule].append(now - begun[1])
+            self.done[rule] += 1
+            if now - self.last_report >= self.every:
+                self.report(now)
+
+    def report(self, now: float) -> None:
+        self.last_report = now
+        jobs, done = sum(self.counts.values()), sum(self.done.values())
+        runs = sum(n for r, n in self.counts.items() if is_run(r))
+        runs_done = sum(n for r, n in self.done.items() if is_run(r))
+        total = sum(n * self.cost(r) for r, n in self.counts.items())
+        spent = sum(n * self.cost(r) for r, n in self.done.items())
+        elapsed = now - (self.t_first or self.t0)
+        left = ""
+        if 0 < spent < total:
+            left = f", about {minutes((total - spent) * elapsed / spent)} left"
+        self.say(f"{done} of {jobs} jobs, {runs_done} of {runs} runs done in {minutes(now - self.t0)}{left}")
+
+    def measured(self) -> dict:
+        """Mean wall time of one job of each rule in this run [s]."""
+        return {r: round(sum(d) / len(d), 4) for r, d in sorted(self.durations.items()) if d}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("target", help="Snakemake target (a rule such as all or studies, or a file)")
+    ap.add_argument("--cores", type=int, default=os.cpu_count())
+    ap.add_argument("--every", type=float, default=30.0, help="seconds between progress lines")
+    ap.add_argument("--save-costs", action="store_true",
+                    help=f"write this run's measured seconds per job into {COSTS.relative_to(ROOT)}")
+    ap.add_argument("snakemake_args", nargs="*", help="after --: passed to Snakemake")
+    a = ap.parse_args(argv)
+    costs = json.loads(COSTS.read_text())["seconds_per_job"] if COSTS.exists() else {}
+    log = ROOT / "logs" / f"{Path(a.target).name}.snakemake.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "snakemake", a.target, "--cores", str(a.cores), *a.snakemake_args]
+    p = Progress(a.target, a.cores, costs, a.every)
+    p.say(f"snakemake {a.target} on {a.cores} cores; Snakemake's own output: {log.relative_to(ROOT)}")
+    errors = []
+    with open(log, "w") as fh:
+        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
+        for text in proc.stdout:
+            fh.write(text)
+            fh.flush()
+            p.line(text)
+            if text.startswith(("Error", "RuleException", "WorkflowError", "InputError", "MissingInput")) or errors:
+                errors.append(text.rstrip("\n"))
+        rc = proc.wait()
+    p.report(time.monotonic())
+    if rc != 0:
+        p.say(f"Snakemake failed (exit {rc}); its messages:")
+        print("\n".join(errors[-60:]) or "".join(log.read_text().splitlines(True)[-40:]), file=sys.stderr)
+        return rc
+    if not p.counts:
+        p.say("nothing to be done: every output is up to date")
+    if a.save_costs and p.durations:
+        known = {**costs, **p.measured()}
+        COSTS.write_text(json.dumps({
+            "what": "mean wall time of one job of each rule on this machine [s] (tools/run.py --save-costs)",
+            "measured_by": f"tools/run.py {a.target} --cores {a.cores} --save-costs",
+            "seconds_per_job": dict(sorted(known.items()))}, indent=2) + "\n")
+        p.say(f"wrote {COSTS.relative_to(ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
