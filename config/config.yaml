@@ -92,6 +92,9 @@ impacts:
   dt_fraction: 0.01
   t_free: 2.0e-3
   t_check: 2.5e-4
+  # the incident's dump: every step while it touches anything or moves down, every free_every steps
+  # while it flies up free (every separation, and every contact begun on the way down, stays exact; bench/dump_rate.py)
+  free_every: 50
 
 # Picture sequences: frames of the whole bed every `every` [s] until `until` [s] after impact.
 sequences:

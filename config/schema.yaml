@@ -193,6 +193,7 @@ properties:
       dt_fraction: {type: number, default: 0.01, description: "time step / incident-bed Hertz contact time at the speed, at most 0.05"}
       t_free: {type: number, default: 2.0e-3, description: "contact-free time after the last contact that ends a run [s]"}
       t_check: {type: number, default: 2.5e-4, description: "interval of the contact check [s]"}
+      free_every: {type: integer, minimum: 1, default: 1, description: "the incident's dump interval while it flies up free of contact [steps]; every step while it touches anything or moves down"}
       rebound:
         type: object
         additionalProperties: false

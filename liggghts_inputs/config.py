@@ -498,6 +498,7 @@ class Settings:
                      else None)
             return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
                           dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"],
+                          free_every=imp["free_every"],
                           rebound=(imp["rebound"]["separation"], imp["rebound"]["component"]),
                           point=tuple(point) if point is not None else None, **extra)
         except (InputError, ValueError) as err:

@@ -295,6 +295,8 @@ class Impact:
     restitution : float or 4x4 matrix  for stock laws (default: the settling's)
     point : (float, float)  a poured bed's chosen point for this case, as fractions of the
                           container's width and depth (config impacts.points; default: the case's own)
+    free_every : int      the incident's dump interval while it flies up free of contact [steps]
+                          (every step while it touches anything or moves down; 1: every step)
     rebound : (str, str)  what the analysis calls the velocity ratio: after the 'last' or 'first'
                           separation, the 'vertical' component or the 'speed' (not a run parameter)
     """
@@ -313,6 +315,7 @@ class Impact:
     incident: Material | None = None
     restitution: float | tuple | None = None
     point: tuple[float, float] | None = None
+    free_every: int = 1
     rebound: tuple[str, str] = ("last", "vertical")
 
     def __post_init__(self):
@@ -325,6 +328,8 @@ class Impact:
             raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
         if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
             raise InputError(f"{where}: dt_fraction = {self.dt_fraction}: must lie in (0, {MAX_DT_FRACTION}]")
+        if not (isinstance(self.free_every, int) and self.free_every >= 1):
+            raise InputError(f"{where}: free_every = {self.free_every!r}: an interval in steps, an integer >= 1")
         if self.point is not None and not self.poured:
             raise InputError(f"{where}: a chosen point is for poured beds; a lattice's impact cases are 1, 2 and 3")
         self._point()  # checks case and width
@@ -382,7 +387,7 @@ class Impact:
                 "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
                 "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
                 "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin),
-                **tangential_variables(s.law, s.tangential)}
+                "free_every": int(self.free_every), **tangential_variables(s.law, s.tangential)}
 
     def parameters(self) -> dict:
         s, b = self.settling, self.settling.bed

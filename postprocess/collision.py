@@ -3,7 +3,7 @@
 :func:`summarise` reads a collision's run directory (``liggghts_inputs.collision.simulate``)
 and writes, beside it, what the figures read: the contact time, normal restitution, maximal
 overlap and force, plastic overlap, yield, time step, an energy ledger, and the provenance of
-the run (``summary.json``), and the time series of overlap, force and energies (``timeseries.csv``).
+the run (``summary.json``), and the time series of overlap, force and energies (``timeseries.csv.gz``).
 
 Contact start and end are the zero crossings of the overlap, interpolated
 linearly between the two steps around each crossing.
@@ -26,7 +26,7 @@ INERTIA_FACTOR = 0.4
 
 def summarise(col: Collision, run_dir: Path, dest: Path | None = None) -> dict:
     """Summarise the collision run in ``run_dir`` into ``dest`` (default: the run directory's
-    parent): summary.json and timeseries.csv. The summary's ``parameters`` and ``provenance``
+    parent): summary.json and timeseries.csv.gz. The summary's ``parameters`` and ``provenance``
     are the run's own (run.json)."""
     run_dir = Path(run_dir)
     dest = Path(dest) if dest is not None else run_dir.parent
@@ -37,9 +37,9 @@ def summarise(col: Collision, run_dir: Path, dest: Path | None = None) -> dict:
     summary["run"]["engine_restitution"] = record.get("engine", {}).get("restitution")
     dest.mkdir(parents=True, exist_ok=True)
     rows = np.column_stack([series[k] for k in series])
-    tmp = dest / ".timeseries.csv.partial"
+    tmp = dest / ".timeseries.partial.csv.gz"  # (numpy gzips a name ending in .gz)
     np.savetxt(tmp, rows, delimiter=",", header=",".join(series), comments="", fmt="%.10e")
-    tmp.replace(dest / "timeseries.csv")
+    tmp.replace(dest / "timeseries.csv.gz")
     write_json(dest / "summary.json", summary)
     return summary
 

@@ -75,7 +75,7 @@ def contact_time_figure(settings, paths, png: Path, csv: Path):
 
 def _timeseries(summary_path: Path) -> tuple[dict, pd.DataFrame]:
     s = json.loads(Path(summary_path).read_text())
-    return s, pd.read_csv(Path(summary_path).parent / "timeseries.csv")
+    return s, pd.read_csv(Path(summary_path).parent / "timeseries.csv.gz")
 
 
 def _in_contact(ts: pd.DataFrame, margin: int = 3) -> pd.DataFrame:

@@ -1,6 +1,6 @@
 # Single collisions, each a simulation job and an analysis job:
 #   results/collisions/{law}/{kind}/{a}-{b}/v{v}/run/run.json     the run (dump.collision.gz, log)
-#   results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json     its summary (and timeseries.csv)
+#   results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json     its summary (and timeseries.csv.gz)
 # (kind: sphere-sphere or sphere-wall). The simulation's inputs are only what changes the run
 # (engine, liggghts_inputs/, the config entries it reads); the analysis reads the run directory.
 
@@ -29,7 +29,7 @@ rule collision:
         sources=SUMMARY_STAMP,
     output:
         summary="results/collisions/{law}/{kind}/{a}-{b}/v{v}/summary.json",
-        series="results/collisions/{law}/{kind}/{a}-{b}/v{v}/timeseries.csv",
+        series="results/collisions/{law}/{kind}/{a}-{b}/v{v}/timeseries.csv.gz",
     localrule: True
     log:
         "logs/collisions/{law}/{kind}/{a}-{b}/v{v}.log",
@@ -80,7 +80,7 @@ for _name, _members in ensembles(collision_figure_targets(), COLLISION_TARGET, (
             sources=SUMMARY_STAMP,
         output:
             summaries=[p for p, _ in _members],
-            series=[str(Path(p).with_name("timeseries.csv")) for p, _ in _members],
+            series=[str(Path(p).with_name("timeseries.csv.gz")) for p, _ in _members],
         params:
             members=[vars(w) for _, w in _members],
         localrule: True

@@ -76,8 +76,8 @@ def test_swapping_i_and_j_gives_the_same_forces(settings, engine, tmp_path):
     normal force history must agree (1e-9 relative): the law does not depend on which body is i."""
     a = _run(settings.collision("gaebler", "sphere-sphere", "steel", "nylon", 3), tmp_path, "sn")
     b = _run(settings.collision("gaebler", "sphere-sphere", "nylon", "steel", 3), tmp_path, "ns")
-    fa = np.loadtxt(tmp_path / "sn" / "timeseries.csv", delimiter=",", skiprows=1)[:, 2]
-    fb = np.loadtxt(tmp_path / "ns" / "timeseries.csv", delimiter=",", skiprows=1)[:, 2]
+    fa = np.loadtxt(tmp_path / "sn" / "timeseries.csv.gz", delimiter=",", skiprows=1)[:, 2]
+    fb = np.loadtxt(tmp_path / "ns" / "timeseries.csv.gz", delimiter=",", skiprows=1)[:, 2]
     assert len(fa) == len(fb)
     assert np.allclose(fa, fb, rtol=1e-9, atol=1e-9 * fa.max())
     for key in ("contact_time_s", "restitution", "max_overlap_m", "plastic_overlap_m"):
@@ -97,8 +97,8 @@ def test_wall_contact_equals_sphere_contact_with_same_effective_body(settings, e
     assert twin.Rstar == pytest.approx(wall.Rstar) and twin.mstar == pytest.approx(wall.mstar)
     sw = _run(Collision("gaebler", wall, 4.0), tmp_path, "wall")
     ss = _run(Collision("gaebler", twin, 4.0), tmp_path, "twin")
-    fw = np.loadtxt(tmp_path / "wall" / "timeseries.csv", delimiter=",", skiprows=1)[:, 2]
-    fs = np.loadtxt(tmp_path / "twin" / "timeseries.csv", delimiter=",", skiprows=1)[:, 2]
+    fw = np.loadtxt(tmp_path / "wall" / "timeseries.csv.gz", delimiter=",", skiprows=1)[:, 2]
+    fs = np.loadtxt(tmp_path / "twin" / "timeseries.csv.gz", delimiter=",", skiprows=1)[:, 2]
     assert np.allclose(fw, fs, rtol=1e-6, atol=1e-6 * fw.max())
     for key in ("contact_time_s", "restitution", "max_overlap_m", "max_force_N"):
         assert sw[key] == pytest.approx(ss[key], rel=1e-6)

@@ -39,7 +39,7 @@ def _neck_run(pair, dest, pull_fraction_per_period, periods):
     col = Collision("gaebler", pair, 0.0, gap=-DELTA_0, dt_override=period / 200, tend=periods * period,
                     pull_rate=rate, neck=RATIO)
     run(col, dest)
-    series = np.loadtxt(dest / "timeseries.csv", delimiter=",", skiprows=1)
+    series = np.loadtxt(dest / "timeseries.csv.gz", delimiter=",", skiprows=1)
     return ns, rate, series
 
 

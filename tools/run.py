@@ -22,6 +22,7 @@ import os
 import re
 import subprocess
 import sys
+import threading
 import time
 from collections import defaultdict
 from pathlib import Path
@@ -64,7 +65,11 @@ class Progress:
         self._in_stats = False
 
     def cost(self, rule: str) -> float:
-        return float(self.costs.get(rule, UNKNOWN_COST))
+        """Seconds one job of ``rule`` takes: its own measurement, else its family's mean, else UNKNOWN_COST."""
+        return float(self.costs.get(rule, self.costs.get(family(rule), UNKNOWN_COST)))
+
+    def known(self, rule: str) -> bool:
+        return rule in self.costs or family(rule) in self.costs
 
     def say(self, text: str) -> None:
         print(f"[{self.target}] {text}", file=self.out, flush=True)
@@ -73,10 +78,11 @@ class Progress:
         jobs = sum(self.counts.values())
         runs = sum(n for r, n in self.counts.items() if is_run(r))
         total = sum(n * self.cost(r) for r, n in self.counts.items()) / self.cores
-        unknown = sorted(r for r in self.counts if r not in self.costs)
-        self.say(f"{jobs} jobs to run, {runs} of them engine runs: about {minutes(total)} on {self.cores} cores "
-                 f"(measured seconds per job: {COSTS.relative_to(ROOT)})"
-                 + (f"; no measured cost for {', '.join(unknown)}" if unknown else ""))
+        unknown = sorted({family(r) for r in self.counts if not self.known(r)})
+        self.say(f"{jobs} jobs to run, {runs} of them start the engine: about {minutes(total)} on {self.cores} "
+                 f"cores (measured seconds per job: {COSTS.relative_to(ROOT)})"
+                 + (f"; no measured cost for {len(unknown)} rule(s) ({', '.join(unknown[:6])}"
+                    f"{', ...' if len(unknown) > 6 else ''}), {UNKNOWN_COST} s each assumed" if unknown else ""))
 
     def line(self, text: str) -> None:
         now = time.monotonic()
@@ -126,8 +132,13 @@ class Progress:
         self.say(f"{done} of {jobs} jobs, {runs_done} of {runs} runs done in {minutes(now - self.t0)}{left}")
 
     def measured(self) -> dict:
-        """Mean wall time of one job of each rule in this run [s]."""
-        return {r: round(sum(d) / len(d), 4) for r, d in sorted(self.durations.items()) if d}
+        """Mean wall time of one job of each rule in this run, and of each family of generated rules
+        (the estimate's fallback for an ensemble it has not seen) [s]."""
+        by_family = defaultdict(list)
+        for r, d in self.durations.items():
+            if family(r) != r:
+                by_family[family(r)] += d
+        return {r: round(sum(d) / len(d), 4) for r, d in sorted({**by_family, **self.durations}.items()) if d}
 
 
 def main(argv=None) -> int:
@@ -148,10 +159,22 @@ def main(argv=None) -> int:
     errors = []
     with open(log, "w") as fh:
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
+        lock = threading.Lock()
+
+        def tick():  # a progress line while long jobs run and none finishes
+            while proc.poll() is None:
+                time.sleep(a.every / 3)
+                now = time.monotonic()
+                with lock:
+                    if p.counts and now - p.last_report >= a.every:
+                        p.report(now)
+
+        threading.Thread(target=tick, daemon=True).start()
         for text in proc.stdout:
             fh.write(text)
             fh.flush()
-            p.line(text)
+            with lock:
+                p.line(text)
             if text.startswith(("Error", "RuleException", "WorkflowError", "InputError", "MissingInput")) or errors:
                 errors.append(text.rstrip("\n"))
         rc = proc.wait()
