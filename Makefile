@@ -21,8 +21,10 @@ studies: venv engine render-libs
 	$(VENV)/bin/python tools/run.py studies --cores $(CORES)
 	$(SNAKE) studies --cores $(CORES) --report results/report_studies.html
 
+# lint (ruff, pyproject.toml), then the suite on every core, one test file per worker
 test: venv engine
-	$(VENV)/bin/pytest tests
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/pytest -n $(CORES) --dist loadfile tests
 
 engine:
 	bash custom_contact/build_engine.sh

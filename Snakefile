@@ -6,7 +6,16 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 
-configfile: "config/config.yaml"
+# the config in three parts, merged in this order (liggghts_inputs.config.CONFIG_PARTS): the thesis's
+# study, the gap ledger, the fouling study; from the workflow's own directory, whatever --directory
+# says, and a --configfile overlay (such as config/fouling_quick.yaml) merged over them
+configfile: f"{workflow.basedir}/config/config.yaml"
+
+
+configfile: f"{workflow.basedir}/config/ledger.yaml"
+
+
+configfile: f"{workflow.basedir}/config/fouling.yaml"
 
 
 validate(config, schema="config/schema.yaml")

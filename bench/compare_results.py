@@ -2,7 +2,7 @@
 
     .venv/bin/python bench/compare_results.py OLD/results NEW/results
 
-For a change of the engine or the law: run `make figures` in a clone of each version (README,
+For a change of the engine or the law: run `make figures` in a clone of each version (docs/ledger.md,
 "What moved"), then compare. Every impact summary (velocity_ratio) and collision summary
 (restitution) present in both trees is compared; the largest changes are listed, and a count and
 the largest change per law and kind of bed.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The fouling study's speed (issue 11), from a built engine, each in a fresh working directory:
+# The fouling study's speed, from a built engine, each in a fresh working directory:
 #   1. the regime map from nothing (pour and settle the bed, 3 batches x speeds x ensemble impacts,
 #      each classified): results/fouling/main/outcomes.csv                    target <= 60 min
 #   2. the quick map (config/fouling_quick.yaml)                              target <= 5 min

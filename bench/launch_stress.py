@@ -5,7 +5,7 @@
 Each run is a real LIGGGHTS run of liggghts_inputs/in.two_spheres (a 1 m/s thesis-law collision,
 200 steps) started by liggghts_inputs.engine.run_deck, as every workflow run is: an isolated MPI
 singleton, launch failures retried. Counts runs that failed, and launches that had to be retried.
-Target (issue 8): zero failures. Writes results/bench/launch_stress.json.
+Target: zero failures. Writes results/bench/launch_stress.json.
 """
 import argparse
 import json

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole gap ledger (issue 10) from nothing, from a built engine: every entry's beds and impacts,
+# The whole gap ledger from nothing, from a built engine: every entry's beds and impacts,
 # the runs it shares with the pipeline included, then its tables and figure.   target <= 30 min
 #   bash bench/ledger.sh  -> results/bench/ledger.json
 # Through the SLURM profile (a running cluster: SLURM_CONF set, e.g. the local one of

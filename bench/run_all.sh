@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every benchmark of the project; results in results/bench/*.json (README quotes them).
+# Every benchmark of the project; results in results/bench/*.json (bench/README.md quotes them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/bench/engine_build.sh"

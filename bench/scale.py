@@ -1,5 +1,5 @@
 """Speed at scale: time per particle-step, memory per particle and the 2-rank speed-up of the contact
-laws on three-dimensional beds of about 4 000, 40 000 and 100 000 spheres (issue 9, part 5).
+laws on three-dimensional beds of about 4 000, 40 000 and 100 000 spheres.
 
     .venv/bin/python bench/scale.py [--steps 300] [--sizes 16x16x16 34x34x35 47x47x45] [--ranks 1 2]
                                     [--laws gaebler hertz] [--sort 1000] [--repeats 5] [--order lattice]
@@ -18,10 +18,13 @@ particle-step, and the contacts per sphere, which grow with the bed (the 16 x 16
 its spheres at the walls and the free surface, with fewer neighbours: 5.45 contacts a sphere
 against 5.81 at 100 000). summary growth_* holds all three.
 
-What the cost depends on (measured, thesis law, 1 rank): the order of the atoms in memory. At random
-(--order random) the 99 405-sphere bed costs 823 ns per particle-step against 299 in the lattice's
-own order (layer by layer, row by row); a Morton order is no better than that, and LIGGGHTS's atom
-sorting (--sort) neither helps nor hurts it. Identical runs on a shared machine spread by up to
+What the cost depends on (measured, thesis law, 1 rank, 300 steps of the 99 405-sphere bed): the
+order of the atoms in memory, and LIGGGHTS's atom sorting, which puts them in the order of space at
+the start of every run and every --sort steps. At random (--order random) without sorting (--sort 0)
+the bed costs 2 423 ns per particle-step; sorted (--sort 1000, LIGGGHTS's default, which the bed
+decks write out) 455, and every 100 steps 467, as the lattice's own order (layer by layer, row by
+row: 474 sorted, 461 not). The sort at the run's start is what matters; a Morton order is no better
+than the lattice's. Identical runs on a shared machine spread by up to
 +-15 %, more than the growth the target allows, hence the fastest of 5 interleaved runs.
 """
 import argparse
@@ -87,8 +90,8 @@ def run(law: str, bed: Bed, data: Path, container: Path, materials: Path, steps:
         sort: int, work: Path) -> dict:
     log = work / f"log.{bed.label}.{law}.{ranks}"
     px, py, pz = bed.processor_grid(ranks)
-    args = engine_command(ranks) + ["-in", str(DECKS / "in.bench_bed"), "-echo", "none", "-screen", str(log) + ".screen",
-                                    "-log", str(log)]
+    args = engine_command(ranks) + ["-in", str(DECKS / "in.bench_bed"), "-echo", "none",
+                                    "-screen", str(log) + ".screen", "-log", str(log)]
     for k, v in {"law": law, "materials": materials, "data": data, "container": container, "d": bed.d,
                  "dt": 1.0e-7, "nsteps": steps, "px": px, "py": py, "pz": pz, "sort": sort, "out": work}.items():
         args += ["-var", k, str(v)]
@@ -162,7 +165,8 @@ def main():
                   f"{best['bytes_per_particle']:.0f} B per particle", flush=True)
     by = {(r["bed"], r["law"], r["ranks"]): r for r in rows}
     beds = list(dict.fromkeys(r["bed"] for r in rows))
-    summary = {"steps": args.steps, "sort": args.sort, "order": args.order, "cores": os.cpu_count(), "runs": rows, "beds": {}}
+    summary = {"steps": args.steps, "sort": args.sort, "order": args.order, "cores": os.cpu_count(),
+               "runs": rows, "beds": {}}
     for b in beds:
         e = {}
         for law in args.laws:

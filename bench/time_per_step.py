@@ -5,7 +5,7 @@
 Runs liggghts_inputs/in.bench_stack (20 x 20 nylon spheres, every one in contact,
 perspex walls) with each law, alternating in ABBA order, and compares LIGGGHTS's own "Loop time"
 of the fastest run of each (identical runs spread by tens of percent on a shared machine).
-Target (issue 2): gaebler <= 1.10 x hertz. Writes results/bench/time_per_step.json.
+Target: gaebler <= 1.10 x hertz. Writes results/bench/time_per_step.json.
 """
 import argparse
 import json

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole workflow from a built engine, as a new user runs it, then analysed again (issue 9 part 1):
+# The whole workflow from a built engine, as a new user runs it, then analysed again:
 #  1. every figure from nothing (what `make figures` runs: the workflow, then its report);  target <= 5 min
 #  2. every run of it re-analysed from its dumps (all summaries; no simulation);           target <= 60 s
 #  3. the same and every figure after it (what editing an analysis module costs);

@@ -194,6 +194,7 @@ properties:
       t_free: {type: number, default: 2.0e-3, description: "contact-free time after the last contact that ends a run [s]"}
       t_check: {type: number, default: 2.5e-4, description: "interval of the contact check [s]"}
       free_every: {type: integer, minimum: 1, default: 1, description: "the incident's dump interval while it flies up free of contact [steps]; every step while it touches anything or moves down"}
+      keep_every: {type: integer, minimum: 1, default: 1, description: "what of the incident's dump is stored: in every stretch of frames in which it touches something, or nothing, the first, the last and every keep_every-th frame (every change of contact state stays exact); 1: every frame"}
       rebound:
         type: object
         additionalProperties: false
@@ -322,7 +323,7 @@ properties:
         default: {layers: 9, v: 4.5, case: 1, bottoms: [perspex]}
   comparison:
     type: object
-    description: "the contact laws side by side (issue: law comparison)"
+    description: "the contact laws side by side (docs/findings.md)"
     additionalProperties: false
     default: {}
     properties:

@@ -272,8 +272,9 @@ class Bed(Container):
         for name, top in (("size_sd", 0.1), ("jitter", 1.0)):
             val = getattr(self, name)
             if not (isinstance(val, (int, float)) and math.isfinite(val) and 0.0 <= val <= top):
-                raise InputError(f"{where}: {name} = {val}: an imperfect lattice's tolerance must lie in [0, {top:g}] "
-                                 "(a fraction of the diameter; a larger size scatter is a different bed, not a lattice)")
+                raise InputError(f"{where}: {name} = {val}: an imperfect lattice's tolerance must lie in "
+                                 f"[0, {top:g}] (a fraction of the diameter; a larger size scatter is a "
+                                 "different bed, not a lattice)")
         if not (isinstance(self.seed, int) and self.seed >= 0):
             raise InputError(f"{where}: seed = {self.seed}: a seed is an integer >= 0")
         if self.imperfect and (self.container == "periodic" or self.depth != 1 or self.stacking != "orthorhombic"):
@@ -767,8 +768,10 @@ class PouredBed(Container):
             lines.append(f"fix            pour_t{i} all particletemplate/sphere {sd} atom_type {atom_type} "
                          f"density constant {self.material.rho!r} volume_limit 1e-24 radius constant {0.5 * x!r}")
         frac = " ".join(f"{n} {1.0 / len(diam)!r}" for n in names)
-        lines += [f"fix            pour_dist all particledistribution/discrete/numberbased {seeds[-2]} {len(diam)} {frac}",
-                  f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} units box volume_limit 1e-24",
+        lines += [f"fix            pour_dist all particledistribution/discrete/numberbased {seeds[-2]} "
+                  f"{len(diam)} {frac}",
+                  f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} "
+                  "units box volume_limit 1e-24",
                   f"fix            pour all insert/pack seed {seeds[-1]} distributiontemplate pour_dist "
                   f"maxattempt 10000 vel constant 0.0 0.0 0.0 insert_every once overlapcheck yes all_in yes "
                   f"particles_in_region {self.particles} region pour_region ntry_mc 100000",
@@ -784,13 +787,15 @@ class PouredBed(Container):
             lines += ["# the pour ran under a stronger gravity: it is lowered step by step to the settling's "
                       "(geometric ramp), so that the contacts unload quasi-statically to the settling's weight",
                       "unfix          pour_grav",
-                      f"variable       pour_g equal {gravity!r}*exp({math.log(ratio)!r}*(step-{int(pour_steps)})/{int(relax_steps)})",
+                      f"variable       pour_g equal {gravity!r}*exp({math.log(ratio)!r}"
+                      f"*(step-{int(pour_steps)})/{int(relax_steps)})",
                       "fix            pour_grav all gravity v_pour_g vector 0 0 -1",
                       f"run            {int(relax_steps)}"]
         lines += ["unfix          pour_drag", "unfix          pour_integr", "unfix          pour_grav",
                   "unfix          pour", "unfix          pour_dist",
                   "# what motion the pour left (its spin: the settling may not integrate rotation) is removed",
-                  "velocity       all set 0.0 0.0 0.0 units box", "set            group all omegax 0.0 omegay 0.0 omegaz 0.0"]
+                  "velocity       all set 0.0 0.0 0.0 units box",
+                  "set            group all omegax 0.0 omegay 0.0 omegaz 0.0"]
         lines += [f"unfix          {n}" for n in names]
         if pour_friction:
             lines += ["include        ${materials}   # the materials' own friction again"]

@@ -1,7 +1,7 @@
 """Loading and checking the workflow configuration (config/config.yaml): the config turned into runs.
 
 The JSON schema (config/schema.yaml) checks types and fills defaults; this
-module adds the physical checks (SPEC 1-2) and turns config entries and result
+module adds the physical checks (thesis eqs 4.8-4.20, Appendix C; docs/decisions.md) and turns config entries and result
 paths into :class:`~liggghts_inputs.materials.Material`,
 :class:`~liggghts_inputs.materials.Pair`, :class:`~liggghts_inputs.collision.Collision`,
 :class:`~liggghts_inputs.impact.Settling` and :class:`~liggghts_inputs.impact.Impact`
@@ -33,6 +33,9 @@ from .materials import InputError, Material, NAME_RE, Pair
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
 CONFIG = ROOT / "config" / "config.yaml"
+#: the config in parts, merged in this order into one (the Snakefile's configfile directives too):
+#: the thesis's study, the gap ledger, the fouling study
+CONFIG_PARTS = (CONFIG, ROOT / "config" / "ledger.yaml", ROOT / "config" / "fouling.yaml")
 
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
@@ -51,13 +54,16 @@ def _with_defaults(validator_class):
     return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
 
 
-def load(path: str | Path = CONFIG, overrides: dict | None = None) -> dict:
-    """Read a config file, apply ``overrides`` (top-level keys), check it, fill defaults."""
-    path = Path(path)
-    with open(path) as fh:
-        cfg = yaml.safe_load(fh) or {}
+def load(paths=CONFIG_PARTS, overrides: dict | None = None) -> dict:
+    """Read the config (a file, or parts merged in order as Snakemake merges config files: maps key
+    by key), apply ``overrides`` (top-level keys), check it, fill defaults."""
+    paths = [Path(paths)] if isinstance(paths, (str, Path)) else [Path(p) for p in paths]
+    cfg: dict = {}
+    for path in paths:
+        with open(path) as fh:
+            cfg = merged(cfg, yaml.safe_load(fh) or {})
     cfg.update(overrides or {})
-    return validate(cfg, where=str(path))
+    return validate(cfg, where=str(paths[0]) if len(paths) == 1 else str(paths[0].parent))
 
 
 def validate(cfg: dict, where: str = "config") -> dict:
@@ -433,7 +439,8 @@ class Settings:
         m = BED_LABEL.match(label)
         if not m:
             raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x<depth>x<layers>[-rect]"
-                             "[-sd<s>][-jitter<j>][-seed<k>][-periodic|-gap<g>][-on-<bottom>] or <material>-poured<particles>-<width>x<depth>"
+                             "[-sd<s>][-jitter<j>][-seed<k>][-periodic|-gap<g>][-on-<bottom>] "
+                             "or <material>-poured<particles>-<width>x<depth>"
                              "[-sd<s>][-seed<k>][-periodic|-gap<g>][-on-<bottom>]")
         g = m.groupdict()
         mat = self.material(g["material"], where=f"bed {label}")
@@ -498,7 +505,7 @@ class Settings:
                      else None)
             return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
                           dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"],
-                          free_every=imp["free_every"],
+                          free_every=imp["free_every"], keep_every=imp["keep_every"],
                           rebound=(imp["rebound"]["separation"], imp["rebound"]["component"]),
                           point=tuple(point) if point is not None else None, **extra)
         except (InputError, ValueError) as err:
@@ -561,5 +568,6 @@ def impact_path(law: str, label: str, incident: str, case: int, v: float) -> str
 
 
 def sequence_path(law: str, label: str, incident: str, case: int, v: float, seq: str) -> str:
-    """results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json (its run directory run/ holds dump.frames.gz)"""
+    """results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json (its run directory
+    run/ holds dump.frames.gz)"""
     return f"results/sequences/{law}/{label}/{incident}/case{case}/v{speed_token(v)}/{seq}/summary.json"

@@ -125,7 +125,8 @@ def materials_include(types: list[Material], mu: list[list[float]], restitution=
     per_type("coefficientYieldRatio", [tn_yield_ratio(m) for m in types])
     lines.append(f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
                  f"{_fmt(characteristic_velocity)}")
-    lines.append(f"fix mat_repulsiveFriction all property/global repulsiveFriction scalar {int(bool(repulsive_friction))}")
+    lines.append("fix mat_repulsiveFriction all property/global repulsiveFriction scalar "
+                 f"{int(bool(repulsive_friction))}")
     return "\n".join(lines) + "\n"
 
 
@@ -500,6 +501,8 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
         (work / SESSION_NOTE).unlink()
         if finish is not None:
             full["engine"] = finish(work)
+        # a finished run keeps its log only: the screen output is the same text (a failed run keeps both)
+        (work / "screen.txt").unlink(missing_ok=True)
         _compress_dumps(work)
         _write_record(work, full)
         if dest.exists():

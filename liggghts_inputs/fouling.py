@@ -8,7 +8,8 @@ is the analysis's (:mod:`postprocess.fouling`).
 
 - The bed (:meth:`Study.bed`): a :class:`~liggghts_inputs.bed.PouredBed` of the bed material,
   poured from batch ``fouling.bed_batch`` (its mean diameter and relative spread; config
-  ``fouling.beds``: particles, container width and depth in mean diameters, seed), periodic in x and y (an unbounded layer) on a plate (``fouling.bottom``).
+  ``fouling.beds``: particles, container width and depth in mean diameters, seed), periodic in x
+  and y (an unbounded layer) on a plate (``fouling.bottom``).
   It is poured with LIGGGHTS's elastic hertz law under a gravity ``fouling.pour.gravity`` many
   times the earth's (a micron bed under 9.81 m/s^2 would need 10^6 steps to fall into place),
   relaxed under 9.81 m/s^2 until its contacts unload, and then settled with the thesis law, its
@@ -284,7 +285,8 @@ class Study:
         for b in self.batches.values():
             if b.largest >= 0.5 * narrow:
                 raise InputError(f"{self.where}: beds.{name}: batch {b.name}'s largest incident "
-                                 f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half the bed's "
+                                 f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half "
+                                 "the bed's "
                                  f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
                                  "as the incident")
 

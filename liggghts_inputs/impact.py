@@ -255,7 +255,8 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
         if not (math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d):
             reasons.append(f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or "
                            f"kinetic energy {ke}")
-        ke_limit = s.rest_energy or MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass * GRAVITY * s.bed.d
+        ke_limit = s.rest_energy or (MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass
+                                     * GRAVITY * s.bed.d)
         limit_text = "the configured rest energy" if s.rest_energy else f"{MAX_SETTLED_KINETIC_ENERGY} N m g d"
         if math.isfinite(ke) and ke >= ke_limit:
             reasons.append(f"not at rest: kinetic energy {ke:.3g} J >= {limit_text} = "
@@ -297,6 +298,9 @@ class Impact:
                           container's width and depth (config impacts.points; default: the case's own)
     free_every : int      the incident's dump interval while it flies up free of contact [steps]
                           (every step while it touches anything or moves down; 1: every step)
+    keep_every : int      what of the incident's dump is stored (:func:`thin_incident_dump`): in
+                          every stretch of frames in which it touches something, or touches
+                          nothing, the first, the last and every keep_every-th (1: every frame)
     rebound : (str, str)  what the analysis calls the velocity ratio: after the 'last' or 'first'
                           separation, the 'vertical' component or the 'speed' (not a run parameter)
     """
@@ -316,6 +320,7 @@ class Impact:
     restitution: float | tuple | None = None
     point: tuple[float, float] | None = None
     free_every: int = 1
+    keep_every: int = 1
     rebound: tuple[str, str] = ("last", "vertical")
 
     def __post_init__(self):
@@ -330,6 +335,8 @@ class Impact:
             raise InputError(f"{where}: dt_fraction = {self.dt_fraction}: must lie in (0, {MAX_DT_FRACTION}]")
         if not (isinstance(self.free_every, int) and self.free_every >= 1):
             raise InputError(f"{where}: free_every = {self.free_every!r}: an interval in steps, an integer >= 1")
+        if not (isinstance(self.keep_every, int) and self.keep_every >= 1):
+            raise InputError(f"{where}: keep_every = {self.keep_every!r}: an interval in frames, an integer >= 1")
         if self.point is not None and not self.poured:
             raise InputError(f"{where}: a chosen point is for poured beds; a lattice's impact cases are 1, 2 and 3")
         self._point()  # checks case and width
@@ -397,7 +404,43 @@ class Impact:
                 "t_free_s": self.t_free, "t_check_s": self.t_check, "t_end_s": self.t_end, "spin": s.spin,
                 "gravity_mps2": s.gravity, "tangential": s.tangential, "friction_load": s.friction_load,
                 "stock_restitution": self.restitution if self.restitution is not None else s.restitution,
-                "deck_variables": self.variables()}
+                "incident_dump_keep_every": self.keep_every, "deck_variables": self.variables()}
+
+
+#: the incident touches something when its force less its weight exceeds this fraction of its
+#: weight (in.bed_impact's inc_next and postprocess/impact.py count a contact the same way)
+CONTACT_FORCE_FRACTION = 1.0e-9
+
+
+def thin_incident_dump(path: Path, keep_every: int, gravity: float) -> dict:
+    """Store of the incident's dump (one atom a frame) what the analysis can need: in every stretch of
+    frames in which the incident touches something, or touches nothing, the first and the last frame
+    and every ``keep_every``-th, so that every change of contact state (a first contact, a separation,
+    the first free frame) and the last frame stay exact; rewritten in place. Returns the frames
+    written and kept."""
+    if keep_every <= 1 or not path.exists():
+        return {"frames": None, "kept": None, "keep_every": keep_every}
+    lines = path.read_text().splitlines(keepends=True)
+    heads = [i for i, line in enumerate(lines) if line.startswith("ITEM: TIMESTEP")]
+    frames = [lines[a:b] for a, b in zip(heads, heads[1:] + [len(lines)])]
+    if not frames or any(len(fr) != 10 or fr[3].strip() != "1" for fr in frames):
+        return {"frames": len(frames), "kept": len(frames), "keep_every": keep_every}  # not one atom a frame
+    touching = []
+    for fr in frames:
+        cols = fr[8].split()[2:]  # ITEM: ATOMS id type mass ...
+        values = dict(zip(cols, (float(x) for x in fr[9].split())))
+        m = values["mass"]
+        fc = (values["fx"], values["fy"], values["fz"] + gravity * m)
+        touching.append(math.sqrt(sum(f * f for f in fc)) > CONTACT_FORCE_FRACTION * m * GRAVITY)
+    keep, start = [], 0
+    for i, state in enumerate(touching):
+        if i > 0 and state != touching[i - 1]:
+            start = i
+        last_of_stretch = i == len(touching) - 1 or touching[i + 1] != state
+        if i == start or last_of_stretch or (i - start) % keep_every == 0:
+            keep.append(i)
+    path.write_text("".join(line for i in keep for line in frames[i]))
+    return {"frames": len(frames), "kept": len(keep), "keep_every": keep_every}
 
 
 def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: int = 1,
@@ -432,10 +475,13 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
                                   "not_run": f"the settled bed {restart} is not valid: {because}; not run",
                                   "engine_failure": None})
     try:
+        def finish(work: Path) -> dict:
+            return {"incident_dump": thin_incident_dump(work / "dump.incident", imp.keep_every, s.gravity)}
+
         return run_deck("in.bed_impact", variables, {"materials.in": mats, "container.in": s.bed.container_include()},
                         Path(dest),
                         keep_failed=s.law != "gaebler", ranks=ranks, launcher=launcher, record=record,
-                        job_log=job_log)
+                        job_log=job_log, finish=finish)
     except EngineFailure as err:
         if err.run_dir is None:
             raise

@@ -1,4 +1,4 @@
-"""The gap ledger (issue 10): why the thesis's DEM, its experiment and this package disagree on the
+"""The gap ledger (docs/ledger.md): why the thesis's DEM, its experiment and this package disagree on the
 nylon beds.
 
 Each entry of config ``ledger.entries`` is a hypothesis with a physical or numerical reason, and its

@@ -3,7 +3,7 @@
 A :class:`Material` holds the properties of thesis Appendix C; a :class:`Pair`
 combines two bodies (sphere-sphere, or sphere-wall with ``wall=True``) into the
 effective quantities of thesis eqs 2.3, 4.6 and 4.7 and the project's mixing
-rules (SPEC section 1).
+rules (docs/decisions.md).
 """
 from __future__ import annotations
 
@@ -84,7 +84,7 @@ class Pair:
     """Two bodies in contact: sphere ``a`` and sphere or wall ``b``.
 
     Effective quantities: R* (eq 4.6; wall: R_a), m* (eq 2.3; wall: m_a),
-    E* (eq 4.7), y = 1.59 min(sigma_y) (SPEC decision), Gamma = 2 sqrt(gamma_a gamma_b)
+    E* (eq 4.7), y = 1.59 min(sigma_y) (docs/decisions.md), Gamma = 2 sqrt(gamma_a gamma_b)
     (Appendix A), mu = min(mu_a, mu_b) unless overridden.
     """
 

@@ -9,7 +9,7 @@ and results/figures/study_friction_adhesion.png:
 
     .venv/bin/snakemake --cores 2 results/studies/friction_adhesion.csv
 
-It shows which parts of the contact law the bed's velocity ratio is sensitive to (README).
+It shows which parts of the contact law the bed's velocity ratio is sensitive to (docs/findings.md).
 This module plans the study's runs; its table and figure are :mod:`postprocess.studies`.
 """
 from __future__ import annotations

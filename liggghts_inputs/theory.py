@@ -1,7 +1,7 @@
 """Hertz theory and the thesis contact law, in closed form.
 
 These are the analytic pieces the summaries and tests compare the engine
-with. Equation numbers are the thesis's (Gaebler 2007); symbols as in SPEC 1.
+with. Equation numbers are the thesis's (Gaebler 2007); symbols as in docs/decisions.md.
 All functions take SI units and a :class:`~liggghts_inputs.materials.Pair`.
 """
 from __future__ import annotations
@@ -200,7 +200,7 @@ def hooke_contact_time(pair: Pair, characteristic_velocity: float, restitution: 
 def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dict:
     """The thesis law's head-on collision integrated as an ODE, independently of the engine.
 
-    m* d^2 delta/dt^2 = -F(delta), F = F_cn - F_adh (SPEC 1, eqs 4.9-4.17): approach on the virgin
+    m* d^2 delta/dt^2 = -F(delta), F = F_cn - F_adh (eqs 4.9-4.17): approach on the virgin
     curve (F_adh = (3/2) pi R_c Gamma with R_c = R* until yield and eq 4.16 at the current delta
     after it) until d delta/dt = 0 at delta_max; then the unloading curve of eq 4.15 with R_c and
     delta_p fixed there, until delta = 0. SciPy's adaptive Runge-Kutta (DOP853) with event location,

@@ -97,7 +97,8 @@ def ratio_table(settings, paths, csv: Path):
                                  "project": diff.mean(), "thesis_dem": 0.5 * (lo + hi),
                                  "deviation": diff.mean() - 0.5 * (lo + hi)})
                     rows.append({"law": law, "layers": 9, "case": case, "v_mps": np.nan,
-                                 "observable": f"(case 1 minus case {case}) / case 1, mean over speeds (relative reading)",
+                                 "observable": f"(case 1 minus case {case}) / case 1, mean over speeds "
+                                               "(relative reading)",
                                  "project": rel.mean(), "thesis_dem": 0.5 * (lo + hi),
                                  "deviation": rel.mean() - 0.5 * (lo + hi)})
         for n, (lo, hi) in thesis.EXPERIMENT_BAND.items():

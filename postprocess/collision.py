@@ -215,7 +215,8 @@ def analyse(traj: Trajectory, col: Collision):
             "definitions": {
                 "elastic_at_max_J": ("closed form at the measured delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2)"
                                      if col.law == "gaebler" else "measured: -integral of F_n v_n dt after delta_max"),
-                "plastic_J": "closed form at the measured delta_max: loading-unloading loop area of F_cn (eqs 4.9-4.16)",
+                "plastic_J": "closed form at the measured delta_max: loading-unloading loop area of F_cn "
+                             "(eqs 4.9-4.16)",
                 "adhesion_J": "closed form at the measured delta_max: net work of F_adh over approach and separation",
                 "damping_J": "measured (stock laws): integral of F_n v_n dt over the contact",
                 "friction_J": "measured: -integral of F_t . v_t dt",

@@ -58,7 +58,8 @@ def restitution_figure(settings, paths, png: Path, csv: Path):
         ax.plot(vv, e2, "k:", label="two-body model (eq 2.5)")
         given = g[g.law == "hooke"].given_restitution.dropna()
         if len(given):
-            ax.axhline(given.iloc[0], color="grey", ls="--", lw=1, label=f"spring-damper (App. B), e = {given.iloc[0]:.3f}")
+            ax.axhline(given.iloc[0], color="grey", ls="--", lw=1,
+                       label=f"spring-damper (App. B), e = {given.iloc[0]:.3f}")
         if label == "steel-perspex":
             ax.axhline(thesis.EXPERIMENT_BAND[0][0], color="grey", lw=5, alpha=0.3, label="experiment, 0 layers ≈ 0.80")
         model_rows.append(pd.DataFrame({"law": "two-body", "pair": label, "v_mps": vv, "restitution": e2}))
@@ -92,7 +93,8 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
         s = _json(p)
         rows.append({"law": s["law"], "layers": s["layers"], "case": s["case"], "v_mps": s["v_mps"],
                      "velocity_ratio": s["velocity_ratio"], "remainder_over_incident":
-                     (s["energy"]["remainder_J"] / s["energy"]["incident_in_J"]) if s["energy"]["remainder_J"] is not None else None})
+                     (s["energy"]["remainder_J"] / s["energy"]["incident_in_J"])
+                     if s["energy"]["remainder_J"] is not None else None})
     df = pd.DataFrame(rows).sort_values(["layers", "case", "law", "v_mps"])
     layers, cases = sorted(df.layers.unique(), reverse=True), sorted(df.case.unique())
     empty = {law for law, g in df.groupby("law") if g.velocity_ratio.isna().all()}
@@ -158,7 +160,8 @@ def snapshot_figure(settings, paths: dict, png: Path):
         s = _json(p)
         bed = settings.bed(s["bed"])
         if s.get("engine_failure"):
-            ax.text(0.5, 0.5, f"{LAW_STYLE[law]['label']}: engine failure ({s['engine_failure'].splitlines()[-1][:80]})",
+            failure = s["engine_failure"].splitlines()[-1][:80]
+            ax.text(0.5, 0.5, f"{LAW_STYLE[law]['label']}: engine failure ({failure})",
                     transform=ax.transAxes, ha="center", fontsize=8)
             ax.set_axis_off()
             continue
@@ -202,7 +205,8 @@ def comparison_table(settings, restitution_csv: Path, ratio_csv: Path, steel_csv
                              "value": hit.velocity_ratio.iloc[0], "thesis_dem": dem, "experiment": 0.5 * (lo + hi)})
         hit = g[np.isclose(g.v_mps, 4.5)]
         if len(hit) and case == 1:
-            rows.append({"observable": f"energy left in the bed (in - out - bed kinetic) / in, {n} layers, case 1, 4.5 m/s",
+            rows.append({"observable": f"energy left in the bed (in - out - bed kinetic) / in, {n} layers, "
+                                       "case 1, 4.5 m/s",
                          "law": law, "value": hit.remainder_over_incident.iloc[0], "thesis_dem": None,
                          "experiment": None})
     st = pd.read_csv(steel_csv)

@@ -33,7 +33,7 @@ from scipy.spatial import cKDTree
 from .dump import dump_file, read_dump
 from .summary import from_record, write_json
 
-#: the thesis's regimes for the powdery bed (3.1.3, Figs 3.7, 3.8; SPEC 3): incident batch ->
+#: the thesis's regimes for the powdery bed (3.1.3, Figs 3.7, 3.8): incident batch ->
 #: outcome -> (lowest, highest) speed [m/s] at which it was seen (None: open)
 EXPERIMENT_POWDERY = {
     "b1": {"stick": (None, 0.41), "bounce": (0.15, 2.1), "removal": (1.45, None)},
@@ -43,7 +43,8 @@ EXPERIMENT_POWDERY = {
 #: Table 3.1: batch -> (incident diameter [um], speed at the onset of removal [m/s], kinetic energy [J])
 EXPERIMENT_REMOVAL_ENERGY = {"b1": (29, 1.45, 1.2028e-10), "b2": (52, 0.53, 0.9265e-10), "b3": (75, 0.33, 1.2595e-10)}
 #: the sintered bed (3.1.4, Fig 3.11): outcome -> speed range [m/s]
-EXPERIMENT_SINTERED = {"bounce": (0.26, 2.50), "bounce+1 removed": (0.39, 4.02), "bounce+2 or more removed": (0.91, None)}
+EXPERIMENT_SINTERED = {"bounce": (0.26, 2.50), "bounce+1 removed": (0.39, 4.02),
+                       "bounce+2 or more removed": (0.91, None)}
 OUTCOMES = ("stick", "bounce", "stick+removal", "bounce+removal")
 
 
@@ -343,7 +344,8 @@ def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
     ax.set_yticks(ticks, labels, fontsize=8)
     ax.set_xscale("log")
     ax.set_xlabel("impact speed [m/s]")
-    ax.set_title("speeds at which each phenomenon was seen: experiment (light, thesis 3.1.3) and DEM (dark)", fontsize=9)
+    ax.set_title("speeds at which each phenomenon was seen: experiment (light, thesis 3.1.3) and DEM (dark)",
+                 fontsize=9)
     ax.invert_yaxis()
     ax.grid(alpha=0.3, axis="x")
     return _save(fig, path)
@@ -404,7 +406,8 @@ def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
         for cls, c in SINTERED_COLOURS.items():
             ax.plot(g["v_mps"], g[f"p_{cls}"], SINTERED_STYLES[cls], color=c, mfc="none" if "removed" in cls else c,
                     ms=8 if cls == "bounce+1 removed" else 6, lw=0.8 if cls == "removal" else 1.5,
-                    label=f"DEM {cls}" + {"stick": " (whatever is removed)", "removal": " (whatever the incident does)"}.get(cls, ""))
+                    label=f"DEM {cls}" + {"stick": " (whatever is removed)",
+                                          "removal": " (whatever the incident does)"}.get(cls, ""))
             ax.fill_between(g["v_mps"], g[f"p_{cls}_lo"], g[f"p_{cls}_hi"], color=c, alpha=0.15, lw=0)
         _experiment_panel(ax, g, EXPERIMENT_SINTERED, SINTERED_COLOURS,
                           f"{labels.get(name, name)}\n52 um incidents, {int(g['n'].iloc[0])} impacts a speed")

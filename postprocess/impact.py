@@ -19,7 +19,7 @@ import numpy as np
 from liggghts_inputs import theory
 from liggghts_inputs.bed import CASE_ANGLE_DEG
 from liggghts_inputs.engine import read_record
-from liggghts_inputs.impact import GRAVITY, Impact, Settling
+from liggghts_inputs.impact import CONTACT_FORCE_FRACTION, GRAVITY, Impact, Settling
 from liggghts_inputs.materials import Pair
 
 from .collision import kinetic_energy
@@ -177,7 +177,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     m = inc["mass"][0, 0]
     g = s.gravity  # none for a touching lattice (Settling.preparation)
     fc = inc.vector("f")[:, 0] - np.array([0.0, 0.0, -g * m])
-    touching = np.linalg.norm(fc, axis=1) > 1e-9 * m * GRAVITY
+    touching = np.linalg.norm(fc, axis=1) > CONTACT_FORCE_FRACTION * m * GRAVITY
     intervals = contact_intervals(t, touching)
     vz = inc["vz"][:, 0]
     if not intervals:
@@ -192,7 +192,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))
     rebound_speed = float(np.hypot(v_rebound, v_lateral)) if t_sep is not None else None
     ke_out = 0.5 * m * rebound_speed ** 2 if free else None
-    # the rebound right after the first separation (the frame it is free; dump.incident has every step)
+    # the rebound right after the first separation (the first free frame: every change of contact state is in the dump)
     t_first = intervals[0][1]
     i_first = int(np.searchsorted(t, t_first)) if t_first is not None else None
     v_first = float(vz[i_first]) if i_first is not None else None

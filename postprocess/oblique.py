@@ -102,8 +102,8 @@ def summarise(col: Collision, theta_deg: float, run_dir: Path, dest: Path | None
     theory = rigid_body(m["e_n"], col.pair.mu, theta_deg, col.spin)
     m_star = col.pair.mstar
     vn = col.v
-    theory["spin_after_radps"] = 2.5 * theory["impulse_ratio"] * m_star * vn / (m["incident_mass_kg"] * m["incident_radius_m"]) \
-        if col.spin else 0.0
+    theory["spin_after_radps"] = (2.5 * theory["impulse_ratio"] * m_star * vn
+                                  / (m["incident_mass_kg"] * m["incident_radius_m"])) if col.spin else 0.0
     summary.update({"theta_deg": float(theta_deg), "speed_mps": math.hypot(col.v, col.vt), "mu": col.pair.mu,
                     "spin": col.spin, "tangential": col.tangential, "normal_restitution": m["e_n"],
                     "tangential_restitution": m["e_t"], "rebound_angle_deg": m["rebound_angle_deg"],
@@ -130,10 +130,12 @@ def outputs(paths, csv: Path, png: Path):
         parts = Path(p).parts
         rows.append({"law": parts[-6], "kind": parts[-5], "pair": parts[-4], "theta_deg": s["theta_deg"],
                      "speed_mps": s["speed_mps"], "mu": s["mu"], "spin": s["spin"], "tangential": s["tangential"],
-                     "normal_restitution": s["normal_restitution"], "tangential_restitution": s["tangential_restitution"],
+                     "normal_restitution": s["normal_restitution"],
+                     "tangential_restitution": s["tangential_restitution"],
                      "rebound_angle_deg": s["rebound_angle_deg"], "spin_after_radps": s["spin_after_radps"],
                      "contact_time_s": s["contact_time_s"], "theory_e_t": s["theory"]["e_t"],
-                     "theory_beta_deg": s["theory"]["rebound_angle_deg"], "theory_spin_radps": s["theory"]["spin_after_radps"],
+                     "theory_beta_deg": s["theory"]["rebound_angle_deg"],
+                     "theory_spin_radps": s["theory"]["spin_after_radps"],
                      "gross_sliding": s["theory"]["gross_sliding"]})
     df = pd.DataFrame(rows).sort_values(["law", "kind", "pair", "theta_deg"])
     Path(csv).parent.mkdir(parents=True, exist_ok=True)
@@ -145,7 +147,8 @@ def outputs(paths, csv: Path, png: Path):
             th = np.linspace(0.5, 89.0, 300)
             e_n = np.interp(th, gl.theta_deg, gl.normal_restitution)
             spin, mu = bool(gl.spin.iloc[0]), float(gl.mu.iloc[0])
-            for k, (key, dem) in enumerate((("e_t", "tangential_restitution"), ("rebound_angle_deg", "rebound_angle_deg"))):
+            pairs = (("e_t", "tangential_restitution"), ("rebound_angle_deg", "rebound_angle_deg"))
+            for k, (key, dem) in enumerate(pairs):
                 ax = axes[k, col]
                 ax.plot(th, [rigid_body(e, mu, t, spin)[key] for e, t in zip(e_n, th)], "-", color="k", lw=1,
                         label=f"rigid-body theory, spin {'on' if spin else 'off'}")

@@ -108,8 +108,8 @@ def analyse_history(settings, summary_path: Path) -> dict:
     t = (steps - steps[i0]) * s["dt_s"]
     vz = {k: frames["vz"][:, col[a]] for k, a in (("incident", inc), ("target", target), ("particle 2", p2),
                                                   ("bottom middle", bottom)) if a}
-    z = {k: frames["z"][:, col[a]] - frames["z"][i0, col[a]] for k, a in (("incident", inc), ("target", target),
-                                                                            ("particle 2", p2), ("bottom middle", bottom)) if a}
+    tracked = (("incident", inc), ("target", target), ("particle 2", p2), ("bottom middle", bottom))
+    z = {k: frames["z"][:, col[a]] - frames["z"][i0, col[a]] for k, a in tracked if a}
     touch_ti = contact_intervals(t, F_ti > 0)
     touch_t2 = [iv for iv in contact_intervals(t, F_t2 > 0) if iv[1] is None or iv[1] > 0.0]
     events = {
@@ -235,7 +235,8 @@ def bare_bottom_figure(settings, paths, png: Path, csv: Path):
     rows = []
     for p in paths:
         s = json.loads(Path(p).read_text())
-        rows.append({"law": s["parameters"]["law"], "v_mps": s["parameters"]["v_mps"], "velocity_ratio": s["restitution"]})
+        rows.append({"law": s["parameters"]["law"], "v_mps": s["parameters"]["v_mps"],
+                     "velocity_ratio": s["restitution"]})
     df = pd.DataFrame(rows).sort_values(["law", "v_mps"])
     b = settings.cfg["bottom"]["bare"]
     pair = settings.pair(f"{b['incident']}-{b['wall']}", wall=True)
@@ -253,8 +254,8 @@ def bare_bottom_figure(settings, paths, png: Path, csv: Path):
     ax.legend(fontsize=8)
     fig.savefig(png, dpi=130, bbox_inches="tight")
     plt.close(fig)
-    pd.concat([df.assign(model="DEM"), pd.DataFrame({"law": "", "v_mps": vv, "velocity_ratio": tb,
-                                                     "model": "two-body"})]).to_csv(csv, index=False, float_format="%.6g")
+    two_body = pd.DataFrame({"law": "", "v_mps": vv, "velocity_ratio": tb, "model": "two-body"})
+    pd.concat([df.assign(model="DEM"), two_body]).to_csv(csv, index=False, float_format="%.6g")
 
 
 def bottom_energy(settings, sequence_summary: Path) -> dict:
@@ -296,8 +297,10 @@ def compliant_bottom_figure(settings, inputs: dict, png: Path, csv: Path):
     ax.set_ylim(0, 0.6)
     ax.set_title(f"{c['layers']} layers, case {c['case']}, {c['v']:g} m/s", fontsize=9)
     ax.legend(fontsize=8)
-    ax2.semilogx(df.E_bottom_Pa, df.bottom_peak_elastic_over_incident, "o-", label="peak elastic energy in the bottom contacts")
-    ax2.semilogx(df.E_bottom_Pa, df.bed_kinetic_end_over_incident, "s--", label="bed kinetic energy at the end of the run")
+    ax2.semilogx(df.E_bottom_Pa, df.bottom_peak_elastic_over_incident, "o-",
+                 label="peak elastic energy in the bottom contacts")
+    ax2.semilogx(df.E_bottom_Pa, df.bed_kinetic_end_over_incident, "s--",
+                 label="bed kinetic energy at the end of the run")
     ax2.set_xlabel("Young's modulus of the bottom [Pa]")
     ax2.set_ylabel("fraction of the incident kinetic energy")
     ax2.legend(fontsize=8)

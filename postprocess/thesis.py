@@ -1,4 +1,4 @@
-"""Numbers the thesis reports, to draw beside the project's (SPEC section 3; thesis 3.2, 4.2).
+"""Numbers the thesis reports, to draw beside the project's (thesis 3.2, 4.2).
 
 Point values are the thesis's DEM velocity ratios as its text quotes them (4.2.2);
 bands are the experimental ranges of Figs 3.17 and 3.18.

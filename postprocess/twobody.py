@@ -14,7 +14,7 @@ and the coefficient of restitution from eq 2.5,
     e^2 = 1 - (Q_p + (Q_A,r - Q_A,a)) / Q_k,
 
 with the net adhesion energy of eq A.4. These energy terms are the model's own
-(Thornton & Ning's), not the exact integrals of the DEM force law of SPEC 1;
+(Thornton & Ning's), not the exact integrals of the DEM force law (eqs 4.8-4.19);
 the restitution figure shows how far the two differ.
 """
 from __future__ import annotations

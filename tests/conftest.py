@@ -23,3 +23,23 @@ def settings() -> Settings:
 @pytest.fixture(scope="session")
 def engine() -> Path:
     return engine_path()
+
+
+#: test modules that run MPI or the SLURM cluster throughout
+MPI_MODULES = {"test_workflow_mpi", "test_slurm"}
+SLURM_MODULES = {"test_slurm"}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Markers by what a test needs, so that `pytest -m "not engine"` runs in seconds without the
+    engine: `engine` (it uses the engine fixture, directly or through another fixture), `mpi` (it
+    runs on two ranks: its name says so, or its module runs MPI throughout), `slurm` (the local
+    SLURM cluster, profiles/slurm)."""
+    for item in items:
+        module = item.module.__name__.rsplit(".", 1)[-1]
+        if "engine" in item.fixturenames or module in MPI_MODULES:
+            item.add_marker(pytest.mark.engine)
+        if module in MPI_MODULES or any(k in item.name for k in ("two_ranks", "two_processes")):
+            item.add_marker(pytest.mark.mpi)
+        if module in SLURM_MODULES:
+            item.add_marker(pytest.mark.slurm)

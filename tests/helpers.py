@@ -36,7 +36,7 @@ def dump(dest: Path, name: str) -> Path:
 
 
 def assert_settled(st, s: dict, history_fraction: float = 0.01) -> None:
-    """README's guarantees for a settled bed, walls included: kinetic energy below 1e-9 of a 1 m/s
+    """The guarantees for a settled bed (docs/outputs.md), walls included: kinetic energy below 1e-9 of a 1 m/s
     incident's; every particle-particle and particle-wall contact's largest overlap so far
     (delta_max in the law's history) under ``history_fraction`` of its own pair's elastic limit
     (eq 4.8); no contact yielded (R_c = 0 in every history); contacts with particles and walls."""

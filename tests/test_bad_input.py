@@ -63,7 +63,7 @@ def test_unknown_law_and_material_in_a_target(settings):
         settings.collision("jkr", "sphere-sphere", "steel", "nylon", 1)
     with pytest.raises(InputError, match="unknown material 'copper'"):
         settings.collision("gaebler", "sphere-sphere", "steel", "copper", 1)
-    with pytest.raises(InputError, match="impact speed v = 0.0 m/s: must be > 0"):
+    with pytest.raises(InputError, match=r"impact speed 0 m/s: must lie in \(0, 50\] m/s \(config max_speed = 50\)"):
         settings.collision("gaebler", "sphere-sphere", "steel", "nylon", 0)
     with pytest.raises(InputError, match="no diameter d: it can only be a wall"):
         settings.collision("gaebler", "sphere-sphere", "steel", "perspex", 1)

@@ -38,7 +38,7 @@ def test_the_settled_overlap_is_the_geometry_with_every_history(settings, tmp_pa
 
 
 def test_settled_bed_is_at_rest_planar_and_elastic(small):
-    """README's guarantees for a settled bed, walls included: kinetic energy below 1e-9 of a 1 m/s
+    """The guarantees for a settled bed (docs/outputs.md), walls included: kinetic energy below 1e-9 of a 1 m/s
     incident's; every particle-particle and particle-wall contact's largest overlap so far
     (delta_max in the law's history) under 1 % of its own pair's elastic limit delta_el (eq 4.8;
     the perspex bottom and walls, sigma_y = 76 MPa, yield before nylon), no contact yielded
@@ -55,7 +55,7 @@ def test_case_1_impact_is_left_right_symmetric(settings, engine, tmp_path):
 
     Without adhesion (gamma = 0): the thesis law's adhesion switches on in a step at first touch,
     and the settled bed's near-zero-overlap contacts keep chattering at ~1e-6 m/s, which breaks
-    the symmetry at the 1e-8 m level before any impact (see README)."""
+    the symmetry at the 1e-8 m level before any impact (docs/differences.md)."""
     dry = {n: dataclasses.replace(settings.materials[n], gamma=0.0) for n in ("nylon", "perspex", "steel")}
     bed = Bed(dry["nylon"], dry["perspex"], layers=3, width=7)
     st = Settling("gaebler", bed, dry["steel"])
@@ -93,6 +93,23 @@ def test_repeated_impact_gives_the_same_ratio(small):
     assert a["velocity_ratio"] is not None
     assert a["velocity_ratio"] == b["velocity_ratio"]
     assert a["contacts"] == b["contacts"]
+
+
+def test_a_thinned_incident_dump_gives_the_same_summary(small):
+    """The incident's dump stored thinned (Impact.keep_every: of every stretch of frames touching or
+    not, the first, the last and every 7th) against every frame of every step (free_every 1): every
+    change of contact state is kept, so the contacts, the separations and every velocity ratio are
+    the same to the bit, from a dump a fraction of the size."""
+    st, root, _ = small
+    full = impact(Impact(st, 3, 3.0), root / "bed", root / "every_step")
+    thin = impact(Impact(st, 3, 3.0, free_every=5, keep_every=7), root / "bed", root / "thinned")
+    assert full["n_contacts"] >= 1 and full["velocity_ratio"] is not None
+    for key in ("contacts", "ratios", "velocity_ratio", "last_separation_s", "t_end_s", "rebound_speed_mps"):
+        assert thin[key] == full[key], key
+    kept = json.loads((root / "thinned" / "run" / "run.json").read_text())["engine"]["incident_dump"]
+    n_full = len(read_dump(dump(root / "every_step", "dump.incident")).steps)
+    assert kept["kept"] == len(read_dump(dump(root / "thinned", "dump.incident")).steps)
+    assert kept["kept"] < n_full / 5, (kept, n_full)
 
 
 def test_incident_energy_goes_into_the_bed(small):

@@ -17,6 +17,8 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from tiny import tiny_config  # noqa: E402
 
+from liggghts_inputs.config import load  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 COPIED = ("Snakefile", "config", "rules", "profiles", "liggghts_inputs", "postprocess", "custom_contact")
 #: rules of the workflow that neither command needs: the engine rule (the copy's build/ is this
@@ -44,8 +46,11 @@ def tiny(engine, tmp_path_factory):
         else:
             shutil.copy2(src, work / name)
     (work / "build").symlink_to(ROOT / "build")
-    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    (work / "config" / "config.yaml").write_text(yaml.safe_dump(tiny_config(cfg), sort_keys=False))
+    cfg = tiny_config(load())
+    parts = {"ledger.yaml": {"ledger": cfg.pop("ledger")}, "fouling.yaml": {"fouling": cfg.pop("fouling")},
+             "config.yaml": cfg}
+    for name, part in parts.items():  # each part replaced (a merged overlay could not drop an entry)
+        (work / "config" / name).write_text(yaml.safe_dump(part, sort_keys=False))
     log = _snakemake(work, "--quiet", "rules")
     return work, log
 

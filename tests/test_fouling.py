@@ -158,7 +158,7 @@ def test_the_poured_bed_is_at_rest_and_no_contact_yielded(small):
 
 def test_above_the_threshold_the_law_yields_under_its_own_adhesion(tmp_path):
     """gamma = 0.15 J/m^2 gives F_adh > F_el for every pair of the bed (largest: 1.6): a contact at
-    rest must yield, so (nearly) every contact of the settled bed has (theory's consequence, SPEC 1)."""
+    rest must yield, so (nearly) every contact of the settled bed has (a consequence of eqs 4.8-4.13)."""
     study = fouling.Study(small_config(0.15))
     big_r = 0.25 * max(study.bed().diameters())
     assert adhesion_to_yield(0.15, big_r) > 1.5
@@ -265,7 +265,7 @@ def test_the_bulk_solid_fraction_of_a_simple_cubic_packing_is_pi_over_6():
 
 def test_a_bad_impact_or_variant_is_refused(small):
     study = small[0]
-    with pytest.raises(InputError, match="impact speed -0.5 m/s: must be > 0"):
+    with pytest.raises(InputError, match=r"impact speed -0.5 m/s: must lie in \(0, 50\] m/s"):
         study.impact("b1", -0.5, 1)
     with pytest.raises(InputError, match="member 3: the ensemble counts 1 .. 2"):
         study.impact("b1", 0.5, 3)

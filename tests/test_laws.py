@@ -46,7 +46,7 @@ def test_two_body_model_and_dem_agree_in_the_elastic_limit(settings, engine, tmp
 def test_thornton_ning_depends_on_which_body_is_i(settings, engine, tmp_path):
     """LIGGGHTS 3.8's thornton_ning takes the yield radius from particle i's type only
     (yield_ratio[itype] * r_i), so steel hitting nylon and nylon hitting steel, the same relative
-    motion, do not give the same restitution. This records the asymmetry (README reports it); the
+    motion, do not give the same restitution. This records the asymmetry (docs/findings.md reports it); the
     thesis law passes the same test with equality (test_collision.py)."""
     sn = run(Collision("thornton_ning", settings.pair("steel-nylon"), 1.0, restitution=0.9), tmp_path / "sn")
     ns = run(Collision("thornton_ning", settings.pair("nylon-steel"), 1.0, restitution=0.9), tmp_path / "ns")

@@ -37,3 +37,30 @@ def test_the_analysis_side_launches_no_engine():
             elif isinstance(node, ast.Import):
                 used.update(a.name for a in node.names)
         assert not used & LAUNCHERS, (p.name, used & LAUNCHERS)
+
+
+def test_the_config_page_is_the_schema():
+    """config/README.md is generated from config/schema.yaml (tools/config_table.py): every key of
+    the schema is in the table, and the page is what the generator writes today."""
+    import subprocess
+    import sys
+
+    import yaml
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "config_table.py"), "--check"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    page = (ROOT / "config" / "README.md").read_text()
+    for key in yaml.safe_load((ROOT / "config" / "schema.yaml").read_text())["properties"]:
+        assert f"| `{key}` |" in page, key
+
+
+def test_the_docs_cite_what_a_reader_can_open():
+    """Every local link of the README and the docs pages points at a file of the repository."""
+    import re
+    pages = [ROOT / "README.md", ROOT / "bench" / "README.md", ROOT / "config" / "README.md",
+             *sorted((ROOT / "docs").glob("*.md"))]
+    for page in pages:
+        for target in re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", page.read_text()):
+            if target.startswith("http"):
+                continue
+            assert (page.parent / target).exists(), f"{page.relative_to(ROOT)}: link to {target}"

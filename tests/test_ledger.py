@@ -65,7 +65,8 @@ def test_entries_run_only_what_they_change(cfg):
     c = copy.deepcopy(cfg)
     c["ledger"]["entries"] = {
         "reference": {"item": 0, "label": "ref", "hypothesis": "-", "set": {}},
-        "first": {"item": 8, "label": "first", "hypothesis": "-", "set": {"impacts": {"rebound": {"separation": "first"}}}},
+        "first": {"item": 8, "label": "first", "hypothesis": "-",
+                  "set": {"impacts": {"rebound": {"separation": "first"}}}},
         "dt": {"item": 7, "label": "dt", "hypothesis": "-", "set": {"impacts": {"dt_fraction": 0.005}}},
         "mu0": {"item": 1, "label": "mu0", "hypothesis": "-", "set": {"materials": {"nylon": {"mu": 0.0}}}},
         "mu0_again": {"item": 1, "label": "mu0", "hypothesis": "-", "set": {"materials": {"nylon": {"mu": 0.0}}}},
@@ -80,7 +81,8 @@ def test_entries_run_only_what_they_change(cfg):
     assert ledger.impact_run(s, "dt", "nylon-42x1x9", 1, 1).startswith("results/ledger/dt/impacts/")
     assert ledger.bed_run(s, "mu0", "nylon-42x1x9") == "results/ledger/mu0/beds/nylon-42x1x9/run/run.json"
     assert ledger.impact_run(s, "mu0_again", "nylon-42x1x9", 1, 1) == ledger.impact_run(s, "mu0", "nylon-42x1x9", 1, 1)
-    assert ledger.beds(s, "ens", 9) == ["nylon-42x1x9-sd0.005", "nylon-42x1x9-sd0.005-seed2", "nylon-42x1x9-sd0.005-seed3"]
+    assert ledger.beds(s, "ens", 9) == ["nylon-42x1x9-sd0.005", "nylon-42x1x9-sd0.005-seed2",
+                                        "nylon-42x1x9-sd0.005-seed3"]
     n_grid = len(c["ledger"]["layers"]) * len(c["ledger"]["cases"]) * len(c["ledger"]["speeds"])
     assert len(ledger.targets(s)) == n_grid * (5 + 3)
 

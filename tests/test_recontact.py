@@ -5,7 +5,7 @@ a contact that has ended leaves nothing behind: the next contact of the same pai
 virgin loading curve. Walls have always cleared their history when a particle is off them;
 particle pairs now do too (custom_contact/patches/0004, `gaebler`'s surfacesClose).
 
-The set-up (issue 8): a 5 mm nylon sphere hits a frozen 5 mm nylon sphere at 3 m/s and yields;
+The set-up: a 5 mm nylon sphere hits a frozen 5 mm nylon sphere at 3 m/s and yields;
 a constant force of 0.94 N pushes it back, so it returns within 0.3 mm and hits again at
 about 2.5 m/s, well inside one neighbour-list interval (skin 1 mm).
 """

@@ -1,4 +1,4 @@
-"""Closed-form pieces against the reference values of SPEC 2 (computed from Appendix C)."""
+"""Closed-form pieces against the reference values of docs/decisions.md (computed from Appendix C)."""
 import math
 
 import pytest

@@ -5,8 +5,8 @@ The same study with the smallest beds (5 particles wide, a 4 x 4 x 3 box bed, mi
 particles), one or two speeds, one case and two members per ensemble, and of the gap ledger and the
 fouling variants one entry of each kind (an entry that changes the impacts, the beds, the imperfect
 beds; a calibration pair, the reference, a sintered bed). Snakemake merges a --configfile overlay
-key by key into config/config.yaml and cannot remove an entry, so the test writes this as the
-workflow copy's config/config.yaml.
+key by key into the config and cannot remove an entry, so the test writes this, in its three parts,
+as the workflow copy's config/config.yaml, ledger.yaml and fouling.yaml.
 """
 from __future__ import annotations
 

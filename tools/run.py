@@ -12,7 +12,9 @@ cores. While Snakemake runs it prints, at most every ``--every`` seconds, the jo
 the time left: the measured cost of what is left, scaled by how fast this run has gone so far.
 
 Snakemake's own output goes to ``logs/<target>.snakemake.log``; on a failure its error lines are
-printed too. The exit status is Snakemake's.
+printed too. At the end it writes ``logs/<target>.timing.json``: the wall time against the jobs'
+summed durations, whose difference is Snakemake's own share (bench/overhead.py sets it beside the
+engines' loop times). The exit status is Snakemake's.
 """
 from __future__ import annotations
 
@@ -59,6 +61,7 @@ class Progress:
         self.durations: dict[str, list[float]] = defaultdict(list)
         self.done: dict[str, int] = defaultdict(int)
         self.t0 = time.monotonic()
+        self.epoch0 = time.time()
         self.t_first = None
         self.last_report = 0.0
         self._rule = None
@@ -131,6 +134,19 @@ class Progress:
             left = f", about {minutes((total - spent) * elapsed / spent)} left"
         self.say(f"{done} of {jobs} jobs, {runs_done} of {runs} runs done in {minutes(now - self.t0)}{left}")
 
+    def timing(self, now: float) -> dict:
+        """The run's wall time against its jobs' summed durations (a job's from its start line to its
+        finished line): what of the cores' time the jobs did not fill is Snakemake's own (building the
+        DAG, scheduling, starting jobs) or cores left idle."""
+        wall = now - self.t0
+        job_s = sum(sum(d) for d in self.durations.values())
+        core_s = wall * self.cores
+        return {"target": self.target, "cores": self.cores, "started_epoch_s": round(self.epoch0, 1),
+                "wall_s": round(wall, 1),
+                "jobs": sum(len(d) for d in self.durations.values()), "job_core_s": round(job_s, 1),
+                "core_s": round(core_s, 1), "snakemake_share": round(1 - job_s / core_s, 4) if core_s else None,
+                "job_core_s_by_rule": {r: round(sum(d), 1) for r, d in sorted(self.durations.items())}}
+
     def measured(self) -> dict:
         """Mean wall time of one job of each rule in this run, and of each family of generated rules
         (the estimate's fallback for an ensemble it has not seen) [s]."""
@@ -185,6 +201,13 @@ def main(argv=None) -> int:
         return rc
     if not p.counts:
         p.say("nothing to be done: every output is up to date")
+    timing = p.timing(time.monotonic())
+    (log.parent / f"{Path(a.target).name}.timing.json").write_text(json.dumps(timing, indent=1) + "\n")
+    if timing["jobs"]:
+        p.say(f"{timing['jobs']} jobs took {timing['job_core_s']:.0f} core-s of the {timing['core_s']:.0f} the "
+              f"{a.cores} cores had in {minutes(timing['wall_s'])}: Snakemake's own share (DAG, scheduling, job "
+              f"start, idle cores) {100 * timing['snakemake_share']:.1f} % "
+              f"({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})")
     if a.save_costs and p.durations:
         known = {**costs, **p.measured()}
         COSTS.write_text(json.dumps({

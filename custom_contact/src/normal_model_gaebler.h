@@ -3,7 +3,7 @@
 
    The elastic-plastic-adhesive contact of J. Gaebler, "Bed dynamics due to
    a particle impact", MSc thesis, TU Eindhoven 2007, section 4.1.1
-   (eqs 4.8-4.19), as fixed by the project's SPEC section 1:
+   (eqs 4.8-4.19), with the project's decisions where the thesis is silent (docs/decisions.md):
 
      loading, delta <= delta_el   F = k delta^(3/2)                    (4.9)
      loading, delta >  delta_el   F = F_el + pi y R* (delta - delta_el) (4.13)
@@ -291,7 +291,7 @@ public:
 
   // ---- property creators (one address across translation units: static members)
 
-  // y_ij = 1.59 min(sigma_y,i, sigma_y,j): the softer body yields first (SPEC decision)
+  // y_ij = 1.59 min(sigma_y,i, sigma_y,j): the softer body yields first (docs/decisions.md)
   static MatrixProperty * createYieldPressure(PropertyRegistry & registry, const char * caller, bool)
   {
     const int n = registry.max_type();

@@ -11,5 +11,6 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(mes
 sm = snakemake  # noqa: F821
 df = oblique.outputs([Path(p) for p in sm.input], Path(sm.output.csv), Path(sm.output.png))
 logging.info("largest |e_t - theory| %.4g, largest |beta - theory| %.3g deg",
-             (df.tangential_restitution - df.theory_e_t).abs().max(), (df.rebound_angle_deg - df.theory_beta_deg).abs().max())
+             (df.tangential_restitution - df.theory_e_t).abs().max(),
+             (df.rebound_angle_deg - df.theory_beta_deg).abs().max())
 logging.info("rule %s wrote %s", sm.rule, ", ".join(sm.output))

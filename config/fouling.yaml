@@ -1,0 +1,191 @@
+# Configuration, part 3 of 3: the fouling study (`make studies`); merged with config/config.yaml
+# and config/ledger.yaml and checked as one config (config/README.md).
+
+# The fouling layer (thesis 3.1, docs/fouling.md; liggghts_inputs/fouling.py, postprocess/fouling.py): micron bronze
+# particles of three sieved batches hitting a powdery bed poured from batch b1, straight down, an
+# ensemble of random points and drawn diameters at each speed; each impact classified as stick,
+# bounce and removal (results/tables/fouling_*.csv, results/figures/fouling_*.png).
+fouling:
+  law: gaebler
+  tangential: kinetic_coulomb
+  # the load of the Coulomb limit: `net` (eq 4.18: mu |F_cn + F_adh|, which vanishes at an adhesive
+  # contact at rest, so that an adhesive bed has no friction and flows like a liquid) or `repulsive`
+  # (mu F_cn, as the JKR-based DEM of adhesive powders; not the thesis): docs/fouling.md
+  friction_load: repulsive
+  spin: false
+  # bronze (thesis Appendix C; rho 8960 from Table 3.1's energies, docs/decisions.md). Its surface energy and
+  # friction are not given: gamma is calibrated on one experiment (the 52 um removal onset, variants
+  # gamma_* below; docs/fouling.md), mu = 0.3 is assumed (dry metal on metal is 0.2-0.5)
+  material: bronze
+  bottom: bronze_plate
+  # the batches of thesis 3.1.2: mean and standard deviation of the diameter [m]
+  batches:
+    b1: {mean: 29.0e-6, sd: 3.3e-6}
+    b2: {mean: 52.0e-6, sd: 4.7e-6}
+    b3: {mean: 75.0e-6, sd: 4.6e-6}
+  bed_batch: b1
+  # poured beds, periodic in x and y: particles, width (and depth) of the periodic cell in mean diameters
+  beds:
+    w12: {particles: 1200, width: 12}
+  bed: w12
+  # the pour (stock elastic hertz, a drag): gravity [m/s^2], duration and drag relaxation time in fall
+  # times sqrt(d / gravity); then relax_fall_times with the gravity lowered geometrically to
+  # relax_gravity (the contacts unload quasi-statically, to overlaps below the law's elastic limit but
+  # above the 1e-12 m at which a micron bed's contacts under 9.81 m/s^2 open by noise; the settling's
+  # adhesion then holds them) with the same drag
+  pour: {gravity: 9.81e+5, fall_times: 60.0, damping_fall_times: 2.0, relax_fall_times: 5.0, relax_gravity: 300.0,
+         classes: 7, insert_fraction: 0.3}
+  # the thesis law's settling under 9.81 m/s^2: drag relaxation time (a few times a contact's critical
+  # one: its adhesion pulls the contacts in with little overshoot), damped and undamped durations [s];
+  # the bed is at rest if its kinetic energy is below rest_fraction of the smallest incident's
+  settle: {damping_time: 1.0e-7, t_settle: 1.0e-4, t_check: 2.0e-5, rest_fraction: 0.1}
+  # impact speeds [m/s]: log-spaced from min to max (or a list)
+  speeds: {min: 0.05, max: 5.0, n: 9}
+  ensemble: 20
+  # one time step: this fraction of the Hertz contact time of two of the bed's smallest particles at
+  # dt_speed [m/s] (at least the highest impact speed of every map)
+  dt_fraction: 0.05
+  dt_speed: 5.0
+  # a run ends t_free [s] after the incident's last contact (checked every t_check), at most t_max
+  impact: {t_free: 1.0e-5, t_check: 5.0e-7, t_max: 5.0e-5, incident_every: 200}
+  # a body out of contact with the bed leaves it if it moves up fast enough to rise `rise` bed
+  # diameters (ballistically, under gravity; no force acts out of contact)
+  classify: {rise: 1.0}
+  # the calibration of gamma (variants gamma* below): the surface energy at which `phenomenon`'s
+  # probability for `batch` at `speed` is `probability` (interpolated in log gamma between variants)
+  calibration: {batch: b2, speed: 0.53, phenomenon: removal, probability: 0.1,
+                variants: [gamma0005, gamma001, gamma002, gamma005]}
+  # the picture of a removal (results/figures/fouling_removal.png): the first member of this batch at
+  # the map's highest speed that removed particles
+  picture: {batch: b2}
+  # the batches of the regime map (null: all)
+  map_batches: null
+  # MPI ranks of each run (1: the two cores run two impacts at a time)
+  ranks: 1
+  # sintered necks (thesis 3.1.4; model gaebler's neckRatio, custom_contact/README): the X/D of the
+  # necks every contact of the settled bed becomes at the impact's start (null: a powdery bed), and
+  # the thickness of the sintered top layer in bed mean diameters (null: the whole bed)
+  sinter: {neck_ratio: null, layer: null}
+  # the sintered bed's figure (results/figures/fouling_sintered.png): these variants beside 3.1.4
+  sintered_figure: {variants: [sintered, sintered_top, powdery52]}
+  # variants: config changes (materials and fouling keys) under a name, each its own regime map
+  # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
+  # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the
+  # configured gamma is where the removal probability at 0.53 m/s falls to 0.1
+  # (results/tables/fouling_calibration.csv); the other batches are then predictions.
+  variants:
+    gamma0005:
+      label: "gamma = 0.005 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.005}, bronze_plate: {gamma: 0.005}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    gamma001:
+      label: "gamma = 0.01 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.01}, bronze_plate: {gamma: 0.01}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    gamma002:
+      label: "gamma = 0.02 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.02}, bronze_plate: {gamma: 0.02}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    gamma005:
+      label: "gamma = 0.05 J/m^2"
+      purpose: "calibration of gamma on the 52 um removal onset"
+      set:
+        materials: {bronze: {gamma: 0.05}, bronze_plate: {gamma: 0.05}}
+        fouling: {map_batches: [b2], speeds: [0.3, 0.53, 0.96]}
+    # the reference of the variants below: the configured study, 52 um at 0.53 and 0.96 m/s
+    reference:
+      label: "as configured"
+      purpose: "the reference of the size and parameter variants"
+      set:
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # the bed's size: doubling its width (4 x the particles) or its depth changes no outcome
+    # probability by more than its statistical error (52 um at 0.53 m/s, where removal begins: the
+    # map's most sensitive point)
+    wide:
+      label: "bed twice as wide (24 x 24 diameters, 4800 particles)"
+      purpose: "size convergence"
+      set:
+        fouling: {beds: {w24: {particles: 4800, width: 24}}, bed: w24, map_batches: [b2], speeds: [0.53]}
+    deep:
+      label: "bed twice as deep (2400 particles)"
+      purpose: "size convergence"
+      set:
+        fouling: {beds: {w12deep: {particles: 2400, width: 12}}, bed: w12deep, map_batches: [b2], speeds: [0.53]}
+    # the same two with the pour's relaxation four times as slow (20 fall times): the deep bed's
+    # contacts open in the configured 5 (its bed summary's connected fraction says so)
+    ref_relax20:
+      label: "as configured, relaxation over 20 fall times"
+      purpose: "size convergence: reference of deep_relax20; porosity: reference of dense and loose"
+      set:
+        fouling: {pour: {relax_fall_times: 20.0}, map_batches: [b2], speeds: [0.53, 0.96]}
+    deep_relax20:
+      label: "bed twice as deep, relaxation over 20 fall times"
+      purpose: "size convergence"
+      set:
+        fouling: {pour: {relax_fall_times: 20.0}, beds: {w12deep: {particles: 2400, width: 12}}, bed: w12deep,
+                  map_batches: [b2], speeds: [0.53]}
+    # parameter study: bronze's friction, which the thesis does not give
+    mu01:
+      label: "mu = 0.1"
+      purpose: "parameter study: friction"
+      set:
+        materials: {bronze: {mu: 0.1}, bronze_plate: {mu: 0.1}}
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    mu05:
+      label: "mu = 0.5"
+      purpose: "parameter study: friction"
+      set:
+        materials: {bronze: {mu: 0.5}, bronze_plate: {mu: 0.5}}
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # parameter study: the bed's porosity, set by how it is poured (the impacts keep bronze's mu = 0.3;
+    # both relax over 20 fall times, as ref_relax20, their reference): poured without friction
+    # the particles pack densest; with mu = 1 and a drag that lets them arrive slowly, loosest
+    dense:
+      label: "denser bed: poured without friction"
+      purpose: "parameter study: porosity"
+      set:
+        fouling: {pour: {mu: 0.0, relax_fall_times: 20.0}, map_batches: [b2], speeds: [0.53, 0.96]}
+    loose:
+      label: "looser bed: poured with mu = 1 and a strong drag"
+      purpose: "parameter study: porosity"
+      set:
+        fouling: {pour: {mu: 1.0, damping_fall_times: 0.2, relax_fall_times: 20.0}, map_batches: [b2],
+                  speeds: [0.53, 0.96]}
+    # parameter study: a bronze that yields later (micron particles are often harder than the bulk;
+    # the thesis's 300 MPa is a bulk value): does the incident then bounce?
+    sigma3:
+      label: "sigma_y x 3 (0.9 GPa)"
+      purpose: "parameter study: yield stress"
+      set:
+        materials: {bronze: {sigma_y: 9.0e+8}, bronze_plate: {sigma_y: 9.0e+8}}
+        fouling: {map_batches: [b2], speeds: [0.53, 0.96]}
+    # the sintered bed of thesis 3.1.4: 52 um particles joined by necks of X/D = 0.24, hit by 52 um
+    # particles; gamma as calibrated above (a prediction). The thesis suspects its sample was
+    # sintered only on top (a hole after the impacts): sintered_top has necks in the top two
+    # diameters only, on a powdery bed; powdery52 is the same bed without necks. The bed of 52 um
+    # particles relaxes over 20 fall times: over the configured 5, a tenth of its particles end
+    # apart from the plate's cluster (and would not be sintered to anything)
+    sintered:
+      label: "sintered bed (52 um, X/D = 0.24)"
+      purpose: "sintered bed (thesis 3.1.4)"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  sinter: {neck_ratio: 0.24}, map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
+    sintered_top:
+      label: "sintered top layer (2 diameters) on a powdery bed"
+      purpose: "sintered bed (thesis 3.1.4): the sample the thesis suspects"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  sinter: {neck_ratio: 0.24, layer: 2.0}, map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
+    powdery52:
+      label: "powdery bed of 52 um particles"
+      purpose: "sintered bed (thesis 3.1.4): the same bed without necks"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
