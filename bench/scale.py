@@ -43,7 +43,8 @@ sys.path.insert(0, str(ROOT))
 
 from liggghts_inputs.bed import Bed  # noqa: E402
 from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine import DECKS, engine_command, engine_env, materials_include  # noqa: E402
+from liggghts_inputs.engine import DECKS, engine_command, engine_env  # noqa: E402
+from liggghts_inputs.includes import materials_include  # noqa: E402
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 MEMORY = re.compile(r"Memory usage per processor = ([0-9.eE+-]+) Mbytes")

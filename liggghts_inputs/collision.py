@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import theory
-from .engine import HOOKE_CHARACTERISTIC_VELOCITY, N_TYPES, materials_include, restitution_matrix, run_deck
+from .engine import run_deck
+from .includes import HOOKE_CHARACTERISTIC_VELOCITY, N_TYPES, materials_include, restitution_matrix
 from .materials import InputError, Pair
 from .provenance import provenance
 

@@ -1,4 +1,5 @@
-"""How a run is launched: writing deck includes and running LIGGGHTS.
+"""How a run is launched: running LIGGGHTS on a deck and its includes (written by
+:mod:`liggghts_inputs.includes`).
 
 A run happens in a fresh scratch directory beside its destination; only a
 run that finished is moved into place, so a failed or interrupted run leaves
@@ -16,7 +17,6 @@ from __future__ import annotations
 
 import gzip
 import json
-import math
 import os
 import re
 import shutil
@@ -26,14 +26,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from .materials import YIELD_PRESSURE_FACTOR, InputError, Material
+from .materials import InputError
 
 ROOT = Path(__file__).resolve().parent.parent
 DECKS = Path(__file__).resolve().parent
 ENGINE = ROOT / "build" / "bin" / "liggghts"
-
-#: atom types of the single-collision decks: sphere 1, sphere 2, wall
-N_TYPES = 3
 
 
 class EngineFailure(RuntimeError):
@@ -50,84 +47,6 @@ def engine_path() -> Path:
     if not (exe.exists() and os.access(exe, os.X_OK)):
         raise FileNotFoundError(f"LIGGGHTS engine not found at {exe}: run `make engine` first")
     return exe
-
-
-def _fmt(x: float) -> str:
-    return repr(float(x))
-
-
-def restitution_matrix(restitution, n: int) -> list[list[float]]:
-    """A coefficient of restitution per type pair, from one number or an n x n matrix; each in (0, 1]."""
-    if isinstance(restitution, (int, float)):
-        mat = [[float(restitution)] * n for _ in range(n)]
-    else:
-        mat = [[float(x) for x in row] for row in restitution]
-        if len(mat) != n or any(len(r) != n for r in mat):
-            raise InputError(f"restitution: need a {n}x{n} matrix of type pairs")
-    for row in mat:
-        for e in row:
-            if not 0.0 < e <= 1.0:
-                raise InputError(f"restitution = {e}: a coefficient of restitution must lie in (0, 1]")
-    return mat
-
-
-def tn_yield_ratio(m: Material) -> float:
-    """thornton_ning's per-type yield radius ratio a_y / R_i that puts its first yield at the thesis's
-    y = 1.59 sigma_y for two spheres of this material: a_y = pi R* y / (2 E*), R* = R_i/2,
-    E* = E / (2 (1 - nu^2)) (Thornton & Ning without adhesion), so a_y / R_i = pi y / (4 E*)."""
-    estar = m.E / (2.0 * (1.0 - m.nu ** 2))
-    return math.pi * YIELD_PRESSURE_FACTOR * m.sigma_y / (4.0 * estar)
-
-
-#: stock hooke's characteristic velocity [m/s] unless the config says otherwise
-#: (config key hooke_characteristic_velocity)
-HOOKE_CHARACTERISTIC_VELOCITY = 4.5
-
-
-def per_pair_line(prop: str, matrix) -> str:
-    """The materials include's `fix mat_<prop> ... peratomtypepair n` line of an n x n matrix (a
-    deck that redefines one property, e.g. the pour's friction, writes the same line)."""
-    n = len(matrix)
-    return (f"fix mat_{prop} all property/global {prop} peratomtypepair {n} "
-            + " ".join(_fmt(matrix[i][j]) for i in range(n) for j in range(n)))
-
-
-def materials_include(types: list[Material], mu: list[list[float]], restitution=1.0,
-                      characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY,
-                      repulsive_friction: bool = False) -> str:
-    """The `fix property/global` lines for atom types 1..n, for every law the decks can run.
-
-    Per type: youngsModulus, poissonsRatio, yieldStress, surfaceFreeEnergy (the thesis law mixes
-    them: E*, min sigma_y, Gamma = 2 sqrt(gamma_i gamma_j)) and thornton_ning's
-    coefficientYieldRatio (:func:`tn_yield_ratio`). Per type pair: coefficientFriction ``mu``,
-    coefficientRestitution (stock laws: one number or a matrix) and surfaceEnergy = Gamma
-    (thornton_ning's pull-off 1.5 pi R* gamma_s is then the thesis's). Scalar:
-    characteristicVelocity (stock hooke's stiffness) [m/s]; repulsiveFriction (the thesis law's
-    Coulomb limit on the net normal force of eq 4.18, 0, or on its repulsive part alone, 1).
-    """
-    n = len(types)
-    e = restitution_matrix(restitution, n)
-    lines = [f"# material properties of atom types 1..{n}: " + ", ".join(m.name for m in types)]
-
-    def per_type(prop: str, values):
-        lines.append(f"fix mat_{prop} all property/global {prop} peratomtype " + " ".join(_fmt(v) for v in values))
-
-    def per_pair(prop: str, matrix):
-        lines.append(per_pair_line(prop, matrix))
-
-    per_type("youngsModulus", [m.E for m in types])
-    per_type("poissonsRatio", [m.nu for m in types])
-    per_type("yieldStress", [m.sigma_y for m in types])
-    per_type("surfaceFreeEnergy", [m.gamma for m in types])
-    per_pair("coefficientFriction", mu)
-    per_pair("coefficientRestitution", e)
-    per_pair("surfaceEnergy", [[2.0 * math.sqrt(a.gamma * b.gamma) for b in types] for a in types])
-    per_type("coefficientYieldRatio", [tn_yield_ratio(m) for m in types])
-    lines.append(f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
-                 f"{_fmt(characteristic_velocity)}")
-    lines.append("fix mat_repulsiveFriction all property/global repulsiveFriction scalar "
-                 f"{int(bool(repulsive_friction))}")
-    return "\n".join(lines) + "\n"
 
 
 #: a launch that failed before LIGGGHTS read its input is tried this many times in all

@@ -26,8 +26,8 @@ import numpy as np
 from . import theory
 from .bed import Bed, PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_tangential, history_values, tangential_variables
-from .engine import (HOOKE_CHARACTERISTIC_VELOCITY, EngineFailure, materials_include, per_pair_line, read_record,
-                     record_only, restitution_matrix, run_deck)
+from .engine import EngineFailure, read_record, record_only, run_deck
+from .includes import HOOKE_CHARACTERISTIC_VELOCITY, materials_include, per_pair_line, restitution_matrix
 from .materials import InputError, Material, Pair
 from .provenance import provenance
 from .surface import first_touch, settled_spheres

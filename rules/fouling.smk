@@ -8,6 +8,7 @@
 # {fvariant} is `main` (config fouling) or a name of fouling.variants; {fbed} a name of fouling.beds.
 from liggghts_inputs import fouling  # noqa: E402
 fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the jobs that classify)
+fouling_figures = LazyModule("postprocess.fouling_figures")
 
 # bad input in the fouling section (material, batch, speed, ensemble, bed width) stops here
 FOULING = fouling.Study(config, where="config/config.yaml")
@@ -294,7 +295,7 @@ rule fouling_picture:
         v, k = float(row["v_mps"]), int(row["member"])
         base = Path(fouling.impact_path("main", params.bed, params.batch, v, k)).parent
         s = json.loads((base / "summary.json").read_text())
-        fouling_analysis.render_removal(base / "run", s["removed_ids"], output.png,
+        fouling_figures.render_removal(base / "run", s["removed_ids"], output.png,
                                         title=f"{s['incident_diameter_m'] * 1e6:.0f} um at {v:g} m/s: "
                                               f"{s['removed']} particles removed (red), {s['outcome']}")
         job_log(log[0], f"drew {base}")

@@ -102,7 +102,8 @@ def test_snakemake_refuses_a_target_with_an_unknown_material(tmp_path, cfg):
 def test_shipped_default_materials_includes_match_the_config(settings):
     """liggghts_inputs/materials/*.in (the decks' defaults for running by hand, stock restitution 1)
     are what the workflow writes from config/config.yaml for those materials."""
-    from liggghts_inputs.engine import DECKS, materials_include
+    from liggghts_inputs.engine import DECKS
+    from liggghts_inputs.includes import materials_include
     for name, names in (("steel-nylon-perspex", ("steel", "nylon", "perspex")),
                         ("nylon-steel-perspex-perspex", ("nylon", "steel", "perspex", "perspex"))):
         types = [settings.materials[n] for n in names]

@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 from liggghts_inputs import theory
-from liggghts_inputs.engine import materials_include, run_deck
+from liggghts_inputs.engine import run_deck
+from liggghts_inputs.includes import materials_include
 from liggghts_inputs.materials import Pair
 from postprocess.dump import dump_file, read_dump
 from postprocess.impact import contact_intervals

@@ -9,6 +9,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821 (Snakemake's object)
 
 from postprocess import fouling as pf  # noqa: E402
+from postprocess import fouling_figures as ff  # noqa: E402
 
 sm = snakemake  # noqa: F821
 frames = {name: pd.read_csv(path) for name, path in sm.input.items()}
@@ -17,13 +18,13 @@ frames = {name: pd.read_csv(path) for name, path in sm.input.items()}
 def regimes():
     reg = pf.regimes(frames["main"])
     reg.to_csv(sm.output.csv, index=False)
-    pf.plot_regimes(reg, sm.output.png)
+    ff.plot_regimes(reg, sm.output.png)
 
 
 def ranges():
     ranges = pf.observed_ranges(pf.regimes(frames["main"]))
     ranges.to_csv(sm.output.csv, index=False)
-    pf.plot_overview(ranges, sm.output.png)
+    ff.plot_overview(ranges, sm.output.png)
 
 
 def removal_energy():
@@ -66,7 +67,7 @@ def sintered():
         r.insert(0, "variant", name)
         rows.append(r)
     pd.concat(rows).to_csv(sm.output.csv, index=False)
-    pf.plot_sintered(regs, dict(sm.params.sintered), sm.output.png)
+    ff.plot_sintered(regs, dict(sm.params.sintered), sm.output.png)
 
 
 {"fouling_regimes": regimes, "fouling_ranges": ranges, "fouling_removal_energy": removal_energy,
