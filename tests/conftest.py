@@ -43,3 +43,15 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.mpi)
         if module in SLURM_MODULES:
             item.add_marker(pytest.mark.slurm)
+
+
+@pytest.fixture(autouse=True)
+def _engine_only_when_marked(request, monkeypatch):
+    """A test not marked `engine` that starts the engine fails, saying so: the marker is what
+    `pytest -m "not engine"` selects by, so it must be true."""
+    if request.node.get_closest_marker("engine") is None:
+        import liggghts_inputs.engine as launcher
+
+        def refuse(*args, **kwargs):
+            raise AssertionError(f"{request.node.nodeid} starts the engine: it must use the engine fixture")
+        monkeypatch.setattr(launcher, "_launch", refuse)

@@ -85,6 +85,7 @@ def _snakemake(tmp_path, cfg, *targets):
     return subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
 
 
+@pytest.mark.workflow
 def test_snakemake_refuses_bad_config_before_any_run(tmp_path, cfg):
     proc = _snakemake(tmp_path, _bad(cfg, ("materials", "nylon", "nu"), 0.55))
     assert proc.returncode != 0
@@ -92,6 +93,7 @@ def test_snakemake_refuses_bad_config_before_any_run(tmp_path, cfg):
     assert not (tmp_path / "work" / "results").exists()
 
 
+@pytest.mark.workflow
 def test_snakemake_refuses_a_target_with_an_unknown_material(tmp_path, cfg):
     proc = _snakemake(tmp_path, cfg, "results/collisions/gaebler/sphere-sphere/steel-copper/v1/summary.json")
     out = proc.stderr + proc.stdout
@@ -111,6 +113,8 @@ def test_shipped_default_materials_includes_match_the_config(settings):
         assert (DECKS / "materials" / f"{name}.in").read_text() == materials_include(types, mu, 1.0)
 
 
+@pytest.mark.workflow
+@pytest.mark.workflow
 @pytest.mark.parametrize("beds,message", [
     ({"nylon-7x1x3": 8}, "mpi.beds.nylon-7x1x3: bed nylon-7x1x3: 8 MPI ranks: a planar bed 7 particles wide"),
     ({"nylon-7x1x3": 0}, "['mpi']['beds']['nylon-7x1x3']"),  # the schema, checked by Snakemake itself
@@ -126,6 +130,7 @@ def test_impossible_rank_counts_are_rejected_before_any_run(tmp_path, cfg, beds,
     assert not (tmp_path / "work" / "results").exists()
 
 
+@pytest.mark.workflow
 @pytest.mark.parametrize("target,message", [
     ("results/impacts/gaebler/nylon-42x1x9/steel/case1/v100000/summary.json",
      "impact speed 100000 m/s: must lie in (0, 50] m/s (config max_speed = 50)"),

@@ -16,7 +16,7 @@ from postprocess.dump import read_dump
 
 
 @pytest.fixture(scope="module")
-def small(settings, tmp_path_factory):
+def small(settings, engine, tmp_path_factory):
     """A 7x1x3 nylon bed (7 in odd layers: case 1 hits the exact middle), settled once."""
     bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=3, width=7)
     st = Settling("gaebler", bed, settings.materials["steel"])
@@ -27,7 +27,7 @@ def small(settings, tmp_path_factory):
 
 @pytest.mark.parametrize("law,tangential", [("gaebler", "history"), ("hertz", "kinetic_coulomb"),
                                             ("thornton_ning", "kinetic_coulomb")])
-def test_the_settled_overlap_is_the_geometry_with_every_history(settings, tmp_path, law, tangential):
+def test_the_settled_overlap_is_the_geometry_with_every_history(engine, settings, tmp_path, law, tangential):
     """The bed summary's largest overlap is read from the contact compute's column after the law's
     history, whose length differs from law to law (liggghts_inputs.collision.history_values):
     gaebler with LIGGGHTS's sticking friction (7 values), stock hertz (3), thornton_ning (15). It

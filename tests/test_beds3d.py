@@ -93,7 +93,7 @@ def test_processor_grids(settings):
 
 
 @pytest.fixture(scope="module")
-def deep(settings, tmp_path_factory):
+def deep(settings, engine, tmp_path_factory):
     """A 5x4x3 close-packed nylon bed in a perspex box, settled once (60 particles)."""
     st = Settling("gaebler", settings.bed("nylon-5x4x3"), settings.materials["steel"])
     root = tmp_path_factory.mktemp("deep")
@@ -107,7 +107,7 @@ def test_deep_bed_settles_at_rest_and_elastic(deep):
 
 
 @pytest.mark.parametrize("label", ["nylon-4x4x3-periodic", "nylon-7x1x3-gap1.1"])
-def test_periodic_and_quasi_2d_beds_settle(settings, tmp_path, label):
+def test_periodic_and_quasi_2d_beds_settle(engine, settings, tmp_path, label):
     """A periodic layer (no side walls) and the experiment's quasi-2D container (front and back
     walls 1.1 d apart) settle with the same guarantees; in the gap the particles may leave the
     plane y = 0, and they stay between the walls."""

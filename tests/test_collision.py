@@ -37,7 +37,7 @@ def test_elastic_nylon_collision_is_hertz(settings, engine, tmp_path):
 
 
 @pytest.fixture(scope="module")
-def plastic(settings, tmp_path_factory):
+def plastic(settings, engine, tmp_path_factory):
     """Nylon-nylon at 10 m/s (elastic-plastic), run once for the tests below."""
     col = settings.collision("gaebler", "sphere-sphere", "nylon", "nylon", 10)
     out = tmp_path_factory.mktemp("plastic") / "run"

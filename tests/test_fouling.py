@@ -36,7 +36,7 @@ def small_config(gamma=0.01, **fouling_changes):
 
 
 @pytest.fixture(scope="module")
-def small(tmp_path_factory):
+def small(engine, tmp_path_factory):
     study = fouling.Study(small_config())
     root = tmp_path_factory.mktemp("fouling")
     s = settle(study.settling(), root / "bed")
@@ -156,7 +156,7 @@ def test_the_poured_bed_is_at_rest_and_no_contact_yielded(small):
     assert s["max_history_overlap_m"] < 0.6 * theory.elastic_limit_overlap(pair)
 
 
-def test_above_the_threshold_the_law_yields_under_its_own_adhesion(tmp_path):
+def test_above_the_threshold_the_law_yields_under_its_own_adhesion(engine, tmp_path):
     """gamma = 0.15 J/m^2 gives F_adh > F_el for every pair of the bed (largest: 1.6): a contact at
     rest must yield, so (nearly) every contact of the settled bed has (a consequence of eqs 4.8-4.13)."""
     study = fouling.Study(small_config(0.15))
@@ -293,6 +293,7 @@ def test_the_calibration_interpolates_between_the_bracketing_variants():
     assert pf.calibrate(frames, {"a": 0.01, "b": 0.05}, "b2", 0.53, "removal", 0.6)["gamma_J_m2"] is None
 
 
+@pytest.mark.workflow
 def test_snakemake_refuses_a_bad_fouling_section_before_any_run(tmp_path):
     """The workflow checks the fouling section when it starts: a negative speed stops it, with the
     key, and nothing is written."""

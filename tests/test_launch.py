@@ -21,6 +21,7 @@ def test_serial_run_starts_no_daemon(engine, tmp_path):
     on one process; OpenMPI's singleton daemon (orted) is never forked (the environment says so)."""
     out = run_deck("in.two_spheres", SHORT, {}, tmp_path / "run")
     launch = json.loads((out / "run.json").read_text())["launch"]
+    assert launch.pop("wall_s") > 0
     assert launch == {"ranks": 1, "attempts": 1, "failed_launches": []}
     env = engine_env(1, session_base=tmp_path)
     assert env["OMPI_MCA_orte_tmpdir_base"] == str(tmp_path)  # a session directory of its own

@@ -111,7 +111,7 @@ def test_an_imperfect_lattice_is_built_without_overlap_inside_its_container(sett
     assert not np.array_equal(other.diameters(), dia)
 
 
-def test_an_imperfect_bed_settles_to_rest_and_its_impact_aims_at_the_settled_target(settings, tmp_path):
+def test_an_imperfect_bed_settles_to_rest_and_its_impact_aims_at_the_settled_target(engine, settings, tmp_path):
     """A 9-wide, 3-layer imperfect bed (1 % size scatter) settles with the imperfect beds' settling
     (0.2 s, drag relaxation 3 ms) to rest (valid: kinetic energy < 1e-5 N m g d) with no yielded
     contact; a case-1 impact then comes down on the settled target's centre (local angle 90 deg
@@ -129,7 +129,7 @@ def test_an_imperfect_bed_settles_to_rest_and_its_impact_aims_at_the_settled_tar
 
 
 # --- the switches the ledger adds ----------------------------------------------------------
-def test_a_touching_lattice_runs_without_gravity_and_without_settling(settings, tmp_path):
+def test_a_touching_lattice_runs_without_gravity_and_without_settling(engine, settings, tmp_path):
     """preparation 'touching': the bed is written as built (no step, no kinetic energy, no contact
     force), and its impact runs without gravity: the incident, free after the rebound, keeps its
     rebound velocity exactly (v_z at the end equals v_z right after the last separation)."""
@@ -145,7 +145,7 @@ def test_a_touching_lattice_runs_without_gravity_and_without_settling(settings, 
     assert out["ratios"]["last_vertical"] == pytest.approx(out["velocity_ratio"], rel=1e-12)
 
 
-def test_the_rebound_definitions_agree_for_a_single_contact_centre_on(settings, tmp_path):
+def test_the_rebound_definitions_agree_for_a_single_contact_centre_on(engine, settings, tmp_path):
     """Case 1 on a small bed at 1 m/s: one contact episode, a vertical rebound; first and last
     separation give the same ratio, and the speed ratio equals the vertical one to 1e-6 (no
     sideways motion in a centre-on impact on a symmetric bed)."""
@@ -160,7 +160,7 @@ def test_the_rebound_definitions_agree_for_a_single_contact_centre_on(settings, 
     assert out["velocity_ratio"] == r["last_vertical"]
 
 
-def test_sticking_friction_holds_a_sphere_on_a_slope_that_kinetic_friction_lets_creep(settings, tmp_path):
+def test_sticking_friction_holds_a_sphere_on_a_slope_that_kinetic_friction_lets_creep(engine, settings, tmp_path):
     """Coulomb friction with sticking (tangential history, the spring 8 G* a of the law's contact)
     against eq 4.18's kinetic friction: a 7-wide 2-layer bed settled under gravity (bottom row
     jammed between the walls, the upper row in its hollows) is at rest with both; with sticking

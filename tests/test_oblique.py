@@ -38,7 +38,7 @@ def test_rigid_body_theory_limits():
 
 @pytest.mark.parametrize("kind,a,b", CASES)
 @pytest.mark.parametrize("spin", [False, True])
-def test_kinetic_friction_follows_rigid_body_theory(settings, tmp_path, kind, a, b, spin):
+def test_kinetic_friction_follows_rigid_body_theory(engine, settings, tmp_path, kind, a, b, spin):
     """eq 4.18 (kinetic Coulomb friction, the thesis's) over a sweep of incidence angles: the
     tangential restitution within 0.005 and the rebound angle within 0.3 deg of the theory at the
     measured e_n, the spin after within 1 % on a wall and 6 % between two free spheres (their line
@@ -59,7 +59,7 @@ def test_kinetic_friction_follows_rigid_body_theory(settings, tmp_path, kind, a,
 
 
 @pytest.mark.parametrize("kind,a,b", CASES)
-def test_sticking_friction_slides_like_kinetic_and_reverses_where_it_sticks(settings, tmp_path, kind, a, b):
+def test_sticking_friction_slides_like_kinetic_and_reverses_where_it_sticks(engine, settings, tmp_path, kind, a, b):
     """LIGGGHTS's history model with the law's tangential spring (8 G* a): in gross sliding (theta
     60 and 80 deg) it gives the same impulse as kinetic friction (e_t within 0.005 of the theory);
     where the contact sticks (theta 5 deg, spin off) the spring gives its energy back and the

@@ -17,7 +17,7 @@ BED = "nylon-poured40-4x4-sd0.1-seed3"
 
 
 @pytest.fixture(scope="module")
-def poured(settings, tmp_path_factory):
+def poured(settings, engine, tmp_path_factory):
     st = settings.settling("gaebler", BED)
     root = tmp_path_factory.mktemp("poured")
     return st, root, settle(st, root / "bed")

@@ -65,7 +65,7 @@ def _episodes(gap):
 
 
 @pytest.fixture(scope="module")
-def recontact(settings, tmp_path_factory):
+def recontact(settings, engine, tmp_path_factory):
     """The re-contact run with LIGGGHTS's default neighbour list and with a rebuild every step."""
     tmp = tmp_path_factory.mktemp("recontact")
     return (_sphere_sphere(tmp, "default", settings),

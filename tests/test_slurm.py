@@ -17,7 +17,7 @@ BED_RUN = "results/beds/gaebler/nylon-7x1x3/run"
 
 
 @pytest.fixture(scope="module")
-def cluster(tmp_path_factory):
+def cluster(engine, tmp_path_factory):
     base = tmp_path_factory.mktemp("slurm")
     env = {**os.environ, "BED_IMPACT_SLURM_DIR": str(base / "cluster"), "BED_IMPACT_SLURM_PORT": "16837"}
     start = subprocess.run(["bash", str(SCRIPT), "start"], capture_output=True, text=True, env=env, timeout=600)
@@ -53,7 +53,9 @@ def test_a_sweep_through_the_slurm_profile_gives_the_local_summaries(cluster, tm
     _snakemake(local, local_env, "-c2")
     logs = slurm / ".snakemake" / "slurm_logs"
     ran = sorted(p.name for p in logs.iterdir())
-    assert {"rule_collision_run", "rule_settle_bed_run", "rule_impact_run"} <= set(ran), ran
+    # (a configured collision runs in its ensemble's engine job, rule collisions_run__<ensemble>)
+    assert {"rule_settle_bed_run", "rule_impact_run"} <= set(ran), ran
+    assert any(name.startswith(("rule_collision_run", "rule_collisions_run__")) for name in ran), ran
     assert not any(name in ran for name in ("rule_collision", "rule_settle_bed", "rule_impact"))
     bed_log = (slurm / BED_RUN / "log.liggghts").read_text()
     assert "2 by 1 by 1 MPI processor grid" in bed_log and "on 2 procs" in bed_log

@@ -10,7 +10,7 @@ from postprocess.steel_bed import analyse_history
 
 
 @pytest.fixture(scope="module")
-def steel_bed(settings, tmp_path_factory):
+def steel_bed(settings, engine, tmp_path_factory):
     root = tmp_path_factory.mktemp("steel")
     sb = settings.cfg["steel_bed"]
     st = settings.settling("gaebler", sb["bed"])

@@ -75,7 +75,8 @@ def test_touching_an_analysis_module_plans_no_simulation(workflow):
     for module in ("collision.py", "dump.py", "impact.py"):
         _edit(workflow / "postprocess" / module)
     planned = _planned(workflow)
-    assert planned == {"settle_bed", "impact"}, planned
+    # and the stamp of the analysis sources (results/.sources/summary.json), a hash of files
+    assert planned == {"settle_bed", "impact", "sources_stamp"}, planned
     assert not any(rule.endswith("_run") for rule in planned)
     _snakemake(workflow)
     assert (workflow / TARGET).read_text() == before
