@@ -7,8 +7,9 @@
 Snakemake prints, before it runs anything, how many jobs of each rule it will run (its "Job stats"
 table). This script reads that table and says how many engine runs that is and about how long they
 take on this machine: each rule's jobs times the measured seconds one job of that rule takes
-(``bench/job_costs.json``, written by this script from a finished run: ``--save-costs``), over the
-cores. While Snakemake runs it prints, at most every ``--every`` seconds, the jobs and runs done and
+(``bench/job_costs.json``, written by this script from a finished run: ``--save-costs``; over it this
+machine's own, ``results/.job_costs.json``, updated after every finished run), over the cores.
+While Snakemake runs it prints, at most every ``--every`` seconds, the jobs and runs done and
 the time left: the measured cost of what is left, scaled by how fast this run has gone so far.
 
 Snakemake's own output goes to ``logs/<target>.snakemake.log``; on a failure its error lines are
@@ -31,6 +32,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 COSTS = ROOT / "bench" / "job_costs.json"
+#: this machine's own measurements, updated after every finished run (read over COSTS)
+LOCAL_COSTS = ROOT / "results" / ".job_costs.json"
 #: a job of a rule the cost table does not know (analysis jobs take milliseconds to a second)
 UNKNOWN_COST = 0.5
 RULE = re.compile(r"^(?:local)?rule (\w+):$")
@@ -166,7 +169,10 @@ def main(argv=None) -> int:
                     help=f"write this run's measured seconds per job into {COSTS.relative_to(ROOT)}")
     ap.add_argument("snakemake_args", nargs="*", help="after --: passed to Snakemake")
     a = ap.parse_args(argv)
-    costs = json.loads(COSTS.read_text())["seconds_per_job"] if COSTS.exists() else {}
+    costs = {}
+    for path in (COSTS, LOCAL_COSTS):
+        if path.exists():
+            costs.update(json.loads(path.read_text())["seconds_per_job"])
     log = ROOT / "logs" / f"{Path(a.target).name}.snakemake.log"
     log.parent.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, "-m", "snakemake", a.target, "--cores", str(a.cores), *a.snakemake_args]
@@ -208,8 +214,12 @@ def main(argv=None) -> int:
               f"{a.cores} cores had in {minutes(timing['wall_s'])}: Snakemake's own share (DAG, scheduling, job "
               f"start, idle cores) {100 * timing['snakemake_share']:.1f} % "
               f"({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})")
-    if a.save_costs and p.durations:
+    if p.durations:
         known = {**costs, **p.measured()}
+        LOCAL_COSTS.parent.mkdir(parents=True, exist_ok=True)
+        LOCAL_COSTS.write_text(json.dumps({"what": "this machine's seconds per job (tools/run.py)",
+                                           "seconds_per_job": dict(sorted(known.items()))}, indent=1) + "\n")
+    if a.save_costs and p.durations:
         COSTS.write_text(json.dumps({
             "what": "mean wall time of one job of each rule on this machine [s] (tools/run.py --save-costs)",
             "measured_by": f"tools/run.py {a.target} --cores {a.cores} --save-costs",
