@@ -10,7 +10,8 @@ take on this machine: each rule's jobs times the measured seconds one job of tha
 (``bench/job_costs.json``, written by this script from a finished run: ``--save-costs``; over it this
 machine's own, ``results/.job_costs.json``, updated after every finished run), over the cores.
 While Snakemake runs it prints, at most every ``--every`` seconds, the jobs and runs done and
-the time left: the measured cost of what is left, scaled by how fast this run has gone so far.
+the time left: the jobs still to run, each at what its rule's jobs took in this run so far (the
+measured cost until one has finished), over the cores.
 
 Snakemake's own output goes to ``logs/<target>.snakemake.log``; on a failure its error lines are
 printed too. At the end it writes ``logs/<target>.timing.json``: the wall time against the jobs'
@@ -124,17 +125,22 @@ class Progress:
             if now - self.last_report >= self.every:
                 self.report(now)
 
+    def expected(self, rule: str) -> float:
+        """Seconds one more job of ``rule`` takes: the mean of this run's own jobs of that rule (or of
+        its family) once one has finished, else the measured cost table's."""
+        mine = self.durations.get(rule) or [d for r, ds in self.durations.items() if family(r) == family(rule)
+                                            for d in ds]
+        return sum(mine) / len(mine) if mine else self.cost(rule)
+
     def report(self, now: float) -> None:
         self.last_report = now
         jobs, done = sum(self.counts.values()), sum(self.done.values())
         runs = sum(n for r, n in self.counts.items() if is_run(r))
         runs_done = sum(n for r, n in self.done.items() if is_run(r))
-        total = sum(n * self.cost(r) for r, n in self.counts.items())
-        spent = sum(n * self.cost(r) for r, n in self.done.items())
-        elapsed = now - (self.t_first or self.t0)
-        left = ""
-        if 0 < spent < total:
-            left = f", about {minutes((total - spent) * elapsed / spent)} left"
+        # what is left: each rule's jobs still to run or running, at what its jobs took in this run
+        # (the cost table's until one has finished), over the cores
+        left_s = sum(max(0, n - self.done.get(r, 0)) * self.expected(r) for r, n in self.counts.items())
+        left = f", about {minutes(left_s / self.cores)} left" if 0 < done < jobs else ""
         self.say(f"{done} of {jobs} jobs, {runs_done} of {runs} runs done in {minutes(now - self.t0)}{left}")
 
     def timing(self, now: float) -> dict:

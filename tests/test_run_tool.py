@@ -1,0 +1,53 @@
+"""tools/run.py, the estimate and the progress of `make figures` and `make studies`: read from
+Snakemake's own lines, no engine."""
+import io
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+import run  # noqa: E402
+
+STATS = """Job stats:
+job                          count
+-------------------------  -------
+ledger_impacts_run__ref         10
+ledger_impacts__ref             10
+studies                          1
+total                           21
+"""
+
+
+def _progress(costs):
+    p = run.Progress("studies", 2, costs, every=1e9, out=io.StringIO())
+    for line in STATS.splitlines(True):
+        p.line(line)
+    return p
+
+
+def test_the_estimate_is_the_jobs_times_their_measured_cost_over_the_cores():
+    p = _progress({"ledger_impacts_run": 30.0, "ledger_impacts": 1.0})
+    assert p.counts == {"ledger_impacts_run__ref": 10, "ledger_impacts__ref": 10, "studies": 1}
+    said = p.out.getvalue()
+    # (10 x 30 s + 10 x 1 s + 1 x 0.5 s, an unknown rule) / 2 cores = 155 s
+    assert "21 jobs to run, 10 of them start the engine: about 3 min on 2 cores" in said, said
+
+
+def test_the_time_left_follows_what_this_run_measured():
+    """Once a rule's job has finished, the rest of its jobs are counted at what it took here, not at
+    the table's cost: 8 engine jobs left at 60 s, 10 analyses at 1 s, 1 at 0.5 s, over 2 cores."""
+    p = _progress({"ledger_impacts_run": 30.0, "ledger_impacts": 1.0})
+    for jobid in ("1", "2"):
+        p.line("rule ledger_impacts_run__ref:\n")
+        p.line(f"    jobid: {jobid}\n")
+    p.started = {k: (rule, t - 60.0) for k, (rule, t) in p.started.items()}
+    for jobid in ("1", "2"):
+        p.line(f"Finished jobid: {jobid} (Rule: ledger_impacts_run__ref)\n")
+    assert p.durations["ledger_impacts_run__ref"] == [pytest.approx(60.0, abs=0.5)] * 2
+    p.report(p.t0 + 120.0)
+    assert "2 of 21 jobs, 2 of 10 runs done" in p.out.getvalue()
+    assert p.out.getvalue().rstrip().endswith("about 4 min left")  # (8 x 60 + 10 + 0.5) / 2 = 245 s
+    t = p.timing(p.t0 + 120.0)
+    assert t["jobs"] == 2 and abs(t["snakemake_share"] - (1 - 120.0 / 240.0)) < 0.01
+
