@@ -2,6 +2,7 @@
 
 ``dest`` gets the summary; the run directory is ``dest/run`` (as in results/).
 """
+import shutil
 from pathlib import Path
 
 import pytest
@@ -65,3 +66,21 @@ def assert_overlap_is_the_geometry(s: dict) -> None:
     overlap = (r[:, None] + r[None, :])[np.triu_indices(len(r), 1)] - pdist(x)
     assert s["max_overlap_m"] > 0
     assert s["max_overlap_m"] == pytest.approx(float(overlap.max()), rel=1e-6)
+
+
+#: what a copy of the workflow needs (its runs use this checkout's engine through build/)
+WORKFLOW_FILES = ("Snakefile", "config", "rules", "profiles", "liggghts_inputs", "postprocess", "custom_contact")
+
+
+def copy_workflow(work: Path) -> Path:
+    """A copy of the workflow in ``work`` whose build/ is this checkout's (the one engine: its rule
+    finds it up to date), so that a test may edit the copy's files and run it."""
+    root = Path(__file__).resolve().parent.parent
+    for name in WORKFLOW_FILES:
+        src = root / name
+        if src.is_dir():
+            shutil.copytree(src, work / name, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy2(src, work / name)
+    (work / "build").symlink_to(root / "build")
+    return work

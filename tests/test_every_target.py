@@ -6,7 +6,6 @@ What it checks beyond Snakemake's own success: every target of the two commands 
 empty, and every rule of the workflow ran at least once but the ones no target of `make figures` or
 `make studies` needs (listed below with the reason)."""
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -15,12 +14,11 @@ import pytest
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from helpers import copy_workflow  # noqa: E402
 from tiny import tiny_config  # noqa: E402
 
 from liggghts_inputs.config import load  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
-COPIED = ("Snakefile", "config", "rules", "profiles", "liggghts_inputs", "postprocess", "custom_contact")
 #: rules of the workflow that neither command needs: the engine rule (the copy's build/ is this
 #: checkout's, already built), and the one-run rules of runs that have an ensemble rule as well (the
 #: ensemble rule builds every configured run; the one-run rule a run asked for by hand, outside it)
@@ -39,13 +37,7 @@ def _snakemake(work: Path, *args, check=True) -> str:
 @pytest.fixture(scope="module")
 def tiny(engine, tmp_path_factory):
     work = tmp_path_factory.mktemp("every_target")
-    for name in COPIED:
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, work / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, work / name)
-    (work / "build").symlink_to(ROOT / "build")
+    copy_workflow(work)
     cfg = tiny_config(load())
     parts = {"ledger.yaml": {"ledger": cfg.pop("ledger")}, "fouling.yaml": {"fouling": cfg.pop("fouling")},
              "config.yaml": cfg}

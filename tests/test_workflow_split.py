@@ -7,16 +7,14 @@ the input's checksum changed too; the tests therefore change the content (a comm
 import gzip
 import json
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from helpers import copy_workflow
 
-ROOT = Path(__file__).resolve().parent.parent
 TARGET = "results/impacts/gaebler/nylon-7x1x3/steel/case1/v3/summary.json"
-COPIED = ("Snakefile", "config", "rules", "profiles", "liggghts_inputs", "postprocess", "custom_contact")
 
 
 def _snakemake(work: Path, *args) -> str:
@@ -41,13 +39,7 @@ def _planned(work: Path) -> set[str]:
 @pytest.fixture(scope="module")
 def workflow(engine, tmp_path_factory):
     work = tmp_path_factory.mktemp("split")
-    for name in COPIED:
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, work / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, work / name)
-    (work / "build").symlink_to(ROOT / "build")  # the one engine (its rule finds it up to date)
+    copy_workflow(work)
     _snakemake(work)
     return work
 
