@@ -21,9 +21,12 @@ studies: venv engine render-libs
 	$(VENV)/bin/python tools/run.py studies --cores $(CORES)
 	$(SNAKE) studies --cores $(CORES) --report results/report_studies.html
 
-# lint (ruff, pyproject.toml), then the suite on every core, one test file per worker
+# lint and the formatters' check (ruff for Python, snakefmt for the Snakefile and rules/; settings in
+# pyproject.toml), then the suite on every core, one test file per worker
 test: venv engine
 	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+	$(VENV)/bin/snakefmt --check Snakefile rules
 	$(VENV)/bin/pytest -n $(CORES) --dist loadfile tests
 
 engine:

@@ -10,11 +10,7 @@ min_version("9.0")
 # study, the gap ledger, the fouling study; from the workflow's own directory, whatever --directory
 # says, and a --configfile overlay (such as config/fouling_quick.yaml) merged over them
 configfile: f"{workflow.basedir}/config/config.yaml"
-
-
 configfile: f"{workflow.basedir}/config/ledger.yaml"
-
-
 configfile: f"{workflow.basedir}/config/fouling.yaml"
 
 

@@ -7,6 +7,7 @@ For a change of the engine or the law: run `make figures` in a clone of each ver
 (restitution) present in both trees is compared; the largest changes are listed, and a count and
 the largest change per law and kind of bed.
 """
+
 import argparse
 import json
 from collections import defaultdict
@@ -38,7 +39,7 @@ def main():
         rows = [(b - a, path, a, b) for path, a, b in pairs(args.old, args.new, sub, key)]
         moved = [r for r in rows if abs(r[0]) > 1e-12]
         print(f"{sub}: {len(rows)} compared, {len(moved)} moved ({key})")
-        for d, path, a, b in sorted(moved, key=lambda r: -abs(r[0]))[:args.top]:
+        for d, path, a, b in sorted(moved, key=lambda r: -abs(r[0]))[: args.top]:
             print(f"  {d:+.5f}  {a:.5f} -> {b:.5f}  {path}")
         if sub == "impacts":
             groups = defaultdict(list)

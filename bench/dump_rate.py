@@ -15,6 +15,7 @@ and once with ``--every`` and ``--keep``, and compares what the summaries say: t
 one JSON object; exit status 1 if a ratio moves by more than 1e-9 (absolute) or a last separation by
 more than one step.
 """
+
 import argparse
 import dataclasses
 import json
@@ -59,19 +60,35 @@ def main(argv=None) -> int:
                 out[name] = (s, size)
         (s1, b1), (sn, bn) = out["every_step"], out["configured"]
         d_ratio = max(abs((s1["ratios"][k] or 0.0) - (sn["ratios"][k] or 0.0)) for k in s1["ratios"])
-        d_steps = (round(abs(s1["last_separation_s"] - sn["last_separation_s"]) / s1["dt_s"])
-                   if s1["last_separation_s"] is not None and sn["last_separation_s"] is not None else 0)
+        d_steps = (
+            round(abs(s1["last_separation_s"] - sn["last_separation_s"]) / s1["dt_s"])
+            if s1["last_separation_s"] is not None and sn["last_separation_s"] is not None
+            else 0
+        )
         worst_ratio, worst_steps = max(worst_ratio, d_ratio), max(worst_steps, d_steps)
-        rows.append({"impact": str(p.parent.relative_to(a.results)), "velocity_ratio": s1["velocity_ratio"],
-                     "ratio_change": d_ratio, "contacts": [s1["n_contacts"], sn["n_contacts"]],
-                     "last_separation_change_steps": d_steps, "dump_bytes": [b1, bn]})
+        rows.append(
+            {
+                "impact": str(p.parent.relative_to(a.results)),
+                "velocity_ratio": s1["velocity_ratio"],
+                "ratio_change": d_ratio,
+                "contacts": [s1["n_contacts"], sn["n_contacts"]],
+                "last_separation_change_steps": d_steps,
+                "dump_bytes": [b1, bn],
+            }
+        )
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
     total = [sum(r["dump_bytes"][i] for r in rows) for i in (0, 1)]
-    result = {"free_every": a.every, "keep_every": a.keep, "impacts": len(rows), "largest_ratio_change": worst_ratio,
-              "largest_last_separation_change_steps": worst_steps,
-              "contact_counts_changed": sum(r["contacts"][0] != r["contacts"][1] for r in rows),
-              "dump_bytes_every_step": total[0], "dump_bytes_configured": total[1],
-              "dump_size_ratio": round(total[1] / total[0], 4) if total[0] else None}
+    result = {
+        "free_every": a.every,
+        "keep_every": a.keep,
+        "impacts": len(rows),
+        "largest_ratio_change": worst_ratio,
+        "largest_last_separation_change_steps": worst_steps,
+        "contact_counts_changed": sum(r["contacts"][0] != r["contacts"][1] for r in rows),
+        "dump_bytes_every_step": total[0],
+        "dump_bytes_configured": total[1],
+        "dump_size_ratio": round(total[1] / total[0], 4) if total[0] else None,
+    }
     print(json.dumps(result, indent=1))
     return 0 if worst_ratio <= TOLERANCE and worst_steps <= 1 else 1
 

@@ -7,6 +7,7 @@ Each run is a real LIGGGHTS run of liggghts_inputs/in.two_spheres (a 1 m/s thesi
 singleton, launch failures retried. Counts runs that failed, and launches that had to be retried.
 Target: zero failures. Writes results/bench/launch_stress.json.
 """
+
 import argparse
 import json
 import sys
@@ -23,8 +24,12 @@ from liggghts_inputs.engine import EngineFailure, run_deck  # noqa: E402
 
 def one(work: Path, i: int):
     try:
-        out = run_deck("in.two_spheres", {"law": "gaebler", "v": "1.0", "tend": "1.4e-5", "dump_every": "100"},
-                       {}, work / f"run{i:04d}")
+        out = run_deck(
+            "in.two_spheres",
+            {"law": "gaebler", "v": "1.0", "tend": "1.4e-5", "dump_every": "100"},
+            {},
+            work / f"run{i:04d}",
+        )
     except EngineFailure as exc:
         return {"ok": False, "error": str(exc)[:500]}
     launch = json.loads((out / "run.json").read_text())["launch"]
@@ -42,10 +47,15 @@ def main():
             results = list(pool.map(lambda i: one(Path(tmp), i), range(args.runs)))
         wall = time.time() - t0
     failed = [r for r in results if not r["ok"]]
-    record = {"runs": args.runs, "parallel": args.parallel, "failed_runs": len(failed),
-              "retried_launches": sum(r.get("retries", 0) for r in results),
-              "wall_s": round(wall, 1), "s_per_run": round(wall * args.parallel / args.runs, 3),
-              "first_failures": [r["error"] for r in failed[:3]]}
+    record = {
+        "runs": args.runs,
+        "parallel": args.parallel,
+        "failed_runs": len(failed),
+        "retried_launches": sum(r.get("retries", 0) for r in results),
+        "wall_s": round(wall, 1),
+        "s_per_run": round(wall * args.parallel / args.runs, 3),
+        "first_failures": [r["error"] for r in failed[:3]],
+    }
     (ROOT / "results" / "bench").mkdir(parents=True, exist_ok=True)
     (ROOT / "results" / "bench" / "launch_stress.json").write_text(json.dumps(record, indent=2) + "\n")
     print(json.dumps(record, indent=2))

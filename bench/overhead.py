@@ -13,6 +13,7 @@ the runs written since that run started count, and beside the engines stand the 
 durations: what of the cores' time no job filled is Snakemake's own share (DAG, scheduling, job
 start, idle cores). Prints one JSON line.
 """
+
 import json
 import re
 import sys
@@ -38,10 +39,16 @@ def main(root: Path, wall: float, cores: int, since: float = 0.0) -> dict:
                 if m:
                     loops += float(m.group(1)) * int(m.group(2))
     budget = wall * cores
-    return {"runs": runs, "wall_s": wall, "cores": cores, "engine_loop_core_s": round(loops, 1),
-            "engine_process_core_s": round(engine, 1),
-            "loop_share": round(loops / budget, 3), "engine_share": round(engine / budget, 3),
-            "workflow_share": round(1.0 - engine / budget, 3)}
+    return {
+        "runs": runs,
+        "wall_s": wall,
+        "cores": cores,
+        "engine_loop_core_s": round(loops, 1),
+        "engine_process_core_s": round(engine, 1),
+        "loop_share": round(loops / budget, 3),
+        "engine_share": round(engine / budget, 3),
+        "workflow_share": round(1.0 - engine / budget, 3),
+    }
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ The comparison prints one JSON object: the impacts compared, how many changed th
 incident did or their removal count (each listed), and the engine time of both; exit status 1 if
 any changed. Run the map with the rule off, snapshot, turn it on, rerun, snapshot, compare.
 """
+
 import json
 import re
 import sys
@@ -25,8 +26,7 @@ KEYS = ("outcome", "incident", "removed")
 
 
 def loop_seconds(log: Path) -> float:
-    return sum(float(m.group(1)) for line in log.read_text(errors="replace").splitlines()
-               if (m := LOOP.match(line)))
+    return sum(float(m.group(1)) for line in log.read_text(errors="replace").splitlines() if (m := LOOP.match(line)))
 
 
 def snapshot(results: Path, out: Path) -> int:
@@ -35,10 +35,20 @@ def snapshot(results: Path, out: Path) -> int:
     for r in df.itertuples():
         run = next((results / "fouling" / "main" / "impacts").glob(f"*/{r.batch}/v{r.v_mps:g}/k{r.member}/run"))
         record = json.loads((run / "run.json").read_text())
-        rows.append({"batch": r.batch, "v_mps": float(r.v_mps), "member": int(r.member), "outcome": r.outcome,
-                     "incident": r.incident, "removed": int(r.removed), "t_end_s": float(r.t_end_s),
-                     "loop_s": loop_seconds(run / "log.liggghts"), "wall_s": record["launch"]["wall_s"],
-                     "quiet": record["parameters"].get("quiet_time_s", 0.0) > 0})
+        rows.append(
+            {
+                "batch": r.batch,
+                "v_mps": float(r.v_mps),
+                "member": int(r.member),
+                "outcome": r.outcome,
+                "incident": r.incident,
+                "removed": int(r.removed),
+                "t_end_s": float(r.t_end_s),
+                "loop_s": loop_seconds(run / "log.liggghts"),
+                "wall_s": record["launch"]["wall_s"],
+                "quiet": record["parameters"].get("quiet_time_s", 0.0) > 0,
+            }
+        )
     out.write_text(json.dumps({"results": str(results), "impacts": rows}, indent=1) + "\n")
     print(f"{out}: {len(rows)} impacts, engine loops {sum(r['loop_s'] for r in rows):.0f} s")
     return 0
@@ -48,17 +58,26 @@ def compare(a_path: Path, b_path: Path) -> int:
     a, b = (json.loads(Path(p).read_text())["impacts"] for p in (a_path, b_path))
     key = lambda r: (r["batch"], r["v_mps"], r["member"])  # noqa: E731
     bi = {key(r): r for r in b}
-    changed = [{"impact": key(r), "off": {k: r[k] for k in KEYS}, "on": {k: bi[key(r)][k] for k in KEYS}}
-               for r in a if key(r) in bi and any(r[k] != bi[key(r)][k] for k in KEYS)]
+    changed = [
+        {"impact": key(r), "off": {k: r[k] for k in KEYS}, "on": {k: bi[key(r)][k] for k in KEYS}}
+        for r in a
+        if key(r) in bi and any(r[k] != bi[key(r)][k] for k in KEYS)
+    ]
     both = [r for r in a if key(r) in bi]
     loop = [sum(r["loop_s"] for r in both), sum(bi[key(r)]["loop_s"] for r in both)]
     wall = [sum(r["wall_s"] for r in both), sum(bi[key(r)]["wall_s"] for r in both)]
     sim = [sum(r["t_end_s"] for r in both), sum(bi[key(r)]["t_end_s"] for r in both)]
-    result = {"impacts_compared": len(both), "missing": len(a) - len(both), "changed": len(changed),
-              "changes": changed, "engine_loop_s": [round(x, 1) for x in loop],
-              "engine_wall_s": [round(x, 1) for x in wall], "simulated_s": sim,
-              "loop_time_saved_fraction": round(1 - loop[1] / loop[0], 4) if loop[0] else None,
-              "ended_early": sum(bi[key(r)]["t_end_s"] < r["t_end_s"] - 1e-12 for r in both)}
+    result = {
+        "impacts_compared": len(both),
+        "missing": len(a) - len(both),
+        "changed": len(changed),
+        "changes": changed,
+        "engine_loop_s": [round(x, 1) for x in loop],
+        "engine_wall_s": [round(x, 1) for x in wall],
+        "simulated_s": sim,
+        "loop_time_saved_fraction": round(1 - loop[1] / loop[0], 4) if loop[0] else None,
+        "ended_early": sum(bi[key(r)]["t_end_s"] < r["t_end_s"] - 1e-12 for r in both),
+    }
     print(json.dumps(result, indent=1))
     return 1 if changed or len(both) == 0 else 0
 

@@ -27,6 +27,7 @@ row: 474 sorted, 461 not). The sort at the run's start is what matters; a Morton
 than the lattice's. Identical runs on a shared machine spread by up to
 +-15 %, more than the growth the target allows, hence the fastest of 5 interleaved runs.
 """
+
 import argparse
 import json
 import os
@@ -75,9 +76,19 @@ def write_bed(bed: Bed, work: Path, order: str = "lattice") -> tuple[Path, Path]
     d, rho = bed.d, bed.material.rho
     xlo, xhi, ylo, yhi = (float(v) * c for v in bed.box())
     zhi = 2.0 * float(p[:, 2].max()) + 2 * d
-    lines = [f"{bed.label} compressed by {SQUEEZE} (bench/scale.py)", "", f"{len(p)} atoms", "4 atom types", "",
-             f"{xlo - d!r} {xhi + d!r} xlo xhi", f"{ylo - d!r} {yhi + d!r} ylo yhi", f"{-d!r} {zhi!r} zlo zhi",
-             "", "Atoms", ""]
+    lines = [
+        f"{bed.label} compressed by {SQUEEZE} (bench/scale.py)",
+        "",
+        f"{len(p)} atoms",
+        "4 atom types",
+        "",
+        f"{xlo - d!r} {xhi + d!r} xlo xhi",
+        f"{ylo - d!r} {yhi + d!r} ylo yhi",
+        f"{-d!r} {zhi!r} zlo zhi",
+        "",
+        "Atoms",
+        "",
+    ]
     lines += [f"{i + 1} 1 {d!r} {rho!r} {float(x)!r} {float(y)!r} {float(z)!r}" for i, (x, y, z) in enumerate(p)]
     data = work / f"{bed.label}-{order}.data"
     data.write_text("\n".join(lines) + "\n")
@@ -87,34 +98,67 @@ def write_bed(bed: Bed, work: Path, order: str = "lattice") -> tuple[Path, Path]
     return data, container
 
 
-def run(law: str, bed: Bed, data: Path, container: Path, materials: Path, steps: int, ranks: int,
-        sort: int, work: Path) -> dict:
+def run(
+    law: str, bed: Bed, data: Path, container: Path, materials: Path, steps: int, ranks: int, sort: int, work: Path
+) -> dict:
     log = work / f"log.{bed.label}.{law}.{ranks}"
     px, py, pz = bed.processor_grid(ranks)
-    args = engine_command(ranks) + ["-in", str(DECKS / "in.bench_bed"), "-echo", "none",
-                                    "-screen", str(log) + ".screen", "-log", str(log)]
-    for k, v in {"law": law, "materials": materials, "data": data, "container": container, "d": bed.d,
-                 "dt": 1.0e-7, "nsteps": steps, "px": px, "py": py, "pz": pz, "sort": sort, "out": work}.items():
+    args = engine_command(ranks) + [
+        "-in",
+        str(DECKS / "in.bench_bed"),
+        "-echo",
+        "none",
+        "-screen",
+        str(log) + ".screen",
+        "-log",
+        str(log),
+    ]
+    for k, v in {
+        "law": law,
+        "materials": materials,
+        "data": data,
+        "container": container,
+        "d": bed.d,
+        "dt": 1.0e-7,
+        "nsteps": steps,
+        "px": px,
+        "py": py,
+        "pz": pz,
+        "sort": sort,
+        "out": work,
+    }.items():
         args += ["-var", k, str(v)]
     proc = subprocess.run(args, cwd=DECKS, env=engine_env(ranks), capture_output=True, text=True)
     text = log.read_text() if log.exists() else ""
     screen = Path(str(log) + ".screen")
     text += screen.read_text() if proc.returncode and screen.exists() else ""
     if proc.returncode != 0:
-        raise RuntimeError(f"LIGGGHTS failed on {bed.label}, {law}, {ranks} rank(s):\n"
-                           + "\n".join(text.splitlines()[-8:]) + proc.stderr[-1000:])
+        raise RuntimeError(
+            f"LIGGGHTS failed on {bed.label}, {law}, {ranks} rank(s):\n"
+            + "\n".join(text.splitlines()[-8:])
+            + proc.stderr[-1000:]
+        )
     t, _, n_steps, atoms = LOOP.findall(text)[-1]
     mem = float(MEMORY.findall(text)[-1])
     atoms, n_steps, t = int(atoms), int(n_steps), float(t)
     # the pair style's share of the loop per neighbour pair (on one rank every pair is a contact
     # here: the next hcp shell lies beyond the skin), the rest (integration, walls) per sphere
     pair_s, pairs = float(PAIR.findall(text)[-1]), int(NEIGHS.findall(text)[-1])
-    return {"law": law, "bed": bed.label, "ranks": ranks, "atoms": atoms, "steps": n_steps, "loop_s": t,
-            "ns_per_particle_step": 1e9 * t / (atoms * n_steps),
-            "pairs_per_particle": pairs / atoms, "pair_s": pair_s,
-            "pair_ns_per_pair_step": 1e9 * pair_s / (pairs * n_steps),
-            "other_ns_per_particle_step": 1e9 * (t - pair_s) / (atoms * n_steps),
-            "memory_MB_per_rank": mem, "bytes_per_particle": mem * 1e6 * ranks / atoms}
+    return {
+        "law": law,
+        "bed": bed.label,
+        "ranks": ranks,
+        "atoms": atoms,
+        "steps": n_steps,
+        "loop_s": t,
+        "ns_per_particle_step": 1e9 * t / (atoms * n_steps),
+        "pairs_per_particle": pairs / atoms,
+        "pair_s": pair_s,
+        "pair_ns_per_pair_step": 1e9 * pair_s / (pairs * n_steps),
+        "other_ns_per_particle_step": 1e9 * (t - pair_s) / (atoms * n_steps),
+        "memory_MB_per_rank": mem,
+        "bytes_per_particle": mem * 1e6 * ranks / atoms,
+    }
 
 
 def main():
@@ -125,8 +169,12 @@ def main():
     ap.add_argument("--laws", nargs="+", default=["gaebler", "hertz"])
     ap.add_argument("--sort", type=int, default=1000, help="atom sorting interval [steps] (0: off)")
     ap.add_argument("--repeats", type=int, default=5, help="runs of each, interleaved; the fastest counts")
-    ap.add_argument("--order", choices=("lattice", "morton", "random"), default="lattice",
-                    help="the atoms' order in memory at the start (lattice: layer by layer, row by row)")
+    ap.add_argument(
+        "--order",
+        choices=("lattice", "morton", "random"),
+        default="lattice",
+        help="the atoms' order in memory at the start (lattice: layer by layer, row by row)",
+    )
     ap.add_argument("--out", default=str(ROOT / "results" / "bench" / "scale.json"))
     args = ap.parse_args()
     s = Settings(load())
@@ -150,7 +198,7 @@ def main():
         for i in range(args.repeats):
             for bed, data, container in beds:
                 for ranks in args.ranks:
-                    for law in (args.laws if i % 2 == 0 else args.laws[::-1]):
+                    for law in args.laws if i % 2 == 0 else args.laws[::-1]:
                         r = run(law, bed, data, container, materials, args.steps, ranks, args.sort, work)
                         results.setdefault((bed.label, law, ranks), []).append(r)
             print(f"round {i + 1} of {args.repeats} done", flush=True)
@@ -158,16 +206,25 @@ def main():
             best = min(runs, key=lambda r: r["loop_s"])
             best["loop_s_all"] = [r["loop_s"] for r in runs]
             rows.append(best)
-            print(f"{label} ({best['atoms']} spheres) {law} on {ranks} rank(s): "
-                  f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}; "
-                  f"{best['pairs_per_particle']:.3f} contacts per sphere, pair style "
-                  f"{best['pair_ns_per_pair_step']:.1f} ns per contact-step, the rest "
-                  f"{best['other_ns_per_particle_step']:.1f} ns per particle-step), "
-                  f"{best['bytes_per_particle']:.0f} B per particle", flush=True)
+            print(
+                f"{label} ({best['atoms']} spheres) {law} on {ranks} rank(s): "
+                f"{best['ns_per_particle_step']:.1f} ns per particle-step (fastest of {len(runs)}; "
+                f"{best['pairs_per_particle']:.3f} contacts per sphere, pair style "
+                f"{best['pair_ns_per_pair_step']:.1f} ns per contact-step, the rest "
+                f"{best['other_ns_per_particle_step']:.1f} ns per particle-step), "
+                f"{best['bytes_per_particle']:.0f} B per particle",
+                flush=True,
+            )
     by = {(r["bed"], r["law"], r["ranks"]): r for r in rows}
     beds = list(dict.fromkeys(r["bed"] for r in rows))
-    summary = {"steps": args.steps, "sort": args.sort, "order": args.order, "cores": os.cpu_count(),
-               "runs": rows, "beds": {}}
+    summary = {
+        "steps": args.steps,
+        "sort": args.sort,
+        "order": args.order,
+        "cores": os.cpu_count(),
+        "runs": rows,
+        "beds": {},
+    }
     for b in beds:
         e = {}
         for law in args.laws:
@@ -186,8 +243,7 @@ def main():
             # spheres at the surface and walls), and the cost of each contact
             summary[f"growth_contacts_per_sphere_{law}"] = b["pairs_per_particle"] / a["pairs_per_particle"]
             summary[f"growth_per_contact_{law}"] = b["pair_ns_per_pair_step"] / a["pair_ns_per_pair_step"]
-            summary[f"growth_rest_per_sphere_{law}"] = (b["other_ns_per_particle_step"]
-                                                        / a["other_ns_per_particle_step"])
+            summary[f"growth_rest_per_sphere_{law}"] = b["other_ns_per_particle_step"] / a["other_ns_per_particle_step"]
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps({k: v for k, v in summary.items() if k != "runs"}, indent=2))

@@ -37,6 +37,7 @@ Names, as in result paths (:attr:`Bed.label`, :attr:`PouredBed.label`):
 e.g. ``nylon-42x1x9``, ``steel_100Cr6-5x1x3-rect``, ``nylon-12x12x6``, ``nylon-16x16x6-periodic``,
 ``nylon-42x1x9-gap1.1``, ``nylon-42x1x9-on-bottom_E1e6``, ``nylon-poured200-8x8-sd0.1-seed3``.
 """
+
 from __future__ import annotations
 
 import re
@@ -55,6 +56,7 @@ LABEL = re.compile(
     r"(?:-sd(?P<lsd>[0-9]+(?:\.[0-9]+)?))?(?:-jitter(?P<jitter>[0-9]+(?:\.[0-9]+)?))?(?:-seed(?P<lseed>[0-9]+))?"
     r"|poured(?P<particles>[0-9]+)-(?P<pwidth>[0-9]+)x(?P<pdepth>[0-9]+)"
     r"(?:-sd(?P<sd>[0-9]+(?:\.[0-9]+)?))?(?:-seed(?P<seed>[0-9]+))?)"
-    r"(?P<container>-periodic|-gap(?P<gap>[0-9]+(?:\.[0-9]+)?))?(?:-on-(?P<bottom>[A-Za-z][A-Za-z0-9_]*))?$")
+    r"(?P<container>-periodic|-gap(?P<gap>[0-9]+(?:\.[0-9]+)?))?(?:-on-(?P<bottom>[A-Za-z][A-Za-z0-9_]*))?$"
+)
 #: the same as a Snakemake wildcard constraint (no groups of its own)
 LABEL_WILDCARD = re.sub(r"\(\?P<\w+>", "(?:", LABEL.pattern[1:-1])

@@ -7,6 +7,7 @@ contact time at the impact speed (eq 4.4). :func:`simulate` runs it into a run
 directory (``dump.collision.gz``, the log, ``run.json``); the summary (contact
 time, restitution, energies) is the analysis side's: :mod:`postprocess.collision`.
 """
+
 from __future__ import annotations
 
 import math
@@ -44,8 +45,9 @@ def check_tangential(tangential: str) -> None:
 def check_neck_ratio(ratio, where: str) -> float:
     """A sintered neck's X/D (neck diameter over particle diameter, thesis 3.1.4): in (0, 1)."""
     if isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or not 0.0 < ratio < 1.0:
-        raise InputError(f"{where}: neck ratio X/D = {ratio!r} must lie in (0, 1) (neck diameter "
-                         "over particle diameter)")
+        raise InputError(
+            f"{where}: neck ratio X/D = {ratio!r} must lie in (0, 1) (neck diameter over particle diameter)"
+        )
     return float(ratio)
 
 
@@ -120,8 +122,10 @@ class Collision:
         if not self.dt_fraction > 0:
             raise InputError(f"dt_fraction = {self.dt_fraction}: must be > 0")
         if self.dt_fraction > MAX_DT_FRACTION:
-            raise InputError(f"dt_fraction = {self.dt_fraction}: the time step would exceed "
-                             f"{MAX_DT_FRACTION} (a twentieth) of the Hertz contact time (eq 4.4)")
+            raise InputError(
+                f"dt_fraction = {self.dt_fraction}: the time step would exceed "
+                f"{MAX_DT_FRACTION} (a twentieth) of the Hertz contact time (eq 4.4)"
+            )
         restitution_matrix(self.restitution, N_TYPES)  # each in (0, 1]
         if self.gravity and not self.pair.wall:
             raise InputError("gravity is only supported by the sphere-wall deck")
@@ -132,8 +136,9 @@ class Collision:
         if self.neck:
             check_neck_ratio(self.neck, "neck")
             if self.law != "gaebler" or self.pair.wall:
-                raise InputError(f"neck = {self.neck}: a sintered neck needs the thesis law (gaebler) "
-                                 "between two spheres")
+                raise InputError(
+                    f"neck = {self.neck}: a sintered neck needs the thesis law (gaebler) between two spheres"
+                )
         if self.dt_override is not None and not self.dt_override > 0:
             raise InputError(f"dt = {self.dt_override} s: must be > 0")
 
@@ -165,25 +170,51 @@ class Collision:
             raise InputError("a collision at rest needs an explicit tend")
         tend = self.tend if self.tend is not None else max(gap, 0.0) / self.v + RUN_CONTACT_TIMES * self.tau
         a = self.pair.a
-        var = {"law": self.law, "materials": "{run}/materials.in", "d1": repr(a.d), "rho1": repr(a.rho),
-               "v": repr(float(self.v)), "vt": repr(float(self.vt)), "dt": repr(self.dt),
-               "tend": repr(tend), "gap": repr(gap), "spin": int(self.spin)}
+        var = {
+            "law": self.law,
+            "materials": "{run}/materials.in",
+            "d1": repr(a.d),
+            "rho1": repr(a.rho),
+            "v": repr(float(self.v)),
+            "vt": repr(float(self.vt)),
+            "dt": repr(self.dt),
+            "tend": repr(tend),
+            "gap": repr(gap),
+            "spin": int(self.spin),
+        }
         var.update(tangential_variables(self.law, self.tangential))
         if self.pair.wall:
             var["g"] = repr(float(self.gravity))
         else:
-            var.update({"d2": repr(self.pair.b.d), "rho2": repr(self.pair.b.rho),
-                        "pull_rate": repr(float(self.pull_rate)), "neck": repr(float(self.neck))})
+            var.update(
+                {
+                    "d2": repr(self.pair.b.d),
+                    "rho2": repr(self.pair.b.rho),
+                    "pull_rate": repr(float(self.pull_rate)),
+                    "neck": repr(float(self.neck)),
+                }
+            )
         return var
 
     def parameters(self) -> dict:
-        return {"law": self.law, "bodies": "sphere-wall" if self.pair.wall else "sphere-sphere",
-                "pair": self.pair.label, "material_a": self.pair.a.as_dict(),
-                "material_b": self.pair.b.as_dict(), "v_mps": self.v, "vt_mps": self.vt,
-                "spin": self.spin, "dt_fraction": self.dt_fraction, "mu": self.pair.mu,
-                "stock_restitution": self.restitution, "gravity_mps2": self.gravity,
-                "pull_rate_Nps": self.pull_rate, "hooke_characteristic_velocity_mps": self.characteristic_velocity,
-                "neck_ratio": self.neck, "deck_variables": self.variables()}
+        return {
+            "law": self.law,
+            "bodies": "sphere-wall" if self.pair.wall else "sphere-sphere",
+            "pair": self.pair.label,
+            "material_a": self.pair.a.as_dict(),
+            "material_b": self.pair.b.as_dict(),
+            "v_mps": self.v,
+            "vt_mps": self.vt,
+            "spin": self.spin,
+            "dt_fraction": self.dt_fraction,
+            "mu": self.pair.mu,
+            "stock_restitution": self.restitution,
+            "gravity_mps2": self.gravity,
+            "pull_rate_Nps": self.pull_rate,
+            "hooke_characteristic_velocity_mps": self.characteristic_velocity,
+            "neck_ratio": self.neck,
+            "deck_variables": self.variables(),
+        }
 
 
 def simulate(col: Collision, dest: Path, job_log: Path | None = None) -> Path:
@@ -199,7 +230,19 @@ def simulate(col: Collision, dest: Path, job_log: Path | None = None) -> Path:
     def finish(work: Path) -> dict:
         printed = work / "restitution.txt"  # not printed at rest (v = 0)
         return {"restitution": float(printed.read_text().split()[0]) if printed.exists() else None}
-    return run_deck(col.deck, col.variables(), {"materials.in": mats}, Path(dest),
-                    record={"kind": "collision", "parameters": col.parameters(), "provenance": prov,
-                            "dt_s": col.dt, "hertz_contact_time_s": col.tau},
-                    finish=finish, job_log=job_log)
+
+    return run_deck(
+        col.deck,
+        col.variables(),
+        {"materials.in": mats},
+        Path(dest),
+        record={
+            "kind": "collision",
+            "parameters": col.parameters(),
+            "provenance": prov,
+            "dt_s": col.dt,
+            "hertz_contact_time_s": col.tau,
+        },
+        finish=finish,
+        job_log=job_log,
+    )

@@ -11,6 +11,7 @@ the config key, before any run starts.
 Every run has a run directory, ``<target>/run/`` (the simulation job's output: dumps, log,
 ``run.json``), and its summary beside it, ``<target>/summary.json`` (the analysis job's).
 """
+
 from __future__ import annotations
 
 import copy
@@ -104,8 +105,10 @@ class Settings:
                 raise InputError(f"{where}: materials.{name}: {err}") from None
         self._check_restitution()
         if not 0.0 < cfg["dt_fraction"] <= 0.05:
-            raise InputError(f"{where}: dt_fraction = {cfg['dt_fraction']}: must lie in (0, 0.05] "
-                             "(a time step of at most a twentieth of the Hertz contact time)")
+            raise InputError(
+                f"{where}: dt_fraction = {cfg['dt_fraction']}: must lie in (0, 0.05] "
+                "(a time step of at most a twentieth of the Hertz contact time)"
+            )
         for label, mu in cfg["friction_pairs"].items():
             self.pair(label, where=f"friction_pairs.{label}")
             if not mu >= 0:
@@ -204,13 +207,20 @@ class Settings:
         """The run record of the thesis-law collision whose restitution the stock laws take for the
         pair (the restitution the deck printed: a simulation output, so no analysis is needed)."""
         cp = self.calibration_pair(a, b)
-        return None if cp is None else run_record_path(
-            collision_path("gaebler", cp[0], cp[1], self.cfg["restitution_reference_speed"]))
+        return (
+            None
+            if cp is None
+            else run_record_path(collision_path("gaebler", cp[0], cp[1], self.cfg["restitution_reference_speed"]))
+        )
 
     #: atom-type index pairs that touch: single collisions (sphere-sphere, sphere-wall), a settling bed
     #: (bed-bed, bed-walls) and an impact (also incident-bed, incident-walls); types as in the decks
-    PAIRS = {"sphere-sphere": [(0, 1)], "sphere-wall": [(0, 2)],
-             "settle": [(0, 0), (0, 2), (0, 3)], "impact": [(0, 0), (0, 2), (0, 3), (0, 1), (1, 2), (1, 3)]}
+    PAIRS = {
+        "sphere-sphere": [(0, 1)],
+        "sphere-wall": [(0, 2)],
+        "settle": [(0, 0), (0, 2), (0, 3)],
+        "impact": [(0, 0), (0, 2), (0, 3), (0, 1), (1, 2), (1, 3)],
+    }
 
     def calibration_targets(self, law: str, types, pairs) -> list[str]:
         """The thesis-law collisions a stock-law run with these atom types reads its restitutions from."""
@@ -236,19 +246,25 @@ class Settings:
             if isinstance(mode, dict):
                 e = mode.get(f"{a.name}-{b.name}", mode.get(f"{b.name}-{a.name}"))
                 if e is None:
-                    raise InputError(f"{self.where}: stock law {law!r} needs a restitution for the pair "
-                                     f"{a.name}-{b.name} (stock_restitution has none)")
+                    raise InputError(
+                        f"{self.where}: stock law {law!r} needs a restitution for the pair "
+                        f"{a.name}-{b.name} (stock_restitution has none)"
+                    )
             elif not resolve:
                 e = 1.0
             else:
                 path = Path(root) / self.calibration_path(a, b)
                 if not path.exists():
-                    raise InputError(f"{self.where}: stock law {law!r}: the calibration {path} (thesis law at "
-                                     f"{self.cfg['restitution_reference_speed']} m/s) has not been run")
+                    raise InputError(
+                        f"{self.where}: stock law {law!r}: the calibration {path} (thesis law at "
+                        f"{self.cfg['restitution_reference_speed']} m/s) has not been run"
+                    )
                 e = json.loads(path.read_text())["engine"]["restitution"]
                 if not (e and 0.0 < e <= 1.0):
-                    raise InputError(f"{self.where}: calibration {path}: restitution {e} is not in (0, 1] "
-                                     "(the pair sticks at the reference speed): give stock_restitution a number")
+                    raise InputError(
+                        f"{self.where}: calibration {path}: restitution {e} is not in (0, 1] "
+                        "(the pair sticks at the reference speed): give stock_restitution a number"
+                    )
             mat[i][j] = mat[j][i] = float(e)
         return tuple(tuple(r) for r in mat)
 
@@ -259,16 +275,22 @@ class Settings:
         imperfect = beds["imperfect"]
         for key, top in (("size_sd", 0.1), ("jitter", 1.0)):
             if not (math.isfinite(imperfect[key]) and 0.0 <= imperfect[key] <= top):
-                raise InputError(f"{where}: beds.imperfect.{key} = {imperfect[key]}: a tolerance is a fraction of "
-                                 f"the diameter in [0, {top:g}] (0: none)")
+                raise InputError(
+                    f"{where}: beds.imperfect.{key} = {imperfect[key]}: a tolerance is a fraction of "
+                    f"the diameter in [0, {top:g}] (0: none)"
+                )
         if len(set(imperfect["seeds"])) != len(imperfect["seeds"]):
             raise InputError(f"{where}: beds.imperfect.seeds = {imperfect['seeds']}: every seed once (each is one bed)")
         if beds["gap"] is not None and not (math.isfinite(beds["gap"]) and beds["gap"] >= 1.0):
-            raise InputError(f"{where}: beds.gap = {beds['gap']}: the front and back walls must stand at least one "
-                             "particle diameter apart (the experiment's: a little more than one, thesis 3.2.1)")
+            raise InputError(
+                f"{where}: beds.gap = {beds['gap']}: the front and back walls must stand at least one "
+                "particle diameter apart (the experiment's: a little more than one, thesis 3.2.1)"
+            )
         if beds["bottom"] is not None and self.material(beds["bottom"], where="beds.bottom").d is not None:
-            raise InputError(f"{where}: beds.bottom = {beds['bottom']!r}: a particle material (it has a diameter "
-                             "d); a bottom needs d: null")
+            raise InputError(
+                f"{where}: beds.bottom = {beds['bottom']!r}: a particle material (it has a diameter "
+                "d); a bottom needs d: null"
+            )
         for i, n in enumerate(beds["layers"]):
             if n < 1:
                 raise InputError(f"{where}: beds.layers[{i}] = {n}: a bed needs at least one layer")
@@ -285,8 +307,10 @@ class Settings:
             if not (math.isfinite(v) and v > 0):
                 raise InputError(f"{where}: impacts.speeds[{i}] = {v}: an impact speed must be > 0")
         if not 0 < imp["dt_fraction"] <= 0.05:
-            raise InputError(f"{where}: impacts.dt_fraction = {imp['dt_fraction']}: must lie in (0, 0.05] "
-                             "(a time step of at most a twentieth of the contact time)")
+            raise InputError(
+                f"{where}: impacts.dt_fraction = {imp['dt_fraction']}: must lie in (0, 0.05] "
+                "(a time step of at most a twentieth of the contact time)"
+            )
         for key in ("t_free", "t_check"):
             if not imp[key] > 0:
                 raise InputError(f"{where}: impacts.{key} = {imp[key]}: must be > 0")
@@ -305,13 +329,13 @@ class Settings:
         for v in bare["speeds"]:
             self.collision(self.cfg["laws"][0], "sphere-wall", bare["incident"], bare["wall"], v)
         b3 = self.cfg["figures"]["bed3d"]
-        self.impact(b3["law"], b3["bed"], b3["incident"], b3["case"], b3["v"], sequence=b3["sequence"],
-                    resolve=False)
+        self.impact(b3["law"], b3["bed"], b3["incident"], b3["case"], b3["v"], sequence=b3["sequence"], resolve=False)
         comp = self.cfg["bottom"]["compliant"]
         for i, name in enumerate(comp["bottoms"]):
             self.material(name, where=f"bottom.compliant.bottoms[{i}]")
-            self.impact("gaebler", self.bed_label(comp["layers"], bottom=name), beds["incident"],
-                        comp["case"], comp["v"])
+            self.impact(
+                "gaebler", self.bed_label(comp["layers"], bottom=name), beds["incident"], comp["case"], comp["v"]
+            )
 
     # --- the gap ledger: entries of config changes -------------------------------------------
     def entry(self, name: str) -> "Settings":
@@ -321,8 +345,10 @@ class Settings:
             entries = self.cfg["ledger"]["entries"]
             where = f"{self.where}: ledger.entries.{name}"
             if name not in entries:
-                raise InputError(f"{self.where}: ledger entry {name!r}: not in ledger.entries "
-                                 f"(defined: {', '.join(entries) or 'none'})")
+                raise InputError(
+                    f"{self.where}: ledger entry {name!r}: not in ledger.entries "
+                    f"(defined: {', '.join(entries) or 'none'})"
+                )
             changes = entries[name]["set"]
             if "ledger" in changes:
                 raise InputError(f"{where}.set: an entry cannot change the ledger itself")
@@ -333,8 +359,9 @@ class Settings:
                 for label in settings.bed_labels(n):
                     for c in led["cases"]:
                         try:
-                            settings.impact("gaebler", label, settings.cfg["beds"]["incident"], c,
-                                            led["speeds"][0], resolve=False)
+                            settings.impact(
+                                "gaebler", label, settings.cfg["beds"]["incident"], c, led["speeds"][0], resolve=False
+                            )
                         except InputError as err:
                             raise InputError(f"{where}: {err}") from None
             self._entries[name] = settings
@@ -342,13 +369,17 @@ class Settings:
 
     def material(self, name: str, where: str = "") -> Material:
         if not NAME_RE.match(name):
-            raise InputError(f"{self.where}: {where or 'material'}: {name!r} is not a valid material name "
-                             "(letters, digits and '_' only)")
+            raise InputError(
+                f"{self.where}: {where or 'material'}: {name!r} is not a valid material name "
+                "(letters, digits and '_' only)"
+            )
         try:
             return self.materials[name]
         except KeyError:
-            raise InputError(f"{self.where}: {where or 'material'}: unknown material {name!r} "
-                             f"(defined: {', '.join(sorted(self.materials)) or 'none'})") from None
+            raise InputError(
+                f"{self.where}: {where or 'material'}: unknown material {name!r} "
+                f"(defined: {', '.join(sorted(self.materials)) or 'none'})"
+            ) from None
 
     def pair(self, label: str, wall: bool = False, where: str = "") -> Pair:
         """'a-b' -> Pair; with ``wall`` the second body is a plane wall of material b."""
@@ -377,11 +408,18 @@ class Settings:
             raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
         pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
         try:
-            col = Collision(law=law, pair=pair, v=float(v), spin=self.cfg["spin"], dt_fraction=self.cfg["dt_fraction"],
-                            tangential=self.cfg["tangential"],
-                            characteristic_velocity=self.cfg["hooke_characteristic_velocity"])
-            return dataclasses.replace(col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind],
-                                                                             resolve=resolve))
+            col = Collision(
+                law=law,
+                pair=pair,
+                v=float(v),
+                spin=self.cfg["spin"],
+                dt_fraction=self.cfg["dt_fraction"],
+                tangential=self.cfg["tangential"],
+                characteristic_velocity=self.cfg["hooke_characteristic_velocity"],
+            )
+            return dataclasses.replace(
+                col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind], resolve=resolve)
+            )
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 
@@ -395,15 +433,18 @@ class Settings:
         except ValueError:
             raise InputError(f"{self.where}: {where}: theta {theta!r} is not a number of degrees") from None
         if not 0.0 <= theta < 90.0:
-            raise InputError(f"{self.where}: {where}: theta = {theta:g} deg: the incidence angle from the normal "
-                             "must lie in [0, 90)")
+            raise InputError(
+                f"{self.where}: {where}: theta = {theta:g} deg: the incidence angle from the normal must lie in [0, 90)"
+            )
         col = self.collision(law, kind, a, b, v, resolve=resolve)
         speed = float(v)
-        return dataclasses.replace(col, v=speed * math.cos(math.radians(theta)),
-                                   vt=speed * math.sin(math.radians(theta)))
+        return dataclasses.replace(
+            col, v=speed * math.cos(math.radians(theta)), vt=speed * math.sin(math.radians(theta))
+        )
 
-    def bed_label(self, layers: int, width: int | None = None, bottom: str | None = None,
-                  seed: int | None = None) -> str:
+    def bed_label(
+        self, layers: int, width: int | None = None, bottom: str | None = None, seed: int | None = None
+    ) -> str:
         """'nylon-42x1x9': bed material, particles per odd layer, layers, then the configured
         imperfections ('-sd<s>-jitter<j>-seed<k>', beds.imperfect; its first seed unless ``seed``),
         container ('-gap<g>', beds.gap) and bottom ('-on-<bottom>'; ``bottom`` or beds.bottom)."""
@@ -438,31 +479,55 @@ class Settings:
     def _bed(self, label: str) -> Bed | PouredBed:
         m = BED_LABEL.match(label)
         if not m:
-            raise InputError(f"{self.where}: bed {label!r} is not <material>-<width>x<depth>x<layers>[-rect]"
-                             "[-sd<s>][-jitter<j>][-seed<k>][-periodic|-gap<g>][-on-<bottom>] "
-                             "or <material>-poured<particles>-<width>x<depth>"
-                             "[-sd<s>][-seed<k>][-periodic|-gap<g>][-on-<bottom>]")
+            raise InputError(
+                f"{self.where}: bed {label!r} is not <material>-<width>x<depth>x<layers>[-rect]"
+                "[-sd<s>][-jitter<j>][-seed<k>][-periodic|-gap<g>][-on-<bottom>] "
+                "or <material>-poured<particles>-<width>x<depth>"
+                "[-sd<s>][-seed<k>][-periodic|-gap<g>][-on-<bottom>]"
+            )
         g = m.groupdict()
         mat = self.material(g["material"], where=f"bed {label}")
         wall = self.material(self.cfg["beds"]["wall"], where="beds.wall")
         bottom = self.material(g["bottom"], where=f"bed {label}: bottom") if g["bottom"] else None
         if bottom is not None and bottom.d is not None:
-            raise InputError(f"{self.where}: bed {label}: bottom {bottom.name!r} is a particle material "
-                             "(it has a diameter d); a bottom needs d: null")
+            raise InputError(
+                f"{self.where}: bed {label}: bottom {bottom.name!r} is a particle material "
+                "(it has a diameter d); a bottom needs d: null"
+            )
         cont = g["container"] or ""
         container = "periodic" if cont == "-periodic" else ("gap" if cont.startswith("-gap") else "walls")
         gap = float(g["gap"]) if g["gap"] else None
         try:
             if g["particles"] is not None:
                 pour = self.cfg["beds"]["pour"]
-                return PouredBed(mat, wall, particles=int(g["particles"]), width=int(g["pwidth"]),
-                                 depth=int(g["pdepth"]), size_sd=float(g["sd"] or 0.0), seed=int(g["seed"] or 1),
-                                 bottom=bottom, container=container, gap=gap, classes=pour["classes"],
-                                 insert_fraction=pour["insert_fraction"])
-            return Bed(mat, wall, layers=int(g["layers"]), width=int(g["width"]), depth=int(g["depth"]),
-                       stacking="rectangular" if g["rect"] else "orthorhombic", bottom=bottom,
-                       container=container, gap=gap, size_sd=float(g["lsd"] or 0.0),
-                       jitter=float(g["jitter"] or 0.0), seed=int(g["lseed"] or 1))
+                return PouredBed(
+                    mat,
+                    wall,
+                    particles=int(g["particles"]),
+                    width=int(g["pwidth"]),
+                    depth=int(g["pdepth"]),
+                    size_sd=float(g["sd"] or 0.0),
+                    seed=int(g["seed"] or 1),
+                    bottom=bottom,
+                    container=container,
+                    gap=gap,
+                    classes=pour["classes"],
+                    insert_fraction=pour["insert_fraction"],
+                )
+            return Bed(
+                mat,
+                wall,
+                layers=int(g["layers"]),
+                width=int(g["width"]),
+                depth=int(g["depth"]),
+                stacking="rectangular" if g["rect"] else "orthorhombic",
+                bottom=bottom,
+                container=container,
+                gap=gap,
+                size_sd=float(g["lsd"] or 0.0),
+                jitter=float(g["jitter"] or 0.0),
+                seed=int(g["lseed"] or 1),
+            )
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 
@@ -473,16 +538,26 @@ class Settings:
         bed, parked = self.bed(label), self.material(self.cfg["beds"]["incident"])
         rest = self.restitution_for(law, bed.atom_types(parked), self.PAIRS["settle"], resolve=resolve)
         pour = self.cfg["beds"]["pour"]
-        return Settling(law=law, bed=bed, incident=parked, preparation=self.cfg["beds"]["preparation"],
-                        tangential=self.cfg["tangential"],
-                        dt=st["dt"], damping_time=st["damping_time"], t_settle=st["t_settle"], t_check=st["t_check"],
-                        pour_fall_times=pour["fall_times"], pour_damping_fall_times=pour["damping_fall_times"],
-                        spin=self.cfg["spin"], restitution=rest,
-                        characteristic_velocity=self.cfg["hooke_characteristic_velocity"])
+        return Settling(
+            law=law,
+            bed=bed,
+            incident=parked,
+            preparation=self.cfg["beds"]["preparation"],
+            tangential=self.cfg["tangential"],
+            dt=st["dt"],
+            damping_time=st["damping_time"],
+            t_settle=st["t_settle"],
+            t_check=st["t_check"],
+            pour_fall_times=pour["fall_times"],
+            pour_damping_fall_times=pour["damping_fall_times"],
+            spin=self.cfg["spin"],
+            restitution=rest,
+            characteristic_velocity=self.cfg["hooke_characteristic_velocity"],
+        )
 
-
-    def impact(self, law: str, label: str, incident: str, case, v, sequence: str | None = None,
-               resolve: bool = True) -> Impact:
+    def impact(
+        self, law: str, label: str, incident: str, case, v, sequence: str | None = None, resolve: bool = True
+    ) -> Impact:
         """The impact a result path names: results/impacts/{law}/{bed}/{incident}/case{case}/v{v}."""
         where = f"impact {law}/{label}/{incident}/case{case}/v{v}"
         v = self.speed(v, where)
@@ -490,24 +565,38 @@ class Settings:
         extra = {}
         if sequence is not None:
             if sequence not in self.cfg["sequences"]:
-                raise InputError(f"{self.where}: {where}: unknown sequence {sequence!r} "
-                                 f"(defined: {', '.join(self.cfg['sequences'])})")
+                raise InputError(
+                    f"{self.where}: {where}: unknown sequence {sequence!r} "
+                    f"(defined: {', '.join(self.cfg['sequences'])})"
+                )
             seq = self.cfg["sequences"][sequence]
-            extra = {"t_end": seq["until"], "frame_every": seq["every"], "frame_until": seq["until"],
-                     "contacts": bool(seq.get("contacts", False))}
+            extra = {
+                "t_end": seq["until"],
+                "frame_every": seq["every"],
+                "frame_until": seq["until"],
+                "contacts": bool(seq.get("contacts", False)),
+            }
         projectile = self.material(incident, where=where)
         try:
             settling = self.settling(law, label, resolve=resolve)
-            rest = self.restitution_for(law, settling.bed.atom_types(projectile), self.PAIRS["impact"],
-                                        resolve=resolve)
+            rest = self.restitution_for(law, settling.bed.atom_types(projectile), self.PAIRS["impact"], resolve=resolve)
             points = imp["points"]  # YAML may give the keys as numbers or as strings
-            point = (points.get(str(int(case)), points.get(int(case))) if isinstance(settling.bed, PouredBed)
-                     else None)
-            return Impact(settling=settling, case=int(case), v=float(v), incident=projectile, restitution=rest,
-                          dt_fraction=imp["dt_fraction"], t_free=imp["t_free"], t_check=imp["t_check"],
-                          free_every=imp["free_every"], keep_every=imp["keep_every"],
-                          rebound=(imp["rebound"]["separation"], imp["rebound"]["component"]),
-                          point=tuple(point) if point is not None else None, **extra)
+            point = points.get(str(int(case)), points.get(int(case))) if isinstance(settling.bed, PouredBed) else None
+            return Impact(
+                settling=settling,
+                case=int(case),
+                v=float(v),
+                incident=projectile,
+                restitution=rest,
+                dt_fraction=imp["dt_fraction"],
+                t_free=imp["t_free"],
+                t_check=imp["t_check"],
+                free_every=imp["free_every"],
+                keep_every=imp["keep_every"],
+                rebound=(imp["rebound"]["separation"], imp["rebound"]["component"]),
+                point=tuple(point) if point is not None else None,
+                **extra,
+            )
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None
 
@@ -520,8 +609,9 @@ def check_speed(v, limit: float, where: str) -> float:
     except (TypeError, ValueError):
         raise InputError(f"{where}: impact speed {v!r} is not a number of m/s") from None
     if not (math.isfinite(speed) and 0.0 < speed <= limit):
-        raise InputError(f"{where}: impact speed {v} m/s: must lie in (0, {limit:g}] m/s "
-                         f"(config max_speed = {limit:g})")
+        raise InputError(
+            f"{where}: impact speed {v} m/s: must lie in (0, {limit:g}] m/s (config max_speed = {limit:g})"
+        )
     return speed
 
 

@@ -1,6 +1,7 @@
 """The container a bed stands in: its walls (bottom, side walls, the quasi-2D container's front and
 back walls), or periodic boundaries, and the LIGGGHTS includes of them (liggghts_inputs/bed.py
 names the beds)."""
+
 from __future__ import annotations
 
 import math
@@ -27,8 +28,10 @@ class Wall:
     atom_type: int
 
     def fix(self) -> str:
-        return (f"fix            {self.name} all wall/gran ${{contact_model}} primitive type {self.atom_type} "
-                f"{self.axis}plane {self.position!r}")
+        return (
+            f"fix            {self.name} all wall/gran ${{contact_model}} primitive type {self.atom_type} "
+            f"{self.axis}plane {self.position!r}"
+        )
 
     def overlap(self, centres: np.ndarray, radii: np.ndarray) -> np.ndarray:
         """The overlap of every sphere with this wall (negative: apart) [m]."""
@@ -48,19 +51,24 @@ class Container:
             raise InputError(f"{where}: container {self.container!r}: known are {', '.join(CONTAINERS)}")
         if self.container == "gap":
             if self.depth != 1:
-                raise InputError(f"{where}: a gap container (front and back walls) holds a single row of "
-                                 f"particles: depth must be 1, not {self.depth}")
+                raise InputError(
+                    f"{where}: a gap container (front and back walls) holds a single row of "
+                    f"particles: depth must be 1, not {self.depth}"
+                )
             if self.gap is None or not (math.isfinite(self.gap) and self.gap >= min_gap):
-                raise InputError(f"{where}: gap = {self.gap}: the front and back walls must stand at least "
-                                 f"{min_gap:g} particle diameters apart, the largest particle's diameter "
-                                 "(the experiment's: a little more than one, thesis 3.2.1)")
+                raise InputError(
+                    f"{where}: gap = {self.gap}: the front and back walls must stand at least "
+                    f"{min_gap:g} particle diameters apart, the largest particle's diameter "
+                    "(the experiment's: a little more than one, thesis 3.2.1)"
+                )
         elif self.gap is not None:
             raise InputError(f"{where}: gap = {self.gap} given for a {self.container!r} container (only 'gap' has one)")
 
     def _label_tail(self) -> str:
         """The container and bottom part of a bed's name: [-periodic|-gap<g>][-on-<bottom>]."""
         tail = {"periodic": "-periodic", "gap": f"-gap{self.gap:g}" if self.gap is not None else ""}.get(
-            self.container, "")
+            self.container, ""
+        )
         if self.bottom is not None and self.bottom.name != self.wall.name:
             tail += f"-on-{self.bottom.name}"
         return tail
@@ -123,8 +131,14 @@ class Container:
         xlo, xhi, ylo, yhi = self.box()
         bx, by = self.boundary()
         mx, my = self.margins(self.d)
-        return {"bx": bx, "by": by, "xlo": repr(xlo - mx), "xhi": repr(xhi + mx),
-                "ylo": repr(ylo - my), "yhi": repr(yhi + my)}
+        return {
+            "bx": bx,
+            "by": by,
+            "xlo": repr(xlo - mx),
+            "xhi": repr(xhi + mx),
+            "ylo": repr(ylo - my),
+            "yhi": repr(yhi + my),
+        }
 
     def container_include(self) -> str:
         """The wall fixes, for in.bed_settle and in.bed_impact (one ``fix wall/gran`` per wall)."""
@@ -136,8 +150,10 @@ class Container:
         cols = " ".join(f"f_history_{w.name}[1] f_history_{w.name}[3]" for w in self.walls())
         n = 4 + 2 * len(self.walls())  # id x y z, then two per wall
         fmt = " ".join(["%d"] + ["%.17g"] * (n - 1))
-        return (f"dump           walls bed custom 1 {path_variable} id x y z {cols}\n"
-                f"dump_modify    walls sort id format \"{fmt}\"\n")
+        return (
+            f"dump           walls bed custom 1 {path_variable} id x y z {cols}\n"
+            f'dump_modify    walls sort id format "{fmt}"\n'
+        )
 
     def processor_grid(self, ranks: int) -> tuple[int, int, int]:
         """LIGGGHTS's processor grid for ``ranks`` MPI ranks. A bed is flat next to its box, which is
@@ -149,14 +165,19 @@ class Container:
         nx, ny = self.columns
         if self.planar:
             if ranks > nx:
-                raise InputError(f"bed {self.label}: {ranks} MPI ranks: a planar bed {nx} particles wide "
-                                 f"can be cut into at most {nx} sub-domains along x")
+                raise InputError(
+                    f"bed {self.label}: {ranks} MPI ranks: a planar bed {nx} particles wide "
+                    f"can be cut into at most {nx} sub-domains along x"
+                )
             return (ranks, 1, 1)
-        options = [(px, ranks // px) for px in range(1, ranks + 1)
-                   if ranks % px == 0 and px <= nx and ranks // px <= ny]
+        options = [
+            (px, ranks // px) for px in range(1, ranks + 1) if ranks % px == 0 and px <= nx and ranks // px <= ny
+        ]
         if not options:
-            raise InputError(f"bed {self.label}: {ranks} MPI ranks: a bed of {nx} x {ny} columns "
-                             f"cannot be cut into {ranks} sub-domains of at least one column each")
+            raise InputError(
+                f"bed {self.label}: {ranks} MPI ranks: a bed of {nx} x {ny} columns "
+                f"cannot be cut into {ranks} sub-domains of at least one column each"
+            )
         lx, ly = self.container_width, self.container_depth
         px, py = min(options, key=lambda o: (abs(math.log((lx / o[0]) / (ly / o[1]))), -o[0]))
         return (px, py, 1)

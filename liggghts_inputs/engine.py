@@ -13,6 +13,7 @@ and ``run.json``: what was run (deck, variables, parameters), on how many ranks,
 its provenance, and what the engine itself reported. Reading the dumps is the
 analysis side's work (:mod:`postprocess`); nothing here reads them.
 """
+
 from __future__ import annotations
 
 import gzip
@@ -54,9 +55,12 @@ LAUNCH_ATTEMPTS = 3
 #: what OpenMPI prints when a process could not be started or could not initialise MPI: a failure
 #: outside the run (LIGGGHTS buffers its log, so an engine that aborts may leave an empty log;
 #: the decision rests on MPI's own words, and an abort by LIGGGHTS itself is never retried)
-LAUNCH_FAILURE = re.compile(r"MPI_INIT failed|error occurred in MPI_Init|orte_init|ompi_rte_init|"
-                            r"Unable to start a daemon|ORTE (?:was|has) (?:unable|lost)|"
-                            r"unable to launch|pmix_init|PMIx server", re.IGNORECASE)
+LAUNCH_FAILURE = re.compile(
+    r"MPI_INIT failed|error occurred in MPI_Init|orte_init|ompi_rte_init|"
+    r"Unable to start a daemon|ORTE (?:was|has) (?:unable|lost)|"
+    r"unable to launch|pmix_init|PMIx server",
+    re.IGNORECASE,
+)
 ENGINE_ABORT = "MPI_ABORT was invoked"
 #: a run that lasts longer than this says how far it has got, this often [s] (env BED_IMPACT_PROGRESS_EVERY)
 PROGRESS_EVERY = float(os.environ.get("BED_IMPACT_PROGRESS_EVERY", "15"))
@@ -132,8 +136,10 @@ def engine_command(ranks: int = 1, launcher: str = "mpirun") -> list[str]:
     launcher = resolve_launcher(launcher)
     path = shutil.which(launcher)
     if path is None:
-        raise FileNotFoundError(f"MPI launcher {launcher!r} not found: a run on {ranks} ranks needs it "
-                                "(OpenMPI's mpirun: Debian package openmpi-bin, which `make engine` installs)")
+        raise FileNotFoundError(
+            f"MPI launcher {launcher!r} not found: a run on {ranks} ranks needs it "
+            "(OpenMPI's mpirun: Debian package openmpi-bin, which `make engine` installs)"
+        )
     if Path(launcher).name in ("mpirun", "mpiexec"):
         root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
         return [path, *root, "--oversubscribe", "-np", str(ranks), exe]
@@ -142,7 +148,7 @@ def engine_command(ranks: int = 1, launcher: str = "mpirun") -> list[str]:
 
 def _launch_failed(proc: subprocess.CompletedProcess, screen: Path) -> bool:
     """Did the process fail before the run began, for a reason outside it (MPI could not start)?"""
-    if proc.returncode <= 0:        # success, or killed by a signal: not a launch failure
+    if proc.returncode <= 0:  # success, or killed by a signal: not a launch failure
         return False
     text = proc.stderr + proc.stdout + (screen.read_text(errors="replace") if screen.exists() else "")
     return ENGINE_ABORT not in text and LAUNCH_FAILURE.search(text) is not None
@@ -224,11 +230,13 @@ def _simulated_time(log: Path) -> float | None:
 def _run_total_time(variables: dict) -> tuple[float | None, bool]:
     """How long a deck simulates [s], from its variables, and whether that is only an upper bound
     (a rebound run ends by itself, at the latest at t_max)."""
+
     def num(key):
         try:
             return float(variables.get(key, 0))
         except (TypeError, ValueError):
             return 0.0
+
     if num("t_end") > 0:
         return num("t_end"), False
     if num("t_max") > 0:
@@ -245,12 +253,16 @@ def _progress(deck: str, log: Path, total: tuple[float | None, bool], elapsed: f
     if t is None or not t_total:
         return f"[engine] {deck}: running for {elapsed:.0f} s"
     if bound:
-        return (f"[engine] {deck}: simulated {1e3 * t:.4g} ms in {elapsed:.0f} s "
-                f"(it ends by itself, at the latest at {1e3 * t_total:.4g} ms)")
+        return (
+            f"[engine] {deck}: simulated {1e3 * t:.4g} ms in {elapsed:.0f} s "
+            f"(it ends by itself, at the latest at {1e3 * t_total:.4g} ms)"
+        )
     frac = min(max(t / t_total, 0.0), 1.0)
     left = f", about {elapsed * (1 - frac) / frac:.0f} s left" if frac > 0 else ""
-    return (f"[engine] {deck}: simulated {1e3 * t:.4g} of {1e3 * t_total:.4g} ms ({100 * frac:.0f} %), "
-            f"{elapsed:.0f} s elapsed{left}")
+    return (
+        f"[engine] {deck}: simulated {1e3 * t:.4g} of {1e3 * t_total:.4g} ms ({100 * frac:.0f} %), "
+        f"{elapsed:.0f} s elapsed{left}"
+    )
 
 
 def _say(message: str, job_log: Path | None) -> None:
@@ -261,8 +273,9 @@ def _say(message: str, job_log: Path | None) -> None:
             fh.write(message + "\n")
 
 
-def _launch(args, env, deck: str, log: Path, total: tuple[float | None, bool],
-            job_log: Path | None = None) -> subprocess.CompletedProcess:
+def _launch(
+    args, env, deck: str, log: Path, total: tuple[float | None, bool], job_log: Path | None = None
+) -> subprocess.CompletedProcess:
     """Run the engine; a run that lasts longer than PROGRESS_EVERY says on stderr and in the job's
     log every PROGRESS_EVERY seconds how much time it has simulated and about how long it has left."""
     t0 = time.monotonic()
@@ -336,10 +349,19 @@ def _public_variables(variables: dict) -> dict:
     return {k: str(v) for k, v in variables.items()}
 
 
-def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], dest: Path,
-             log_name: str = "log.liggghts", keep_failed: bool = False, ranks: int = 1,
-             launcher: str = "mpirun", record: dict | None = None, finish=None,
-             job_log: Path | None = None) -> Path:
+def run_deck(
+    deck: str,
+    variables: dict[str, object],
+    files: dict[str, str],
+    dest: Path,
+    log_name: str = "log.liggghts",
+    keep_failed: bool = False,
+    ranks: int = 1,
+    launcher: str = "mpirun",
+    record: dict | None = None,
+    finish=None,
+    job_log: Path | None = None,
+) -> Path:
     """Run ``liggghts_inputs/<deck>`` with ``-var`` overrides and move the run to ``dest``.
 
     Parameters
@@ -379,35 +401,63 @@ def run_deck(deck: str, variables: dict[str, object], files: dict[str, str], des
     try:
         for name, text in files.items():
             (work / name).write_text(text)
-        args = cmd + ["-echo", "none", "-screen", str(work / "screen.txt"),
-                      "-log", str(work / log_name), "-in", str(DECKS / deck)]
+        args = cmd + [
+            "-echo",
+            "none",
+            "-screen",
+            str(work / "screen.txt"),
+            "-log",
+            str(work / log_name),
+            "-in",
+            str(DECKS / deck),
+        ]
         for k, v in {**variables, "out": "{run}"}.items():
             args += ["-var", k, str(v).replace("{run}", str(work))]
         (work / "command.txt").write_text(" ".join(args) + "\n")
         launches = []
         t_start = time.monotonic()
         for attempt in range(1, LAUNCH_ATTEMPTS + 1):
-            proc = _launch(args, engine_env(ranks, session_base=session), deck, work / log_name,
-                           _run_total_time(variables), job_log)
+            proc = _launch(
+                args,
+                engine_env(ranks, session_base=session),
+                deck,
+                work / log_name,
+                _run_total_time(variables),
+                job_log,
+            )
             launch_failed = _launch_failed(proc, work / "screen.txt")
             if not launch_failed:
                 break
             reason = (proc.stderr.strip().splitlines() or [f"exit {proc.returncode}"])[-1][:300]
             launches.append({"attempt": attempt, "exit": proc.returncode, "stderr_tail": proc.stderr[-2000:]})
-            _say(f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
-                 f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}", job_log)
+            _say(
+                f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
+                f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}",
+                job_log,
+            )
             for name in ("screen.txt", log_name):
                 (work / name).unlink(missing_ok=True)
-        launch = {"ranks": ranks, "attempts": attempt, "failed_launches": launches,
-                  "wall_s": round(time.monotonic() - t_start, 3)}
-        full = {**(record or {}), "deck": deck, "variables": _public_variables(variables), "mpi_ranks": ranks,
-                "launcher": resolve_launcher(launcher) if ranks > 1 else None, "launch": launch,
-                "engine_failure": None}
+        launch = {
+            "ranks": ranks,
+            "attempts": attempt,
+            "failed_launches": launches,
+            "wall_s": round(time.monotonic() - t_start, 3),
+        }
+        full = {
+            **(record or {}),
+            "deck": deck,
+            "variables": _public_variables(variables),
+            "mpi_ranks": ranks,
+            "launcher": resolve_launcher(launcher) if ranks > 1 else None,
+            "launch": launch,
+            "engine_failure": None,
+        }
         if proc.returncode != 0:
             started = not launch_failed
             what = "failed" if started else f"could not be launched ({LAUNCH_ATTEMPTS} attempts)"
-            message = (f"LIGGGHTS {what} on {deck} (exit {proc.returncode}):\n"
-                       + _failure_tail(work, log_name, proc.stderr))
+            message = f"LIGGGHTS {what} on {deck} (exit {proc.returncode}):\n" + _failure_tail(
+                work, log_name, proc.stderr
+            )
             if keep_failed and started:
                 (work / SESSION_NOTE).unlink()
                 _compress_dumps(work)

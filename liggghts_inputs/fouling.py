@@ -31,6 +31,7 @@ is the analysis's (:mod:`postprocess.fouling`).
   the gap ledger merges them) under a name; the calibration of the surface energy and the
   parameter study are variants. ``main`` is the study as configured.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -66,8 +67,10 @@ class Batch:
         if not (math.isfinite(self.mean) and self.mean > 0):
             raise InputError(f"{where}: mean = {self.mean} m: a mean diameter must be > 0")
         if not (math.isfinite(self.sd) and 0 <= self.sd < self.mean / TRUNCATION_SD):
-            raise InputError(f"{where}: sd = {self.sd} m: the standard deviation must lie in [0, mean / "
-                             f"{TRUNCATION_SD:g}) (a truncated draw must stay positive)")
+            raise InputError(
+                f"{where}: sd = {self.sd} m: the standard deviation must lie in [0, mean / "
+                f"{TRUNCATION_SD:g}) (a truncated draw must stay positive)"
+            )
 
     @property
     def largest(self) -> float:
@@ -108,22 +111,40 @@ class FoulingImpact(Impact):
     def variables(self, touch=None) -> dict:
         var = {**super().variables(touch), "incident_every": int(self.incident_every)}
         if self.quiet_time > 0:
-            var.update({"t_quiet": repr(float(self.quiet_time)), "v_quiet": repr(float(self.quiet_speed)),
-                        "z_escape": repr(float(self.settling.bed.d))})
+            var.update(
+                {
+                    "t_quiet": repr(float(self.quiet_time)),
+                    "v_quiet": repr(float(self.quiet_speed)),
+                    "z_escape": repr(float(self.settling.bed.d)),
+                }
+            )
         if self.neck_ratio:
             # the deck's layer is a length; a whole bed's is one no bed reaches (1 m)
-            var.update({"neck": repr(float(self.neck_ratio)),
-                        "neck_layer": repr(float(self.neck_layer if math.isfinite(self.neck_layer) else 1.0))})
+            var.update(
+                {
+                    "neck": repr(float(self.neck_ratio)),
+                    "neck_layer": repr(float(self.neck_layer if math.isfinite(self.neck_layer) else 1.0)),
+                }
+            )
         return var
 
     def parameters(self) -> dict:
-        return {**super().parameters(), "batch": self.batch, "member": self.member,
-                "incident_diameter_m": self.projectile.d, "time_step_s": self.time_step,
-                **({"quiet_speed_mps": self.quiet_speed, "quiet_time_s": self.quiet_time}
-                   if self.quiet_time > 0 else {}),
-                **({"neck_ratio": self.neck_ratio,
-                    "neck_layer_m": self.neck_layer if math.isfinite(self.neck_layer) else None}
-                   if self.neck_ratio else {})}
+        return {
+            **super().parameters(),
+            "batch": self.batch,
+            "member": self.member,
+            "incident_diameter_m": self.projectile.d,
+            "time_step_s": self.time_step,
+            **({"quiet_speed_mps": self.quiet_speed, "quiet_time_s": self.quiet_time} if self.quiet_time > 0 else {}),
+            **(
+                {
+                    "neck_ratio": self.neck_ratio,
+                    "neck_layer_m": self.neck_layer if math.isfinite(self.neck_layer) else None,
+                }
+                if self.neck_ratio
+                else {}
+            ),
+        }
 
 
 def log_speeds(lo: float, hi: float, n: int) -> list[float]:
@@ -154,8 +175,10 @@ class Study:
             raise InputError(f"{w}: material {self.material.name!r} has no diameter d: the bed's particles need one")
         self.bottom = self._material(f["bottom"], "bottom")
         if self.bottom.d is not None:
-            raise InputError(f"{w}: bottom {self.bottom.name!r} is a particle material (it has a diameter d); "
-                             "the plate under the bed needs d: null")
+            raise InputError(
+                f"{w}: bottom {self.bottom.name!r} is a particle material (it has a diameter d); "
+                "the plate under the bed needs d: null"
+            )
         if not f["batches"]:
             raise InputError(f"{w}: batches: no incident batch (at least one is needed)")
         self.batches = {}
@@ -170,32 +193,40 @@ class Study:
             raise InputError(f"{w}: ensemble = {n!r}: an ensemble needs at least one impact per speed")
         self.ensemble = n
         if not (math.isfinite(f["dt_speed"]) and f["dt_speed"] >= max(self.speeds)):
-            raise InputError(f"{w}: dt_speed = {f['dt_speed']} m/s: the time step must resolve the fastest impact, "
-                             f"{max(self.speeds):g} m/s (dt_speed >= it)")
+            raise InputError(
+                f"{w}: dt_speed = {f['dt_speed']} m/s: the time step must resolve the fastest impact, "
+                f"{max(self.speeds):g} m/s (dt_speed >= it)"
+            )
         if not 0 < f["dt_fraction"] <= MAX_DT_FRACTION:
             raise InputError(f"{w}: dt_fraction = {f['dt_fraction']}: must lie in (0, {MAX_DT_FRACTION}]")
         for key in ("t_free", "t_check", "t_max"):
             if not f["impact"][key] > 0:
                 raise InputError(f"{w}: impact.{key} = {f['impact'][key]} s: must be > 0")
         if not f["impact"]["t_max"] > f["impact"]["t_free"]:
-            raise InputError(f"{w}: impact.t_max = {f['impact']['t_max']} s must exceed t_free = "
-                             f"{f['impact']['t_free']} s")
+            raise InputError(
+                f"{w}: impact.t_max = {f['impact']['t_max']} s must exceed t_free = {f['impact']['t_free']} s"
+            )
         for key in ("quiet_fraction", "quiet_time"):
             val = f["impact"].get(key, 0.0)
             if not (math.isfinite(val) and val >= 0):
-                raise InputError(f"{w}: impact.{key} = {val}: must be >= 0 (0: every run goes to t_free after the "
-                                 "incident's last contact, or t_max)")
+                raise InputError(
+                    f"{w}: impact.{key} = {val}: must be >= 0 (0: every run goes to t_free after the "
+                    "incident's last contact, or t_max)"
+                )
         if (f["impact"].get("quiet_time", 0.0) > 0) != (f["impact"].get("quiet_fraction", 0.0) > 0):
-            raise InputError(f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both "
-                             "> 0, or both 0")
+            raise InputError(
+                f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both > 0, or both 0"
+            )
         for key, val in f["settle"].items():
             if not val > 0:
                 raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
         if f["pour"].get("mu") is not None:
             check_pour_mu(f["pour"]["mu"], f"{w}: pour.mu")
         if not f["pour"]["gravity"] >= GRAVITY:
-            raise InputError(f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
-                             f"least the settling's, {GRAVITY}")
+            raise InputError(
+                f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
+                f"least the settling's, {GRAVITY}"
+            )
         c = f["classify"]
         if not c["rise"] >= 0:
             raise InputError(f"{w}: classify.rise = {c['rise']}: a height in bed diameters, >= 0")
@@ -205,8 +236,10 @@ class Study:
             raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
         self.batch(f["picture"]["batch"])
         if variant == MAIN:
-            for key, names in (("calibration.variants", cal["variants"]),
-                               ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", []))):
+            for key, names in (
+                ("calibration.variants", cal["variants"]),
+                ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
+            ):
                 for name in names:
                     if name not in f.get("variants", {}):
                         raise InputError(f"{w}: {key}: {name!r} is not in fouling.variants")
@@ -221,8 +254,10 @@ class Study:
                 raise InputError(f"{w}: sinter.neck_ratio: sintered necks are model gaebler's; law is {f['law']!r}")
         layer = sinter.get("layer")
         if layer is not None and not (isinstance(layer, (int, float)) and math.isfinite(layer) and layer > 0):
-            raise InputError(f"{w}: sinter.layer = {layer!r}: the sintered top layer's thickness in bed "
-                             "diameters must be > 0 (null: the whole bed)")
+            raise InputError(
+                f"{w}: sinter.layer = {layer!r}: the sintered top layer's thickness in bed "
+                "diameters must be > 0 (null: the whole bed)"
+            )
         if layer is not None and not self.neck_ratio:
             raise InputError(f"{w}: sinter.layer = {layer}: a sintered layer needs sinter.neck_ratio")
         self.sinter_layer = float(layer) if layer is not None else None
@@ -245,8 +280,9 @@ class Study:
     def _material(self, name: str, key: str) -> Material:
         props = self.cfg["materials"].get(name)
         if props is None:
-            raise InputError(f"{self.where}: {key}: unknown material {name!r} "
-                             f"(defined: {', '.join(sorted(self.cfg['materials']))})")
+            raise InputError(
+                f"{self.where}: {key}: unknown material {name!r} (defined: {', '.join(sorted(self.cfg['materials']))})"
+            )
         try:
             return Material(name=name, **props)
         except InputError as err:
@@ -272,10 +308,18 @@ class Study:
     def _bed(self, name: str, spec: dict) -> PouredBed:
         pb = self.batch(self.f["bed_batch"])
         try:
-            return PouredBed(dataclasses.replace(self.material, d=pb.mean), self.bottom, particles=spec["particles"],
-                             width=spec["width"], depth=spec.get("depth", spec["width"]), size_sd=pb.sd / pb.mean,
-                             seed=spec.get("seed", 1), container="periodic",
-                             classes=self.f["pour"]["classes"], insert_fraction=self.f["pour"]["insert_fraction"])
+            return PouredBed(
+                dataclasses.replace(self.material, d=pb.mean),
+                self.bottom,
+                particles=spec["particles"],
+                width=spec["width"],
+                depth=spec.get("depth", spec["width"]),
+                size_sd=pb.sd / pb.mean,
+                seed=spec.get("seed", 1),
+                container="periodic",
+                classes=self.f["pour"]["classes"],
+                insert_fraction=self.f["pour"]["insert_fraction"],
+            )
         except InputError as err:
             raise InputError(f"{self.where}: beds.{name}: {err}") from None
 
@@ -284,11 +328,13 @@ class Study:
         narrow = min(bed.container_width, bed.container_depth)
         for b in self.batches.values():
             if b.largest >= 0.5 * narrow:
-                raise InputError(f"{self.where}: beds.{name}: batch {b.name}'s largest incident "
-                                 f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half "
-                                 "the bed's "
-                                 f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
-                                 "as the incident")
+                raise InputError(
+                    f"{self.where}: beds.{name}: batch {b.name}'s largest incident "
+                    f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half "
+                    "the bed's "
+                    f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
+                    "as the incident"
+                )
 
     def _check_necks(self, name: str, bed: PouredBed) -> None:
         """The engine computes a stretched neck out to NECK_REACH (R_i + R_j) past touching: a neck of
@@ -296,10 +342,12 @@ class Study:
         small = dataclasses.replace(self.material, d=min(bed.diameters()))
         stretch = theory.neck_state(Pair(small, small), self.neck_ratio)["delta_r"]
         if stretch >= theory.NECK_REACH * small.d:
-            raise InputError(f"{self.where}: beds.{name}: a neck of X/D {self.neck_ratio} between its smallest "
-                             f"particles ({small.d * 1e6:.3g} um) stretches {stretch:.3g} m before it breaks, more "
-                             f"than the {theory.NECK_REACH:g} (R_i + R_j) the engine computes necks to: "
-                             "particles this small cannot be sintered")
+            raise InputError(
+                f"{self.where}: beds.{name}: a neck of X/D {self.neck_ratio} between its smallest "
+                f"particles ({small.d * 1e6:.3g} um) stretches {stretch:.3g} m before it breaks, more "
+                f"than the {theory.NECK_REACH:g} (R_i + R_j) the engine computes necks to: "
+                "particles this small cannot be sintered"
+            )
 
     def variant_study(self, name: str) -> "Study":
         """The study of variant ``name`` (``fouling.variants``; ``main``: this one)."""
@@ -308,15 +356,20 @@ class Study:
         if name not in self._variants:
             variants = self.f.get("variants", {})
             if name not in variants:
-                raise InputError(f"{self.where}: variant {name!r}: not in fouling.variants "
-                                 f"(defined: {', '.join([MAIN, *variants])})")
+                raise InputError(
+                    f"{self.where}: variant {name!r}: not in fouling.variants (defined: {', '.join([MAIN, *variants])})"
+                )
             changes = variants[name]["set"]
             bad = set(changes) - {"materials", "fouling"}
             if bad or "variants" in changes.get("fouling", {}):
-                raise InputError(f"{self.where}: variants.{name}.set: a variant changes materials and fouling "
-                                 f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})")
-            cfg = merged({"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items()
-                                                                          if k != "variants"}}, changes)
+                raise InputError(
+                    f"{self.where}: variants.{name}.set: a variant changes materials and fouling "
+                    f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})"
+                )
+            cfg = merged(
+                {"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items() if k != "variants"}},
+                changes,
+            )
             cfg["max_speed"] = self.cfg["max_speed"]
             self._variants[name] = Study(cfg, self.where.rsplit(": fouling", 1)[0], variant=name)
         return self._variants[name]
@@ -351,13 +404,25 @@ class Study:
         s, p = self.f["settle"], self.f["pour"]
         bed = self.bed(name)
         parked = self.incident(max(self.batches.values(), key=lambda b: b.mean).mean)
-        return Settling(law=self.f["law"], bed=bed, incident=parked, tangential=self.f["tangential"],
-                        spin=self.f["spin"], dt=self.time_step, damping_time=s["damping_time"],
-                        t_settle=s["t_settle"], t_check=s["t_check"], pour_fall_times=p["fall_times"],
-                        pour_damping_fall_times=p["damping_fall_times"], pour_gravity=p["gravity"],
-                        pour_relax_fall_times=p["relax_fall_times"],
-                        pour_relax_gravity=p["relax_gravity"], pour_mu=p.get("mu"), rest_energy=self.rest_energy,
-                        friction_load=self.f["friction_load"])
+        return Settling(
+            law=self.f["law"],
+            bed=bed,
+            incident=parked,
+            tangential=self.f["tangential"],
+            spin=self.f["spin"],
+            dt=self.time_step,
+            damping_time=s["damping_time"],
+            t_settle=s["t_settle"],
+            t_check=s["t_check"],
+            pour_fall_times=p["fall_times"],
+            pour_damping_fall_times=p["damping_fall_times"],
+            pour_gravity=p["gravity"],
+            pour_relax_fall_times=p["relax_fall_times"],
+            pour_relax_gravity=p["relax_gravity"],
+            pour_mu=p.get("mu"),
+            rest_energy=self.rest_energy,
+            friction_load=self.f["friction_load"],
+        )
 
     @property
     def rest_energy(self) -> float:
@@ -384,8 +449,9 @@ class Study:
 
     def batch(self, name: str) -> Batch:
         if name not in self.batches:
-            raise InputError(f"{self.where}: batch {name!r}: not in fouling.batches "
-                             f"(defined: {', '.join(self.batches)})")
+            raise InputError(
+                f"{self.where}: batch {name!r}: not in fouling.batches (defined: {', '.join(self.batches)})"
+            )
         return self.batches[name]
 
     def impact(self, batch: str, v, k, name: str | None = None) -> FoulingImpact:
@@ -404,11 +470,23 @@ class Study:
         imp = self.f["impact"]
         layer = self.sinter_layer * st.bed.d if self.sinter_layer is not None else math.inf
         try:
-            return FoulingImpact(settling=st, case=k, v=v, incident=self.incident(d), time_step=self.time_step,
-                                 t_free=imp["t_free"], t_check=imp["t_check"], t_max=imp["t_max"],
-                                 incident_every=imp["incident_every"], batch=batch, member=k,
-                                 quiet_speed=self.quiet_speed(st), quiet_time=imp.get("quiet_time", 0.0),
-                                 neck_ratio=self.neck_ratio, neck_layer=layer)
+            return FoulingImpact(
+                settling=st,
+                case=k,
+                v=v,
+                incident=self.incident(d),
+                time_step=self.time_step,
+                t_free=imp["t_free"],
+                t_check=imp["t_check"],
+                t_max=imp["t_max"],
+                incident_every=imp["incident_every"],
+                batch=batch,
+                member=k,
+                quiet_speed=self.quiet_speed(st),
+                quiet_time=imp.get("quiet_time", 0.0),
+                neck_ratio=self.neck_ratio,
+                neck_layer=layer,
+            )
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
 
@@ -423,8 +501,12 @@ class Study:
 
     def targets(self, root: str = "results/fouling") -> list[str]:
         """Every impact summary of this variant's regime map on its bed."""
-        return [impact_path(self.variant, self.f["bed"], b, v, k, root)
-                for b in self.map_batches for v in self.speeds for k in self.members()]
+        return [
+            impact_path(self.variant, self.f["bed"], b, v, k, root)
+            for b in self.map_batches
+            for v in self.speeds
+            for k in self.members()
+        ]
 
     def ranks(self, name: str | None = None) -> int:
         """MPI ranks of the study's runs (config fouling.ranks), checked against the bed."""

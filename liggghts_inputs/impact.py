@@ -14,6 +14,7 @@ been free of contact for ``t_free`` after its first contact (checked every
 ``t_check``). What the rebound velocity and the ratio are is the analysis
 side's: :mod:`postprocess.impact`.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -38,6 +39,8 @@ PREPARATIONS = ("settled", "touching", "unsettled")
 #: the load of the thesis law's Coulomb limit (Settling.friction_load): the net normal force of eq
 #: 4.18, or the repulsive force alone (the engine property repulsiveFriction, materials_include)
 FRICTION_LOADS = ("net", "repulsive")
+
+
 def check_pour_mu(mu, where: str) -> float:
     """A poured bed's friction coefficient during the pour (Settling.pour_mu): a number >= 0."""
     if isinstance(mu, bool) or not isinstance(mu, (int, float)) or not (math.isfinite(mu) and mu >= 0):
@@ -125,21 +128,34 @@ class Settling:
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
         check_tangential(self.tangential)
         if self.friction_load not in FRICTION_LOADS:
-            raise InputError(f"bed {self.bed.label}: friction_load {self.friction_load!r}: known are "
-                             f"{', '.join(FRICTION_LOADS)}")
+            raise InputError(
+                f"bed {self.bed.label}: friction_load {self.friction_load!r}: known are {', '.join(FRICTION_LOADS)}"
+            )
         if self.friction_load != "net" and self.law != "gaebler":
-            raise InputError(f"bed {self.bed.label}: friction_load {self.friction_load!r} is a setting of the thesis "
-                             f"law (gaebler), not of {self.law!r}")
+            raise InputError(
+                f"bed {self.bed.label}: friction_load {self.friction_load!r} is a setting of the thesis "
+                f"law (gaebler), not of {self.law!r}"
+            )
         if self.preparation not in PREPARATIONS:
-            raise InputError(f"bed {self.bed.label}: preparation {self.preparation!r}: known are "
-                             f"{', '.join(PREPARATIONS)}")
+            raise InputError(
+                f"bed {self.bed.label}: preparation {self.preparation!r}: known are {', '.join(PREPARATIONS)}"
+            )
         if self.preparation != "settled" and isinstance(self.bed, PouredBed):
-            raise InputError(f"bed {self.bed.label}: a poured bed has no lattice to start from: its "
-                             f"preparation must be 'settled', not {self.preparation!r}")
+            raise InputError(
+                f"bed {self.bed.label}: a poured bed has no lattice to start from: its "
+                f"preparation must be 'settled', not {self.preparation!r}"
+            )
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
-        for name in ("dt", "damping_time", "t_settle", "t_check", "pour_fall_times", "pour_damping_fall_times",
-                     "pour_gravity"):
+        for name in (
+            "dt",
+            "damping_time",
+            "t_settle",
+            "t_check",
+            "pour_fall_times",
+            "pour_damping_fall_times",
+            "pour_gravity",
+        ):
             if not getattr(self, name) > 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
         for name in ("pour_relax_fall_times", "pour_relax_gravity"):
@@ -160,17 +176,29 @@ class Settling:
         b = self.bed
         # a lattice written as built runs no step (LIGGGHTS's `run 0` of each stage)
         t_settle, t_check = (self.t_settle, self.t_check) if self.preparation == "settled" else (0.0, 0.0)
-        return {"law": self.law, "materials": "{run}/materials.in", "bed": "{run}/bed.in",
-                "container": "{run}/container.in", "wall_dump": "{run}/wall_dump.in", **b.domain_variables(),
-                "zhi": repr(self.box_top), "x_park": repr(self.park[0]), "y_park": repr(self.park[1]),
-                "d": repr(b.d),
-                "d_inc": repr(self.incident.d), "rho_inc": repr(self.incident.rho), "g": repr(self.gravity),
-                "dt": repr(self.dt), "damping": repr(b.material.mass / self.damping_time),
-                "t_settle": repr(t_settle),
-                "t_check": repr(t_check), "spin": int(self.spin),
-                # compute pair/gran/local's columns: ids (3), the history, then the overlap
-                "overlap_column": 4 + history_values(self.law, self.tangential),
-                **tangential_variables(self.law, self.tangential)}
+        return {
+            "law": self.law,
+            "materials": "{run}/materials.in",
+            "bed": "{run}/bed.in",
+            "container": "{run}/container.in",
+            "wall_dump": "{run}/wall_dump.in",
+            **b.domain_variables(),
+            "zhi": repr(self.box_top),
+            "x_park": repr(self.park[0]),
+            "y_park": repr(self.park[1]),
+            "d": repr(b.d),
+            "d_inc": repr(self.incident.d),
+            "rho_inc": repr(self.incident.rho),
+            "g": repr(self.gravity),
+            "dt": repr(self.dt),
+            "damping": repr(b.material.mass / self.damping_time),
+            "t_settle": repr(t_settle),
+            "t_check": repr(t_check),
+            "spin": int(self.spin),
+            # compute pair/gran/local's columns: ids (3), the history, then the overlap
+            "overlap_column": 4 + history_values(self.law, self.tangential),
+            **tangential_variables(self.law, self.tangential),
+        }
 
     @property
     def box_top(self) -> float:
@@ -199,34 +227,68 @@ class Settling:
             if self.pour_mu is not None:
                 n = len(_materials(b, self.incident, _mu_min)[0])
                 friction = per_pair_line("coefficientFriction", [[self.pour_mu] * n for _ in range(n)])
-            return b.create_atoms_include(pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
-                                          damping=b.material.mass / tau, gravity=self.pour_gravity,
-                                          relax_steps=math.ceil(self.pour_relax_fall_times * self.fall_time / self.dt),
-                                          relax_gravity=self.pour_relax_gravity or self.gravity,
-                                          pour_friction=friction)
+            return b.create_atoms_include(
+                pour_steps=math.ceil(self.pour_fall_times * self.fall_time / self.dt),
+                damping=b.material.mass / tau,
+                gravity=self.pour_gravity,
+                relax_steps=math.ceil(self.pour_relax_fall_times * self.fall_time / self.dt),
+                relax_gravity=self.pour_relax_gravity or self.gravity,
+                pour_friction=friction,
+            )
         return b.create_atoms_include()
 
     def includes(self) -> dict[str, str]:
         """The files the settling deck includes, by name in the run directory."""
-        return {"bed.in": self.bed_include(), "container.in": self.bed.container_include(),
-                "wall_dump.in": (self.bed.wall_history_dump() if self.law == "gaebler"
-                                 else "# a stock law: no wall histories to dump\n")}
+        return {
+            "bed.in": self.bed_include(),
+            "container.in": self.bed.container_include(),
+            "wall_dump.in": (
+                self.bed.wall_history_dump() if self.law == "gaebler" else "# a stock law: no wall histories to dump\n"
+            ),
+        }
 
     def parameters(self) -> dict:
         b = self.bed
-        return {"law": self.law, "bed": b.label, "depth": b.depth, "container": b.container, "gap": b.gap,
-                "bed_material": b.material.as_dict(), "wall": b.wall.as_dict(),
-                "bottom": b.bottom_material.as_dict(), "stacking": b.stacking, "incident": self.incident.as_dict(),
-                "spin": self.spin, "stock_restitution": self.restitution, "preparation": self.preparation,
-                "tangential": self.tangential, "friction_load": self.friction_load,
-                "pour": ({"fall_times": self.pour_fall_times, "damping_fall_times": self.pour_damping_fall_times,
-                          **({"gravity_mps2": self.pour_gravity, "relax_fall_times": self.pour_relax_fall_times,
-                              "relax_gravity_mps2": self.pour_relax_gravity}
-                             if self.pour_gravity != GRAVITY or self.pour_relax_fall_times else {}),
-                          **({"mu": self.pour_mu} if self.pour_mu is not None else {}),
-                          "diameters_m": b.diameters(), "seeds": b.seeds(), "insert_fraction": b.insert_fraction}
-                         if isinstance(b, PouredBed) else None),
-                "hooke_characteristic_velocity_mps": self.characteristic_velocity, "deck_variables": self.variables()}
+        return {
+            "law": self.law,
+            "bed": b.label,
+            "depth": b.depth,
+            "container": b.container,
+            "gap": b.gap,
+            "bed_material": b.material.as_dict(),
+            "wall": b.wall.as_dict(),
+            "bottom": b.bottom_material.as_dict(),
+            "stacking": b.stacking,
+            "incident": self.incident.as_dict(),
+            "spin": self.spin,
+            "stock_restitution": self.restitution,
+            "preparation": self.preparation,
+            "tangential": self.tangential,
+            "friction_load": self.friction_load,
+            "pour": (
+                {
+                    "fall_times": self.pour_fall_times,
+                    "damping_fall_times": self.pour_damping_fall_times,
+                    **(
+                        {
+                            "gravity_mps2": self.pour_gravity,
+                            "relax_fall_times": self.pour_relax_fall_times,
+                            "relax_gravity_mps2": self.pour_relax_gravity,
+                        }
+                        if self.pour_gravity != GRAVITY or self.pour_relax_fall_times
+                        else {}
+                    ),
+                    **({"mu": self.pour_mu} if self.pour_mu is not None else {}),
+                    "diameters_m": b.diameters(),
+                    "seeds": b.seeds(),
+                    "insert_fraction": b.insert_fraction,
+                }
+                if isinstance(b, PouredBed)
+                else None
+            ),
+            "hooke_characteristic_velocity_mps": self.characteristic_velocity,
+            "deck_variables": self.variables(),
+        }
 
 
 def _mu_min(a: Material, b: Material) -> float:
@@ -238,14 +300,16 @@ def _grid_variables(bed: Bed, ranks: int) -> dict:
     return {"px": px, "py": py, "pz": pz} if ranks > 1 else {}
 
 
-def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = "mpirun",
-                      job_log: Path | None = None) -> Path:
+def simulate_settling(
+    s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launcher: str = "mpirun", job_log: Path | None = None
+) -> Path:
     """Settle ``s.bed`` into the run directory ``dest`` (bed.restart, dumps, run.json) on ``ranks``
     MPI ranks. ``run.json["engine"]`` holds the deck's residual kinetic energy and largest overlap,
     and ``valid``: whether impacts may run on the bed (finite energy, overlap < MAX_SETTLED_OVERLAP d)."""
     types, mu_m = _materials(s.bed, s.incident, mu)
-    mats = materials_include(types, mu_m, s.restitution, s.characteristic_velocity,
-                             repulsive_friction=s.friction_load == "repulsive")
+    mats = materials_include(
+        types, mu_m, s.restitution, s.characteristic_velocity, repulsive_friction=s.friction_load == "repulsive"
+    )
     prov = provenance("in.bed_settle", [f"laws/{s.law}.in"], materials=mats)
 
     def finish(work: Path) -> dict:
@@ -253,26 +317,45 @@ def simulate_settling(s: Settling, dest: Path, mu=_mu_min, ranks: int = 1, launc
         max_overlap = max(max_overlap, 0.0)  # the reduction of no contact at all is -1e20
         reasons = []
         if not (math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d):
-            reasons.append(f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or "
-                           f"kinetic energy {ke}")
-        ke_limit = s.rest_energy or (MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass
-                                     * GRAVITY * s.bed.d)
+            reasons.append(
+                f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or kinetic energy {ke}"
+            )
+        ke_limit = s.rest_energy or (
+            MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass * GRAVITY * s.bed.d
+        )
         limit_text = "the configured rest energy" if s.rest_energy else f"{MAX_SETTLED_KINETIC_ENERGY} N m g d"
         if math.isfinite(ke) and ke >= ke_limit:
-            reasons.append(f"not at rest: kinetic energy {ke:.3g} J >= {limit_text} = "
-                           f"{ke_limit:.3g} J (a longer beds.settle.t_settle, or a weaker drag: a larger "
-                           "beds.settle.damping_time, lets it fall into place)")
+            reasons.append(
+                f"not at rest: kinetic energy {ke:.3g} J >= {limit_text} = "
+                f"{ke_limit:.3g} J (a longer beds.settle.t_settle, or a weaker drag: a larger "
+                "beds.settle.damping_time, lets it fall into place)"
+            )
         if int(count) != s.bed.n_particles:
-            reasons.append(f"only {int(count)} of {s.bed.n_particles} particles in the bed (the random insertion "
-                           "found no room for the others: a lower beds.pour.insert_fraction or a wider container)")
-        return {"kinetic_energy_J": ke, "max_overlap_m": max_overlap, "particles": int(count),
-                "valid": not reasons, "not_valid_because": reasons,
-                "valid_definition": f"every particle there, at rest (kinetic energy < {limit_text}, {ke_limit:.3g} J), "
-                                    f"largest overlap < {MAX_SETTLED_OVERLAP} d"}
-    return run_deck("in.bed_settle", {**s.variables(), **_grid_variables(s.bed, ranks)},
-                    {"materials.in": mats, **s.includes()}, Path(dest),
-                    ranks=ranks, launcher=launcher, finish=finish, job_log=job_log,
-                    record={"kind": "settling", "parameters": s.parameters(), "provenance": prov})
+            reasons.append(
+                f"only {int(count)} of {s.bed.n_particles} particles in the bed (the random insertion "
+                "found no room for the others: a lower beds.pour.insert_fraction or a wider container)"
+            )
+        return {
+            "kinetic_energy_J": ke,
+            "max_overlap_m": max_overlap,
+            "particles": int(count),
+            "valid": not reasons,
+            "not_valid_because": reasons,
+            "valid_definition": f"every particle there, at rest (kinetic energy < {limit_text}, {ke_limit:.3g} J), "
+            f"largest overlap < {MAX_SETTLED_OVERLAP} d",
+        }
+
+    return run_deck(
+        "in.bed_settle",
+        {**s.variables(), **_grid_variables(s.bed, ranks)},
+        {"materials.in": mats, **s.includes()},
+        Path(dest),
+        ranks=ranks,
+        launcher=launcher,
+        finish=finish,
+        job_log=job_log,
+        record={"kind": "settling", "parameters": s.parameters(), "provenance": prov},
+    )
 
 
 @dataclass(frozen=True)
@@ -325,10 +408,13 @@ class Impact:
 
     def __post_init__(self):
         where = f"impact on {self.settling.bed.label}"
-        if not (len(self.rebound) == 2 and self.rebound[0] in REBOUND_SEPARATIONS
-                and self.rebound[1] in REBOUND_COMPONENTS):
-            raise InputError(f"{where}: rebound {self.rebound!r}: (separation, component) with separation in "
-                             f"{REBOUND_SEPARATIONS} and component in {REBOUND_COMPONENTS}")
+        if not (
+            len(self.rebound) == 2 and self.rebound[0] in REBOUND_SEPARATIONS and self.rebound[1] in REBOUND_COMPONENTS
+        ):
+            raise InputError(
+                f"{where}: rebound {self.rebound!r}: (separation, component) with separation in "
+                f"{REBOUND_SEPARATIONS} and component in {REBOUND_COMPONENTS}"
+            )
         if not (isinstance(self.v, (int, float)) and math.isfinite(self.v) and self.v > 0):
             raise InputError(f"{where}: impact speed v = {self.v} m/s: must be > 0")
         if not 0 < self.dt_fraction <= MAX_DT_FRACTION:
@@ -386,25 +472,55 @@ class Impact:
     def variables(self, touch=None) -> dict:
         s = self.settling
         x0, y0, z0 = self.start(touch)
-        return {"law": s.law, "materials": "{run}/materials.in", "restart": "{restart}",
-                "container": "{run}/container.in", "x0": repr(x0), "y0": repr(y0),
-                "z0": repr(z0) if z0 is not None else "{surface}",
-                "v": repr(float(self.v)),
-                "d_inc": repr(self.projectile.d), "rho_inc": repr(self.projectile.rho), "g": repr(s.gravity),
-                "dt": repr(self.dt), "t_free": repr(self.t_free), "t_check": repr(self.t_check),
-                "t_end": repr(self.t_end), "t_max": repr(self.t_max), "frame_every": repr(self.frame_every),
-                "frame_until": repr(self.frame_until), "contacts": int(self.contacts), "spin": int(s.spin),
-                "free_every": int(self.free_every), **tangential_variables(s.law, s.tangential)}
+        return {
+            "law": s.law,
+            "materials": "{run}/materials.in",
+            "restart": "{restart}",
+            "container": "{run}/container.in",
+            "x0": repr(x0),
+            "y0": repr(y0),
+            "z0": repr(z0) if z0 is not None else "{surface}",
+            "v": repr(float(self.v)),
+            "d_inc": repr(self.projectile.d),
+            "rho_inc": repr(self.projectile.rho),
+            "g": repr(s.gravity),
+            "dt": repr(self.dt),
+            "t_free": repr(self.t_free),
+            "t_check": repr(self.t_check),
+            "t_end": repr(self.t_end),
+            "t_max": repr(self.t_max),
+            "frame_every": repr(self.frame_every),
+            "frame_until": repr(self.frame_until),
+            "contacts": int(self.contacts),
+            "spin": int(s.spin),
+            "free_every": int(self.free_every),
+            **tangential_variables(s.law, s.tangential),
+        }
 
     def parameters(self) -> dict:
         s, b = self.settling, self.settling.bed
-        return {"law": s.law, "bed": b.label, "case": self.case, "v_mps": self.v, "chosen_point": self.point,
-                "incident": self.projectile.as_dict(), "bed_material": b.material.as_dict(),
-                "wall": b.wall.as_dict(), "bottom": b.bottom_material.as_dict(), "dt_fraction": self.dt_fraction,
-                "t_free_s": self.t_free, "t_check_s": self.t_check, "t_end_s": self.t_end, "spin": s.spin,
-                "gravity_mps2": s.gravity, "tangential": s.tangential, "friction_load": s.friction_load,
-                "stock_restitution": self.restitution if self.restitution is not None else s.restitution,
-                "incident_dump_keep_every": self.keep_every, "deck_variables": self.variables()}
+        return {
+            "law": s.law,
+            "bed": b.label,
+            "case": self.case,
+            "v_mps": self.v,
+            "chosen_point": self.point,
+            "incident": self.projectile.as_dict(),
+            "bed_material": b.material.as_dict(),
+            "wall": b.wall.as_dict(),
+            "bottom": b.bottom_material.as_dict(),
+            "dt_fraction": self.dt_fraction,
+            "t_free_s": self.t_free,
+            "t_check_s": self.t_check,
+            "t_end_s": self.t_end,
+            "spin": s.spin,
+            "gravity_mps2": s.gravity,
+            "tangential": s.tangential,
+            "friction_load": s.friction_load,
+            "stock_restitution": self.restitution if self.restitution is not None else s.restitution,
+            "incident_dump_keep_every": self.keep_every,
+            "deck_variables": self.variables(),
+        }
 
 
 #: the incident touches something when its force less its weight exceeds this fraction of its
@@ -443,8 +559,15 @@ def thin_incident_dump(path: Path, keep_every: int, gravity: float) -> dict:
     return {"frames": len(frames), "kept": len(keep), "keep_every": keep_every}
 
 
-def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: int = 1,
-                    launcher: str = "mpirun", job_log: Path | None = None) -> Path:
+def simulate_impact(
+    imp: Impact,
+    bed_run: Path,
+    dest: Path,
+    mu=_mu_min,
+    ranks: int = 1,
+    launcher: str = "mpirun",
+    job_log: Path | None = None,
+) -> Path:
     """Run ``imp`` on the settled bed in run directory ``bed_run`` (its bed.restart) into the run
     directory ``dest``, on ``ranks`` MPI ranks (processor grid: :meth:`Bed.processor_grid`).
 
@@ -456,32 +579,59 @@ def simulate_impact(imp: Impact, bed_run: Path, dest: Path, mu=_mu_min, ranks: i
     bed_record = read_record(bed_run)
     restart = Path(bed_run) / "bed.restart"
     types, mu_m = _materials(s.bed, imp.projectile, mu)
-    mats = materials_include(types, mu_m, imp.restitution if imp.restitution is not None else s.restitution,
-                             s.characteristic_velocity, repulsive_friction=s.friction_load == "repulsive")
+    mats = materials_include(
+        types,
+        mu_m,
+        imp.restitution if imp.restitution is not None else s.restitution,
+        s.characteristic_velocity,
+        repulsive_friction=s.friction_load == "repulsive",
+    )
     prov = provenance("in.bed_impact", [f"laws/{s.law}.in", "sinter.in"], materials=mats, restart=restart)
     touch = None
     if s.bed.from_surface and bed_record["engine"]["valid"]:
         ids, centres, radii = settled_spheres(bed_run)
         x, y = imp.aim(ids, centres)
         touch = first_touch(ids, centres, radii, x, y, imp.projectile.radius, period=s.bed.period())
-    record = {"kind": "impact", "parameters": imp.parameters(), "provenance": prov, "dt_s": imp.dt,
-              "settled_bed": bed_record["engine"],
-              "first_touch": dataclasses.asdict(touch) if touch is not None else None}
+    record = {
+        "kind": "impact",
+        "parameters": imp.parameters(),
+        "provenance": prov,
+        "dt_s": imp.dt,
+        "settled_bed": bed_record["engine"],
+        "first_touch": dataclasses.asdict(touch) if touch is not None else None,
+    }
     variables = {k: (str(restart.resolve()) if v == "{restart}" else v) for k, v in imp.variables(touch).items()}
     variables.update(_grid_variables(s.bed, ranks))
     if not bed_record["engine"]["valid"]:
         because = "; ".join(bed_record["engine"]["not_valid_because"])
-        return record_only(dest, {**record, "deck": "in.bed_impact", "variables": variables, "mpi_ranks": ranks,
-                                  "not_run": f"the settled bed {restart} is not valid: {because}; not run",
-                                  "engine_failure": None})
+        return record_only(
+            dest,
+            {
+                **record,
+                "deck": "in.bed_impact",
+                "variables": variables,
+                "mpi_ranks": ranks,
+                "not_run": f"the settled bed {restart} is not valid: {because}; not run",
+                "engine_failure": None,
+            },
+        )
     try:
+
         def finish(work: Path) -> dict:
             return {"incident_dump": thin_incident_dump(work / "dump.incident", imp.keep_every, s.gravity)}
 
-        return run_deck("in.bed_impact", variables, {"materials.in": mats, "container.in": s.bed.container_include()},
-                        Path(dest),
-                        keep_failed=s.law != "gaebler", ranks=ranks, launcher=launcher, record=record,
-                        job_log=job_log, finish=finish)
+        return run_deck(
+            "in.bed_impact",
+            variables,
+            {"materials.in": mats, "container.in": s.bed.container_include()},
+            Path(dest),
+            keep_failed=s.law != "gaebler",
+            ranks=ranks,
+            launcher=launcher,
+            record=record,
+            job_log=job_log,
+            finish=finish,
+        )
     except EngineFailure as err:
         if err.run_dir is None:
             raise

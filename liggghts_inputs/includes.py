@@ -2,6 +2,7 @@
 (``fix property/global``), written from the config's materials, and the stock laws' restitution and
 yield ratio. The decks include it as ``materials.in`` (:func:`liggghts_inputs.engine.run_deck` writes
 it into the run directory)."""
+
 from __future__ import annotations
 
 import math
@@ -35,7 +36,7 @@ def tn_yield_ratio(m: Material) -> float:
     """thornton_ning's per-type yield radius ratio a_y / R_i that puts its first yield at the thesis's
     y = 1.59 sigma_y for two spheres of this material: a_y = pi R* y / (2 E*), R* = R_i/2,
     E* = E / (2 (1 - nu^2)) (Thornton & Ning without adhesion), so a_y / R_i = pi y / (4 E*)."""
-    estar = m.E / (2.0 * (1.0 - m.nu ** 2))
+    estar = m.E / (2.0 * (1.0 - m.nu**2))
     return math.pi * YIELD_PRESSURE_FACTOR * m.sigma_y / (4.0 * estar)
 
 
@@ -48,13 +49,18 @@ def per_pair_line(prop: str, matrix) -> str:
     """The materials include's `fix mat_<prop> ... peratomtypepair n` line of an n x n matrix (a
     deck that redefines one property, e.g. the pour's friction, writes the same line)."""
     n = len(matrix)
-    return (f"fix mat_{prop} all property/global {prop} peratomtypepair {n} "
-            + " ".join(_fmt(matrix[i][j]) for i in range(n) for j in range(n)))
+    return f"fix mat_{prop} all property/global {prop} peratomtypepair {n} " + " ".join(
+        _fmt(matrix[i][j]) for i in range(n) for j in range(n)
+    )
 
 
-def materials_include(types: list[Material], mu: list[list[float]], restitution=1.0,
-                      characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY,
-                      repulsive_friction: bool = False) -> str:
+def materials_include(
+    types: list[Material],
+    mu: list[list[float]],
+    restitution=1.0,
+    characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY,
+    repulsive_friction: bool = False,
+) -> str:
     """The `fix property/global` lines for atom types 1..n, for every law the decks can run.
 
     Per type: youngsModulus, poissonsRatio, yieldStress, surfaceFreeEnergy (the thesis law mixes
@@ -83,8 +89,11 @@ def materials_include(types: list[Material], mu: list[list[float]], restitution=
     per_pair("coefficientRestitution", e)
     per_pair("surfaceEnergy", [[2.0 * math.sqrt(a.gamma * b.gamma) for b in types] for a in types])
     per_type("coefficientYieldRatio", [tn_yield_ratio(m) for m in types])
-    lines.append(f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
-                 f"{_fmt(characteristic_velocity)}")
-    lines.append("fix mat_repulsiveFriction all property/global repulsiveFriction scalar "
-                 f"{int(bool(repulsive_friction))}")
+    lines.append(
+        f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
+        f"{_fmt(characteristic_velocity)}"
+    )
+    lines.append(
+        f"fix mat_repulsiveFriction all property/global repulsiveFriction scalar {int(bool(repulsive_friction))}"
+    )
     return "\n".join(lines) + "\n"

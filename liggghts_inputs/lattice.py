@@ -1,6 +1,7 @@
 """Lattice beds (:class:`Bed`): the thesis's planar beds (thesis 4.2, Fig 4.3) and lattices of any
 depth, perfect or imperfect, with their impact cases (thesis Figs 3.16, 4.6) and the LIGGGHTS include
 that creates their atoms (liggghts_inputs/bed.py names the beds)."""
+
 from __future__ import annotations
 
 import functools
@@ -75,22 +76,26 @@ class Bed(Container):
         for name, top in (("size_sd", 0.1), ("jitter", 1.0)):
             val = getattr(self, name)
             if not (isinstance(val, (int, float)) and math.isfinite(val) and 0.0 <= val <= top):
-                raise InputError(f"{where}: {name} = {val}: an imperfect lattice's tolerance must lie in "
-                                 f"[0, {top:g}] (a fraction of the diameter; a larger size scatter is a "
-                                 "different bed, not a lattice)")
+                raise InputError(
+                    f"{where}: {name} = {val}: an imperfect lattice's tolerance must lie in "
+                    f"[0, {top:g}] (a fraction of the diameter; a larger size scatter is a "
+                    "different bed, not a lattice)"
+                )
         if not (isinstance(self.seed, int) and self.seed >= 0):
             raise InputError(f"{where}: seed = {self.seed}: a seed is an integer >= 0")
         if self.imperfect and (self.container == "periodic" or self.depth != 1 or self.stacking != "orthorhombic"):
-            raise InputError(f"{where}: an imperfect lattice is a planar orthorhombic bed between walls (or in "
-                             "the gap container)")
+            raise InputError(
+                f"{where}: an imperfect lattice is a planar orthorhombic bed between walls (or in the gap container)"
+            )
         if self.jitter and self.container != "gap":
-            raise InputError(f"{where}: jitter = {self.jitter}: out-of-plane positions need the gap container "
-                             "(front and back walls)")
+            raise InputError(
+                f"{where}: jitter = {self.jitter}: out-of-plane positions need the gap container (front and back walls)"
+            )
         self._check_container(where, min_gap=float(self.diameters().max()) / self.d if self.imperfect else 1.0)
-        if (self.container == "periodic" and self.depth > 1 and self.stacking == "orthorhombic"
-                and self.depth % 2):
-            raise InputError(f"{where}: a periodic close-packed bed needs an even depth (its rows alternate), "
-                             f"not {self.depth}")
+        if self.container == "periodic" and self.depth > 1 and self.stacking == "orthorhombic" and self.depth % 2:
+            raise InputError(
+                f"{where}: a periodic close-packed bed needs an even depth (its rows alternate), not {self.depth}"
+            )
         self.material.radius  # a bed particle must have a diameter
 
     # --- names and materials -------------------------------------------------------------
@@ -155,14 +160,14 @@ class Bed(Container):
             below = rows[k - 1] if k else None
             r = 0.5 * diam[row]
             gaps = 0.5 * (diam[row][:-1] + diam[row][1:]) + eps  # least distances of neighbours in the row
-            if k == 0:    # the bottom row: from the left wall, each touching its left neighbour
+            if k == 0:  # the bottom row: from the left wall, each touching its left neighbour
                 x = r[0] + eps + np.concatenate([[0.0], np.cumsum(gaps)])
-            else:         # in the hollows of the row below (a full row: its ends at the walls)
+            else:  # in the hollows of the row below (a full row: its ends at the walls)
                 hollows = 0.5 * (p[below[:-1], 0] + p[below[1:], 0])
                 x = hollows if k % 2 else np.concatenate([[r[0] + eps], hollows, [width - r[-1] - eps]])
-                for j in range(1, len(row)):              # no overlap with the left neighbour ...
+                for j in range(1, len(row)):  # no overlap with the left neighbour ...
                     x[j] = max(x[j], x[j - 1] + gaps[j - 1])
-                x[-1] = min(x[-1], width - r[-1] - eps)   # ... nor with the right wall
+                x[-1] = min(x[-1], width - r[-1] - eps)  # ... nor with the right wall
                 for j in range(len(row) - 2, -1, -1):
                     x[j] = min(x[j], x[j + 1] - gaps[j])
             p[row, 0] = x
@@ -170,9 +175,10 @@ class Bed(Container):
             if below is not None:  # the lowest height that overlaps no sphere of the row below
                 dx = p[row, 0][:, None] - p[below, 0][None, :]
                 dy = ys[row][:, None] - p[below, 1][None, :]
-                h2 = (0.5 * (diam[below][None, :] + diam[row][:, None]) + eps) ** 2 - dx ** 2 - dy ** 2
-                z = np.maximum(z, np.max(np.where(h2 > 0, p[below, 2][None, :] + np.sqrt(np.clip(h2, 0, None)), 0.0),
-                                         axis=1))
+                h2 = (0.5 * (diam[below][None, :] + diam[row][:, None]) + eps) ** 2 - dx**2 - dy**2
+                z = np.maximum(
+                    z, np.max(np.where(h2 > 0, p[below, 2][None, :] + np.sqrt(np.clip(h2, 0, None)), 0.0), axis=1)
+                )
             p[row, 2] = z
         return p, width
 
@@ -268,7 +274,7 @@ class Bed(Container):
         if self.container == "gap":
             return 0.0, xhi, -0.5 * self.gap * d, 0.5 * self.gap * d
         if self.planar:
-            return 0.0, xhi, -d, d   # no wall in y: the planar bed keeps itself in y = 0
+            return 0.0, xhi, -d, d  # no wall in y: the planar bed keeps itself in y = 0
         return 0.0, xhi, 0.0, float(p[:, 1].max() + r)
 
     # --- targets and impact points ------------------------------------------------------
@@ -339,9 +345,11 @@ class Bed(Container):
         inside_x = self.container == "periodic" or (xt + dx - ri >= xlo and xt + dx + ri <= xhi)
         inside_y = self.planar and self.container != "gap" or (yt - ri >= ylo and yt + ri <= yhi)
         if not (neighbour_ok and inside_x and inside_y):
-            raise InputError(f"bed {self.label}: too narrow for impact case {case} (the incident particle "
-                             "must come down over the top layer, inside the container)")
-        dz = math.sqrt(contact ** 2 - dx ** 2)
+            raise InputError(
+                f"bed {self.label}: too narrow for impact case {case} (the incident particle "
+                "must come down over the top layer, inside the container)"
+            )
+        dz = math.sqrt(contact**2 - dx**2)
         return xt + dx, yt, zt + dz
 
     def case_offset(self, case: int) -> float:
@@ -352,12 +360,18 @@ class Bed(Container):
     def create_atoms_include(self, atom_type: int = 1) -> str:
         """LIGGGHTS commands creating the bed's particles (one `create_atoms single` each; an
         imperfect lattice's diameters one `set atom` each: the bed's atoms are created first, ids 1..n)."""
-        lines = [f"# {self.label}: {self.n_particles} particles of {self.material.name}, "
-                 f"container {self.container_width!r} m x {self.container_depth!r} m"]
-        lines += [f"create_atoms {atom_type} single {float(x)!r} {float(y)!r} {float(z)!r} units box"
-                  for x, y, z in self.positions()]
+        lines = [
+            f"# {self.label}: {self.n_particles} particles of {self.material.name}, "
+            f"container {self.container_width!r} m x {self.container_depth!r} m"
+        ]
+        lines += [
+            f"create_atoms {atom_type} single {float(x)!r} {float(y)!r} {float(z)!r} units box"
+            for x, y, z in self.positions()
+        ]
         lines.append(f"set type {atom_type} diameter {self.d!r} density {self.material.rho!r}")
         if self.imperfect:
-            lines += [f"set atom {i + 1} diameter {float(di)!r} density {self.material.rho!r}"
-                      for i, di in enumerate(self.diameters())]
+            lines += [
+                f"set atom {i + 1} diameter {float(di)!r} density {self.material.rho!r}"
+                for i, di in enumerate(self.diameters())
+            ]
         return "\n".join(lines) + "\n"

@@ -18,6 +18,7 @@ pipeline's (or the earlier entry's) run. The simulations an entry adds are only 
 
 The table and figure are :mod:`postprocess.ledger` (rule ``ledger``).
 """
+
 from __future__ import annotations
 
 import json
@@ -38,12 +39,14 @@ def _key(obj) -> str:
 
 def _cached(fn):
     """Memoised per Settings object (the DAG asks for the same runs many times)."""
+
     def wrapper(settings: Settings, *args):
         cache = settings.__dict__.setdefault("_ledger_cache", {})
         key = (fn.__name__,) + tuple(str(a) for a in args)
         if key not in cache:
             cache[key] = fn(settings, *args)
         return cache[key]
+
     wrapper.__name__, wrapper.__doc__ = fn.__name__, fn.__doc__
     return wrapper
 
@@ -136,5 +139,11 @@ def speeds(settings: Settings, entry: str) -> list[float]:
 
 def targets(settings: Settings) -> list[str]:
     led = settings.cfg["ledger"]
-    return [impact_summary_path(e, label, c, v) for e in entries(settings) for n in led["layers"]
-            for label in beds(settings, e, n) for c in led["cases"] for v in speeds(settings, e)]
+    return [
+        impact_summary_path(e, label, c, v)
+        for e in entries(settings)
+        for n in led["layers"]
+        for label in beds(settings, e, n)
+        for c in led["cases"]
+        for v in speeds(settings, e)
+    ]

@@ -5,6 +5,7 @@ combines two bodies (sphere-sphere, or sphere-wall with ``wall=True``) into the
 effective quantities of thesis eqs 2.3, 4.6 and 4.7 and the project's mixing
 rules (docs/decisions.md).
 """
+
 from __future__ import annotations
 
 import math
@@ -49,8 +50,10 @@ class Material:
     def __post_init__(self):
         where = f"material {self.name!r}"
         if not isinstance(self.name, str) or not NAME_RE.match(self.name):
-            raise InputError(f"{where}: a material name must be letters, digits and '_' "
-                             "starting with a letter (it becomes part of file names)")
+            raise InputError(
+                f"{where}: a material name must be letters, digits and '_' "
+                "starting with a letter (it becomes part of file names)"
+            )
         checks = [
             (self.E > 0, f"E = {self.E} Pa: Young's modulus must be > 0"),
             (-1.0 < self.nu < 0.5, f"nu = {self.nu}: Poisson ratio must lie in (-1, 0.5)"),
@@ -73,7 +76,7 @@ class Material:
     @property
     def mass(self) -> float:
         """Mass of one sphere [kg]."""
-        return self.rho * math.pi * self.d ** 3 / 6.0
+        return self.rho * math.pi * self.d**3 / 6.0
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -118,7 +121,7 @@ class Pair:
 
     @property
     def Estar(self) -> float:
-        return 1.0 / ((1 - self.a.nu ** 2) / self.a.E + (1 - self.b.nu ** 2) / self.b.E)
+        return 1.0 / ((1 - self.a.nu**2) / self.a.E + (1 - self.b.nu**2) / self.b.E)
 
     @property
     def y(self) -> float:

@@ -1,5 +1,6 @@
 """Beds poured at random (:class:`PouredBed`): LIGGGHTS's own insertion with a seed and a normal size
 distribution (mean and standard deviation), then settled (liggghts_inputs/bed.py names the beds)."""
+
 from __future__ import annotations
 
 import functools
@@ -15,8 +16,10 @@ from .container import Container
 
 def _prime_at_least(n: int) -> int:
     """The smallest prime >= n (LIGGGHTS wants its random seeds prime and > 10000)."""
+
     def prime(k):
         return k > 1 and all(k % q for q in range(2, int(math.isqrt(k)) + 1))
+
     while not prime(n):
         n += 1
     return n
@@ -35,6 +38,7 @@ def _normal_classes(mean: float, sd: float, k: int) -> tuple[float, ...]:
     if sd == 0.0:
         return (mean,)
     from math import erf, exp, sqrt, pi
+
     lo, hi = -2.5, 2.5
     cdf = lambda x: 0.5 * (1.0 + erf(x / sqrt(2.0)))  # noqa: E731
     pdf = lambda x: exp(-0.5 * x * x) / sqrt(2.0 * pi)  # noqa: E731
@@ -93,24 +97,32 @@ class PouredBed(Container):
         if not (isinstance(self.depth, int) and self.depth >= 1):
             raise InputError(f"{where}: depth = {self.depth}: the container must be at least 1 diameter deep")
         if not (math.isfinite(self.size_sd) and 0.0 <= self.size_sd <= 0.3):
-            raise InputError(f"{where}: size_sd = {self.size_sd}: the relative standard deviation of the diameters "
-                             "must lie in [0, 0.3] (the smallest class stays above a quarter of the mean)")
+            raise InputError(
+                f"{where}: size_sd = {self.size_sd}: the relative standard deviation of the diameters "
+                "must lie in [0, 0.3] (the smallest class stays above a quarter of the mean)"
+            )
         if not (isinstance(self.seed, int) and self.seed >= 0):
             raise InputError(f"{where}: seed = {self.seed}: a seed is an integer >= 0")
         if not (isinstance(self.classes, int) and self.classes >= 1):
             raise InputError(f"{where}: classes = {self.classes}: the size distribution needs at least one class")
         if not 0.05 <= self.insert_fraction <= 0.45:
-            raise InputError(f"{where}: insert_fraction = {self.insert_fraction}: random insertion without "
-                             "overlap reaches solid fractions in [0.05, 0.45]")
+            raise InputError(
+                f"{where}: insert_fraction = {self.insert_fraction}: random insertion without "
+                "overlap reaches solid fractions in [0.05, 0.45]"
+            )
         self._check_container(where, min_gap=1.0 + 2.5 * self.size_sd)
         if self.container == "walls" and self.depth < 2:
-            raise InputError(f"{where}: a poured bed between side walls needs a depth of at least 2 diameters "
-                             "(or the gap container for a single row)")
+            raise InputError(
+                f"{where}: a poured bed between side walls needs a depth of at least 2 diameters "
+                "(or the gap container for a single row)"
+            )
         self.material.radius
         if self.particles > self.capacity:
-            raise InputError(f"{where}: {self.particles} particles do not fit: a {self.width} x {self.depth} "
-                             f"container holds at most {self.capacity} in a bed up to {MAX_POURED_HEIGHT} "
-                             "diameters high")
+            raise InputError(
+                f"{where}: {self.particles} particles do not fit: a {self.width} x {self.depth} "
+                f"container holds at most {self.capacity} in a bed up to {MAX_POURED_HEIGHT} "
+                "diameters high"
+            )
 
     @property
     def planar(self) -> bool:
@@ -157,7 +169,7 @@ class PouredBed(Container):
 
     @property
     def _mean_volume(self) -> float:
-        return float(np.mean([math.pi / 6.0 * x ** 3 for x in self.diameters()]))
+        return float(np.mean([math.pi / 6.0 * x**3 for x in self.diameters()]))
 
     @property
     def capacity(self) -> int:
@@ -189,9 +201,16 @@ class PouredBed(Container):
             n += 1
         return out
 
-    def create_atoms_include(self, atom_type: int = 1, pour_steps: int = 1, damping: float = 0.0,
-                             gravity: float = 9.81, relax_steps: int = 0, relax_gravity: float = 9.81,
-                             pour_friction: str | None = None) -> str:
+    def create_atoms_include(
+        self,
+        atom_type: int = 1,
+        pour_steps: int = 1,
+        damping: float = 0.0,
+        gravity: float = 9.81,
+        relax_steps: int = 0,
+        relax_gravity: float = 9.81,
+        pour_friction: str | None = None,
+    ) -> str:
         """The pour (LIGGGHTS commands): stock hertz, templates, insertion, ``pour_steps`` under
         ``gravity`` with a drag ``damping`` [kg/s], then (``relax_steps`` > 0) as many steps under
         a gravity lowered geometrically from ``gravity`` to ``relax_gravity``, with the same drag and
@@ -205,10 +224,13 @@ class PouredBed(Container):
         xlo, xhi, ylo, yhi, zlo = self.insert_region()
         zhi = self.top_z
         hertz = "model hertz tangential history"
-        lines = [f"# {self.label}: {self.particles} particles of {self.material.name} poured at random (seed "
-                 f"{self.seed}), diameters N({self.d!r}, {self.size_sd * self.d!r}) in {len(diam)} classes",
-                 "# the pour: LIGGGHTS's elastic hertz law (no contact can yield) with a drag",
-                 f"pair_style     gran {hertz}", "pair_coeff     * *"]
+        lines = [
+            f"# {self.label}: {self.particles} particles of {self.material.name} poured at random (seed "
+            f"{self.seed}), diameters N({self.d!r}, {self.size_sd * self.d!r}) in {len(diam)} classes",
+            "# the pour: LIGGGHTS's elastic hertz law (no contact can yield) with a drag",
+            f"pair_style     gran {hertz}",
+            "pair_coeff     * *",
+        ]
         if pour_friction:
             lines += ["# the pour's own friction (the bed's porosity follows it)", pour_friction]
         for w in self.walls():
@@ -218,57 +240,73 @@ class PouredBed(Container):
         # 1e-10 m^3 unless told (micron particles)
         for i, (x, sd) in enumerate(zip(diam, seeds)):
             names.append(f"pour_t{i}")
-            lines.append(f"fix            pour_t{i} all particletemplate/sphere {sd} atom_type {atom_type} "
-                         f"density constant {self.material.rho!r} volume_limit 1e-24 radius constant {0.5 * x!r}")
+            lines.append(
+                f"fix            pour_t{i} all particletemplate/sphere {sd} atom_type {atom_type} "
+                f"density constant {self.material.rho!r} volume_limit 1e-24 radius constant {0.5 * x!r}"
+            )
         frac = " ".join(f"{n} {1.0 / len(diam)!r}" for n in names)
-        lines += [f"fix            pour_dist all particledistribution/discrete/numberbased {seeds[-2]} "
-                  f"{len(diam)} {frac}",
-                  f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} "
-                  "units box volume_limit 1e-24",
-                  f"fix            pour all insert/pack seed {seeds[-1]} distributiontemplate pour_dist "
-                  f"maxattempt 10000 vel constant 0.0 0.0 0.0 insert_every once overlapcheck yes all_in yes "
-                  f"particles_in_region {self.particles} region pour_region ntry_mc 100000",
-                  f"fix            pour_grav all gravity {gravity!r} vector 0 0 -1",
-                  "fix            pour_integr all nve/sphere",
-                  f"fix            pour_drag all viscous {damping!r}",
-                  "thermo_style   custom step time atoms ke",
-                  f"thermo         {max(1, int(pour_steps) // 50)}",
-                  f"run            {int(pour_steps)}"]
+        lines += [
+            f"fix            pour_dist all particledistribution/discrete/numberbased {seeds[-2]} {len(diam)} {frac}",
+            f"region         pour_region block {xlo!r} {xhi!r} {ylo!r} {yhi!r} {zlo!r} {zhi!r} "
+            "units box volume_limit 1e-24",
+            f"fix            pour all insert/pack seed {seeds[-1]} distributiontemplate pour_dist "
+            f"maxattempt 10000 vel constant 0.0 0.0 0.0 insert_every once overlapcheck yes all_in yes "
+            f"particles_in_region {self.particles} region pour_region ntry_mc 100000",
+            f"fix            pour_grav all gravity {gravity!r} vector 0 0 -1",
+            "fix            pour_integr all nve/sphere",
+            f"fix            pour_drag all viscous {damping!r}",
+            "thermo_style   custom step time atoms ke",
+            f"thermo         {max(1, int(pour_steps) // 50)}",
+            f"run            {int(pour_steps)}",
+        ]
         if relax_steps > 0:
             # geometric ramp from the pour's gravity to the settling's over the relax_steps (the stage's length)
             ratio = relax_gravity / gravity
-            lines += ["# the pour ran under a stronger gravity: it is lowered step by step to the settling's "
-                      "(geometric ramp), so that the contacts unload quasi-statically to the settling's weight",
-                      "unfix          pour_grav",
-                      f"variable       pour_g equal {gravity!r}*exp({math.log(ratio)!r}"
-                      f"*(step-{int(pour_steps)})/{int(relax_steps)})",
-                      "fix            pour_grav all gravity v_pour_g vector 0 0 -1",
-                      f"run            {int(relax_steps)}"]
-        lines += ["unfix          pour_drag", "unfix          pour_integr", "unfix          pour_grav",
-                  "unfix          pour", "unfix          pour_dist",
-                  "# what motion the pour left (its spin: the settling may not integrate rotation) is removed",
-                  "velocity       all set 0.0 0.0 0.0 units box",
-                  "set            group all omegax 0.0 omegay 0.0 omegaz 0.0"]
+            lines += [
+                "# the pour ran under a stronger gravity: it is lowered step by step to the settling's "
+                "(geometric ramp), so that the contacts unload quasi-statically to the settling's weight",
+                "unfix          pour_grav",
+                f"variable       pour_g equal {gravity!r}*exp({math.log(ratio)!r}"
+                f"*(step-{int(pour_steps)})/{int(relax_steps)})",
+                "fix            pour_grav all gravity v_pour_g vector 0 0 -1",
+                f"run            {int(relax_steps)}",
+            ]
+        lines += [
+            "unfix          pour_drag",
+            "unfix          pour_integr",
+            "unfix          pour_grav",
+            "unfix          pour",
+            "unfix          pour_dist",
+            "# what motion the pour left (its spin: the settling may not integrate rotation) is removed",
+            "velocity       all set 0.0 0.0 0.0 units box",
+            "set            group all omegax 0.0 omegay 0.0 omegaz 0.0",
+        ]
         lines += [f"unfix          {n}" for n in names]
         if pour_friction:
             lines += ["include        ${materials}   # the materials' own friction again"]
-        lines += ["# at rest: the settling's own law takes over (every contact on its virgin curve)",
-                  "pair_style     gran ${contact_model}", "pair_coeff     * *"]
+        lines += [
+            "# at rest: the settling's own law takes over (every contact on its virgin curve)",
+            "pair_style     gran ${contact_model}",
+            "pair_coeff     * *",
+        ]
         for w in self.walls():
             lines += [f"unfix          {w.name}", w.fix()]
         lines.append("reset_timestep 0   # the settling counts from here (its contact compute wants step 0)")
         return "\n".join(lines) + "\n"
 
-    def impact_xy(self, case: int, incident: Material, chosen: tuple[float, float] | None = None
-                  ) -> tuple[float, float]:
+    def impact_xy(
+        self, case: int, incident: Material, chosen: tuple[float, float] | None = None
+    ) -> tuple[float, float]:
         """Where over a poured bed an incident comes down: case 0 over the middle of the container,
         case k >= 1 over the k-th random point (seeded by the bed's seed and k), uniform over the
         container's floor kept an incident radius from the walls, unless ``chosen`` gives the point
         (fractions of the container's width and depth, each in [0, 1]; config impacts.points). The
         height follows from the settled surface (:func:`liggghts_inputs.surface.first_touch`)."""
         if not (isinstance(case, int) and case >= 0):
-            raise InputError(f"bed {self.label}: impact point {case!r}: on a poured bed, 0 is the middle and "
-                             "k >= 1 the k-th random point")
+            raise InputError(
+                f"bed {self.label}: impact point {case!r}: on a poured bed, 0 is the middle and "
+                "k >= 1 the k-th random point"
+            )
         xlo, xhi, ylo, yhi = self.box()
         mx, my = self.margins(incident.radius)
         if xhi - xlo < 2 * mx or yhi - ylo < 2 * my:
@@ -276,12 +314,15 @@ class PouredBed(Container):
         if chosen is not None:
             fx, fy = (float(c) for c in chosen)
             if not (0.0 <= fx <= 1.0 and 0.0 <= fy <= 1.0):
-                raise InputError(f"bed {self.label}: impact point {case} at ({fx}, {fy}): a chosen point is given "
-                                 "as fractions of the container's width and depth, each in [0, 1]")
+                raise InputError(
+                    f"bed {self.label}: impact point {case} at ({fx}, {fy}): a chosen point is given "
+                    "as fractions of the container's width and depth, each in [0, 1]"
+                )
             x, y = xlo + fx * (xhi - xlo), ylo + fy * (yhi - ylo)
             if mx and not xlo + mx <= x <= xhi - mx or my and not ylo + my <= y <= yhi - my:
-                raise InputError(f"bed {self.label}: impact point {case} at ({fx}, {fy}): the incident would touch "
-                                 "a side wall there")
+                raise InputError(
+                    f"bed {self.label}: impact point {case} at ({fx}, {fy}): the incident would touch a side wall there"
+                )
             return x, y
         if case == 0:
             return 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)

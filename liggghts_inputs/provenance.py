@@ -1,4 +1,5 @@
 """Provenance of a result: which engine, which law, which deck, which parameters."""
+
 from __future__ import annotations
 
 import hashlib
@@ -36,8 +37,10 @@ def provenance(deck: str, includes: list[str], materials: str | None = None, res
     eng = engine_record()
     law_now = law_source_sha256()
     if eng["law_source_sha256"] != law_now:
-        raise RuntimeError("build/bin/liggghts was built from other law sources than the checked-out "
-                           "custom_contact/src: run `make engine`")
+        raise RuntimeError(
+            "build/bin/liggghts was built from other law sources than the checked-out "
+            "custom_contact/src: run `make engine`"
+        )
     return {
         "engine": eng["engine"],
         "engine_source_sha256": eng["engine_source_sha256"],

@@ -12,6 +12,7 @@ and results/figures/study_friction_adhesion.png:
 It shows which parts of the contact law the bed's velocity ratio is sensitive to (docs/findings.md).
 This module plans the study's runs; its table and figure are :mod:`postprocess.studies`.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -21,8 +22,12 @@ from .impact import Impact
 from .materials import InputError
 
 #: variant token (in the target path) -> (label, change of every material's properties)
-VARIANTS = {"configured": ("as configured", {}), "mu0": ("mu = 0", {"mu": 0.0}),
-            "gamma0": ("gamma = 0", {"gamma": 0.0}), "mu0_gamma0": ("mu = 0, gamma = 0", {"mu": 0.0, "gamma": 0.0})}
+VARIANTS = {
+    "configured": ("as configured", {}),
+    "mu0": ("mu = 0", {"mu": 0.0}),
+    "gamma0": ("gamma = 0", {"gamma": 0.0}),
+    "mu0_gamma0": ("mu = 0, gamma = 0", {"mu": 0.0, "gamma": 0.0}),
+}
 #: the law the studies run (the thesis's)
 LAW = "gaebler"
 
@@ -43,6 +48,7 @@ def variant_impact(settings: Settings, bed: str, variant: str, spin, case, v) ->
 
     def vary(m):
         return dataclasses.replace(m, **change) if m is not None else None
+
     new_bed = dataclasses.replace(b, material=vary(b.material), wall=vary(b.wall), bottom=vary(b.bottom))
     new_st = dataclasses.replace(st, bed=new_bed, incident=vary(st.incident), spin=bool(int(spin)))
     return dataclasses.replace(imp, settling=new_st, incident=vary(imp.projectile))
@@ -50,5 +56,10 @@ def variant_impact(settings: Settings, bed: str, variant: str, spin, case, v) ->
 
 def study_targets(settings: Settings) -> list[str]:
     f = settings.cfg["studies"]["friction"]
-    return [study_path(settings.bed_label(n), var, spin, f["case"], v) for n in f["layers"]
-            for var in VARIANTS for spin in (0, 1) for v in f["speeds"]]
+    return [
+        study_path(settings.bed_label(n), var, spin, f["case"], v)
+        for n in f["layers"]
+        for var in VARIANTS
+        for spin in (0, 1)
+        for v in f["speeds"]
+    ]

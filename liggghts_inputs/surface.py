@@ -6,6 +6,7 @@ from its ``dump.settled`` (one frame, gzipped as the launcher stores it); :func:
 the particle an incident coming straight down over (x, y) touches first, the height of its centre
 then, and the local impact angle (thesis Fig 3.16: 90 deg is centre-on, the normal vertical).
 """
+
 from __future__ import annotations
 
 import gzip
@@ -39,15 +40,16 @@ def settled_spheres(bed_run: Path, atom_type: int = 1) -> tuple[np.ndarray, np.n
     with opener(path, "rt") as fh:
         lines = fh.read().splitlines()
     names = lines[8].split()[2:]
-    data = np.array([line.split() for line in lines[9:9 + int(lines[3])]], dtype=float)
+    data = np.array([line.split() for line in lines[9 : 9 + int(lines[3])]], dtype=float)
     col = {n: data[:, i] for i, n in enumerate(names)}
     keep = col["type"] == atom_type
     centres = np.column_stack([col["x"], col["y"], col["z"]])[keep]
     return col["id"][keep].astype(int), centres, col["radius"][keep]
 
 
-def first_touch(ids, centres, radii, x: float, y: float, r_inc: float,
-                period: tuple[float | None, float | None] = (None, None)) -> Touch:
+def first_touch(
+    ids, centres, radii, x: float, y: float, r_inc: float, period: tuple[float | None, float | None] = (None, None)
+) -> Touch:
     """The first bed particle an incident sphere of radius ``r_inc`` coming straight down over
     (x, y) touches; ``period``: the periodic cell lengths in x and y (None: walls)."""
     dx, dy = centres[:, 0] - x, centres[:, 1] - y

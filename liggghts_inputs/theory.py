@@ -4,6 +4,7 @@ These are the analytic pieces the summaries and tests compare the engine
 with. Equation numbers are the thesis's (Gaebler 2007); symbols as in docs/decisions.md.
 All functions take SI units and a :class:`~liggghts_inputs.materials.Pair`.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,7 +26,7 @@ def hertz_k(pair: Pair, R: float | None = None) -> float:
 
 def hertz_max_overlap(pair: Pair, v: float) -> float:
     """delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) [m] of an elastic impact at speed v."""
-    return (15.0 * pair.mstar * v ** 2 / (16.0 * pair.Estar * math.sqrt(pair.Rstar))) ** 0.4
+    return (15.0 * pair.mstar * v**2 / (16.0 * pair.Estar * math.sqrt(pair.Rstar))) ** 0.4
 
 
 def hertz_contact_time(pair: Pair, v: float) -> float:
@@ -36,7 +37,7 @@ def hertz_contact_time(pair: Pair, v: float) -> float:
     if not v > 0:
         raise ValueError(f"impact speed v = {v} m/s: must be > 0")
     kc = 16.0 / 15.0 * pair.Estar * math.sqrt(pair.Rstar)
-    return HERTZ_TIME_CONSTANT * (pair.mstar ** 2 / (kc ** 2 * v)) ** 0.2
+    return HERTZ_TIME_CONSTANT * (pair.mstar**2 / (kc**2 * v)) ** 0.2
 
 
 def elastic_limit_overlap(pair: Pair) -> float:
@@ -59,8 +60,7 @@ def limiting_elastic_velocity(pair: Pair) -> float:
     geom = 1.0 if pair.wall else pair.b.radius / (a.radius + pair.b.radius)
     cm = pair.mass_ratio
     mass_term = 1.0 if math.isinf(cm) else math.sqrt((1.0 + cm) / cm)
-    return (math.pi ** 2 / (2.0 * math.sqrt(10.0 * a.rho)) * pair.y ** 2.5 / pair.Estar ** 2
-            * geom ** 1.5 * mass_term)
+    return math.pi**2 / (2.0 * math.sqrt(10.0 * a.rho)) * pair.y**2.5 / pair.Estar**2 * geom**1.5 * mass_term
 
 
 def loading_force(pair: Pair, delta):
@@ -69,7 +69,7 @@ def loading_force(pair: Pair, delta):
     d_el = elastic_limit_overlap(pair)
     k = hertz_k(pair)
     d = np.clip(delta, 0.0, None)
-    return np.where(d <= d_el, k * d ** 1.5, k * d_el ** 1.5 + math.pi * pair.y * pair.Rstar * (d - d_el))
+    return np.where(d <= d_el, k * d**1.5, k * d_el**1.5 + math.pi * pair.y * pair.Rstar * (d - d_el))
 
 
 def unloading_state(pair: Pair, delta_max: float) -> tuple[float, float, float]:
@@ -81,7 +81,7 @@ def unloading_state(pair: Pair, delta_max: float) -> tuple[float, float, float]:
     if delta_max <= elastic_limit_overlap(pair):
         return F_max, pair.Rstar, 0.0
     a = math.sqrt(pair.Rstar * delta_max)
-    R_c = 4.0 * pair.Estar * a ** 3 / (3.0 * F_max)
+    R_c = 4.0 * pair.Estar * a**3 / (3.0 * F_max)
     delta_p = delta_max - (F_max / hertz_k(pair, R_c)) ** (2.0 / 3.0)
     return F_max, R_c, delta_p
 
@@ -102,16 +102,25 @@ def neck_state(pair: Pair, ratio: float, delta_0: float = 0.0) -> dict:
     stiffness dF/d(delta) = 2 E* a_r.
     """
     a_n = 2.0 * ratio * pair.Rstar
-    delta_max = a_n ** 2 / pair.Rstar
+    delta_max = a_n**2 / pair.Rstar
     F_max, R_c, delta_p = unloading_state(pair, delta_max)
     F_adh = adhesion_force(pair, R_c)
     delta_r = (F_adh / hertz_k(pair, R_c)) ** (2.0 / 3.0)
     a_r = math.sqrt(R_c * delta_r)
-    return {"a_n": a_n, "delta_max": delta_max, "F_max": F_max, "R_c": R_c, "delta_p": delta_p,
-            "F_adh": F_adh, "delta_r": delta_r, "a_rest": a_r, "stiffness": 2.0 * pair.Estar * a_r,
-            "offset": delta_p + delta_r - delta_0,
-            # the geometric overlap at which it breaks
-            "delta_break": delta_0 - delta_r}
+    return {
+        "a_n": a_n,
+        "delta_max": delta_max,
+        "F_max": F_max,
+        "R_c": R_c,
+        "delta_p": delta_p,
+        "F_adh": F_adh,
+        "delta_r": delta_r,
+        "a_rest": a_r,
+        "stiffness": 2.0 * pair.Estar * a_r,
+        "offset": delta_p + delta_r - delta_0,
+        # the geometric overlap at which it breaks
+        "delta_break": delta_0 - delta_r,
+    }
 
 
 def adhesion_force(pair: Pair, R_c: float | None = None) -> float:
@@ -124,9 +133,9 @@ def loading_work(pair: Pair, delta_max: float) -> float:
     d_el = elastic_limit_overlap(pair)
     k = hertz_k(pair)
     if delta_max <= d_el:
-        return 0.4 * k * delta_max ** 2.5
+        return 0.4 * k * delta_max**2.5
     h = delta_max - d_el
-    return 0.4 * k * d_el ** 2.5 + k * d_el ** 1.5 * h + 0.5 * math.pi * pair.y * pair.Rstar * h ** 2
+    return 0.4 * k * d_el**2.5 + k * d_el**1.5 * h + 0.5 * math.pi * pair.y * pair.Rstar * h**2
 
 
 def elastic_energy_at_max(pair: Pair, delta_max: float) -> float:
@@ -184,8 +193,9 @@ def hooke_stiffness(pair: Pair, characteristic_velocity: float) -> float:
     """Stock LIGGGHTS hooke's spring [N/m]: k_n = (16/15) sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5),
     the secant stiffness of the Hertz contact at the characteristic velocity V (normal_model_hooke.h)."""
     s = math.sqrt(pair.Rstar)
-    return 16.0 / 15.0 * s * pair.Estar * (15.0 * pair.mstar * characteristic_velocity ** 2
-                                           / (16.0 * s * pair.Estar)) ** 0.2
+    return (
+        16.0 / 15.0 * s * pair.Estar * (15.0 * pair.mstar * characteristic_velocity**2 / (16.0 * s * pair.Estar)) ** 0.2
+    )
 
 
 def hooke_contact_time(pair: Pair, characteristic_velocity: float, restitution: float) -> float:
@@ -194,7 +204,7 @@ def hooke_contact_time(pair: Pair, characteristic_velocity: float, restitution: 
     w_d^2 = k_n / m* - (g / 2 m*)^2 and LIGGGHTS's damping g = sqrt(4 m* k_n ln^2 e / (ln^2 e + pi^2)),
     so t_c = sqrt(m* / k_n) sqrt(pi^2 + ln^2 e), whatever the impact speed [s]."""
     k = hooke_stiffness(pair, characteristic_velocity)
-    return math.sqrt(pair.mstar / k) * math.sqrt(math.pi ** 2 + math.log(restitution) ** 2)
+    return math.sqrt(pair.mstar / k) * math.sqrt(math.pi**2 + math.log(restitution) ** 2)
 
 
 def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dict:
@@ -221,8 +231,9 @@ def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dic
     turn = lambda t, y: y[1]  # noqa: E731
     turn.terminal, turn.direction = True, -1
     t_scale = hertz_contact_time(pair, v)
-    a = solve_ivp(approach, (0.0, 10 * t_scale), [0.0, v], method="DOP853", events=turn,
-                  rtol=rtol, atol=1e-14 * t_scale * v)
+    a = solve_ivp(
+        approach, (0.0, 10 * t_scale), [0.0, v], method="DOP853", events=turn, rtol=rtol, atol=1e-14 * t_scale * v
+    )
     d_max = float(a.y_events[0][0][0])
     _, R_c, d_p = unloading_state(pair, d_max)
     k_c = hertz_k(pair, R_c)
@@ -238,9 +249,19 @@ def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dic
     stop = lambda t, y: y[1]  # noqa: E731 -- turned back by adhesion: stuck
     stop.terminal, stop.direction = True, 1
     t1 = float(a.t_events[0][0])
-    b = solve_ivp(recede, (t1, t1 + 10 * t_scale), [d_max, 0.0], method="DOP853", events=[out, stop],
-                  rtol=rtol, atol=1e-14 * t_scale * v)
+    b = solve_ivp(
+        recede,
+        (t1, t1 + 10 * t_scale),
+        [d_max, 0.0],
+        method="DOP853",
+        events=[out, stop],
+        rtol=rtol,
+        atol=1e-14 * t_scale * v,
+    )
     if len(b.t_events[0]) == 0:
         return {"restitution": 0.0, "contact_time_s": None, "max_overlap_m": d_max}
-    return {"restitution": float(-b.y_events[0][0][1] / v), "contact_time_s": float(b.t_events[0][0]),
-            "max_overlap_m": d_max}
+    return {
+        "restitution": float(-b.y_events[0][0][1] / v),
+        "contact_time_s": float(b.t_events[0][0]),
+        "max_overlap_m": d_max,
+    }

@@ -3,6 +3,7 @@
 Each function takes the checked settings, the summaries (or sequence
 summaries) it shows, and writes its PNG (and GIF) and the CSV behind it.
 """
+
 from __future__ import annotations
 
 import json
@@ -21,8 +22,11 @@ from matplotlib.patches import Circle  # noqa: E402
 from . import thesis  # noqa: E402
 from .dump import read_dump, run_dump  # noqa: E402
 
-CASE_STYLE = {1: dict(marker="o", color="tab:blue"), 2: dict(marker="s", color="tab:orange"),
-              3: dict(marker="^", color="tab:green")}
+CASE_STYLE = {
+    1: dict(marker="o", color="tab:blue"),
+    2: dict(marker="s", color="tab:orange"),
+    3: dict(marker="^", color="tab:green"),
+}
 REGION_NAMES = {1: "region 1: moving up", 2: "region 2: moving down", 3: "region 3: not moving"}
 REGION_COLOURS = {1: "tab:red", 2: "tab:blue", 3: "#dddddd"}
 
@@ -31,11 +35,22 @@ def load_impacts(paths) -> pd.DataFrame:
     rows = []
     for p in paths:
         s = json.loads(Path(p).read_text())
-        rows.append({"law": s["law"], "bed": s["bed"], "layers": s["layers"], "case": s["case"], "v_mps": s["v_mps"],
-                     "velocity_ratio": s["velocity_ratio"], "rebound_velocity_mps": s["rebound_velocity_mps"],
-                     "speed_ratio": s["speed_ratio"], "rebound_speed_mps": s["rebound_speed_mps"],
-                     "n_contacts": s["n_contacts"], "bed_kinetic_energy_ratio": s["bed_kinetic_energy_ratio"],
-                     "settled_bed_ratio_to_incident": s["settled_bed_ratio_to_incident"]})
+        rows.append(
+            {
+                "law": s["law"],
+                "bed": s["bed"],
+                "layers": s["layers"],
+                "case": s["case"],
+                "v_mps": s["v_mps"],
+                "velocity_ratio": s["velocity_ratio"],
+                "rebound_velocity_mps": s["rebound_velocity_mps"],
+                "speed_ratio": s["speed_ratio"],
+                "rebound_speed_mps": s["rebound_speed_mps"],
+                "n_contacts": s["n_contacts"],
+                "bed_kinetic_energy_ratio": s["bed_kinetic_energy_ratio"],
+                "settled_bed_ratio_to_incident": s["settled_bed_ratio_to_incident"],
+            }
+        )
     return pd.DataFrame(rows).sort_values(["law", "layers", "case", "v_mps"]).reset_index(drop=True)
 
 
@@ -47,8 +62,16 @@ def _ratio_panel(ax, df: pd.DataFrame, layers: int):
         ax.plot(g.v_mps, g.velocity_ratio, ls="-", label=f"DEM {law}, case {case}", **st)
     for (n, case), pts in thesis.DEM_VELOCITY_RATIO.items():
         if n == layers:
-            ax.plot(list(pts), list(pts.values()), ls="none", marker="*", ms=13, mfc="none",
-                    color=CASE_STYLE[case]["color"], label=f"thesis DEM, case {case}")
+            ax.plot(
+                list(pts),
+                list(pts.values()),
+                ls="none",
+                marker="*",
+                ms=13,
+                mfc="none",
+                color=CASE_STYLE[case]["color"],
+                label=f"thesis DEM, case {case}",
+            )
     ax.set_xlabel("incident velocity [m/s]")
     ax.set_ylabel("velocity ratio $v_{z,\\mathrm{out}}/v_\\mathrm{in}$ (vertical)")
     ax.set_ylim(0, 0.9)
@@ -77,9 +100,18 @@ def ratio_table(settings, paths, csv: Path):
         for v, ref in pts.items():
             hit = df[(df.layers == n) & (df.case == case) & np.isclose(df.v_mps, v)]
             for _, r in hit.iterrows():
-                rows.append({"law": r.law, "layers": n, "case": case, "v_mps": v, "observable": "velocity ratio",
-                             "project": r.velocity_ratio, "thesis_dem": ref,
-                             "deviation": r.velocity_ratio - ref})
+                rows.append(
+                    {
+                        "law": r.law,
+                        "layers": n,
+                        "case": case,
+                        "v_mps": v,
+                        "observable": "velocity ratio",
+                        "project": r.velocity_ratio,
+                        "thesis_dem": ref,
+                        "deviation": r.velocity_ratio - ref,
+                    }
+                )
     for law, gl in df.groupby("law"):
         g9 = gl[gl.layers == 9]
         if len(g9):
@@ -92,22 +124,46 @@ def ratio_table(settings, paths, csv: Path):
                 # lower" reads as 8 percentage points; the relative reading (8 % of case 1's ratio) is
                 # listed beside it
                 if len(diff):
-                    rows.append({"law": law, "layers": 9, "case": case, "v_mps": np.nan,
-                                 "observable": f"case 1 minus case {case}, mean over speeds (percentage points)",
-                                 "project": diff.mean(), "thesis_dem": 0.5 * (lo + hi),
-                                 "deviation": diff.mean() - 0.5 * (lo + hi)})
-                    rows.append({"law": law, "layers": 9, "case": case, "v_mps": np.nan,
-                                 "observable": f"(case 1 minus case {case}) / case 1, mean over speeds "
-                                               "(relative reading)",
-                                 "project": rel.mean(), "thesis_dem": 0.5 * (lo + hi),
-                                 "deviation": rel.mean() - 0.5 * (lo + hi)})
+                    rows.append(
+                        {
+                            "law": law,
+                            "layers": 9,
+                            "case": case,
+                            "v_mps": np.nan,
+                            "observable": f"case 1 minus case {case}, mean over speeds (percentage points)",
+                            "project": diff.mean(),
+                            "thesis_dem": 0.5 * (lo + hi),
+                            "deviation": diff.mean() - 0.5 * (lo + hi),
+                        }
+                    )
+                    rows.append(
+                        {
+                            "law": law,
+                            "layers": 9,
+                            "case": case,
+                            "v_mps": np.nan,
+                            "observable": f"(case 1 minus case {case}) / case 1, mean over speeds (relative reading)",
+                            "project": rel.mean(),
+                            "thesis_dem": 0.5 * (lo + hi),
+                            "deviation": rel.mean() - 0.5 * (lo + hi),
+                        }
+                    )
         for n, (lo, hi) in thesis.EXPERIMENT_BAND.items():
             g = gl[gl.layers == n]
             if len(g):
-                rows.append({"law": law, "layers": n, "case": np.nan, "v_mps": np.nan,
-                             "observable": "velocity ratio, all cases and speeds: mean",
-                             "project": g.velocity_ratio.mean(), "experiment_low": lo, "experiment_high": hi,
-                             "deviation": g.velocity_ratio.mean() - 0.5 * (lo + hi)})
+                rows.append(
+                    {
+                        "law": law,
+                        "layers": n,
+                        "case": np.nan,
+                        "v_mps": np.nan,
+                        "observable": "velocity ratio, all cases and speeds: mean",
+                        "project": g.velocity_ratio.mean(),
+                        "experiment_low": lo,
+                        "experiment_high": hi,
+                        "deviation": g.velocity_ratio.mean() - 0.5 * (lo + hi),
+                    }
+                )
     out = pd.DataFrame(rows)
     out["case"] = out["case"].astype("Int64")
     Path(csv).parent.mkdir(parents=True, exist_ok=True)
@@ -125,6 +181,7 @@ def _sequence(summary_path: Path):
 def positions_figure(settings, summary_path: Path, png: Path, gif: Path):
     """Figs 4.7 / G.1: the bed every frame (8 ms) after impact, as a panel and a GIF (PyVista)."""
     from .render import render_sequence
+
     s, traj, times = _sequence(summary_path)
     bed = settings.bed(s["bed"])
     height = bed.top_z + 6 * bed.d
@@ -152,8 +209,14 @@ def vectors_figure(settings, summary_path: Path, png: Path, csv: Path):
     bed = settings.bed(s["bed"])
     frames = [i for i, t in enumerate(times) if t > 0]
     ztop = bed.top_z + 2 * bed.d
-    fig, axes = plt.subplots(len(frames), 1, figsize=(12, len(frames) * (12 * ztop / bed.container_width + 0.25)),
-                             squeeze=False, sharex=True, layout="constrained")
+    fig, axes = plt.subplots(
+        len(frames),
+        1,
+        figsize=(12, len(frames) * (12 * ztop / bed.container_width + 0.25)),
+        squeeze=False,
+        sharex=True,
+        layout="constrained",
+    )
     x, z = traj["x"], traj["z"]
     vx, vz = traj["vx"], traj["vz"]
     bed_mask = traj["type"][0] == 1
@@ -162,19 +225,35 @@ def vectors_figure(settings, summary_path: Path, png: Path, csv: Path):
     for ax, i in zip(axes[:, 0], frames):
         speed = np.hypot(vx[i], vz[i])
         sel = bed_mask
-        ax.quiver(x[i, sel], z[i, sel], vx[i, sel], vz[i, sel], speed[sel], cmap="viridis", clim=(0, vmax),
-                  angles="xy", scale_units="xy", scale=vmax / (1.2 * bed.d), width=0.0015)
+        ax.quiver(
+            x[i, sel],
+            z[i, sel],
+            vx[i, sel],
+            vz[i, sel],
+            speed[sel],
+            cmap="viridis",
+            clim=(0, vmax),
+            angles="xy",
+            scale_units="xy",
+            scale=vmax / (1.2 * bed.d),
+            width=0.0015,
+        )
         ax.plot(x[i, ~bed_mask], z[i, ~bed_mask], "o", color="black", ms=4)
         ax.set_xlim(0, bed.container_width)
         ax.set_ylim(0, ztop)
         ax.set_aspect("equal")
         ax.set_yticks([])
         ax.text(0.005, 0.85, f"t = {times[i]:.2f} ms", transform=ax.transAxes, fontsize=8)
-        rows.append(pd.DataFrame({"t_ms": times[i], "id": traj["id"][i], "x_m": x[i], "z_m": z[i],
-                                  "vx_mps": vx[i], "vz_mps": vz[i]}))
+        rows.append(
+            pd.DataFrame(
+                {"t_ms": times[i], "id": traj["id"][i], "x_m": x[i], "z_m": z[i], "vx_mps": vx[i], "vz_mps": vz[i]}
+            )
+        )
     axes[-1, 0].set_xlabel("x [m]")
-    fig.suptitle(f"Velocity vectors of the bed particles, {s['law']}, {s['bed']}, case {s['case']}, "
-                 f"{s['v_mps']:g} m/s (arrow length ∝ speed, max {vmax:.2f} m/s; thesis Fig 4.8)")
+    fig.suptitle(
+        f"Velocity vectors of the bed particles, {s['law']}, {s['bed']}, case {s['case']}, "
+        f"{s['v_mps']:g} m/s (arrow length ∝ speed, max {vmax:.2f} m/s; thesis Fig 4.8)"
+    )
     fig.savefig(png, dpi=120, bbox_inches="tight")
     plt.close(fig)
     pd.concat(rows).to_csv(csv, index=False, float_format="%.6g")
@@ -192,8 +271,9 @@ def regions_figure(settings, paths, png: Path, csv: Path):
     coloured by region, and the count per region against speed and bed height."""
     frac = settings.cfg["figures"]["regions"]["moving_fraction"]
     runs = [_sequence(p) for p in paths]
-    fig, axes = plt.subplots(len(runs), 1, figsize=(11, 2.3 * len(runs)), squeeze=False, sharex=True,
-                             layout="constrained")
+    fig, axes = plt.subplots(
+        len(runs), 1, figsize=(11, 2.3 * len(runs)), squeeze=False, sharex=True, layout="constrained"
+    )
     rows = []
     ztop = max(settings.bed(s["bed"]).top_z + 8 * settings.bed(s["bed"]).d for s, _, _ in runs)
     for ax, (s, traj, times) in zip(axes[:, 0], runs):
@@ -212,11 +292,25 @@ def regions_figure(settings, paths, png: Path, csv: Path):
         ax.set_yticks([])
         bedmask = types == 1
         counts = {g: int(np.sum(reg[bedmask] == g)) for g in (1, 2, 3)}
-        ax.set_title(f"{s['bed']}, {s['v_mps']:g} m/s, t = {times[i]:.1f} ms: up {counts[1]}, down {counts[2]}, "
-                     f"still {counts[3]}", fontsize=9)
-        rows.append({"law": s["law"], "bed": s["bed"], "layers": bed.layers, "case": s["case"], "v_mps": s["v_mps"],
-                     "t_ms": times[i], "region1_up": counts[1], "region2_down": counts[2],
-                     "region3_still": counts[3], "threshold_mps": frac * s["v_mps"]})
+        ax.set_title(
+            f"{s['bed']}, {s['v_mps']:g} m/s, t = {times[i]:.1f} ms: up {counts[1]}, down {counts[2]}, "
+            f"still {counts[3]}",
+            fontsize=9,
+        )
+        rows.append(
+            {
+                "law": s["law"],
+                "bed": s["bed"],
+                "layers": bed.layers,
+                "case": s["case"],
+                "v_mps": s["v_mps"],
+                "t_ms": times[i],
+                "region1_up": counts[1],
+                "region2_down": counts[2],
+                "region3_still": counts[3],
+                "threshold_mps": frac * s["v_mps"],
+            }
+        )
     handles = [Circle((0, 0), 1, color=REGION_COLOURS[g], label=REGION_NAMES[g]) for g in (1, 2, 3)]
     handles.append(Circle((0, 0), 1, color="black", label="incident particle"))
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
@@ -230,9 +324,12 @@ def bed3d_figure(settings, summary_path: Path, png: Path, panels: int = 4):
     """A three-dimensional bed and its impact, cut open through the impact point (PyVista, off
     screen): ``panels`` frames of the sequence, evenly spread, the bed coloured by its speed."""
     from .render import render_cutaway
+
     s, traj, times = _sequence(summary_path)
     bed = settings.bed(s["bed"])
     frames = sorted({int(round(k)) for k in np.linspace(0, len(times) - 1, min(panels, len(times)))})
-    title = (f"{s['law']}, {s['bed']} ({bed.n_particles} particles), {s['incident']} at {s['v_mps']:g} m/s, "
-             f"cut at y = {1e3 * s['start']['y_m']:.2f} mm through the impact point")
+    title = (
+        f"{s['law']}, {s['bed']} ({bed.n_particles} particles), {s['incident']} at {s['v_mps']:g} m/s, "
+        f"cut at y = {1e3 * s['start']['y_m']:.2f} mm through the impact point"
+    )
     return render_cutaway(traj, frames, [times[f] for f in frames], png, bed.box(), s["start"]["y_m"], title)

@@ -8,6 +8,7 @@ the run (``summary.json``), and the time series of overlap, force and energies (
 Contact start and end are the zero crossings of the overlap, interpolated
 linearly between the two steps around each crossing.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -23,6 +24,7 @@ from .summary import from_record, write_json
 
 #: solid sphere: I = (2/5) m r^2
 INERTIA_FACTOR = 0.4
+
 
 def summarise(col: Collision, run_dir: Path, dest: Path | None = None) -> dict:
     """Summarise the collision run in ``run_dir`` into ``dest`` (default: the run directory's
@@ -89,15 +91,38 @@ def _non_finite_summary(traj: Trajectory, col: Collision):
     """The engine produced NaN or inf (seen with LIGGGHTS's thornton_ning): say so, keep no numbers."""
     bad = ~np.all(np.isfinite(np.stack([traj[c] for c in ("x", "z", "vx", "vz", "fx", "fz")], axis=-1)), axis=(1, 2))
     t_bad = float(traj.steps[np.argmax(bad)] * col.dt)
-    keys = ("contact_time_s", "contact_start_s", "contact_end_s", "restitution", "max_overlap_m", "max_force_N",
-            "max_tension_N", "plastic_overlap_m", "v_normal_in_mps", "v_normal_out_mps")
+    keys = (
+        "contact_time_s",
+        "contact_start_s",
+        "contact_end_s",
+        "restitution",
+        "max_overlap_m",
+        "max_force_N",
+        "max_tension_N",
+        "plastic_overlap_m",
+        "v_normal_in_mps",
+        "v_normal_out_mps",
+    )
     summary = {k: None for k in keys}
-    summary.update({"separated": False, "yielded": False, "dt_s": col.dt, "hertz_contact_time_s": col.tau,
-                    "engine_failure": f"non-finite values in the dump from t = {t_bad:.6e} s",
-                    "energy": {"closure_rel": None}})
+    summary.update(
+        {
+            "separated": False,
+            "yielded": False,
+            "dt_s": col.dt,
+            "hertz_contact_time_s": col.tau,
+            "engine_failure": f"non-finite values in the dump from t = {t_bad:.6e} s",
+            "energy": {"closure_rel": None},
+        }
+    )
     t = traj.steps * col.dt
-    series = {"t_s": t, "overlap_m": np.zeros_like(t), "normal_force_N": np.zeros_like(t),
-              "kinetic_J": np.zeros_like(t), "elastic_J": np.zeros_like(t), "plastic_J": np.zeros_like(t)}
+    series = {
+        "t_s": t,
+        "overlap_m": np.zeros_like(t),
+        "normal_force_N": np.zeros_like(t),
+        "kinetic_J": np.zeros_like(t),
+        "elastic_J": np.zeros_like(t),
+        "plastic_J": np.zeros_like(t),
+    }
     return summary, series
 
 
@@ -114,9 +139,9 @@ def analyse(traj: Trajectory, col: Collision):
     applied[:, 2] -= col.gravity * m_a
     applied[:, 0] -= col.pull_rate * t
     f_a = traj.vector("f")[:, 0] - applied
-    F_n = -np.sum(f_a * n, axis=1)            # normal force, repulsive > 0
-    f_t = f_a + F_n[:, None] * n               # tangential part of the force on a
-    v_n = np.sum(vrel * n, axis=1)             # approach speed > 0
+    F_n = -np.sum(f_a * n, axis=1)  # normal force, repulsive > 0
+    f_t = f_a + F_n[:, None] * n  # tangential part of the force on a
+    v_n = np.sum(vrel * n, axis=1)  # approach speed > 0
 
     touching = delta > 0
     if not touching.any():
@@ -151,11 +176,14 @@ def analyse(traj: Trajectory, col: Collision):
     if pair.wall:
         v_contact = vrel + np.cross(omega[:, 0], (traj["radius"][:, 0])[:, None] * n)
     else:
-        v_contact = vrel + np.cross(omega[:, 0], (traj["radius"][:, 0])[:, None] * n) \
+        v_contact = (
+            vrel
+            + np.cross(omega[:, 0], (traj["radius"][:, 0])[:, None] * n)
             + np.cross(omega[:, 1], (traj["radius"][:, 1])[:, None] * n)
+        )
     v_t = v_contact - np.sum(v_contact * n, axis=1)[:, None] * n
     friction = float(-np.trapezoid(np.sum(f_t * v_t, axis=1), t))
-    normal_work = float(np.trapezoid(F_n * v_n, t))   # energy the normal force took out of the motion
+    normal_work = float(np.trapezoid(F_n * v_n, t))  # energy the normal force took out of the motion
     if col.law == "gaebler":
         plastic = theory.plastic_dissipation(pair, delta_max)
         adhesion = theory.adhesion_net_loss(pair, delta_max)
@@ -170,7 +198,7 @@ def analyse(traj: Trajectory, col: Collision):
     first = slice(max(i_start - 1, 0), (ends[0] + 2) if len(ends) else len(t))
     d1, F1 = np.clip(delta[first], 0.0, None), F_n[first]
     k_max = int(np.argmax(d1))
-    w_load = float(np.trapezoid(F1[:k_max + 1], d1[:k_max + 1]))
+    w_load = float(np.trapezoid(F1[: k_max + 1], d1[: k_max + 1]))
     w_unload = float(-np.trapezoid(F1[k_max:], d1[k_max:]))
     gravity_work = float(col.gravity * m_a * (traj["z"][0, 0] - traj["z"][-1, 0])) if pair.wall else 0.0
     closure = ke_in + gravity_work - ke_out - plastic - adhesion - damping - friction
@@ -213,10 +241,13 @@ def analyse(traj: Trajectory, col: Collision):
             "closure_J": closure,
             "closure_rel": closure / ke_in if closure is not None and ke_in > 0 else None,
             "definitions": {
-                "elastic_at_max_J": ("closed form at the measured delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2)"
-                                     if col.law == "gaebler" else "measured: -integral of F_n v_n dt after delta_max"),
+                "elastic_at_max_J": (
+                    "closed form at the measured delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2)"
+                    if col.law == "gaebler"
+                    else "measured: -integral of F_n v_n dt after delta_max"
+                ),
                 "plastic_J": "closed form at the measured delta_max: loading-unloading loop area of F_cn "
-                             "(eqs 4.9-4.16)",
+                "(eqs 4.9-4.16)",
                 "adhesion_J": "closed form at the measured delta_max: net work of F_adh over approach and separation",
                 "damping_J": "measured (stock laws): integral of F_n v_n dt over the contact",
                 "friction_J": "measured: -integral of F_t . v_t dt",
@@ -234,6 +265,5 @@ def analyse(traj: Trajectory, col: Collision):
     else:  # stock laws: the Hertz spring of the same E*, R* (hooke's is linear: an indication only)
         el, pl = 0.4 * theory.hertz_k(pair) * np.clip(delta, 0, None) ** 2.5, np.zeros_like(delta)
     ke = 0.5 * np.sum(traj["mass"] * np.sum(traj.vector("v") ** 2, axis=2), axis=1)
-    series = {"t_s": t, "overlap_m": delta, "normal_force_N": F_n, "kinetic_J": ke,
-              "elastic_J": el, "plastic_J": pl}
+    series = {"t_s": t, "overlap_m": delta, "normal_force_N": F_n, "kinetic_J": ke, "elastic_J": el, "plastic_J": pl}
     return summary, series

@@ -5,6 +5,7 @@ The stock laws get the thesis law's two-particle restitution at a reference spee
 (config ``stock_restitution: calibrated``), so all laws agree there and differ in how
 they depend on speed and on the bed.
 """
+
 from __future__ import annotations
 
 import json
@@ -22,10 +23,12 @@ from matplotlib.patches import Circle  # noqa: E402
 from . import thesis, twobody  # noqa: E402
 from .dump import read_dump, run_dump  # noqa: E402
 
-LAW_STYLE = {"gaebler": dict(color="tab:blue", marker="o", label="thesis law (gaebler)"),
-             "hertz": dict(color="tab:orange", marker="s", label="stock hertz"),
-             "hooke": dict(color="tab:green", marker="^", label="stock hooke"),
-             "thornton_ning": dict(color="tab:red", marker="D", label="thornton_ning")}
+LAW_STYLE = {
+    "gaebler": dict(color="tab:blue", marker="o", label="thesis law (gaebler)"),
+    "hertz": dict(color="tab:orange", marker="s", label="stock hertz"),
+    "hooke": dict(color="tab:green", marker="^", label="stock hooke"),
+    "thornton_ning": dict(color="tab:red", marker="D", label="thornton_ning"),
+}
 
 
 def _json(p):
@@ -39,9 +42,17 @@ def restitution_figure(settings, paths, png: Path, csv: Path):
     for p in paths:
         s = _json(p)
         par = s["parameters"]
-        rows.append({"law": par["law"], "pair": par["pair"], "wall": par["bodies"] == "sphere-wall",
-                     "v_mps": par["v_mps"], "restitution": s["restitution"],
-                     "given_restitution": _given(par), "engine_failure": s.get("engine_failure")})
+        rows.append(
+            {
+                "law": par["law"],
+                "pair": par["pair"],
+                "wall": par["bodies"] == "sphere-wall",
+                "v_mps": par["v_mps"],
+                "restitution": s["restitution"],
+                "given_restitution": _given(par),
+                "engine_failure": s.get("engine_failure"),
+            }
+        )
     df = pd.DataFrame(rows).sort_values(["pair", "law", "v_mps"])
     pairs = list(dict.fromkeys(df.pair))
     fig, axes = plt.subplots(1, len(pairs), figsize=(5.2 * len(pairs), 4.4), squeeze=False, layout="constrained")
@@ -58,8 +69,9 @@ def restitution_figure(settings, paths, png: Path, csv: Path):
         ax.plot(vv, e2, "k:", label="two-body model (eq 2.5)")
         given = g[g.law == "hooke"].given_restitution.dropna()
         if len(given):
-            ax.axhline(given.iloc[0], color="grey", ls="--", lw=1,
-                       label=f"spring-damper (App. B), e = {given.iloc[0]:.3f}")
+            ax.axhline(
+                given.iloc[0], color="grey", ls="--", lw=1, label=f"spring-damper (App. B), e = {given.iloc[0]:.3f}"
+            )
         if label == "steel-perspex":
             ax.axhline(thesis.EXPERIMENT_BAND[0][0], color="grey", lw=5, alpha=0.3, label="experiment, 0 layers ≈ 0.80")
         model_rows.append(pd.DataFrame({"law": "two-body", "pair": label, "v_mps": vv, "restitution": e2}))
@@ -69,8 +81,10 @@ def restitution_figure(settings, paths, png: Path, csv: Path):
         ax.set_ylabel("coefficient of restitution")
         ax.set_title(label + (" (wall)" if wall else ""))
         ax.legend(fontsize=7)
-    fig.suptitle(f"Restitution per contact law (stock laws calibrated to the thesis law at "
-                 f"{settings.cfg['restitution_reference_speed']:g} m/s)")
+    fig.suptitle(
+        f"Restitution per contact law (stock laws calibrated to the thesis law at "
+        f"{settings.cfg['restitution_reference_speed']:g} m/s)"
+    )
     fig.savefig(png, dpi=130)
     plt.close(fig)
     pd.concat([df] + model_rows, ignore_index=True).to_csv(csv, index=False, float_format="%.6g")
@@ -91,15 +105,30 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
     rows = []
     for p in paths:
         s = _json(p)
-        rows.append({"law": s["law"], "layers": s["layers"], "case": s["case"], "v_mps": s["v_mps"],
-                     "velocity_ratio": s["velocity_ratio"], "remainder_over_incident":
-                     (s["energy"]["remainder_J"] / s["energy"]["incident_in_J"])
-                     if s["energy"]["remainder_J"] is not None else None})
+        rows.append(
+            {
+                "law": s["law"],
+                "layers": s["layers"],
+                "case": s["case"],
+                "v_mps": s["v_mps"],
+                "velocity_ratio": s["velocity_ratio"],
+                "remainder_over_incident": (s["energy"]["remainder_J"] / s["energy"]["incident_in_J"])
+                if s["energy"]["remainder_J"] is not None
+                else None,
+            }
+        )
     df = pd.DataFrame(rows).sort_values(["layers", "case", "law", "v_mps"])
     layers, cases = sorted(df.layers.unique(), reverse=True), sorted(df.case.unique())
     empty = {law for law, g in df.groupby("law") if g.velocity_ratio.isna().all()}
-    fig, axes = plt.subplots(len(layers), len(cases), figsize=(4.6 * len(cases), 3.4 * len(layers)),
-                             squeeze=False, sharex=True, sharey=True, layout="constrained")
+    fig, axes = plt.subplots(
+        len(layers),
+        len(cases),
+        figsize=(4.6 * len(cases), 3.4 * len(layers)),
+        squeeze=False,
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+    )
     for r, n in enumerate(layers):
         for c, case in enumerate(cases):
             ax = axes[r, c]
@@ -128,9 +157,11 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
 def steel_bed_figure(settings, table_csv: Path, png: Path):
     """The steel bed's incident contact time and force propagation speed per law, beside the thesis."""
     t = pd.read_csv(table_csv)
-    keys = [("incident contact time [ms]", "incident contact time [ms]"),
-            ("force propagation speed [m/s]", "force propagation speed [m/s]"),
-            ("rebound velocity [m/s]", "rebound velocity [m/s]")]
+    keys = [
+        ("incident contact time [ms]", "incident contact time [ms]"),
+        ("force propagation speed [m/s]", "force propagation speed [m/s]"),
+        ("rebound velocity [m/s]", "rebound velocity [m/s]"),
+    ]
     fig, axes = plt.subplots(1, len(keys), figsize=(13, 3.8), layout="constrained")
     for ax, (key, title) in zip(axes, keys):
         sub = t[t.observable == key]
@@ -154,15 +185,22 @@ def steel_bed_figure(settings, table_csv: Path, png: Path):
 
 def snapshot_figure(settings, paths: dict, png: Path):
     """The bed 8 ms after a 4.5 m/s impact, one panel per law."""
-    fig, axes = plt.subplots(len(paths), 1, figsize=(11, 2.4 * len(paths)), squeeze=False, sharex=True,
-                             layout="constrained")
+    fig, axes = plt.subplots(
+        len(paths), 1, figsize=(11, 2.4 * len(paths)), squeeze=False, sharex=True, layout="constrained"
+    )
     for ax, (law, p) in zip(axes[:, 0], paths.items()):
         s = _json(p)
         bed = settings.bed(s["bed"])
         if s.get("engine_failure"):
             failure = s["engine_failure"].splitlines()[-1][:80]
-            ax.text(0.5, 0.5, f"{LAW_STYLE[law]['label']}: engine failure ({failure})",
-                    transform=ax.transAxes, ha="center", fontsize=8)
+            ax.text(
+                0.5,
+                0.5,
+                f"{LAW_STYLE[law]['label']}: engine failure ({failure})",
+                transform=ax.transAxes,
+                ha="center",
+                fontsize=8,
+            )
             ax.set_axis_off()
             continue
         fr = read_dump(run_dump(p, "dump.frames"))
@@ -192,8 +230,15 @@ def comparison_table(settings, restitution_csv: Path, ratio_csv: Path, steel_csv
             hit = g[np.isclose(g.v_mps, v)]
             if len(hit):
                 exp = thesis.EXPERIMENT_BAND[0][0] if pair == "steel-perspex" else None
-                rows.append({"observable": f"restitution {pair} at {v:g} m/s", "law": law,
-                             "value": hit.restitution.iloc[0], "thesis_dem": None, "experiment": exp})
+                rows.append(
+                    {
+                        "observable": f"restitution {pair} at {v:g} m/s",
+                        "law": law,
+                        "value": hit.restitution.iloc[0],
+                        "thesis_dem": None,
+                        "experiment": exp,
+                    }
+                )
     b = pd.read_csv(ratio_csv)
     for (n, case, law), g in b.groupby(["layers", "case", "law"]):
         for v in speeds:
@@ -201,20 +246,38 @@ def comparison_table(settings, restitution_csv: Path, ratio_csv: Path, steel_csv
             if len(hit):
                 dem = thesis.DEM_VELOCITY_RATIO.get((n, case), {}).get(float(v))
                 lo, hi = thesis.EXPERIMENT_BAND[n]
-                rows.append({"observable": f"velocity ratio, {n} layers, case {case}, {v:g} m/s", "law": law,
-                             "value": hit.velocity_ratio.iloc[0], "thesis_dem": dem, "experiment": 0.5 * (lo + hi)})
+                rows.append(
+                    {
+                        "observable": f"velocity ratio, {n} layers, case {case}, {v:g} m/s",
+                        "law": law,
+                        "value": hit.velocity_ratio.iloc[0],
+                        "thesis_dem": dem,
+                        "experiment": 0.5 * (lo + hi),
+                    }
+                )
         hit = g[np.isclose(g.v_mps, 4.5)]
         if len(hit) and case == 1:
-            rows.append({"observable": f"energy left in the bed (in - out - bed kinetic) / in, {n} layers, "
-                                       "case 1, 4.5 m/s",
-                         "law": law, "value": hit.remainder_over_incident.iloc[0], "thesis_dem": None,
-                         "experiment": None})
+            rows.append(
+                {
+                    "observable": f"energy left in the bed (in - out - bed kinetic) / in, {n} layers, case 1, 4.5 m/s",
+                    "law": law,
+                    "value": hit.remainder_over_incident.iloc[0],
+                    "thesis_dem": None,
+                    "experiment": None,
+                }
+            )
     st = pd.read_csv(steel_csv)
     for key in ("incident contact time [ms]", "rebound velocity [m/s]", "force propagation speed [m/s]"):
         for _, row in st[st.observable == key].iterrows():
-            rows.append({"observable": f"steel bed: {key}", "law": row.law, "value": row.project,
-                         "thesis_dem": row.thesis_dem if pd.notna(row.thesis_dem) else None,
-                         "experiment": row.experiment if pd.notna(row.experiment) else None})
+            rows.append(
+                {
+                    "observable": f"steel bed: {key}",
+                    "law": row.law,
+                    "value": row.project,
+                    "thesis_dem": row.thesis_dem if pd.notna(row.thesis_dem) else None,
+                    "experiment": row.experiment if pd.notna(row.experiment) else None,
+                }
+            )
     out = pd.DataFrame(rows)
     out["deviation_from_thesis_dem"] = out.value - pd.to_numeric(out.thesis_dem)
     out["deviation_from_experiment"] = out.value - pd.to_numeric(out.experiment)
@@ -223,8 +286,11 @@ def comparison_table(settings, restitution_csv: Path, ratio_csv: Path, steel_csv
     wide = out.pivot_table(index="observable", columns="law", values="value", aggfunc="first", sort=False)
     ref = out.groupby("observable", sort=False)[["thesis_dem", "experiment"]].first()
     wide = wide.join(ref)
-    html.write_text("<html><body><h2>Contact laws side by side</h2>"
-                    "<p>Values per law beside the thesis's DEM values and the experiment (the latter: the middle "
-                    "of the experimental band for the beds). Deviations are in law_comparison.csv.</p>"
-                    + wide.to_html(float_format=lambda x: f"{x:.4g}", na_rep="") + "</body></html>\n")
+    html.write_text(
+        "<html><body><h2>Contact laws side by side</h2>"
+        "<p>Values per law beside the thesis's DEM values and the experiment (the latter: the middle "
+        "of the experimental band for the beds). Deviations are in law_comparison.csv.</p>"
+        + wide.to_html(float_format=lambda x: f"{x:.4g}", na_rep="")
+        + "</body></html>\n"
+    )
     return out

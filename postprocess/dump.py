@@ -5,6 +5,7 @@ column of the dump, an array of shape (n_frames, n_atoms) ordered by atom id.
 Only dumps with a constant atom count are supported (the single-collision
 decks); a dump that changes its atom count raises ``ValueError``.
 """
+
 from __future__ import annotations
 
 import gzip
@@ -17,7 +18,7 @@ import pandas as pd
 
 @dataclass
 class Trajectory:
-    steps: np.ndarray               #: time step numbers, shape (n_frames,)
+    steps: np.ndarray  #: time step numbers, shape (n_frames,)
     columns: dict[str, np.ndarray]  #: column name -> array (n_frames, n_atoms)
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -33,7 +34,8 @@ class Trajectory:
     def vector(self, prefix: str) -> np.ndarray:
         """Stack e.g. 'v' -> (vx, vy, vz) into shape (n_frames, n_atoms, 3)."""
         names = {"x": ("x", "y", "z"), "omega": ("omegax", "omegay", "omegaz")}.get(
-            prefix, (prefix + "x", prefix + "y", prefix + "z"))
+            prefix, (prefix + "x", prefix + "y", prefix + "z")
+        )
         return np.stack([self[n] for n in names], axis=-1)
 
 
@@ -71,7 +73,7 @@ def read_local_dump(path: str | Path) -> pd.DataFrame:
             if not header.startswith("ITEM: ENTRIES"):
                 raise ValueError(f"{path}: line {i + 9} should be 'ITEM: ENTRIES ...', found {header!r}")
             names = header.split()[2:]
-            rows = [line.split() for line in lines[i + 9:i + 9 + n]]
+            rows = [line.split() for line in lines[i + 9 : i + 9 + n]]
             data = np.array(rows, dtype=float).reshape(n, len(names))
             frames.append(pd.DataFrame(data, columns=names).assign(step=step))
             i += 9 + n
@@ -94,8 +96,10 @@ def read_dump(path: str | Path) -> Trajectory:
     names = header.split()[2:]
     frame_len = 9 + n_atoms
     if len(lines) % frame_len != 0:
-        raise ValueError(f"{path}: {len(lines)} lines is not a whole number of {n_atoms}-atom frames "
-                         "(truncated dump, or the atom count changed)")
+        raise ValueError(
+            f"{path}: {len(lines)} lines is not a whole number of {n_atoms}-atom frames "
+            "(truncated dump, or the atom count changed)"
+        )
     n_frames = len(lines) // frame_len
     steps = np.array([int(lines[f * frame_len + 1]) for f in range(n_frames)])
     rows = [lines[f * frame_len + 9 + a] for f in range(n_frames) for a in range(n_atoms)]

@@ -3,6 +3,7 @@
 Every function takes the checked settings, the collision summaries it plots,
 and writes a PNG and the CSV of the numbers behind it.
 """
+
 from __future__ import annotations
 
 import json
@@ -19,10 +20,12 @@ from liggghts_inputs import theory  # noqa: E402
 
 from . import twobody  # noqa: E402
 
-LAW_STYLE = {"gaebler": dict(marker="o", ls="none", label="DEM, thesis law (gaebler)"),
-             "hertz": dict(marker="s", ls="none", mfc="none", label="DEM, stock hertz"),
-             "hooke": dict(marker="^", ls="none", mfc="none", label="DEM, stock hooke"),
-             "thornton_ning": dict(marker="D", ls="none", mfc="none", label="DEM, thornton_ning")}
+LAW_STYLE = {
+    "gaebler": dict(marker="o", ls="none", label="DEM, thesis law (gaebler)"),
+    "hertz": dict(marker="s", ls="none", mfc="none", label="DEM, stock hertz"),
+    "hooke": dict(marker="^", ls="none", mfc="none", label="DEM, stock hooke"),
+    "thornton_ning": dict(marker="D", ls="none", mfc="none", label="DEM, thornton_ning"),
+}
 PAIR_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
 
 
@@ -32,11 +35,21 @@ def load_summaries(paths) -> pd.DataFrame:
     for p in paths:
         s = json.loads(Path(p).read_text())
         par = s["parameters"]
-        rows.append({"law": par["law"], "pair": par["pair"], "v_mps": par["v_mps"],
-                     "contact_time_s": s["contact_time_s"], "restitution": s["restitution"],
-                     "max_overlap_m": s["max_overlap_m"], "max_force_N": s["max_force_N"],
-                     "plastic_overlap_m": s["plastic_overlap_m"], "yielded": s["yielded"],
-                     "closure_rel": s["energy"]["closure_rel"], "run_dir": str(Path(p).parent)})
+        rows.append(
+            {
+                "law": par["law"],
+                "pair": par["pair"],
+                "v_mps": par["v_mps"],
+                "contact_time_s": s["contact_time_s"],
+                "restitution": s["restitution"],
+                "max_overlap_m": s["max_overlap_m"],
+                "max_force_N": s["max_force_N"],
+                "plastic_overlap_m": s["plastic_overlap_m"],
+                "yielded": s["yielded"],
+                "closure_rel": s["energy"]["closure_rel"],
+                "run_dir": str(Path(p).parent),
+            }
+        )
     return pd.DataFrame(rows).sort_values(["pair", "law", "v_mps"]).reset_index(drop=True)
 
 
@@ -50,15 +63,13 @@ def _save(fig, png: Path, df: pd.DataFrame, csv: Path):
 def contact_time_figure(settings, paths, png: Path, csv: Path):
     """Fig 4.1: contact time vs incident speed, DEM points on the eq 4.4 curves."""
     df = load_summaries(paths)
-    df["contact_time_eq4_4_s"] = [theory.hertz_contact_time(settings.pair(p), v)
-                                  for p, v in zip(df.pair, df.v_mps)]
+    df["contact_time_eq4_4_s"] = [theory.hertz_contact_time(settings.pair(p), v) for p, v in zip(df.pair, df.v_mps)]
     df["ratio_to_eq4_4"] = df.contact_time_s / df.contact_time_eq4_4_s
     fig, (ax, axr) = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True, height_ratios=[2, 1])
     vv = np.linspace(0.3, max(df.v_mps.max(), 1.0), 200)
     for colour, (label, g) in zip(PAIR_COLOURS, df.groupby("pair", sort=False)):
         pair = settings.pair(label)
-        ax.plot(vv, [1e6 * theory.hertz_contact_time(pair, v) for v in vv], color=colour,
-                label=f"{label}: eq 4.4")
+        ax.plot(vv, [1e6 * theory.hertz_contact_time(pair, v) for v in vv], color=colour, label=f"{label}: eq 4.4")
         for law, gl in g.groupby("law"):
             st = dict(LAW_STYLE[law])
             st["label"] = f"{label}: {st['label']}"
@@ -81,7 +92,7 @@ def _timeseries(summary_path: Path) -> tuple[dict, pd.DataFrame]:
 def _in_contact(ts: pd.DataFrame, margin: int = 3) -> pd.DataFrame:
     idx = np.nonzero(ts.overlap_m.to_numpy() > 0)[0]
     lo, hi = max(idx[0] - margin, 0), min(idx[-1] + margin, len(ts) - 1)
-    return ts.iloc[lo:hi + 1]
+    return ts.iloc[lo : hi + 1]
 
 
 def force_overlap_figure(settings, paths, png: Path, csv: Path):
@@ -126,8 +137,17 @@ def energy_figure(settings, paths, png: Path, csv: Path):
         ax.set_ylabel("energy [mJ]")
         ax.set_ylim(bottom=0, top=1.1e3 * ke0)
         ax.legend(fontsize=8)
-        frames.append(pd.DataFrame({"v_mps": v, "t_s": ts.t_s, "kinetic_J": ts.kinetic_J,
-                                    "elastic_J": ts.elastic_J, "plastic_J": ts.plastic_J}))
+        frames.append(
+            pd.DataFrame(
+                {
+                    "v_mps": v,
+                    "t_s": ts.t_s,
+                    "kinetic_J": ts.kinetic_J,
+                    "elastic_J": ts.elastic_J,
+                    "plastic_J": ts.plastic_J,
+                }
+            )
+        )
     fig.suptitle("Fig 4.5: energies during the collision")
     _save(fig, png, pd.concat(frames), csv)
 
@@ -142,8 +162,7 @@ def restitution_figure(settings, paths, png: Path, csv: Path):
         pair = settings.pair(label)
         e_tb = [twobody.collide(pair, v).e for v in vv]
         ax.plot(vv, e_tb, color=colour, label=f"{label}: two-body model (eq 2.5)")
-        rows.append(pd.DataFrame({"pair": label, "law": "", "v_mps": vv, "restitution": e_tb,
-                                  "model": "two-body"}))
+        rows.append(pd.DataFrame({"pair": label, "law": "", "v_mps": vv, "restitution": e_tb, "model": "two-body"}))
         ax.axvline(theory.limiting_elastic_velocity(pair), color=colour, ls=":", lw=0.8)
         for law, gl in g.groupby("law"):
             st = dict(LAW_STYLE[law])

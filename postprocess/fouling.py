@@ -19,6 +19,7 @@ incident's last contact or at ``t_max``):
   the incident included), counted. The thesis's classes: stick, bounce (without removal) and
   removal (whatever the incident does); the combinations stick+removal and bounce+removal are kept.
 """
+
 from __future__ import annotations
 
 import json
@@ -44,8 +45,11 @@ EXPERIMENT_POWDERY = {
 #: Table 3.1: batch -> (incident diameter [um], speed at the onset of removal [m/s], kinetic energy [J])
 EXPERIMENT_REMOVAL_ENERGY = {"b1": (29, 1.45, 1.2028e-10), "b2": (52, 0.53, 0.9265e-10), "b3": (75, 0.33, 1.2595e-10)}
 #: the sintered bed (3.1.4, Fig 3.11): outcome -> speed range [m/s]
-EXPERIMENT_SINTERED = {"bounce": (0.26, 2.50), "bounce+1 removed": (0.39, 4.02),
-                       "bounce+2 or more removed": (0.91, None)}
+EXPERIMENT_SINTERED = {
+    "bounce": (0.26, 2.50),
+    "bounce+1 removed": (0.39, 4.02),
+    "bounce+2 or more removed": (0.91, None),
+}
 OUTCOMES = ("stick", "bounce", "stick+removal", "bounce+removal")
 
 
@@ -66,14 +70,24 @@ def _clusters(pos: np.ndarray, radius: np.ndarray, period: tuple, reach: float =
             d[:, ax] -= boxsize[ax] * np.round(d[:, ax] / boxsize[ax])
         touch = np.linalg.norm(d, axis=1) < (radius[pairs[:, 0]] + radius[pairs[:, 1]]) * (1.0 + reach)
         pairs = pairs[touch]
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else \
-        coo_matrix((n, n))
+    graph = (
+        coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+        if len(pairs)
+        else coo_matrix((n, n))
+    )
     k, labels = connected_components(graph, directed=False)
     return k, labels, int(len(pairs))
 
 
-def classify(final: dict, period: tuple, gravity: float, rise_height: float, incident_type: int = 2,
-             bed_type: int = 1, reach: float = 0.0) -> dict:
+def classify(
+    final: dict,
+    period: tuple,
+    gravity: float,
+    rise_height: float,
+    incident_type: int = 2,
+    bed_type: int = 1,
+    reach: float = 0.0,
+) -> dict:
     """Classify one impact's final state (module doc). ``final``: arrays id, type, mass, radius,
     x, y, z, vx, vy, vz of every atom; ``rise_height`` [m]: how high a detached cluster must be able
     to rise to have left; ``reach``: contacts reach this fraction of r_i + r_j past touching (a
@@ -88,7 +102,7 @@ def classify(final: dict, period: tuple, gravity: float, rise_height: float, inc
     grounded[np.unique(labels[pos[:, 2] < r])] = True
     mass = np.bincount(labels, weights=m, minlength=k)
     vz_com = np.bincount(labels, weights=m * vz, minlength=k) / mass
-    rises = np.where(vz_com > 0, vz_com ** 2 / (2.0 * gravity) if gravity > 0 else np.inf, -np.inf)
+    rises = np.where(vz_com > 0, vz_com**2 / (2.0 * gravity) if gravity > 0 else np.inf, -np.inf)
     leaves = ~grounded & (rises >= rise_height)
     inc = np.flatnonzero(types == incident_type)
     if len(inc) != 1:
@@ -100,14 +114,17 @@ def classify(final: dict, period: tuple, gravity: float, rise_height: float, inc
     incident = "bounce" if leaves[ci] else "stick"
     outcome = incident + ("+removal" if removed.any() else "")
     return {
-        "outcome": outcome, "incident": incident, "removed": int(removed.sum()),
+        "outcome": outcome,
+        "incident": incident,
+        "removed": int(removed.sum()),
         "removed_ids": [int(i) for i in np.asarray(final["id"])[removed]],
         "carried_by_incident": int((bed & (labels == ci)).sum()) if leaves[ci] else 0,
         "loosened": int(loosened.sum()),
         "incident_in_bed": bool(grounded[ci]),
         "incident_vz_mps": float(vz[inc[0]]),
         "incident_rise_m": float(rises[ci]) if math.isfinite(rises[ci]) else None,
-        "clusters": int(k), "contacts": n_contacts,
+        "clusters": int(k),
+        "contacts": n_contacts,
     }
 
 
@@ -120,7 +137,7 @@ def bulk_solid_fraction(z: np.ndarray, r: np.ndarray, area: float, skip: float) 
     if not b > a:
         return math.nan
     u1, u2 = np.clip(a - z, -r, r), np.clip(b - z, -r, r)
-    vol = np.pi * ((r ** 2 * u2 - u2 ** 3 / 3) - (r ** 2 * u1 - u1 ** 3 / 3))
+    vol = np.pi * ((r**2 * u2 - u2**3 / 3) - (r**2 * u1 - u1**3 / 3))
     return float(vol.sum() / (area * (b - a)))
 
 
@@ -167,20 +184,31 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None, reach: 
     final = final_state(run_dir)
     out = classify(final, s.bed.period(), s.gravity, rise * d_bed, reach=reach)
     bed = final["type"] == 1
-    ke_bed = float(0.5 * np.sum(final["mass"][bed] * (final["vx"][bed] ** 2 + final["vy"][bed] ** 2
-                                                      + final["vz"][bed] ** 2)))
+    ke_bed = float(
+        0.5 * np.sum(final["mass"][bed] * (final["vx"][bed] ** 2 + final["vy"][bed] ** 2 + final["vz"][bed] ** 2))
+    )
     inc = imp.projectile
-    ke_in = 0.5 * inc.mass * imp.v ** 2
+    ke_in = 0.5 * inc.mass * imp.v**2
     summary = {
-        "batch": imp.batch, "member": imp.member, "v_mps": imp.v, "incident_diameter_m": inc.d,
-        "incident_mass_kg": inc.mass, "incident_kinetic_energy_J": ke_in,
+        "batch": imp.batch,
+        "member": imp.member,
+        "v_mps": imp.v,
+        "incident_diameter_m": inc.d,
+        "incident_mass_kg": inc.mass,
+        "incident_kinetic_energy_J": ke_in,
         **out,
         "rebound_ratio": (out["incident_vz_mps"] / imp.v) if out["incident"] == "bounce" else None,
         "bed_kinetic_energy_end_J": ke_bed,
         "first_touch": record.get("first_touch"),
-        "t_end_s": final["step"] * imp.dt, "dt_s": imp.dt, "steps": final["step"],
-        "classification": {"rise_bed_diameters": rise, "rise_height_m": rise * d_bed, "contact_reach": reach,
-                           "definition": __doc__.split("Classification of one impact", 1)[1].split("\n\n")[0]},
+        "t_end_s": final["step"] * imp.dt,
+        "dt_s": imp.dt,
+        "steps": final["step"],
+        "classification": {
+            "rise_bed_diameters": rise,
+            "rise_height_m": rise * d_bed,
+            "contact_reach": reach,
+            "definition": __doc__.split("Classification of one impact", 1)[1].split("\n\n")[0],
+        },
     }
     write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
@@ -203,9 +231,25 @@ def collect(paths) -> pd.DataFrame:
     rows = []
     for p in paths:
         s = json.loads(Path(p).read_text())
-        rows.append({k: s[k] for k in ("batch", "member", "v_mps", "incident_diameter_m", "incident_kinetic_energy_J",
-                                        "outcome", "incident", "removed", "loosened", "rebound_ratio",
-                                        "bed_kinetic_energy_end_J", "t_end_s")})
+        rows.append(
+            {
+                k: s[k]
+                for k in (
+                    "batch",
+                    "member",
+                    "v_mps",
+                    "incident_diameter_m",
+                    "incident_kinetic_energy_J",
+                    "outcome",
+                    "incident",
+                    "removed",
+                    "loosened",
+                    "rebound_ratio",
+                    "bed_kinetic_energy_end_J",
+                    "t_end_s",
+                )
+            }
+        )
     return pd.DataFrame(rows).sort_values(["batch", "v_mps", "member"]).reset_index(drop=True)
 
 
@@ -215,11 +259,19 @@ def regimes(df: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for (b, v), g in df.groupby(["batch", "v_mps"]):
         n = len(g)
-        row = {"batch": b, "v_mps": v, "n": n, "mean_diameter_um": 1e6 * g["incident_diameter_m"].mean(),
-               "mean_removed": g["removed"].mean(), "max_removed": int(g["removed"].max())}
-        phen = {"stick": g["incident"].eq("stick") & g["removed"].eq(0),
-                "bounce": g["incident"].eq("bounce") & g["removed"].eq(0),
-                "removal": g["removed"].gt(0)}
+        row = {
+            "batch": b,
+            "v_mps": v,
+            "n": n,
+            "mean_diameter_um": 1e6 * g["incident_diameter_m"].mean(),
+            "mean_removed": g["removed"].mean(),
+            "max_removed": int(g["removed"].max()),
+        }
+        phen = {
+            "stick": g["incident"].eq("stick") & g["removed"].eq(0),
+            "bounce": g["incident"].eq("bounce") & g["removed"].eq(0),
+            "removal": g["removed"].gt(0),
+        }
         for name, sel in phen.items():
             k = int(sel.sum())
             lo, hi = wilson(k, n)
@@ -238,10 +290,16 @@ def observed_ranges(reg: pd.DataFrame) -> pd.DataFrame:
         for name in ("stick", "bounce", "removal"):
             seen = g.loc[g[f"p_{name}"] > 0, "v_mps"]
             exp = EXPERIMENT_POWDERY.get(b, {}).get(name, (None, None))
-            rows.append({"batch": b, "phenomenon": name,
-                         "dem_lowest_mps": float(seen.min()) if len(seen) else None,
-                         "dem_highest_mps": float(seen.max()) if len(seen) else None,
-                         "experiment_lowest_mps": exp[0], "experiment_highest_mps": exp[1]})
+            rows.append(
+                {
+                    "batch": b,
+                    "phenomenon": name,
+                    "dem_lowest_mps": float(seen.min()) if len(seen) else None,
+                    "dem_highest_mps": float(seen.max()) if len(seen) else None,
+                    "experiment_lowest_mps": exp[0],
+                    "experiment_highest_mps": exp[1],
+                }
+            )
     return pd.DataFrame(rows)
 
 
@@ -257,10 +315,17 @@ def removal_onset(df: pd.DataFrame) -> pd.DataFrame:
             ke = float(rem.loc[rem["v_mps"] == v0, "incident_kinetic_energy_J"].mean())
         else:
             v0, ke = None, None
-        rows.append({"batch": b, "mean_diameter_um": 1e6 * g["incident_diameter_m"].mean(),
-                     "dem_onset_speed_mps": v0, "dem_kinetic_energy_J": ke,
-                     "experiment_diameter_um": exp[0], "experiment_onset_speed_mps": exp[1],
-                     "experiment_kinetic_energy_J": exp[2]})
+        rows.append(
+            {
+                "batch": b,
+                "mean_diameter_um": 1e6 * g["incident_diameter_m"].mean(),
+                "dem_onset_speed_mps": v0,
+                "dem_kinetic_energy_J": ke,
+                "experiment_diameter_um": exp[0],
+                "experiment_onset_speed_mps": exp[1],
+                "experiment_kinetic_energy_J": exp[2],
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -280,8 +345,10 @@ def sintered_regimes(df: pd.DataFrame) -> pd.DataFrame:
         n = len(g)
         row = {"v_mps": v, "n": n, "mean_removed": g["removed"].mean(), "max_removed": int(g["removed"].max())}
         bounce = g["incident"].eq("bounce")
-        sel = {name: bounce & g["removed"].ge(lo) & (g["removed"].le(hi) if hi is not None else True)
-               for name, (lo, hi) in SINTERED_CLASSES.items()}
+        sel = {
+            name: bounce & g["removed"].ge(lo) & (g["removed"].le(hi) if hi is not None else True)
+            for name, (lo, hi) in SINTERED_CLASSES.items()
+        }
         sel["stick"] = g["incident"].eq("stick")
         sel["removal"] = g["removed"].gt(0)
         for name, m in sel.items():
@@ -298,9 +365,15 @@ def sintered_ranges(reg: pd.DataFrame) -> pd.DataFrame:
     for name in (*SINTERED_CLASSES, "stick", "removal"):
         seen = reg.loc[reg[f"p_{name}"] > 0, "v_mps"]
         exp = EXPERIMENT_SINTERED.get(name, (None, None))
-        rows.append({"class": name, "dem_lowest_mps": float(seen.min()) if len(seen) else None,
-                     "dem_highest_mps": float(seen.max()) if len(seen) else None,
-                     "experiment_lowest_mps": exp[0], "experiment_highest_mps": exp[1]})
+        rows.append(
+            {
+                "class": name,
+                "dem_lowest_mps": float(seen.min()) if len(seen) else None,
+                "dem_highest_mps": float(seen.max()) if len(seen) else None,
+                "experiment_lowest_mps": exp[0],
+                "experiment_highest_mps": exp[1],
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -319,9 +392,14 @@ def calibrate(frames: dict, gammas: dict, batch: str, speed: float, phenomenon: 
         reg = regimes(g).iloc[0]
         pts.append((gammas[name], float(reg[f"p_{phenomenon}"]), int(reg["n"]), name))
     pts.sort()
-    out = {"batch": batch, "speed_mps": speed, "phenomenon": phenomenon, "target_probability": probability,
-           "points": [{"gamma_J_m2": g, "probability": p, "n": n, "variant": v} for g, p, n, v in pts],
-           "gamma_J_m2": None}
+    out = {
+        "batch": batch,
+        "speed_mps": speed,
+        "phenomenon": phenomenon,
+        "target_probability": probability,
+        "points": [{"gamma_J_m2": g, "probability": p, "n": n, "variant": v} for g, p, n, v in pts],
+        "gamma_J_m2": None,
+    }
     for (g0, p0, _, _), (g1, p1, _, _) in zip(pts, pts[1:]):
         if (p0 - probability) * (p1 - probability) <= 0 and p0 != p1:
             t = (probability - p0) / (p1 - p0)

@@ -1,6 +1,7 @@
 """The fouling study's figures: the regime maps, the experiment's ranges beside the DEM's, the
 sintered bed's classes (matplotlib) and a picture of a removal (PyVista, off screen). The numbers
 they draw are :mod:`postprocess.fouling`'s (classification, regime tables, ranges)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -16,6 +17,7 @@ BATCH_LABEL = {"b1": "29 um (batch 1)", "b2": "52 um (batch 2)", "b3": "75 um (b
 
 def _save(fig, path: Path) -> Path:
     import matplotlib.pyplot as plt
+
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -30,8 +32,15 @@ def _experiment_panel(ax, g: pd.DataFrame, ranges: dict, colours: dict, title: s
     vmin, vmax = float(g["v_mps"].min()), float(g["v_mps"].max())
     for i, (name, (lo, hi)) in enumerate(ranges.items()):
         y = 1.08 + 0.07 * i
-        ax.plot([lo or vmin * 0.8, hi or vmax * 1.25], [y, y], color=colours[name], lw=5, alpha=0.6,
-                solid_capstyle="butt", label=f"experiment {name}")
+        ax.plot(
+            [lo or vmin * 0.8, hi or vmax * 1.25],
+            [y, y],
+            color=colours[name],
+            lw=5,
+            alpha=0.6,
+            solid_capstyle="butt",
+            label=f"experiment {name}",
+        )
     ax.set_xscale("log")
     ax.set_xlabel("impact speed [m/s]")
     ax.set_title(title, fontsize=9)
@@ -43,18 +52,30 @@ def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
     """For each batch: the probability of stick, bounce and removal against the impact speed (95 %
     Wilson bands), with the experiment's ranges (3.1.3) as bars above."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     batches = list(dict.fromkeys(reg["batch"]))
     fig, axes = plt.subplots(1, len(batches), figsize=(4.6 * len(batches), 4.2), sharey=True, squeeze=False)
     for ax, b in zip(axes[0], batches):
         g = reg[reg["batch"] == b].sort_values("v_mps")
         for name, c in COLOURS.items():
-            ax.plot(g["v_mps"], g[f"p_{name}"], "o-", color=c,
-                    label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""))
+            ax.plot(
+                g["v_mps"],
+                g[f"p_{name}"],
+                "o-",
+                color=c,
+                label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""),
+            )
             ax.fill_between(g["v_mps"], g[f"p_{name}_lo"], g[f"p_{name}_hi"], color=c, alpha=0.15, lw=0)
-        _experiment_panel(ax, g, EXPERIMENT_POWDERY.get(b, {}), COLOURS,
-                          f"{BATCH_LABEL.get(b, b)} on 29 um bed ({int(g['n'].iloc[0])} impacts a speed)")
+        _experiment_panel(
+            ax,
+            g,
+            EXPERIMENT_POWDERY.get(b, {}),
+            COLOURS,
+            f"{BATCH_LABEL.get(b, b)} on 29 um bed ({int(g['n'].iloc[0])} impacts a speed)",
+        )
     axes[0][0].set_ylabel("probability (bars: speeds seen in the experiment)")
     axes[0][-1].legend(fontsize=7, loc="center right")
     if title:
@@ -66,8 +87,10 @@ def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
     """Fig 3.7d's counterpart: per batch and phenomenon, the speed range the experiment saw it in
     (light) and the range the DEM ensembles saw it in (dark)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     batches = list(dict.fromkeys(ranges["batch"]))
     fig, ax = plt.subplots(figsize=(7.5, 0.9 + 1.1 * len(batches)))
     ticks, labels = [], []
@@ -83,45 +106,77 @@ def plot_overview(ranges: pd.DataFrame, path: Path) -> Path:
                 eh = eh if eh is not None and not pd.isna(eh) else hi_all * 1.4
                 ax.plot([el, eh], [y + 0.15, y + 0.15], color=COLOURS[name], lw=6, alpha=0.35, solid_capstyle="butt")
             if r["dem_lowest_mps"] is not None and not pd.isna(r["dem_lowest_mps"]):
-                ax.plot([r["dem_lowest_mps"], r["dem_highest_mps"]], [y - 0.15, y - 0.15], color=COLOURS[name],
-                        lw=6, solid_capstyle="butt", marker="|", ms=12)
+                ax.plot(
+                    [r["dem_lowest_mps"], r["dem_highest_mps"]],
+                    [y - 0.15, y - 0.15],
+                    color=COLOURS[name],
+                    lw=6,
+                    solid_capstyle="butt",
+                    marker="|",
+                    ms=12,
+                )
             ticks.append(y)
             labels.append(f"{BATCH_LABEL.get(b, b)}: {name}")
     ax.set_yticks(ticks, labels, fontsize=8)
     ax.set_xscale("log")
     ax.set_xlabel("impact speed [m/s]")
-    ax.set_title("speeds at which each phenomenon was seen: experiment (light, thesis 3.1.3) and DEM (dark)",
-                 fontsize=9)
+    ax.set_title(
+        "speeds at which each phenomenon was seen: experiment (light, thesis 3.1.3) and DEM (dark)", fontsize=9
+    )
     ax.invert_yaxis()
     ax.grid(alpha=0.3, axis="x")
     return _save(fig, path)
 
 
 # --- the sintered bed (thesis 3.1.4) ------------------------------------------------------------
-SINTERED_COLOURS = {"bounce": "#2ca02c", "bounce+1 removed": "#ff7f0e", "bounce+2 or more removed": "#d62728",
-                    "stick": "#1f77b4", "removal": "#555555"}
+SINTERED_COLOURS = {
+    "bounce": "#2ca02c",
+    "bounce+1 removed": "#ff7f0e",
+    "bounce+2 or more removed": "#d62728",
+    "stick": "#1f77b4",
+    "removal": "#555555",
+}
 #: marker and line style of each class (two classes often have the same probability)
-SINTERED_STYLES = {"bounce": "o-", "bounce+1 removed": "s--", "bounce+2 or more removed": "^:", "stick": "o-",
-                   "removal": "x-"}
+SINTERED_STYLES = {
+    "bounce": "o-",
+    "bounce+1 removed": "s--",
+    "bounce+2 or more removed": "^:",
+    "stick": "o-",
+    "removal": "x-",
+}
 
 
 def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
     """One panel per variant (variant -> :func:`sintered_regimes` table, variant -> its label): the
     probability of each class against the impact speed, with 3.1.4's ranges as bars above."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(1, len(regs), figsize=(4.6 * len(regs), 4.2), sharey=True, squeeze=False)
     for ax, (name, reg) in zip(axes[0], regs.items()):
         g = reg.sort_values("v_mps")
         for cls, c in SINTERED_COLOURS.items():
-            ax.plot(g["v_mps"], g[f"p_{cls}"], SINTERED_STYLES[cls], color=c, mfc="none" if "removed" in cls else c,
-                    ms=8 if cls == "bounce+1 removed" else 6, lw=0.8 if cls == "removal" else 1.5,
-                    label=f"DEM {cls}" + {"stick": " (whatever is removed)",
-                                          "removal": " (whatever the incident does)"}.get(cls, ""))
+            ax.plot(
+                g["v_mps"],
+                g[f"p_{cls}"],
+                SINTERED_STYLES[cls],
+                color=c,
+                mfc="none" if "removed" in cls else c,
+                ms=8 if cls == "bounce+1 removed" else 6,
+                lw=0.8 if cls == "removal" else 1.5,
+                label=f"DEM {cls}"
+                + {"stick": " (whatever is removed)", "removal": " (whatever the incident does)"}.get(cls, ""),
+            )
             ax.fill_between(g["v_mps"], g[f"p_{cls}_lo"], g[f"p_{cls}_hi"], color=c, alpha=0.15, lw=0)
-        _experiment_panel(ax, g, EXPERIMENT_SINTERED, SINTERED_COLOURS,
-                          f"{labels.get(name, name)}\n52 um incidents, {int(g['n'].iloc[0])} impacts a speed")
+        _experiment_panel(
+            ax,
+            g,
+            EXPERIMENT_SINTERED,
+            SINTERED_COLOURS,
+            f"{labels.get(name, name)}\n52 um incidents, {int(g['n'].iloc[0])} impacts a speed",
+        )
     axes[0][0].set_ylabel("probability (bars: speeds seen in the experiment, 3.1.4)")
     axes[0][-1].legend(fontsize=7, loc="center right")
     return _save(fig, path)
@@ -132,6 +187,7 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
     grey, the removed ones red, the incident dark; seen from the side, slightly above."""
     import pyvista as pv
     from .render import screenshot, spheres
+
     st = final_state(Path(run_dir))
     pos = np.column_stack([st["x"], st["y"], st["z"]])
     types = st["type"].astype(int)

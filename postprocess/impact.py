@@ -9,6 +9,7 @@ after the last separation, v_z(t_end) + g (t_end - t_sep) (free flight under gra
 the velocity ratio is that over the impact speed. Config ``impacts.rebound`` may define it after
 the first separation instead, or as the speed |v|; every definition is in the summary's ``ratios``.
 """
+
 from __future__ import annotations
 
 import json
@@ -25,6 +26,7 @@ from liggghts_inputs.materials import Pair
 from .collision import kinetic_energy
 from .dump import dump_file, read_dump, read_local_dump
 from .summary import from_record, write_json
+
 
 def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> dict:
     """Summarise the settled bed in ``run_dir`` into ``dest``/summary.json (default: its parent)."""
@@ -44,10 +46,17 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
     y_max = float(np.max(np.abs(traj["y"][0])))
     walls = wall_contacts(s, run_dir, traj)
     summary = {
-        "bed": s.bed.label, "law": s.law, "particles": s.bed.n_particles, "layers": s.bed.layers,
-        "width_particles": s.bed.width, "depth_particles": s.bed.depth, "container": s.bed.container,
-        "container_width_m": s.bed.container_width, "container_depth_m": s.bed.container_depth,
-        "kinetic_energy_J": eng["kinetic_energy_J"], "contacts": int(len(contacts)),
+        "bed": s.bed.label,
+        "law": s.law,
+        "particles": s.bed.n_particles,
+        "layers": s.bed.layers,
+        "width_particles": s.bed.width,
+        "depth_particles": s.bed.depth,
+        "container": s.bed.container,
+        "container_width_m": s.bed.container_width,
+        "container_depth_m": s.bed.container_depth,
+        "kinetic_energy_J": eng["kinetic_energy_J"],
+        "contacts": int(len(contacts)),
         "max_overlap_m": float(overlaps.max()) if len(overlaps) else 0.0,
         "max_history_overlap_m": float(hist_max.max()) if (len(hist_max) and s.law == "gaebler") else None,
         "elastic_limit_overlap_m": d_el,
@@ -55,7 +64,8 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
         **walls,
         "max_abs_y_m": y_max,
         # the launcher's decision (impacts run on the bed only if it holds)
-        "valid": eng["valid"], "valid_definition": eng["valid_definition"],
+        "valid": eng["valid"],
+        "valid_definition": eng["valid_definition"],
     }
     write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
@@ -70,18 +80,25 @@ def wall_contacts(s: Settling, out: Path, traj) -> dict:
     bed_atoms = traj["type"][0] == 1
     centres = np.column_stack([traj[c][0][bed_atoms] for c in ("x", "y", "z")])
     r = traj["radius"][0][bed_atoms]
-    walls = {w.name: (w.overlap(centres, r), s.bed.bottom_material if w.name == "bottom" else s.bed.wall)
-             for w in s.bed.walls()}
-    result = {"wall_contacts": 0, "max_wall_overlap_fraction": 0.0, "yielded_wall_contacts": 0,
-              "max_wall_history_overlap_fraction": None}
+    walls = {
+        w.name: (w.overlap(centres, r), s.bed.bottom_material if w.name == "bottom" else s.bed.wall)
+        for w in s.bed.walls()
+    }
+    result = {
+        "wall_contacts": 0,
+        "max_wall_overlap_fraction": 0.0,
+        "yielded_wall_contacts": 0,
+        "max_wall_history_overlap_fraction": None,
+    }
     hist = read_dump(dump_file(out, "dump.walls")) if s.law == "gaebler" else None
     for name, (overlap, material) in walls.items():
         d_el = theory.elastic_limit_overlap(Pair(s.bed.material, material, wall=True))
         touching = overlap > 0
         result["wall_contacts"] += int(touching.sum())
         if touching.any():
-            result["max_wall_overlap_fraction"] = max(result["max_wall_overlap_fraction"],
-                                                      float(overlap[touching].max() / d_el))
+            result["max_wall_overlap_fraction"] = max(
+                result["max_wall_overlap_fraction"], float(overlap[touching].max() / d_el)
+            )
         if hist is not None:
             dmax = hist[f"f_history_{name}[1]"][0]
             result["yielded_wall_contacts"] += int(np.sum(hist[f"f_history_{name}[3]"][0] > 0))
@@ -113,15 +130,18 @@ def summarise_impact(imp: Impact, run_dir: Path, dest: Path | None = None, bed_s
         summary["start"] = {"x_m": float(var["x0"]), "y_m": float(var["y0"]), "z_m": float(var["z0"])}
     touch = record.get("first_touch")
     summary["first_touch"] = touch  # a poured bed's: the touched particle, where, and its angle
-    summary["local_impact_angle_deg"] = (touch["alpha_deg"] if touch is not None
-                                         else CASE_ANGLE_DEG.get(imp.case) if not imp.poured else None)
+    summary["local_impact_angle_deg"] = (
+        touch["alpha_deg"] if touch is not None else CASE_ANGLE_DEG.get(imp.case) if not imp.poured else None
+    )
     bed = record["settled_bed"]
     summary["settled_bed"] = bed["kinetic_energy_J"]
     summary["settled_bed_ratio_to_incident"] = summary["settled_bed"] / summary["incident_kinetic_energy_J"]
     if bed_summary is not None:
         b = json.loads(Path(bed_summary).read_text())
-        summary["settled_bed_checks"] = {k: b[k] for k in ("valid", "yielded_contacts", "max_overlap_m",
-                                                           "elastic_limit_overlap_m", "yielded_wall_contacts")}
+        summary["settled_bed_checks"] = {
+            k: b[k]
+            for k in ("valid", "yielded_contacts", "max_overlap_m", "elastic_limit_overlap_m", "yielded_wall_contacts")
+        }
     write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
 
@@ -156,16 +176,37 @@ def contact_intervals(t: np.ndarray, touching: np.ndarray) -> list[tuple[float, 
 def failure_summary(imp: Impact, log_tail: list[str]) -> dict:
     """The summary of an impact the engine did not finish: every result None, the reason kept."""
     s = imp.settling
-    return {"law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
-            "incident": imp.projectile.name, "velocity_ratio": None, "rebound_velocity_mps": None,
-            "speed_ratio": None, "rebound_speed_mps": None, "ratios": None,
-            "rebound_resolved": False, "first_contact_s": None, "last_separation_s": None, "contacts": [],
-            "n_contacts": 0, "incident_kinetic_energy_J": 0.5 * imp.projectile.mass * imp.v ** 2,
-            "bed_kinetic_energy_end_J": None, "bed_kinetic_energy_ratio": None,
-            "energy": {"incident_in_J": 0.5 * imp.projectile.mass * imp.v ** 2, "incident_out_J": None,
-                       "bed_kinetic_end_J": None, "remainder_J": None},
-            "incident_lateral_velocity_mps": None, "t_end_s": None, "dt_s": imp.dt,
-            "engine_failure": "\n".join(log_tail)}
+    return {
+        "law": s.law,
+        "bed": s.bed.label,
+        "layers": s.bed.layers,
+        "case": imp.case,
+        "v_mps": imp.v,
+        "incident": imp.projectile.name,
+        "velocity_ratio": None,
+        "rebound_velocity_mps": None,
+        "speed_ratio": None,
+        "rebound_speed_mps": None,
+        "ratios": None,
+        "rebound_resolved": False,
+        "first_contact_s": None,
+        "last_separation_s": None,
+        "contacts": [],
+        "n_contacts": 0,
+        "incident_kinetic_energy_J": 0.5 * imp.projectile.mass * imp.v**2,
+        "bed_kinetic_energy_end_J": None,
+        "bed_kinetic_energy_ratio": None,
+        "energy": {
+            "incident_in_J": 0.5 * imp.projectile.mass * imp.v**2,
+            "incident_out_J": None,
+            "bed_kinetic_end_J": None,
+            "remainder_J": None,
+        },
+        "incident_lateral_velocity_mps": None,
+        "t_end_s": None,
+        "dt_s": imp.dt,
+        "engine_failure": "\n".join(log_tail),
+    }
 
 
 def analyse(imp: Impact, out: Path) -> dict:
@@ -187,23 +228,34 @@ def analyse(imp: Impact, out: Path) -> dict:
     v_rebound = float(vz[-1] + g * (t[-1] - t_sep)) if t_sep is not None else None
     final = read_dump(dump_file(out, "dump.final"))
     ke_bed = kinetic_energy(final, 0, mask=final["type"][0] == 1)
-    ke_inc = 0.5 * m * imp.v ** 2
+    ke_inc = 0.5 * m * imp.v**2
     # free flight: the horizontal components stay as they left the bed, v_z gains g (t - t_sep)
     v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))
     rebound_speed = float(np.hypot(v_rebound, v_lateral)) if t_sep is not None else None
-    ke_out = 0.5 * m * rebound_speed ** 2 if free else None
+    ke_out = 0.5 * m * rebound_speed**2 if free else None
     # the rebound right after the first separation (the first free frame: every change of contact state is in the dump)
     t_first = intervals[0][1]
     i_first = int(np.searchsorted(t, t_first)) if t_first is not None else None
     v_first = float(vz[i_first]) if i_first is not None else None
-    speed_first = (float(np.linalg.norm([inc["vx"][i_first, 0], inc["vy"][i_first, 0], vz[i_first]]))
-                   if i_first is not None else None)
-    ratios = {"last_vertical": v_rebound, "last_speed": rebound_speed, "first_vertical": v_first,
-              "first_speed": speed_first}
+    speed_first = (
+        float(np.linalg.norm([inc["vx"][i_first, 0], inc["vy"][i_first, 0], vz[i_first]]))
+        if i_first is not None
+        else None
+    )
+    ratios = {
+        "last_vertical": v_rebound,
+        "last_speed": rebound_speed,
+        "first_vertical": v_first,
+        "first_speed": speed_first,
+    }
     ratios = {k: (u / imp.v if (free and u is not None) else None) for k, u in ratios.items()}
     definition = "_".join(imp.rebound)
     return {
-        "law": s.law, "bed": s.bed.label, "layers": s.bed.layers, "case": imp.case, "v_mps": imp.v,
+        "law": s.law,
+        "bed": s.bed.label,
+        "layers": s.bed.layers,
+        "case": imp.case,
+        "v_mps": imp.v,
         "incident": imp.projectile.name,
         # the ratio the figures draw: the vertical rebound velocity over the (vertical) impact
         # speed; the thesis says "rebound velocity divided by the incident velocity" (§4.2.2)

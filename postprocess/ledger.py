@@ -12,6 +12,7 @@ and 5 layers, the 9-layer case differences), the largest of them, whether all li
 ``results/figures/ledger.png``: one panel per bed height; each entry's case-1 ratio at each
 speed, beside the thesis's DEM values (lines) and the experiment's band (shaded).
 """
+
 from __future__ import annotations
 
 import json
@@ -36,27 +37,46 @@ def load(paths) -> pd.DataFrame:
     for p in paths:
         s = json.loads(Path(p).read_text())
         led = s["ledger"]
-        rows.append({"entry": led["entry"], "item": led["item"], "label": led["label"], "bed": s["bed"],
-                     "layers": s["layers"], "case": s["case"], "v_mps": s["v_mps"],
-                     "velocity_ratio": s["velocity_ratio"], "shared_run": led["shared_run"]})
+        rows.append(
+            {
+                "entry": led["entry"],
+                "item": led["item"],
+                "label": led["label"],
+                "bed": s["bed"],
+                "layers": s["layers"],
+                "case": s["case"],
+                "v_mps": s["v_mps"],
+                "velocity_ratio": s["velocity_ratio"],
+                "shared_run": led["shared_run"],
+            }
+        )
     return pd.DataFrame(rows)
 
 
 def table(df: pd.DataFrame) -> pd.DataFrame:
     """Per entry, bed height, case and speed: mean, sd and count of the ratio over the entry's beds."""
     keys = ["item", "entry", "label", "layers", "case", "v_mps"]
-    t = (df.groupby(keys, sort=False)["velocity_ratio"].agg(["mean", "std", "count"]).reset_index()
-         .rename(columns={"mean": "velocity_ratio", "std": "velocity_ratio_sd", "count": "beds"}))
+    t = (
+        df.groupby(keys, sort=False)["velocity_ratio"]
+        .agg(["mean", "std", "count"])
+        .reset_index()
+        .rename(columns={"mean": "velocity_ratio", "std": "velocity_ratio_sd", "count": "beds"})
+    )
     ref = t[t.entry == REFERENCE].set_index(["layers", "case", "v_mps"])["velocity_ratio"]
-    t["change_vs_reference"] = [r - ref.get((n, c, v), np.nan) for r, n, c, v in
-                                zip(t.velocity_ratio, t.layers, t.case, t.v_mps)]
-    t["thesis_dem"] = [thesis.DEM_VELOCITY_RATIO.get((n, c), {}).get(float(v)) for n, c, v in
-                       zip(t.layers, t.case, t.v_mps)]
+    t["change_vs_reference"] = [
+        r - ref.get((n, c, v), np.nan) for r, n, c, v in zip(t.velocity_ratio, t.layers, t.case, t.v_mps)
+    ]
+    t["thesis_dem"] = [
+        thesis.DEM_VELOCITY_RATIO.get((n, c), {}).get(float(v)) for n, c, v in zip(t.layers, t.case, t.v_mps)
+    ]
     t["experiment_low"] = [thesis.EXPERIMENT_BAND.get(n, (None, None))[0] for n in t.layers]
     t["experiment_high"] = [thesis.EXPERIMENT_BAND.get(n, (None, None))[1] for n in t.layers]
     order = {e: i for i, e in enumerate(dict.fromkeys(df.entry))}
-    return t.sort_values(["item", "entry", "layers", "case", "v_mps"], key=lambda c: c.map(order) if c.name == "entry"
-                         else (-c if c.name == "layers" else c), kind="stable").reset_index(drop=True)
+    return t.sort_values(
+        ["item", "entry", "layers", "case", "v_mps"],
+        key=lambda c: c.map(order) if c.name == "entry" else (-c if c.name == "layers" else c),
+        kind="stable",
+    ).reset_index(drop=True)
 
 
 def versus_thesis(t: pd.DataFrame) -> pd.DataFrame:
@@ -73,8 +93,11 @@ def versus_thesis(t: pd.DataFrame) -> pd.DataFrame:
                     row[f"dem_{n}L_case{c}_{v:g}mps"] = dev
                     devs.append(abs(dev))
         for c, (lo, hi) in thesis.DEM_CASE_DIFFERENCE_9.items():
-            diff = [r[(9, 1, v)] - r[(9, c, v)] for v in sorted({v for (_, _, v) in r.index})
-                    if (9, 1, v) in r.index and (9, c, v) in r.index]
+            diff = [
+                r[(9, 1, v)] - r[(9, c, v)]
+                for v in sorted({v for (_, _, v) in r.index})
+                if (9, 1, v) in r.index and (9, c, v) in r.index
+            ]
             if diff:
                 d = float(np.mean(diff))
                 dev = d - lo if d < lo else (d - hi if d > hi else 0.0)
@@ -104,8 +127,14 @@ def figure(t: pd.DataFrame, png: Path, case: int = 1, speeds=None) -> None:
     entries = list(dict.fromkeys(zip(t.item, t.entry, t.label)))
     speeds = sorted(float(v) for v in (speeds or t.v_mps.unique()))
     colours = plt.get_cmap("viridis")(np.linspace(0.0, 0.85, len(speeds)))
-    fig, axes = plt.subplots(1, len(layers), figsize=(3.6 * len(layers) + 2.4, 0.28 * len(entries) + 1.6),
-                             sharey=True, layout="constrained", squeeze=False)
+    fig, axes = plt.subplots(
+        1,
+        len(layers),
+        figsize=(3.6 * len(layers) + 2.4, 0.28 * len(entries) + 1.6),
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
     y = np.arange(len(entries))[::-1]
     for ax, n in zip(axes[0], layers):
         lo, hi = thesis.EXPERIMENT_BAND.get(n, (None, None))
@@ -118,8 +147,7 @@ def figure(t: pd.DataFrame, png: Path, case: int = 1, speeds=None) -> None:
             g = t[(t.layers == n) & (t.case == case) & (t.v_mps == v)].set_index("entry")
             x = [g.velocity_ratio.get(e, np.nan) for _, e, _ in entries]
             sd = [g.velocity_ratio_sd.get(e, np.nan) for _, e, _ in entries]
-            ax.errorbar(x, y, xerr=np.nan_to_num(sd), fmt=mk, color=col, ms=5, capsize=2, lw=1,
-                        label=f"{v:g} m/s")
+            ax.errorbar(x, y, xerr=np.nan_to_num(sd), fmt=mk, color=col, ms=5, capsize=2, lw=1, label=f"{v:g} m/s")
         ref = t[(t.entry == REFERENCE) & (t.layers == n) & (t.case == case)]
         for v in ref.v_mps:
             ax.axvline(float(ref[ref.v_mps == v].velocity_ratio.iloc[0]), color="grey", lw=0.5, alpha=0.6)
@@ -128,10 +156,13 @@ def figure(t: pd.DataFrame, png: Path, case: int = 1, speeds=None) -> None:
         ax.grid(axis="x", alpha=0.3)
     axes[0, 0].set_yticks(y, [f"{item}. {label}" for item, _, label in entries], fontsize=8)
     handles, labels = axes[0, -1].get_legend_handles_labels()
-    fig.legend(dict(zip(labels, handles)).values(), dict(zip(labels, handles)).keys(), loc="outside right center",
-               fontsize=8)
-    fig.suptitle("Gap ledger: the nylon beds under each hypothesis (thesis law; grey lines: this package as "
-                 "configured)", fontsize=10)
+    fig.legend(
+        dict(zip(labels, handles)).values(), dict(zip(labels, handles)).keys(), loc="outside right center", fontsize=8
+    )
+    fig.suptitle(
+        "Gap ledger: the nylon beds under each hypothesis (thesis law; grey lines: this package as configured)",
+        fontsize=10,
+    )
     fig.savefig(png, dpi=130)
     plt.close(fig)
 

@@ -18,6 +18,7 @@ and then v_t' = v_t - mu (1 + e_n) v_n; otherwise the contact point stops and st
 give anything back): v_t' = 0 with spin off, and with spin on it rolls, v_t' = (5/7) v_t. The
 incident's spin after is omega = (5/2) J_t / (m_a R_a). m* is the reduced mass (m for a wall).
 """
+
 from __future__ import annotations
 
 import math
@@ -41,14 +42,14 @@ def rigid_body(e_n: float, mu: float, theta_deg: float, spin: bool) -> dict:
     tangential restitution e_t, the rebound angle beta [deg], whether the contact slides
     throughout, and J_t / (m* v_n) (the tangential impulse in units of m* v_n)."""
     th = math.radians(theta_deg)
-    tan_th = math.tan(th)          # v_t / v_n
+    tan_th = math.tan(th)  # v_t / v_n
     k = ROLLING_FACTOR if spin else 1.0
     slides = tan_th > k * mu * (1.0 + e_n)
     if slides:
-        jt = mu * (1.0 + e_n)                      # J_t / (m* v_n)
+        jt = mu * (1.0 + e_n)  # J_t / (m* v_n)
         e_t = 1.0 - jt / tan_th if tan_th > 0 else 0.0
     else:
-        jt = tan_th / k                            # the impulse that stops the contact point
+        jt = tan_th / k  # the impulse that stops the contact point
         e_t = 1.0 - 1.0 / k
     beta = math.degrees(math.atan2(e_t * tan_th, e_n)) if e_n > 0 else 90.0
     return {"e_t": e_t, "rebound_angle_deg": beta, "gross_sliding": bool(slides), "impulse_ratio": jt}
@@ -76,17 +77,21 @@ def measure(traj, col: Collision) -> dict:
     vt_in = float(np.linalg.norm(t_in))
     t_hat = t_in / vt_in if vt_in > 0 else np.zeros(3)
     vn_out = float(v_out @ n1)
-    t1 = t_hat - float(t_hat @ n1) * n1     # the tangential direction at separation
+    t1 = t_hat - float(t_hat @ n1) * n1  # the tangential direction at separation
     t1 = t1 / np.linalg.norm(t1) if np.linalg.norm(t1) > 0 else t1
     vt_out = float((v_out - vn_out * n1) @ t1)
-    axis = np.cross(t_hat, n0)   # friction against v_t spins the incident about t x n (n: from it to the other body)
+    axis = np.cross(t_hat, n0)  # friction against v_t spins the incident about t x n (n: from it to the other body)
     m_a, r_a = traj["mass"][0, 0], traj["radius"][0, 0]
-    return {"theta_measured_deg": math.degrees(math.atan2(vt_in, vn_in)),
-            "e_n": -vn_out / vn_in, "e_t": vt_out / vt_in if vt_in > 0 else None,
-            "rebound_angle_deg": math.degrees(math.atan2(vt_out, -vn_out)),
-            "spin_after_radps": float(w[-1, 0] @ axis),
-            "spin_after_scaled": float(w[-1, 0] @ axis) * r_a / vn_in,   # omega R / v_n
-            "incident_mass_kg": float(m_a), "incident_radius_m": float(r_a)}
+    return {
+        "theta_measured_deg": math.degrees(math.atan2(vt_in, vn_in)),
+        "e_n": -vn_out / vn_in,
+        "e_t": vt_out / vt_in if vt_in > 0 else None,
+        "rebound_angle_deg": math.degrees(math.atan2(vt_out, -vn_out)),
+        "spin_after_radps": float(w[-1, 0] @ axis),
+        "spin_after_scaled": float(w[-1, 0] @ axis) * r_a / vn_in,  # omega R / v_n
+        "incident_mass_kg": float(m_a),
+        "incident_radius_m": float(r_a),
+    }
 
 
 def summarise(col: Collision, theta_deg: float, run_dir: Path, dest: Path | None = None) -> dict:
@@ -102,13 +107,27 @@ def summarise(col: Collision, theta_deg: float, run_dir: Path, dest: Path | None
     theory = rigid_body(m["e_n"], col.pair.mu, theta_deg, col.spin)
     m_star = col.pair.mstar
     vn = col.v
-    theory["spin_after_radps"] = (2.5 * theory["impulse_ratio"] * m_star * vn
-                                  / (m["incident_mass_kg"] * m["incident_radius_m"])) if col.spin else 0.0
-    summary.update({"theta_deg": float(theta_deg), "speed_mps": math.hypot(col.v, col.vt), "mu": col.pair.mu,
-                    "spin": col.spin, "tangential": col.tangential, "normal_restitution": m["e_n"],
-                    "tangential_restitution": m["e_t"], "rebound_angle_deg": m["rebound_angle_deg"],
-                    "spin_after_radps": m["spin_after_radps"], "measured": m, "theory": theory,
-                    "theory_definition": "rigid-body Coulomb impact at the measured e_n (postprocess/oblique.py)"})
+    theory["spin_after_radps"] = (
+        (2.5 * theory["impulse_ratio"] * m_star * vn / (m["incident_mass_kg"] * m["incident_radius_m"]))
+        if col.spin
+        else 0.0
+    )
+    summary.update(
+        {
+            "theta_deg": float(theta_deg),
+            "speed_mps": math.hypot(col.v, col.vt),
+            "mu": col.pair.mu,
+            "spin": col.spin,
+            "tangential": col.tangential,
+            "normal_restitution": m["e_n"],
+            "tangential_restitution": m["e_t"],
+            "rebound_angle_deg": m["rebound_angle_deg"],
+            "spin_after_radps": m["spin_after_radps"],
+            "measured": m,
+            "theory": theory,
+            "theory_definition": "rigid-body Coulomb impact at the measured e_n (postprocess/oblique.py)",
+        }
+    )
     from_record(summary, record, run_dir)
     write_json(dest / "summary.json", summary)
     return summary
@@ -128,15 +147,27 @@ def outputs(paths, csv: Path, png: Path):
     for p in paths:
         s = json.loads(Path(p).read_text())
         parts = Path(p).parts
-        rows.append({"law": parts[-6], "kind": parts[-5], "pair": parts[-4], "theta_deg": s["theta_deg"],
-                     "speed_mps": s["speed_mps"], "mu": s["mu"], "spin": s["spin"], "tangential": s["tangential"],
-                     "normal_restitution": s["normal_restitution"],
-                     "tangential_restitution": s["tangential_restitution"],
-                     "rebound_angle_deg": s["rebound_angle_deg"], "spin_after_radps": s["spin_after_radps"],
-                     "contact_time_s": s["contact_time_s"], "theory_e_t": s["theory"]["e_t"],
-                     "theory_beta_deg": s["theory"]["rebound_angle_deg"],
-                     "theory_spin_radps": s["theory"]["spin_after_radps"],
-                     "gross_sliding": s["theory"]["gross_sliding"]})
+        rows.append(
+            {
+                "law": parts[-6],
+                "kind": parts[-5],
+                "pair": parts[-4],
+                "theta_deg": s["theta_deg"],
+                "speed_mps": s["speed_mps"],
+                "mu": s["mu"],
+                "spin": s["spin"],
+                "tangential": s["tangential"],
+                "normal_restitution": s["normal_restitution"],
+                "tangential_restitution": s["tangential_restitution"],
+                "rebound_angle_deg": s["rebound_angle_deg"],
+                "spin_after_radps": s["spin_after_radps"],
+                "contact_time_s": s["contact_time_s"],
+                "theory_e_t": s["theory"]["e_t"],
+                "theory_beta_deg": s["theory"]["rebound_angle_deg"],
+                "theory_spin_radps": s["theory"]["spin_after_radps"],
+                "gross_sliding": s["theory"]["gross_sliding"],
+            }
+        )
     df = pd.DataFrame(rows).sort_values(["law", "kind", "pair", "theta_deg"])
     Path(csv).parent.mkdir(parents=True, exist_ok=True)
     df.to_csv(csv, index=False, float_format="%.5g")
@@ -150,10 +181,22 @@ def outputs(paths, csv: Path, png: Path):
             pairs = (("e_t", "tangential_restitution"), ("rebound_angle_deg", "rebound_angle_deg"))
             for k, (key, dem) in enumerate(pairs):
                 ax = axes[k, col]
-                ax.plot(th, [rigid_body(e, mu, t, spin)[key] for e, t in zip(e_n, th)], "-", color="k", lw=1,
-                        label=f"rigid-body theory, spin {'on' if spin else 'off'}")
-                ax.plot(th, [rigid_body(e, mu, t, not spin)[key] for e, t in zip(e_n, th)], ":", color="grey", lw=1,
-                        label=f"theory, spin {'off' if spin else 'on'}")
+                ax.plot(
+                    th,
+                    [rigid_body(e, mu, t, spin)[key] for e, t in zip(e_n, th)],
+                    "-",
+                    color="k",
+                    lw=1,
+                    label=f"rigid-body theory, spin {'on' if spin else 'off'}",
+                )
+                ax.plot(
+                    th,
+                    [rigid_body(e, mu, t, not spin)[key] for e, t in zip(e_n, th)],
+                    ":",
+                    color="grey",
+                    lw=1,
+                    label=f"theory, spin {'off' if spin else 'on'}",
+                )
                 ax.plot(gl.theta_deg, gl[dem], "o", ms=5, label=f"DEM {law} ({gl.tangential.iloc[0]})")
         axes[0, col].set_title(f"{kind} {pair}, {g.speed_mps.iloc[0]:g} m/s, mu = {g.mu.iloc[0]:g}", fontsize=10)
         axes[0, col].set_ylabel("tangential restitution $e_t = v_t'/v_t$")

@@ -7,6 +7,7 @@ has it. ``series.pvd`` gives each frame its simulated time [s] after the impact'
 time controls step through the impact (open series.pvd; Glyph filter, Sphere, scale by radius,
 scale factor 2, shows the particles to size).
 """
+
 from __future__ import annotations
 
 import json
@@ -21,6 +22,7 @@ from .dump import Trajectory, read_dump, run_dump
 def frame_grid(traj: Trajectory, k: int):
     """Frame ``k`` of a dump as a PyVista unstructured grid of vertices with the point data above."""
     import pyvista as pv
+
     pts = np.column_stack([traj["x"][k], traj["y"][k], traj["z"][k]])
     grid = pv.PolyData(pts).cast_to_unstructured_grid()
     vel = np.column_stack([traj["vx"][k], traj["vy"][k], traj["vz"][k]])
@@ -36,8 +38,11 @@ def frame_grid(traj: Trajectory, k: int):
 
 def write_pvd(entries, path: Path):
     """A ParaView collection file: ``entries`` are (time [s], file name relative to ``path``)."""
-    lines = ['<?xml version="1.0"?>',
-             '<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">', "  <Collection>"]
+    lines = [
+        '<?xml version="1.0"?>',
+        '<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">',
+        "  <Collection>",
+    ]
     lines += [f'    <DataSet timestep="{t!r}" group="" part="0" file={quoteattr(name)}/>' for t, name in entries]
     lines += ["  </Collection>", "</VTKFile>"]
     Path(path).write_text("\n".join(lines) + "\n")

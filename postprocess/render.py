@@ -5,6 +5,7 @@ colours, through a fixed front camera (looking along +y at the x-z plane, with
 parallel projection) so that frames of one sequence, and of different runs,
 are comparable. Each frame carries its time after impact.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -16,7 +17,7 @@ from .dump import Trajectory
 
 pv.OFF_SCREEN = True
 
-COLOURS = {1: "#e8e4d8", 2: "#b03a2e"}   # atom type 1: bed (nylon), 2: incident (steel)
+COLOURS = {1: "#e8e4d8", 2: "#b03a2e"}  # atom type 1: bed (nylon), 2: incident (steel)
 WINDOW = (1400, 420)
 
 
@@ -32,12 +33,14 @@ def screenshot(pl: pv.Plotter, path: Path) -> Path:
 def spheres(points: np.ndarray, radii: np.ndarray) -> pv.PolyData:
     cloud = pv.PolyData(points)
     cloud["diameter"] = 2.0 * radii
-    return cloud.glyph(scale="diameter", orient=False, geom=pv.Sphere(radius=0.5, theta_resolution=20,
-                                                                          phi_resolution=20))
+    return cloud.glyph(
+        scale="diameter", orient=False, geom=pv.Sphere(radius=0.5, theta_resolution=20, phi_resolution=20)
+    )
 
 
-def render_frame(traj: Trajectory, frame: int, t_ms: float, path: Path, width: float,
-                 height: float, title: str = "") -> Path:
+def render_frame(
+    traj: Trajectory, frame: int, t_ms: float, path: Path, width: float, height: float, title: str = ""
+) -> Path:
     """One frame of ``traj`` as a PNG; the box [0, width] x [0, height] fills the view."""
     x = traj.vector("x")[frame]
     r = traj["radius"][frame]
@@ -58,15 +61,19 @@ def render_frame(traj: Trajectory, frame: int, t_ms: float, path: Path, width: f
     return screenshot(pl, path)
 
 
-def render_sequence(traj: Trajectory, times_ms, out_dir: Path, width: float, height: float,
-                    title: str = "") -> list[Path]:
+def render_sequence(
+    traj: Trajectory, times_ms, out_dir: Path, width: float, height: float, title: str = ""
+) -> list[Path]:
     """Every frame of ``traj`` as PNG files frame_000.png, ... in ``out_dir``."""
-    return [render_frame(traj, i, t, Path(out_dir) / f"frame_{i:03d}.png", width, height, title)
-            for i, t in enumerate(times_ms)]
+    return [
+        render_frame(traj, i, t, Path(out_dir) / f"frame_{i:03d}.png", width, height, title)
+        for i, t in enumerate(times_ms)
+    ]
 
 
-def render_cutaway(traj: Trajectory, frames: list[int], times_ms, path: Path, box, cut_y: float,
-                   title: str = "", window=(1400, 1000)) -> Path:
+def render_cutaway(
+    traj: Trajectory, frames: list[int], times_ms, path: Path, box, cut_y: float, title: str = "", window=(1400, 1000)
+) -> Path:
     """A three-dimensional bed and its impact, cut open: one panel per frame of ``frames``, every
     particle behind the vertical plane y = ``cut_y`` through the impact point (the front half
     removed), the bed coloured by its speed |v| (one logarithmic scale for all panels, so the
@@ -90,24 +97,38 @@ def render_cutaway(traj: Trajectory, frames: list[int], times_ms, path: Path, bo
         bed = keep & (types == 1)
         if bed.any():
             cloud = spheres(x[bed], r[bed])
-            speed = np.repeat(np.clip(np.linalg.norm(v_all[f][bed], axis=1), clim[0], None),
-                              cloud.n_points // int(bed.sum()))
+            speed = np.repeat(
+                np.clip(np.linalg.norm(v_all[f][bed], axis=1), clim[0], None), cloud.n_points // int(bed.sum())
+            )
             cloud["speed [m/s]"] = speed
-            pl.add_mesh(cloud, scalars="speed [m/s]", cmap="viridis", log_scale=True, clim=clim,
-                        smooth_shading=True, show_scalar_bar=(k == len(frames) - 1),
-                        scalar_bar_args={"color": "black", "title_font_size": 14, "label_font_size": 12})
+            pl.add_mesh(
+                cloud,
+                scalars="speed [m/s]",
+                cmap="viridis",
+                log_scale=True,
+                clim=clim,
+                smooth_shading=True,
+                show_scalar_bar=(k == len(frames) - 1),
+                scalar_bar_args={"color": "black", "title_font_size": 14, "label_font_size": 12},
+            )
         inc = types == 2
         if inc.any():
             pl.add_mesh(spheres(x[inc], r[inc]), color=COLOURS[2], smooth_shading=True)
-        floor = pv.Plane(center=(0.5 * (xlo + xhi), 0.5 * (cut_y + yhi), 0.0), direction=(0, 0, 1),
-                         i_size=xhi - xlo, j_size=yhi - cut_y)
+        floor = pv.Plane(
+            center=(0.5 * (xlo + xhi), 0.5 * (cut_y + yhi), 0.0),
+            direction=(0, 0, 1),
+            i_size=xhi - xlo,
+            j_size=yhi - cut_y,
+        )
         pl.add_mesh(floor, color="#cccccc", opacity=0.6)
         cx, cy = 0.5 * (xlo + xhi), cut_y
         span = max(xhi - xlo, zmax)
-        pl.camera_position = [(cx + 0.6 * span, cy - 1.7 * span, 1.5 * span), (cx, 0.5 * (cut_y + yhi), 0.25 * zmax),
-                              (0, 0, 1)]
-        pl.add_text(f"t = {times_ms[k]:.2f} ms after the start", position="upper_left", font_size=11,
-                    color="black")
+        pl.camera_position = [
+            (cx + 0.6 * span, cy - 1.7 * span, 1.5 * span),
+            (cx, 0.5 * (cut_y + yhi), 0.25 * zmax),
+            (0, 0, 1),
+        ]
+        pl.add_text(f"t = {times_ms[k]:.2f} ms after the start", position="upper_left", font_size=11, color="black")
     if title:
         pl.subplot(rows - 1, 0)
         pl.add_text(title, position="lower_left", font_size=8, color="black")

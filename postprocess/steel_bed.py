@@ -7,6 +7,7 @@ times, the first maxima of the target-incident and target-particle-2 contact
 forces, and the force propagation speed d / (t_max2 - t_max1); the incident's
 contact time and rebound velocity come from the rebound run.
 """
+
 from __future__ import annotations
 
 import json
@@ -38,7 +39,7 @@ def read_contact_forces(path: Path) -> pd.DataFrame:
 def pair_force(contacts: pd.DataFrame, steps: np.ndarray, a: int, b: int) -> np.ndarray:
     """|F| of the contact between atoms a and b at each step (0 when they do not touch)."""
     sel = contacts[((contacts.id1 == a) & (contacts.id2 == b)) | ((contacts.id1 == b) & (contacts.id2 == a))]
-    mag = pd.Series(np.sqrt(sel.fx ** 2 + sel.fy ** 2 + sel.fz ** 2).to_numpy(), index=sel.step.to_numpy())
+    mag = pd.Series(np.sqrt(sel.fx**2 + sel.fy**2 + sel.fz**2).to_numpy(), index=sel.step.to_numpy())
     mag = mag.groupby(level=0).sum()
     return mag.reindex(steps, fill_value=0.0).to_numpy()
 
@@ -67,15 +68,13 @@ def _first_max(t, f, floor=0.02):
     return None
 
 
-
-
 #: how each event of Fig 4.11 is measured: per contact episode (a contact episode is a run of steps
 #: with a non-zero contact force between the two named particles), as the thesis describes it
 EVENT_DEFINITIONS = {
     "incident velocity zero": "the incident's v_z reaches 0 during its first contact with the target "
-                              "(none if the episode ends with the incident still moving down)",
+    "(none if the episode ends with the incident still moving down)",
     "target velocity zero": "the target's v_z reaches 0 during its first contact with particle 2 "
-                            "(none if that episode ends with the target still moving down)",
+    "(none if that episode ends with the target still moving down)",
     "particle 2 moving up": "particle 2's v_z first turns from < 0 to >= 0",
     "target hits the incident again": "start of the second target-incident contact episode",
     "incident back at its start": "the incident's height first returns to its height at first contact",
@@ -106,8 +105,11 @@ def analyse_history(settings, summary_path: Path) -> dict:
     F_2b = pair_force(contacts, steps, p2, bottom) if bottom else np.zeros(len(steps))
     i0 = int(np.argmax(F_ti > 0))
     t = (steps - steps[i0]) * s["dt_s"]
-    vz = {k: frames["vz"][:, col[a]] for k, a in (("incident", inc), ("target", target), ("particle 2", p2),
-                                                  ("bottom middle", bottom)) if a}
+    vz = {
+        k: frames["vz"][:, col[a]]
+        for k, a in (("incident", inc), ("target", target), ("particle 2", p2), ("bottom middle", bottom))
+        if a
+    }
     tracked = (("incident", inc), ("target", target), ("particle 2", p2), ("bottom middle", bottom))
     z = {k: frames["z"][:, col[a]] - frames["z"][i0, col[a]] for k, a in tracked if a}
     touch_ti = contact_intervals(t, F_ti > 0)
@@ -125,18 +127,35 @@ def analyse_history(settings, summary_path: Path) -> dict:
     m = bed.material
     c_bar = math.sqrt(m.E / m.rho)
     c_long = math.sqrt(m.E * (1 - m.nu) / (m.rho * (1 + m.nu) * (1 - 2 * m.nu)))
-    series = pd.DataFrame({"t_s": t, **{f"vz_{k}": v for k, v in vz.items()}, **{f"dz_{k}": v for k, v in z.items()},
-                           "F_target_incident_N": F_ti, "F_target_particle2_N": F_t2,
-                           "F_particle2_bottom_N": F_2b})
+    series = pd.DataFrame(
+        {
+            "t_s": t,
+            **{f"vz_{k}": v for k, v in vz.items()},
+            **{f"dz_{k}": v for k, v in z.items()},
+            "F_target_incident_N": F_ti,
+            "F_target_particle2_N": F_t2,
+            "F_particle2_bottom_N": F_2b,
+        }
+    )
     after_first = touch_ti[0][1] if touch_ti and touch_ti[0][1] is not None else None
     v_after = float(np.interp(after_first, t, vz["incident"])) if after_first is not None else None
-    episode_ends = {"first target-incident contact ends": after_first,
-                    "first target-particle 2 contact ends": touch_t2[0][1] if touch_t2 else None}
-    return {"law": s["law"], "events_s": events, "episode_ends_s": episode_ends,
-            "incident_velocity_after_first_contact_mps": v_after, "force_max_target_incident_s": t1,
-            "force_max_target_particle2_s": t2, "propagation_speed_mps": c_prop,
-            "sound_speed_bar_mps": c_bar, "sound_speed_longitudinal_mps": c_long,
-            "contacts_target_incident": touch_ti, "series": series}
+    episode_ends = {
+        "first target-incident contact ends": after_first,
+        "first target-particle 2 contact ends": touch_t2[0][1] if touch_t2 else None,
+    }
+    return {
+        "law": s["law"],
+        "events_s": events,
+        "episode_ends_s": episode_ends,
+        "incident_velocity_after_first_contact_mps": v_after,
+        "force_max_target_incident_s": t1,
+        "force_max_target_particle2_s": t2,
+        "propagation_speed_mps": c_prop,
+        "sound_speed_bar_mps": c_bar,
+        "sound_speed_longitudinal_mps": c_long,
+        "contacts_target_incident": touch_ti,
+        "series": series,
+    }
 
 
 def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path):
@@ -156,41 +175,90 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
         hist = json.loads(Path(inputs[f"{law}_history"]).read_text())
         failed = imp.get("engine_failure") or hist.get("engine_failure")
         if failed:  # e.g. LIGGGHTS's thornton_ning producing NaN: reported, not drawn
-            rows.append({"law": law, "observable": "engine failure", "project": None, "thesis_dem": None,
-                         "experiment": None, "note": failed.splitlines()[-1][:200]})
+            rows.append(
+                {
+                    "law": law,
+                    "observable": "engine failure",
+                    "project": None,
+                    "thesis_dem": None,
+                    "experiment": None,
+                    "note": failed.splitlines()[-1][:200],
+                }
+            )
             continue
         h = analyse_history(settings, inputs[f"{law}_history"])
         ts = h["series"]
         ts = ts[(ts.t_s <= 0.6e-3) & (ts.t_s >= -0.02e-3)]
         drawn.append((law, h, ts))
         for ev, tv in h["events_s"].items():
-            rows.append({"law": law, "observable": f"event: {ev} [ms]", "project": 1e3 * tv if tv is not None else None,
-                         "thesis_dem": thesis.STEEL_BED_EVENTS_MS[ev], "experiment": None,
-                         "note": EVENT_DEFINITIONS[ev] if tv is not None else "never: " + EVENT_DEFINITIONS[ev]})
+            rows.append(
+                {
+                    "law": law,
+                    "observable": f"event: {ev} [ms]",
+                    "project": 1e3 * tv if tv is not None else None,
+                    "thesis_dem": thesis.STEEL_BED_EVENTS_MS[ev],
+                    "experiment": None,
+                    "note": EVENT_DEFINITIONS[ev] if tv is not None else "never: " + EVENT_DEFINITIONS[ev],
+                }
+            )
         for name, tv in h["episode_ends_s"].items():
-            rows.append({"law": law, "observable": f"{name} [ms]", "project": 1e3 * tv if tv is not None else None,
-                         "thesis_dem": None, "experiment": None})
+            rows.append(
+                {
+                    "law": law,
+                    "observable": f"{name} [ms]",
+                    "project": 1e3 * tv if tv is not None else None,
+                    "thesis_dem": None,
+                    "experiment": None,
+                }
+            )
         t_c = (imp["last_separation_s"] - imp["first_contact_s"]) if imp["last_separation_s"] else None
-        vals = {"incident contact time [ms]": 1e3 * t_c if t_c else None,
-                "rebound velocity [m/s]": imp["rebound_velocity_mps"],
-                "first force maximum, target-incident [ms]": 1e3 * h["force_max_target_incident_s"],
-                "first force maximum, target-particle 2 [ms]": 1e3 * h["force_max_target_particle2_s"],
-                "force propagation speed [m/s]": h["propagation_speed_mps"]}
+        vals = {
+            "incident contact time [ms]": 1e3 * t_c if t_c else None,
+            "rebound velocity [m/s]": imp["rebound_velocity_mps"],
+            "first force maximum, target-incident [ms]": 1e3 * h["force_max_target_incident_s"],
+            "first force maximum, target-particle 2 [ms]": 1e3 * h["force_max_target_particle2_s"],
+            "force propagation speed [m/s]": h["propagation_speed_mps"],
+        }
         for key, val in vals.items():
             dem, exp = thesis.STEEL_BED[key]
-            rows.append({"law": law, "observable": key, "project": val, "thesis_dem": dem, "experiment": exp,
-                         "note": "first contact to final separation" if key.startswith("incident contact") else None})
-        rows.append({"law": law, "observable": "incident velocity after its first contact [m/s]",
-                     "project": h["incident_velocity_after_first_contact_mps"], "thesis_dem": None, "experiment": None})
-        rows.append({"law": law, "observable": "steel-steel Hertz contact time at the impact speed, eq 4.4 [ms]",
-                     "project": 1e3 * tau, "thesis_dem": None, "experiment": None})
-        for key, val in (("speed of sound in steel, bar sqrt(E/rho) [m/s]", h["sound_speed_bar_mps"]),
-                         ("speed of sound in steel, longitudinal [m/s]", h["sound_speed_longitudinal_mps"])):
+            rows.append(
+                {
+                    "law": law,
+                    "observable": key,
+                    "project": val,
+                    "thesis_dem": dem,
+                    "experiment": exp,
+                    "note": "first contact to final separation" if key.startswith("incident contact") else None,
+                }
+            )
+        rows.append(
+            {
+                "law": law,
+                "observable": "incident velocity after its first contact [m/s]",
+                "project": h["incident_velocity_after_first_contact_mps"],
+                "thesis_dem": None,
+                "experiment": None,
+            }
+        )
+        rows.append(
+            {
+                "law": law,
+                "observable": "steel-steel Hertz contact time at the impact speed, eq 4.4 [ms]",
+                "project": 1e3 * tau,
+                "thesis_dem": None,
+                "experiment": None,
+            }
+        )
+        for key, val in (
+            ("speed of sound in steel, bar sqrt(E/rho) [m/s]", h["sound_speed_bar_mps"]),
+            ("speed of sound in steel, longitudinal [m/s]", h["sound_speed_longitudinal_mps"]),
+        ):
             rows.append({"law": law, "observable": key, "project": val, "thesis_dem": None, "experiment": None})
         series.append(ts.assign(law=law))
     n = max(len(drawn), 1)
-    fig, axes = plt.subplots(3, n, figsize=(4.2 * n + 1.0, 9.5), sharex=True, sharey="row", layout="constrained",
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        3, n, figsize=(4.2 * n + 1.0, 9.5), sharex=True, sharey="row", layout="constrained", squeeze=False
+    )
     for col, (law, h, ts) in enumerate(drawn):
         ax_v, ax_z, ax_f = axes[:, col]
         tm = 1e3 * ts.t_s
@@ -216,10 +284,22 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
         axes[0, 0].legend(fontsize=7, loc="lower right")
         axes[2, 0].legend(fontsize=7, loc="upper right")
         for ev, tv in thesis.STEEL_BED_EVENTS_MS.items():
-            axes[0, 0].text(tv, 0.98, ev, rotation=90, fontsize=6, va="top", ha="right", color="grey",
-                            transform=axes[0, 0].get_xaxis_transform())
-    fig.suptitle(f"Thesis Fig 4.11: 20 mm steel on a 5x1x3 steel bed, {sb['v']:g} m/s\n"
-                 "dotted: the thesis's event times; circles: the project's (per contact episode)", fontsize=10)
+            axes[0, 0].text(
+                tv,
+                0.98,
+                ev,
+                rotation=90,
+                fontsize=6,
+                va="top",
+                ha="right",
+                color="grey",
+                transform=axes[0, 0].get_xaxis_transform(),
+            )
+    fig.suptitle(
+        f"Thesis Fig 4.11: 20 mm steel on a 5x1x3 steel bed, {sb['v']:g} m/s\n"
+        "dotted: the thesis's event times; circles: the project's (per contact episode)",
+        fontsize=10,
+    )
     fig.savefig(png, dpi=130)
     plt.close(fig)
     (pd.concat(series) if series else pd.DataFrame()).to_csv(csv, index=False, float_format="%.6g")
@@ -235,8 +315,9 @@ def bare_bottom_figure(settings, paths, png: Path, csv: Path):
     rows = []
     for p in paths:
         s = json.loads(Path(p).read_text())
-        rows.append({"law": s["parameters"]["law"], "v_mps": s["parameters"]["v_mps"],
-                     "velocity_ratio": s["restitution"]})
+        rows.append(
+            {"law": s["parameters"]["law"], "v_mps": s["parameters"]["v_mps"], "velocity_ratio": s["restitution"]}
+        )
     df = pd.DataFrame(rows).sort_values(["law", "v_mps"])
     b = settings.cfg["bottom"]["bare"]
     pair = settings.pair(f"{b['incident']}-{b['wall']}", wall=True)
@@ -268,7 +349,7 @@ def bottom_energy(settings, sequence_summary: Path) -> dict:
     mask = fr["type"][0] == 1
     d = np.clip(fr["radius"][:, mask] - fr["z"][:, mask], 0, None)
     k = 4.0 / 3.0 * pair.Estar * np.sqrt(fr["radius"][:, mask])
-    e = np.sum(0.4 * k * d ** 2.5, axis=1)
+    e = np.sum(0.4 * k * d**2.5, axis=1)
     return {"peak_extra_J": float(np.max(e - e[0])), "settled_J": float(e[0])}
 
 
@@ -281,26 +362,39 @@ def compliant_bottom_figure(settings, inputs: dict, png: Path, csv: Path):
         imp = json.loads(Path(inputs[f"impact_{name}"]).read_text())
         en = bottom_energy(settings, Path(inputs[f"sequence_{name}"]))
         ke = imp["incident_kinetic_energy_J"]
-        rows.append({"bottom": name, "E_bottom_Pa": settings.material(name).E, "velocity_ratio": imp["velocity_ratio"],
-                     "bed_kinetic_end_over_incident": imp["bed_kinetic_energy_ratio"],
-                     "bottom_peak_elastic_over_incident": en["peak_extra_J"] / ke,
-                     "settled_bed_ratio_to_incident": imp["settled_bed_ratio_to_incident"]})
+        rows.append(
+            {
+                "bottom": name,
+                "E_bottom_Pa": settings.material(name).E,
+                "velocity_ratio": imp["velocity_ratio"],
+                "bed_kinetic_end_over_incident": imp["bed_kinetic_energy_ratio"],
+                "bottom_peak_elastic_over_incident": en["peak_extra_J"] / ke,
+                "settled_bed_ratio_to_incident": imp["settled_bed_ratio_to_incident"],
+            }
+        )
     df = pd.DataFrame(rows).sort_values("E_bottom_Pa")
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.2), layout="constrained")
     ax.semilogx(df.E_bottom_Pa, df.velocity_ratio, "o-", label="DEM (thesis law)")
     lo, hi = thesis.EXPERIMENT_BAND[c["layers"]]
     ax.axhspan(lo, hi, xmin=0.9, xmax=1.0, color="grey", alpha=0.3, label=f"experiment on perspex ({lo:.0%}–{hi:.0%})")
-    ax.annotate("experiment on foam rubber:\nclearly lower (Fig 3.20)", (df.E_bottom_Pa.min(), lo), fontsize=8,
-                xytext=(0, -40), textcoords="offset points")
+    ax.annotate(
+        "experiment on foam rubber:\nclearly lower (Fig 3.20)",
+        (df.E_bottom_Pa.min(), lo),
+        fontsize=8,
+        xytext=(0, -40),
+        textcoords="offset points",
+    )
     ax.set_xlabel("Young's modulus of the bottom [Pa]")
     ax.set_ylabel("velocity ratio")
     ax.set_ylim(0, 0.6)
     ax.set_title(f"{c['layers']} layers, case {c['case']}, {c['v']:g} m/s", fontsize=9)
     ax.legend(fontsize=8)
-    ax2.semilogx(df.E_bottom_Pa, df.bottom_peak_elastic_over_incident, "o-",
-                 label="peak elastic energy in the bottom contacts")
-    ax2.semilogx(df.E_bottom_Pa, df.bed_kinetic_end_over_incident, "s--",
-                 label="bed kinetic energy at the end of the run")
+    ax2.semilogx(
+        df.E_bottom_Pa, df.bottom_peak_elastic_over_incident, "o-", label="peak elastic energy in the bottom contacts"
+    )
+    ax2.semilogx(
+        df.E_bottom_Pa, df.bed_kinetic_end_over_incident, "s--", label="bed kinetic energy at the end of the run"
+    )
     ax2.set_xlabel("Young's modulus of the bottom [Pa]")
     ax2.set_ylabel("fraction of the incident kinetic energy")
     ax2.legend(fontsize=8)

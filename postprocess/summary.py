@@ -5,6 +5,7 @@ A summary (collision, settled bed, impact) repeats its run record's ``parameters
 (``run``: its directory beside the summary and how many launches it took); it is written beside
 the run directory and moved into place, never half-written.
 """
+
 from __future__ import annotations
 
 import json

@@ -8,8 +8,8 @@ bands are the experimental ranges of Figs 3.17 and 3.18.
 DEM_VELOCITY_RATIO = {
     (9, 1): {1.0: 0.46},
     (7, 1): {1.0: 0.60, 8.0: 0.57},
-    (5, 1): {1.0: 0.72, 8.0: 0.63},   # "72 percent" at 1 m/s; "from 71 to 63 percent" over 1-8 m/s
-    (7, 3): {1.0: 0.50, 8.0: 0.50},   # "round 50 percent"
+    (5, 1): {1.0: 0.72, 8.0: 0.63},  # "72 percent" at 1 m/s; "from 71 to 63 percent" over 1-8 m/s
+    (7, 3): {1.0: 0.50, 8.0: 0.50},  # "round 50 percent"
     (5, 3): {1.0: 0.60, 8.0: 0.55},
 }
 
@@ -24,20 +24,28 @@ EXPERIMENT_CASE_9 = {1: 0.25, 2: 0.30}
 
 #: steel bed (4.2.3): DEM event times after first contact [ms], each defined per contact episode
 #: as the thesis's text describes it (postprocess.steel_bed.EVENT_DEFINITIONS)
-STEEL_BED_EVENTS_MS = {"incident velocity zero": 0.06, "target velocity zero": 0.09,
-                       "particle 2 moving up": 0.32, "target hits the incident again": 0.35,
-                       "incident back at its start": 0.42}
+STEEL_BED_EVENTS_MS = {
+    "incident velocity zero": 0.06,
+    "target velocity zero": 0.09,
+    "particle 2 moving up": 0.32,
+    "target hits the incident again": 0.35,
+    "incident back at its start": 0.42,
+}
 #: the thesis's words for each event (4.2.3)
 STEEL_BED_EVENT_TEXT = {
     "incident velocity zero": "after 0.06 ms the speed of the incident particle becomes zero and the contact "
-                              "with the target particle is broken",
+    "with the target particle is broken",
     "target velocity zero": "after 0.09 ms the velocity of the target particle becomes zero and the contact "
-                            "with bed particle 2 is lost",
+    "with bed particle 2 is lost",
     "particle 2 moving up": "after 0.32 ms bed particle 2 starts to move upward",
     "target hits the incident again": "after 0.35 ms the target collides with the incident particle",
-    "incident back at its start": "after 0.42 ms the incident particle reaches its original position"}
+    "incident back at its start": "after 0.42 ms the incident particle reaches its original position",
+}
 #: steel bed: observable -> (thesis DEM, experiment of 3.2.4)
-STEEL_BED = {"incident contact time [ms]": (0.403, 0.404), "rebound velocity [m/s]": (None, 1.52),
-             "first force maximum, target-incident [ms]": (0.0255, None),
-             "first force maximum, target-particle 2 [ms]": (0.056, None),
-             "force propagation speed [m/s]": (655.0, None)}
+STEEL_BED = {
+    "incident contact time [ms]": (0.403, 0.404),
+    "rebound velocity [m/s]": (None, 1.52),
+    "first force maximum, target-incident [ms]": (0.0255, None),
+    "first force maximum, target-particle 2 [ms]": (0.056, None),
+    "force propagation speed [m/s]": (655.0, None),
+}

@@ -17,6 +17,7 @@ with the net adhesion energy of eq A.4. These energy terms are the model's own
 (Thornton & Ning's), not the exact integrals of the DEM force law (eqs 4.8-4.19);
 the restitution figure shows how far the two differ.
 """
+
 from __future__ import annotations
 
 import math
@@ -46,7 +47,7 @@ def _bisect(f, lo: float, hi: float, rel: float = 1e-13) -> float:
 
 def kinetic_energy(pair: Pair, v: float) -> float:
     """Q_k = m* v^2 / 2 (eq A.2)."""
-    return 0.5 * pair.mstar * v ** 2
+    return 0.5 * pair.mstar * v**2
 
 
 def adhesion_approach_elastic(pair: Pair, F: float) -> float:
@@ -62,13 +63,16 @@ def elastic_energy(pair: Pair, F: float) -> float:
 def adhesion_approach_plastic(pair: Pair, F: float) -> float:
     """Q_A,a = Gamma pi ((pi R* y / (2 E*))^2 + (F - F_el)/(pi y)) (eq A.8)."""
     F_el = theory.elastic_limit_force(pair)
-    return pair.Gamma * math.pi * ((math.pi * pair.Rstar * pair.y / (2 * pair.Estar)) ** 2
-                                   + (F - F_el) / (math.pi * pair.y))
+    return (
+        pair.Gamma
+        * math.pi
+        * ((math.pi * pair.Rstar * pair.y / (2 * pair.Estar)) ** 2 + (F - F_el) / (math.pi * pair.y))
+    )
 
 
 def elastic_energy_limit(pair: Pair) -> float:
     """Q_el = (2/5) (2/3)^5 pi^5 R*^3 y^5 / ((4/3) E*)^4 (eq A.10)."""
-    return 0.4 * (2.0 / 3.0) ** 5 * math.pi ** 5 * pair.Rstar ** 3 * pair.y ** 5 / (4.0 / 3.0 * pair.Estar) ** 4
+    return 0.4 * (2.0 / 3.0) ** 5 * math.pi**5 * pair.Rstar**3 * pair.y**5 / (4.0 / 3.0 * pair.Estar) ** 4
 
 
 def elastic_energy_plastic(pair: Pair, F: float) -> float:
@@ -83,22 +87,23 @@ def plastic_energy(pair: Pair, F: float) -> float:
 
 def net_adhesion_energy(pair: Pair, R_c: float) -> float:
     """Q_A,r - Q_A,a = 7.09 (R_c^4 Gamma^5 / E*^2)^(1/3) (eq A.4)."""
-    return NET_ADHESION_CONSTANT * (R_c ** 4 * pair.Gamma ** 5 / pair.Estar ** 2) ** (1.0 / 3.0)
+    return NET_ADHESION_CONSTANT * (R_c**4 * pair.Gamma**5 / pair.Estar**2) ** (1.0 / 3.0)
 
 
 @dataclass(frozen=True)
 class TwoBodyResult:
     """Outcome of the two-body model at one impact speed."""
-    v: float            #: relative normal impact speed [m/s]
-    F_max: float        #: maximum contact force [N]
-    plastic: bool       #: whether F_max exceeds F_el
-    R_c: float          #: contact radius of curvature used in eq A.4 [m]
-    Q_k: float          #: kinetic energy [J] (eq A.2)
-    Q_p: float          #: plastic dissipation [J] (eq A.12)
-    Q_adh_net: float    #: net adhesion energy [J] (eq A.4)
-    e: float            #: coefficient of restitution (eq 2.5), 0 when it sticks
-    v1_rebound: float   #: incident body after impact [m/s] (eq 2.6, v_2i = 0)
-    v2_rebound: float   #: target body after impact [m/s] (eq 2.7)
+
+    v: float  #: relative normal impact speed [m/s]
+    F_max: float  #: maximum contact force [N]
+    plastic: bool  #: whether F_max exceeds F_el
+    R_c: float  #: contact radius of curvature used in eq A.4 [m]
+    Q_k: float  #: kinetic energy [J] (eq A.2)
+    Q_p: float  #: plastic dissipation [J] (eq A.12)
+    Q_adh_net: float  #: net adhesion energy [J] (eq A.4)
+    e: float  #: coefficient of restitution (eq 2.5), 0 when it sticks
+    v1_rebound: float  #: incident body after impact [m/s] (eq 2.6, v_2i = 0)
+    v2_rebound: float  #: target body after impact [m/s] (eq 2.7)
 
 
 def collide(pair: Pair, v: float, v2: float = 0.0) -> TwoBodyResult:
@@ -122,13 +127,20 @@ def collide(pair: Pair, v: float, v2: float = 0.0) -> TwoBodyResult:
     F = _bisect(elastic_balance, 0.0, max(F_el, 1e-12))
     plastic = F > F_el
     if plastic:
+
         def plastic_balance(F):
-            return (Qk + adhesion_approach_plastic(pair, F) - elastic_energy_limit(pair)
-                    - elastic_energy_plastic(pair, F) - plastic_energy(pair, F))
+            return (
+                Qk
+                + adhesion_approach_plastic(pair, F)
+                - elastic_energy_limit(pair)
+                - elastic_energy_plastic(pair, F)
+                - plastic_energy(pair, F)
+            )
+
         F = _bisect(plastic_balance, F_el, 2.0 * F_el)
         delta_max = theory.elastic_limit_overlap(pair) + (F - F_el) / (math.pi * pair.y * pair.Rstar)
         a = math.sqrt(pair.Rstar * delta_max)
-        R_c = 4.0 * pair.Estar * a ** 3 / (3.0 * F)
+        R_c = 4.0 * pair.Estar * a**3 / (3.0 * F)
         Qp = plastic_energy(pair, F)
     else:
         R_c, Qp = pair.Rstar, 0.0
@@ -138,5 +150,15 @@ def collide(pair: Pair, v: float, v2: float = 0.0) -> TwoBodyResult:
     cm = pair.mass_ratio
     frac1 = 1.0 if math.isinf(cm) else cm / (1.0 + cm)
     frac2 = 0.0 if math.isinf(cm) else 1.0 / (1.0 + cm)
-    return TwoBodyResult(v=v, F_max=F, plastic=plastic, R_c=R_c, Q_k=Qk, Q_p=Qp, Q_adh_net=Qa, e=e,
-                         v1_rebound=v - (1 + e) * frac1 * vi, v2_rebound=v2 + (1 + e) * frac2 * vi)
+    return TwoBodyResult(
+        v=v,
+        F_max=F,
+        plastic=plastic,
+        R_c=R_c,
+        Q_k=Qk,
+        Q_p=Qp,
+        Q_adh_net=Qa,
+        e=e,
+        v1_rebound=v - (1 + e) * frac1 * vi,
+        v2_rebound=v2 + (1 + e) * frac2 * vi,
+    )

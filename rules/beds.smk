@@ -17,20 +17,21 @@ rule settle_bed_run:
         calibration=settle_calibration,
     output:
         record="results/beds/{law}/{bed}/run/run.json",
-    params:
-        definition=settling_definition,
+    log:
+        "logs/beds/{law}/{bed}.run.log",
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
         tasks=bed_ranks,
         cpus_per_task=1,
-    log:
-        "logs/beds/{law}/{bed}.run.log",
+    params:
+        definition=settling_definition,
     run:
         st = SETTINGS.settling(wildcards.law, wildcards.bed)
         log_path = job_log(log[0], f"settling {wildcards.law}/{wildcards.bed} on {resources.tasks} rank(s)")
-        simulate_settling(st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi,
-                          job_log=log_path)
+        simulate_settling(
+            st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi, job_log=log_path
+        )
 
 
 rule settle_bed:
@@ -39,14 +40,17 @@ rule settle_bed:
         sources=SUMMARY_STAMP,
     output:
         summary="results/beds/{law}/{bed}/summary.json",
-    localrule: True
     log:
         "logs/beds/{law}/{bed}.log",
+    localrule: True
     run:
         st = SETTINGS.settling(wildcards.law, wildcards.bed, resolve=False)
         s = summarise_settling(st, Path(input.record).parent)
-        job_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, max overlap {s['max_overlap_m']} m, "
-                        f"{s['yielded_contacts']} yielded contacts, valid: {s['valid']}")
+        job_log(
+            log[0],
+            f"kinetic energy {s['kinetic_energy_J']} J, max overlap {s['max_overlap_m']} m, "
+            f"{s['yielded_contacts']} yielded contacts, valid: {s['valid']}",
+        )
 
 
 rule impact_run:
@@ -57,15 +61,15 @@ rule impact_run:
         bed="results/beds/{law}/{bed}/run/run.json",
     output:
         record="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/run/run.json",
-    params:
-        definition=impact_definition,
+    log:
+        "logs/impacts/{law}/{bed}/{incident}/case{case}/v{v}.run.log",
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
         tasks=bed_ranks,
         cpus_per_task=1,
-    log:
-        "logs/impacts/{law}/{bed}/{incident}/case{case}/v{v}.run.log",
+    params:
+        definition=impact_definition,
     run:
         run_impact_job(wildcards, input, output, resources, log)
 
@@ -77,9 +81,9 @@ rule impact:
         sources=SUMMARY_STAMP,
     output:
         summary="results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/summary.json",
-    localrule: True
     log:
         "logs/impacts/{law}/{bed}/{incident}/case{case}/v{v}.log",
+    localrule: True
     run:
         summarise_impact_job(wildcards, input, log)
 
@@ -92,15 +96,15 @@ rule sequence_run:
         bed="results/beds/{law}/{bed}/run/run.json",
     output:
         record="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/run/run.json",
-    params:
-        definition=impact_definition,
+    log:
+        "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.run.log",
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
         tasks=bed_ranks,
         cpus_per_task=1,
-    log:
-        "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.run.log",
+    params:
+        definition=impact_definition,
     run:
         run_impact_job(wildcards, input, output, resources, log)
 
@@ -112,9 +116,9 @@ rule sequence:
         sources=SUMMARY_STAMP,
     output:
         summary="results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/summary.json",
-    localrule: True
     log:
         "logs/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}.log",
+    localrule: True
     run:
         summarise_impact_job(wildcards, input, log)
 
@@ -122,8 +126,12 @@ rule sequence:
 def impact_figure_targets():
     """Every impact summary the figures of `make figures` read."""
     none = SimpleNamespace()
-    return (ratio_table_inputs(none) + laws_bed_inputs(none) + list(steel_bed_inputs(none).values())
-            + list(compliant_bottom_inputs(none).values()))
+    return (
+        ratio_table_inputs(none)
+        + laws_bed_inputs(none)
+        + list(steel_bed_inputs(none).values())
+        + list(compliant_bottom_inputs(none).values())
+    )
 
 
 # The figures' impacts on one bed (every case and speed they need, with one law and incident) as
@@ -142,21 +150,27 @@ for _name, _members in ensembles(impact_figure_targets(), IMPACT_TARGET, ("law",
             bed=f"results/beds/{_w0.law}/{_w0.bed}/run/run.json",
         output:
             records=[run_record_path(p) for p, _ in _members],
-        params:
-            members=[vars(w) for _, w in _members],
-            definition=lambda _w, d=json.dumps([impact_definition(w) for _, w in _members]): d,
+        log:
+            f"logs/impacts/{_name}.run.log",
         threads: _ranks
         resources:
             mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
             tasks=_ranks,
             cpus_per_task=1,
-        log:
-            f"logs/impacts/{_name}.run.log",
+        params:
+            members=[vars(w) for _, w in _members],
+            definition=lambda _w, d=json.dumps([impact_definition(w) for _, w in _members]): d,
         run:
             log_path = job_log(log[0], f"{len(params.members)} impacts on {resources.tasks} rank(s)")
             for w, record in zip(params.members, output.records):
-                simulate_impact(_impact_plan(Wildcards(**w)), Path(input.bed).parent, Path(record).parent,
-                                ranks=int(resources.tasks), launcher=resources.mpi, job_log=log_path)
+                simulate_impact(
+                    _impact_plan(Wildcards(**w)),
+                    Path(input.bed).parent,
+                    Path(record).parent,
+                    ranks=int(resources.tasks),
+                    launcher=resources.mpi,
+                    job_log=log_path,
+                )
 
     rule:
         name:
@@ -167,18 +181,21 @@ for _name, _members in ensembles(impact_figure_targets(), IMPACT_TARGET, ("law",
             sources=SUMMARY_STAMP,
         output:
             summaries=[p for p, _ in _members],
-        params:
-            members=[vars(w) for _, w in _members],
-        localrule: True
         log:
             f"logs/impacts/{_name}.log",
+        localrule: True
+        params:
+            members=[vars(w) for _, w in _members],
         run:
             lines = []
             for w, record in zip(params.members, input.records):
-                s = summarise_impact(_impact_plan(Wildcards(**w), resolve=False), Path(record).parent,
-                                     bed_summary=input.bed)
-                lines.append(f"case{w['case']} v{w['v']}: velocity ratio {s['velocity_ratio']}, engine failure: "
-                             f"{s.get('engine_failure', 'none')}")
+                s = summarise_impact(
+                    _impact_plan(Wildcards(**w), resolve=False), Path(record).parent, bed_summary=input.bed
+                )
+                lines.append(
+                    f"case{w['case']} v{w['v']}: velocity ratio {s['velocity_ratio']}, engine failure: "
+                    f"{s.get('engine_failure', 'none')}"
+                )
             job_log(log[0], "\n".join(lines))
 
     workflow.ruleorder(f"impacts_run__{_name}", "impact_run")

@@ -66,13 +66,18 @@ PLANNING_ONLY = {"ledger.py", "fouling.py"}
 # what a simulation depends on besides the engine and its config entries: liggghts_inputs/, its
 # decks and the code that writes their variables and launches them (never the analysis)
 RUN_SOURCES = sorted(
-    str(p) for p in Path(workflow.basedir, "liggghts_inputs").rglob("*")
-    if p.is_file() and (p.name.startswith("in.") or p.suffix in (".in", ".py")) and "__pycache__" not in p.parts
+    str(p)
+    for p in Path(workflow.basedir, "liggghts_inputs").rglob("*")
+    if p.is_file()
+    and (p.name.startswith("in.") or p.suffix in (".in", ".py"))
+    and "__pycache__" not in p.parts
     and p.name not in PLANNING_ONLY
 )  # (not what a deck run by hand leaves there: log.liggghts, restarts, dumps)
 # what a summary depends on besides its run: the modules that read dumps and measure them (a
 # change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)
-SUMMARY_SOURCES = [str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py", "summary.py")]
+SUMMARY_SOURCES = [
+    str(Path(workflow.basedir, "postprocess", m)) for m in ("collision.py", "dump.py", "impact.py", "summary.py")
+]
 # Each run and summary job depends on one stamp of those sources (rules/engine.smk: their hashes),
 # not on the thirty files themselves: the same reruns when a source changes, a thirtieth of the
 # files for Snakemake to check for every job (with thousands of jobs, its scheduling time).
@@ -97,6 +102,7 @@ class LazyModule:
 
     def __getattr__(self, attr):
         import importlib
+
         return getattr(importlib.import_module(self._name), attr)
 
 
@@ -117,11 +123,17 @@ def ensembles(paths, pattern, key):
 
 #: what a run's summary path is made of (liggghts_inputs.config's collision_path, impact_path, ...)
 _SPEED_TOKEN = r"v(?P<v>[0-9.]+)"
-COLLISION_TARGET = rf"results/collisions/(?P<law>\w+)/(?P<kind>[\w-]+)/(?P<a>\w+)-(?P<b>\w+)/{_SPEED_TOKEN}/summary\.json"
-IMPACT_TARGET = (rf"results/impacts/(?P<law>\w+)/(?P<bed>[^/]+)/(?P<incident>\w+)/case(?P<case>[0-9]+)/{_SPEED_TOKEN}"
-                 r"/summary\.json")
-OBLIQUE_TARGET = (rf"results/oblique/(?P<law>\w+)/(?P<kind>[\w-]+)/(?P<a>\w+)-(?P<b>\w+)/{_SPEED_TOKEN}"
-                  r"/theta(?P<theta>[0-9.]+)/summary\.json")
+COLLISION_TARGET = (
+    rf"results/collisions/(?P<law>\w+)/(?P<kind>[\w-]+)/(?P<a>\w+)-(?P<b>\w+)/{_SPEED_TOKEN}/summary\.json"
+)
+IMPACT_TARGET = (
+    rf"results/impacts/(?P<law>\w+)/(?P<bed>[^/]+)/(?P<incident>\w+)/case(?P<case>[0-9]+)/{_SPEED_TOKEN}"
+    r"/summary\.json"
+)
+OBLIQUE_TARGET = (
+    rf"results/oblique/(?P<law>\w+)/(?P<kind>[\w-]+)/(?P<a>\w+)-(?P<b>\w+)/{_SPEED_TOKEN}"
+    r"/theta(?P<theta>[0-9.]+)/summary\.json"
+)
 
 
 def job_log(path, what):
@@ -134,22 +146,29 @@ def job_log(path, what):
 
 
 def _impact_plan(w, resolve=True):
-    return SETTINGS.impact(w.law, w.bed, w.incident, w.case, w.v, sequence=getattr(w, "seq", None),
-                           resolve=resolve)
+    return SETTINGS.impact(w.law, w.bed, w.incident, w.case, w.v, sequence=getattr(w, "seq", None), resolve=resolve)
 
 
 def run_impact_job(w, input, output, resources, log):
     """Rules impact_run and sequence_run: one impact on a settled bed's run directory."""
-    simulate_impact(_impact_plan(w), Path(input.bed).parent, Path(output.record).parent,
-                    ranks=int(resources.tasks), launcher=resources.mpi,
-                    job_log=job_log(log[0], f"impact {dict(w)} on {resources.tasks} rank(s)"))
+    simulate_impact(
+        _impact_plan(w),
+        Path(input.bed).parent,
+        Path(output.record).parent,
+        ranks=int(resources.tasks),
+        launcher=resources.mpi,
+        job_log=job_log(log[0], f"impact {dict(w)} on {resources.tasks} rank(s)"),
+    )
 
 
 def summarise_impact_job(w, input, log):
     """Rules impact and sequence: the summary of one impact run."""
     s = summarise_impact(_impact_plan(w, resolve=False), Path(input.record).parent, bed_summary=input.bed)
-    job_log(log[0], f"velocity ratio {s['velocity_ratio']}, {s['n_contacts']} contacts, run {s['t_end_s']} s, "
-                    f"engine failure: {s.get('engine_failure', 'none')}")
+    job_log(
+        log[0],
+        f"velocity ratio {s['velocity_ratio']}, {s['n_contacts']} contacts, run {s['t_end_s']} s, "
+        f"engine failure: {s.get('engine_failure', 'none')}",
+    )
 
 
 def bed_ranks(wildcards):
@@ -180,8 +199,13 @@ def impact_definition(wildcards):
 
 def impact_targets(layers_list, cases=None, speeds=None):
     imp, inc = config["impacts"], config["beds"]["incident"]
-    return [impact_path(law, SETTINGS.bed_label(n), inc, c, v) for law in config["beds"]["laws"]
-            for n in layers_list for c in (cases or imp["cases"]) for v in (speeds or imp["speeds"])]
+    return [
+        impact_path(law, SETTINGS.bed_label(n), inc, c, v)
+        for law in config["beds"]["laws"]
+        for n in layers_list
+        for c in (cases or imp["cases"])
+        for v in (speeds or imp["speeds"])
+    ]
 
 
 def fig4_9_inputs(wildcards):
@@ -199,23 +223,24 @@ def ratio_table_inputs(wildcards):
 def positions_inputs(wildcards):
     f = config["figures"]["positions"]
     law = config["beds"]["laws"][0]
-    return sequence_path(law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], int(wildcards.case),
-                         f["v"], "positions")
+    return sequence_path(
+        law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], int(wildcards.case), f["v"], "positions"
+    )
 
 
 def vectors_inputs(wildcards):
     f = config["figures"]["vectors"]
     law = config["beds"]["laws"][0]
-    return sequence_path(law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], f["case"], f["v"],
-                         "vectors")
+    return sequence_path(law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], f["case"], f["v"], "vectors")
 
 
 def regions_inputs(wildcards):
     f = config["figures"]["regions"]
     law = config["beds"]["laws"][0]
     runs = [(9, v) for v in f["speeds_9_layers"]] + [(n, f["layers_at"]["v"]) for n in f["layers_at"]["layers"]]
-    return [sequence_path(law, SETTINGS.bed_label(n), config["beds"]["incident"], f["case"], v, "at8ms")
-            for n, v in runs]
+    return [
+        sequence_path(law, SETTINGS.bed_label(n), config["beds"]["incident"], f["case"], v, "at8ms") for n, v in runs
+    ]
 
 
 def bed3d_inputs(wildcards):
@@ -225,25 +250,38 @@ def bed3d_inputs(wildcards):
 
 def steel_bed_inputs(wildcards):
     sb = config["steel_bed"]
-    return {f"{law}_{kind}": (impact_path(law, sb["bed"], sb["incident"], 1, sb["v"]) if kind == "impact"
-                              else sequence_path(law, sb["bed"], sb["incident"], 1, sb["v"], "history"))
-            for law in sb["laws"] for kind in ("impact", "history")}
+    return {
+        f"{law}_{kind}": (
+            impact_path(law, sb["bed"], sb["incident"], 1, sb["v"])
+            if kind == "impact"
+            else sequence_path(law, sb["bed"], sb["incident"], 1, sb["v"], "history")
+        )
+        for law in sb["laws"]
+        for kind in ("impact", "history")
+    }
 
 
 def bare_bottom_inputs(wildcards):
     b = config["bottom"]["bare"]
-    return [collision_path(law, "sphere-wall", f"{b['incident']}-{b['wall']}", v)
-            for law in config["laws"] for v in b["speeds"]]
+    return [
+        collision_path(law, "sphere-wall", f"{b['incident']}-{b['wall']}", v)
+        for law in config["laws"]
+        for v in b["speeds"]
+    ]
 
 
 def compliant_bottom_inputs(wildcards):
     c, inc = config["bottom"]["compliant"], config["beds"]["incident"]
     law = config["beds"]["laws"][0]
-    return {f"{kind}_{name}": (impact_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"])
-                               if kind == "impact" else
-                               sequence_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"],
-                                             "bottom"))
-            for name in c["bottoms"] for kind in ("impact", "sequence")}
+    return {
+        f"{kind}_{name}": (
+            impact_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"])
+            if kind == "impact"
+            else sequence_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"], "bottom")
+        )
+        for name in c["bottoms"]
+        for kind in ("impact", "sequence")
+    }
 
 
 def collision_targets(pairs, speeds, kind="sphere-sphere"):
@@ -277,21 +315,29 @@ def laws_restitution_inputs(wildcards):
 def laws_bed_inputs(wildcards):
     c, imp, inc = config["comparison"], config["impacts"], config["beds"]["incident"]
     speeds = sorted(set(imp["speeds"]) | set(c["extra_bed_speeds"]))
-    return [impact_path(law, SETTINGS.bed_label(n), inc, case, v) for law in c["laws"]
-            for n in config["beds"]["layers"] for case in imp["cases"] for v in speeds]
+    return [
+        impact_path(law, SETTINGS.bed_label(n), inc, case, v)
+        for law in c["laws"]
+        for n in config["beds"]["layers"]
+        for case in imp["cases"]
+        for v in speeds
+    ]
 
 
 def laws_snapshot_inputs(wildcards):
     c, inc = config["comparison"], config["beds"]["incident"]
     snap = c["snapshot"]
-    return {law: sequence_path(law, SETTINGS.bed_label(snap["layers"]), inc, snap["case"], snap["v"], "at8ms")
-            for law in c["laws"]}
+    return {
+        law: sequence_path(law, SETTINGS.bed_label(snap["layers"]), inc, snap["case"], snap["v"], "at8ms")
+        for law in c["laws"]
+    }
 
 
 def study_definition(wildcards):
     """Checks the study impact a target names and returns its full definition."""
-    imp = studies.variant_impact(SETTINGS, wildcards.bed, wildcards.variant, wildcards.spin, wildcards.case,
-                                 wildcards.v)
+    imp = studies.variant_impact(
+        SETTINGS, wildcards.bed, wildcards.variant, wildcards.spin, wildcards.case, wildcards.v
+    )
     return json.dumps({"parameters": imp.parameters(), "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
@@ -308,9 +354,15 @@ def add_ledger_entry(summary_path, entry, record):
     analysed (the entry's own, or the pipeline's or an earlier entry's when it is the same run)."""
     s = json.loads(Path(summary_path).read_text())
     e = config["ledger"]["entries"][entry]
-    s["ledger"] = {"entry": entry, "item": e["item"], "label": e["label"], "hypothesis": e["hypothesis"],
-                   "set": e["set"], "run_record": str(record),
-                   "shared_run": str(Path(record).parent.parent) != str(Path(summary_path).parent)}
+    s["ledger"] = {
+        "entry": entry,
+        "item": e["item"],
+        "label": e["label"],
+        "hypothesis": e["hypothesis"],
+        "set": e["set"],
+        "run_record": str(record),
+        "shared_run": str(Path(record).parent.parent) != str(Path(summary_path).parent),
+    }
     write_json(Path(summary_path), s)
 
 
@@ -329,33 +381,59 @@ def thesis_figures():
     """Every figure and table of the thesis's own study (`make figures`, rule all): single and
     oblique collisions, the nylon and steel beds, the bottoms, the friction study, the 3D bed, the
     laws side by side, and the ParaView series of every picture sequence."""
-    names = ["fig4_1_contact_time", "fig4_4_force_overlap", "fig4_5_energies", "restitution_vs_speed",
-             "fig4_9_velocity_ratio_9_layers", "fig4_10_velocity_ratio_7_5_layers"]
+    names = [
+        "fig4_1_contact_time",
+        "fig4_4_force_overlap",
+        "fig4_5_energies",
+        "restitution_vs_speed",
+        "fig4_9_velocity_ratio_9_layers",
+        "fig4_10_velocity_ratio_7_5_layers",
+    ]
     cases = config["figures"]["positions"]["cases"]
-    return ([f"results/figures/{n}.png" for n in names + ["fig4_8_velocity_vectors", "fig4_12_regions"]]
-            + [f"results/figures/bed_positions_case{c}.{ext}" for c in cases for ext in ("png", "gif")]
-            + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"]
-            + ["results/figures/fig4_11_steel_bed.png", "results/tables/steel_bed.csv",
-               "results/figures/fig3_18d_bare_bottom.png", "results/figures/compliant_bottom.png"]
-            + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
-            + ["results/tables/oblique.csv", "results/figures/oblique.png"]
-            + ["results/figures/bed3d.png"]
-            + paraview_targets()
-            + ["results/figures/laws_restitution.png", "results/figures/laws_velocity_ratio.png",
-               "results/figures/laws_steel_bed.png", "results/figures/laws_bed_8ms.png",
-               "results/tables/law_comparison.csv"])
+    return (
+        [f"results/figures/{n}.png" for n in names + ["fig4_8_velocity_vectors", "fig4_12_regions"]]
+        + [f"results/figures/bed_positions_case{c}.{ext}" for c in cases for ext in ("png", "gif")]
+        + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"]
+        + [
+            "results/figures/fig4_11_steel_bed.png",
+            "results/tables/steel_bed.csv",
+            "results/figures/fig3_18d_bare_bottom.png",
+            "results/figures/compliant_bottom.png",
+        ]
+        + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
+        + ["results/tables/oblique.csv", "results/figures/oblique.png"]
+        + ["results/figures/bed3d.png"]
+        + paraview_targets()
+        + [
+            "results/figures/laws_restitution.png",
+            "results/figures/laws_velocity_ratio.png",
+            "results/figures/laws_steel_bed.png",
+            "results/figures/laws_bed_8ms.png",
+            "results/tables/law_comparison.csv",
+        ]
+    )
 
 
 #: the fouling study's tables and figures (rules/fouling.smk: one rule each)
-FOULING_PRODUCTS = ["results/figures/fouling_regimes.png", "results/figures/fouling_overview.png",
-                    "results/tables/fouling_regimes.csv", "results/tables/fouling_ranges.csv",
-                    "results/tables/fouling_removal_energy.csv", "results/tables/fouling_variants.csv",
-                    "results/tables/fouling_calibration.csv", "results/figures/fouling_removal.png",
-                    "results/figures/fouling_sintered.png", "results/tables/fouling_sintered.csv"]
+FOULING_PRODUCTS = [
+    "results/figures/fouling_regimes.png",
+    "results/figures/fouling_overview.png",
+    "results/tables/fouling_regimes.csv",
+    "results/tables/fouling_ranges.csv",
+    "results/tables/fouling_removal_energy.csv",
+    "results/tables/fouling_variants.csv",
+    "results/tables/fouling_calibration.csv",
+    "results/figures/fouling_removal.png",
+    "results/figures/fouling_sintered.png",
+    "results/tables/fouling_sintered.csv",
+]
 
 
 def study_figures():
     """The two large studies beyond the thesis (`make studies`, rule studies): the gap ledger and
     the fouling study (regime maps, their variants, the sintered beds)."""
-    return (["results/tables/ledger.csv", "results/tables/ledger_vs_thesis.csv", "results/figures/ledger.png"]
-            + FOULING_PRODUCTS)
+    return [
+        "results/tables/ledger.csv",
+        "results/tables/ledger_vs_thesis.csv",
+        "results/figures/ledger.png",
+    ] + FOULING_PRODUCTS

@@ -32,6 +32,9 @@ rule sources_stamp:
     localrule: True
     run:
         import hashlib
-        stamp = {str(Path(p).relative_to(workflow.basedir)): hashlib.sha256(Path(p).read_bytes()).hexdigest()
-                 for p in input}
+
+        stamp = {
+            str(Path(p).relative_to(workflow.basedir)): hashlib.sha256(Path(p).read_bytes()).hexdigest()
+            for p in input
+        }
         Path(output[0]).write_text(json.dumps(stamp, indent=1, sort_keys=True) + "\n")

@@ -7,6 +7,7 @@
 #   results/tables/fouling_*.csv, results/figures/fouling_*.png            the regime maps
 # {fvariant} is `main` (config fouling) or a name of fouling.variants; {fbed} a name of fouling.beds.
 from liggghts_inputs import fouling  # noqa: E402
+
 fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the jobs that classify)
 fouling_figures = LazyModule("postprocess.fouling_figures")
 
@@ -36,8 +37,9 @@ def fouling_impact_plan(wildcards):
 
 
 def fouling_impact_definition(wildcards):
-    return json.dumps({"parameters": fouling_impact_plan(wildcards).parameters(),
-                       "ranks": fouling_ranks(wildcards)}, sort_keys=True)
+    return json.dumps(
+        {"parameters": fouling_impact_plan(wildcards).parameters(), "ranks": fouling_ranks(wildcards)}, sort_keys=True
+    )
 
 
 def fouling_outcome_inputs(wildcards):
@@ -54,21 +56,25 @@ rule fouling_bed_run:
         sources=RUN_STAMP,
     output:
         record="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
-    params:
-        definition=fouling_settling_definition,
+    log:
+        "logs/fouling/{fvariant}/beds/{fbed}.run.log",
     threads: fouling_ranks
     resources:
         mpi=fouling_launcher,
         tasks=fouling_ranks,
         cpus_per_task=1,
-    log:
-        "logs/fouling/{fvariant}/beds/{fbed}.run.log",
+    params:
+        definition=fouling_settling_definition,
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
-        log_path = job_log(log[0], f"fouling {wildcards.fvariant}: pouring and settling {wildcards.fbed} "
-                                   f"({st.bed.label}) on {resources.tasks} rank(s)")
-        simulate_settling(st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi,
-                          job_log=log_path)
+        log_path = job_log(
+            log[0],
+            f"fouling {wildcards.fvariant}: pouring and settling {wildcards.fbed} "
+            f"({st.bed.label}) on {resources.tasks} rank(s)",
+        )
+        simulate_settling(
+            st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi, job_log=log_path
+        )
 
 
 rule fouling_bed:
@@ -77,16 +83,19 @@ rule fouling_bed:
         sources=SUMMARY_STAMP,
     output:
         summary="results/fouling/{fvariant}/beds/{fbed}/summary.json",
-    localrule: True
     log:
         "logs/fouling/{fvariant}/beds/{fbed}.log",
+    localrule: True
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
         s = summarise_settling(st, Path(input.record).parent)
         s = fouling_analysis.add_connectivity(Path(output.summary), st.bed.period(), st.bed.d)
-        job_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, {s['contacts']} contacts, "
-                        f"{s['yielded_contacts']} yielded, {s['connected_fraction']:.3f} of the particles "
-                        f"on the plate's cluster, solid fraction {s['solid_fraction']:.3f}, valid: {s['valid']}")
+        job_log(
+            log[0],
+            f"kinetic energy {s['kinetic_energy_J']} J, {s['contacts']} contacts, "
+            f"{s['yielded_contacts']} yielded, {s['connected_fraction']:.3f} of the particles "
+            f"on the plate's cluster, solid fraction {s['solid_fraction']:.3f}, valid: {s['valid']}",
+        )
 
 
 # The impacts of one speed of a batch (every member k of its ensemble) are one engine job and one
@@ -98,14 +107,20 @@ def fouling_members(variant):
 
 
 def fouling_member(wildcards, k):
-    return Wildcards(fvariant=wildcards.fvariant, fbed=wildcards.fbed, batch=wildcards.batch, v=wildcards.v,
-                           k=str(k))
+    return Wildcards(fvariant=wildcards.fvariant, fbed=wildcards.fbed, batch=wildcards.batch, v=wildcards.v, k=str(k))
 
 
 def fouling_ensemble_definition(wildcards):
-    return json.dumps({"parameters": [fouling_impact_plan(fouling_member(wildcards, k)).parameters()
-                                      for k in fouling_members(wildcards.fvariant)],
-                       "ranks": fouling_ranks(wildcards)}, sort_keys=True)
+    return json.dumps(
+        {
+            "parameters": [
+                fouling_impact_plan(fouling_member(wildcards, k)).parameters()
+                for k in fouling_members(wildcards.fvariant)
+            ],
+            "ranks": fouling_ranks(wildcards),
+        },
+        sort_keys=True,
+    )
 
 
 for _fv in FOULING.variants:
@@ -118,49 +133,67 @@ for _fv in FOULING.variants:
             sources=RUN_STAMP,
             bed="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
         output:
-            records=[f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
-                     for k in fouling_members(_fv)],
+            records=[
+                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
+                for k in fouling_members(_fv)
+            ],
+        log:
+            "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.run.log",
         wildcard_constraints:
             fvariant=_fv,
-        params:
-            definition=fouling_ensemble_definition,
         threads: fouling_ranks
         resources:
             mpi=fouling_launcher,
             tasks=fouling_ranks,
             cpus_per_task=1,
-        log:
-            "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.run.log",
+        params:
+            definition=fouling_ensemble_definition,
         run:
-            log_path = job_log(log[0], f"fouling ensemble {dict(wildcards)}: {len(output.records)} impacts on "
-                                       f"{resources.tasks} rank(s)")
+            log_path = job_log(
+                log[0],
+                f"fouling ensemble {dict(wildcards)}: {len(output.records)} impacts on "
+                f"{resources.tasks} rank(s)",
+            )
             for k, record in enumerate(output.records, start=1):
-                simulate_impact(fouling_impact_plan(fouling_member(wildcards, k)), Path(input.bed).parent,
-                                Path(record).parent, ranks=int(resources.tasks), launcher=resources.mpi,
-                                job_log=log_path)
+                simulate_impact(
+                    fouling_impact_plan(fouling_member(wildcards, k)),
+                    Path(input.bed).parent,
+                    Path(record).parent,
+                    ranks=int(resources.tasks),
+                    launcher=resources.mpi,
+                    job_log=log_path,
+                )
 
     rule:
         name:
             f"fouling_impacts__{_fv}"
         input:
-            records=[f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
-                     for k in fouling_members(_fv)],
+            records=[
+                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
+                for k in fouling_members(_fv)
+            ],
             bed="results/fouling/{fvariant}/beds/{fbed}/summary.json",
             sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "fouling.py"))],
         output:
-            summaries=[f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/summary.json"
-                       for k in fouling_members(_fv)],
+            summaries=[
+                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/summary.json"
+                for k in fouling_members(_fv)
+            ],
+        log:
+            "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.log",
         wildcard_constraints:
             fvariant=_fv,
         localrule: True
-        log:
-            "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.log",
         run:
             study = fouling_study(wildcards)
             lines = []
             for k, record in enumerate(input.records, start=1):
-                s = fouling_analysis.summarise(fouling_impact_plan(fouling_member(wildcards, k)), Path(record).parent,
-                                               rise=study.f["classify"]["rise"], reach=study.classify_reach)
+                s = fouling_analysis.summarise(
+                    fouling_impact_plan(fouling_member(wildcards, k)),
+                    Path(record).parent,
+                    rise=study.f["classify"]["rise"],
+                    reach=study.classify_reach,
+                )
                 lines.append(f"k{k}: {s['outcome']}, {s['removed']} removed, {s['steps']} steps")
             job_log(log[0], "; ".join(lines))
 
@@ -170,9 +203,9 @@ rule fouling_outcomes:
         fouling_outcome_inputs,
     output:
         csv="results/fouling/{fvariant}/outcomes.csv",
-    localrule: True
     log:
         "logs/fouling/{fvariant}/outcomes.log",
+    localrule: True
     run:
         df = fouling_analysis.collect(input)
         Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
@@ -196,9 +229,9 @@ rule fouling_regimes:
     output:
         csv="results/tables/fouling_regimes.csv",
         png=report("results/figures/fouling_regimes.png", caption="report/fouling.rst", category="Fouling layer"),
-    localrule: True
     log:
         "logs/figures/fouling_regimes.log",
+    localrule: True
     script:
         "scripts/fouling.py"
 
@@ -209,9 +242,9 @@ rule fouling_ranges:
     output:
         csv="results/tables/fouling_ranges.csv",
         png=report("results/figures/fouling_overview.png", caption="report/fouling.rst", category="Fouling layer"),
-    localrule: True
     log:
         "logs/figures/fouling_ranges.log",
+    localrule: True
     script:
         "scripts/fouling.py"
 
@@ -221,9 +254,9 @@ rule fouling_removal_energy:
         main="results/fouling/main/outcomes.csv",
     output:
         csv="results/tables/fouling_removal_energy.csv",
-    localrule: True
     log:
         "logs/figures/fouling_removal_energy.log",
+    localrule: True
     script:
         "scripts/fouling.py"
 
@@ -233,9 +266,9 @@ rule fouling_variants:
         unpack(fouling_variants_outcomes),
     output:
         csv="results/tables/fouling_variants.csv",
-    localrule: True
     log:
         "logs/figures/fouling_variants.log",
+    localrule: True
     script:
         "scripts/fouling.py"
 
@@ -245,13 +278,13 @@ rule fouling_calibration:
         unpack(fouling_calibration_outcomes),
     output:
         csv="results/tables/fouling_calibration.csv",
+    log:
+        "logs/figures/fouling_calibration.log",
+    localrule: True
     params:
         gammas={v: FOULING.variant_study(v).material.gamma for v in config["fouling"]["calibration"]["variants"]},
         calibration={k: v for k, v in config["fouling"]["calibration"].items() if k != "variants"},
         gamma=FOULING.material.gamma,
-    localrule: True
-    log:
-        "logs/figures/fouling_calibration.log",
     script:
         "scripts/fouling.py"
 
@@ -261,13 +294,14 @@ rule fouling_sintered:
         unpack(fouling_sintered_outcomes),
     output:
         csv="results/tables/fouling_sintered.csv",
-        png=report("results/figures/fouling_sintered.png", caption="report/fouling_sintered.rst",
-                   category="Fouling layer"),
-    params:
-        sintered={v: FOULING.f["variants"][v].get("label", v) for v in FOULING.f["sintered_figure"]["variants"]},
-    localrule: True
+        png=report(
+            "results/figures/fouling_sintered.png", caption="report/fouling_sintered.rst", category="Fouling layer"
+        ),
     log:
         "logs/figures/fouling_sintered.log",
+    localrule: True
+    params:
+        sintered={v: FOULING.f["variants"][v].get("label", v) for v in FOULING.f["sintered_figure"]["variants"]},
     script:
         "scripts/fouling.py"
 
@@ -276,26 +310,34 @@ rule fouling_picture:
     input:
         csv="results/fouling/main/outcomes.csv",
     output:
-        png=report("results/figures/fouling_removal.png", caption="report/fouling_removal.rst",
-                   category="Fouling layer"),
+        png=report(
+            "results/figures/fouling_removal.png", caption="report/fouling_removal.rst", category="Fouling layer"
+        ),
+    log:
+        "logs/figures/fouling_removal.log",
+    localrule: True
     params:
         batch=config["fouling"]["picture"]["batch"],
         bed=config["fouling"]["bed"],
-    localrule: True
-    log:
-        "logs/figures/fouling_removal.log",
     run:
         import pandas as pd
+
         df = pd.read_csv(input.csv)
         g = df[(df["batch"] == params.batch) & (df["removed"] > 0)]
         if len(g) == 0:
-            raise ValueError(f"no impact of batch {params.batch} removed a particle: nothing to draw "
-                             "(config fouling.picture.batch)")
+            raise ValueError(
+                f"no impact of batch {params.batch} removed a particle: nothing to draw "
+                "(config fouling.picture.batch)"
+            )
         row = g[g["v_mps"] == g["v_mps"].max()].sort_values("member").iloc[0]
         v, k = float(row["v_mps"]), int(row["member"])
         base = Path(fouling.impact_path("main", params.bed, params.batch, v, k)).parent
         s = json.loads((base / "summary.json").read_text())
-        fouling_figures.render_removal(base / "run", s["removed_ids"], output.png,
-                                        title=f"{s['incident_diameter_m'] * 1e6:.0f} um at {v:g} m/s: "
-                                              f"{s['removed']} particles removed (red), {s['outcome']}")
+        fouling_figures.render_removal(
+            base / "run",
+            s["removed_ids"],
+            output.png,
+            title=f"{s['incident_diameter_m'] * 1e6:.0f} um at {v:g} m/s: "
+            f"{s['removed']} particles removed (red), {s['outcome']}",
+        )
         job_log(log[0], f"drew {base}")

@@ -9,20 +9,28 @@
 
 def ledger_settling_definition(wildcards):
     s = SETTINGS.entry(wildcards.entry)
-    return json.dumps({"parameters": s.settling(ledger.LAW, wildcards.bed, resolve=False).parameters(),
-                       "ranks": bed_ranks(wildcards)}, sort_keys=True)
+    return json.dumps(
+        {
+            "parameters": s.settling(ledger.LAW, wildcards.bed, resolve=False).parameters(),
+            "ranks": bed_ranks(wildcards),
+        },
+        sort_keys=True,
+    )
 
 
 def ledger_impact_definition(wildcards):
     imp = ledger.impact(SETTINGS, wildcards.entry, wildcards.bed, wildcards.case, wildcards.v)
-    return json.dumps({"parameters": imp.parameters(), "rebound": imp.rebound,
-                       "ranks": bed_ranks(wildcards)}, sort_keys=True)
+    return json.dumps(
+        {"parameters": imp.parameters(), "rebound": imp.rebound, "ranks": bed_ranks(wildcards)}, sort_keys=True
+    )
 
 
 def ledger_impact_inputs(wildcards):
     bed = ledger.bed_run(SETTINGS, wildcards.entry, wildcards.bed)
-    return {"record": ledger.impact_run(SETTINGS, wildcards.entry, wildcards.bed, wildcards.case, wildcards.v),
-            "bed": str(Path(bed).parent.parent / "summary.json")}
+    return {
+        "record": ledger.impact_run(SETTINGS, wildcards.entry, wildcards.bed, wildcards.case, wildcards.v),
+        "bed": str(Path(bed).parent.parent / "summary.json"),
+    }
 
 
 rule ledger_bed_run:
@@ -31,20 +39,23 @@ rule ledger_bed_run:
         sources=RUN_STAMP,
     output:
         record="results/ledger/{entry}/beds/{bed}/run/run.json",
-    params:
-        definition=ledger_settling_definition,
+    log:
+        "logs/ledger/{entry}/beds/{bed}.run.log",
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
         tasks=bed_ranks,
         cpus_per_task=1,
-    log:
-        "logs/ledger/{entry}/beds/{bed}.run.log",
+    params:
+        definition=ledger_settling_definition,
     run:
         st = SETTINGS.entry(wildcards.entry).settling(ledger.LAW, wildcards.bed)
-        log_path = job_log(log[0], f"ledger {wildcards.entry}: settling {wildcards.bed} on {resources.tasks} rank(s)")
-        simulate_settling(st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi,
-                          job_log=log_path)
+        log_path = job_log(
+            log[0], f"ledger {wildcards.entry}: settling {wildcards.bed} on {resources.tasks} rank(s)"
+        )
+        simulate_settling(
+            st, Path(output.record).parent, ranks=int(resources.tasks), launcher=resources.mpi, job_log=log_path
+        )
 
 
 rule ledger_bed:
@@ -53,14 +64,17 @@ rule ledger_bed:
         sources=SUMMARY_STAMP,
     output:
         summary="results/ledger/{entry}/beds/{bed}/summary.json",
-    localrule: True
     log:
         "logs/ledger/{entry}/beds/{bed}.log",
+    localrule: True
     run:
         st = SETTINGS.entry(wildcards.entry).settling(ledger.LAW, wildcards.bed, resolve=False)
         s = summarise_settling(st, Path(input.record).parent)
-        job_log(log[0], f"kinetic energy {s['kinetic_energy_J']} J, max overlap {s['max_overlap_m']} m, "
-                        f"{s['yielded_contacts']} yielded contacts, valid: {s['valid']}")
+        job_log(
+            log[0],
+            f"kinetic energy {s['kinetic_energy_J']} J, max overlap {s['max_overlap_m']} m, "
+            f"{s['yielded_contacts']} yielded contacts, valid: {s['valid']}",
+        )
 
 
 rule ledger_impact_run:
@@ -70,21 +84,27 @@ rule ledger_impact_run:
         bed=lambda w: ledger.bed_run(SETTINGS, w.entry, w.bed),
     output:
         record="results/ledger/{entry}/impacts/{bed}/case{case}/v{v}/run/run.json",
-    params:
-        definition=ledger_impact_definition,
+    log:
+        "logs/ledger/{entry}/impacts/{bed}/case{case}/v{v}.run.log",
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
         tasks=bed_ranks,
         cpus_per_task=1,
-    log:
-        "logs/ledger/{entry}/impacts/{bed}/case{case}/v{v}.run.log",
+    params:
+        definition=ledger_impact_definition,
     run:
         w = wildcards
         imp = ledger.impact(SETTINGS, w.entry, w.bed, w.case, w.v)
         log_path = job_log(log[0], f"ledger {w.entry}: impact {dict(w)} on {resources.tasks} rank(s)")
-        simulate_impact(imp, Path(input.bed).parent, Path(output.record).parent, ranks=int(resources.tasks),
-                        launcher=resources.mpi, job_log=log_path)
+        simulate_impact(
+            imp,
+            Path(input.bed).parent,
+            Path(output.record).parent,
+            ranks=int(resources.tasks),
+            launcher=resources.mpi,
+            job_log=log_path,
+        )
 
 
 rule ledger_impact:
@@ -93,11 +113,11 @@ rule ledger_impact:
         sources=SUMMARY_STAMP,
     output:
         summary="results/ledger/{entry}/impacts/{bed}/case{case}/v{v}/summary.json",
-    params:
-        definition=ledger_impact_definition,
-    localrule: True
     log:
         "logs/ledger/{entry}/impacts/{bed}/case{case}/v{v}.log",
+    localrule: True
+    params:
+        definition=ledger_impact_definition,
     run:
         w = wildcards
         imp = ledger.impact(SETTINGS, w.entry, w.bed, w.case, w.v)
@@ -155,28 +175,42 @@ for _entry, _beds in ledger_ensembles().items():
                 bed=ledger.bed_run(SETTINGS, _entry, _bed),
             output:
                 records=[run_record_path(ledger.impact_summary_path(_entry, _bed, c, v)) for c, v in _members],
-            params:
-                entry=_entry,
-                bed=_bed,
-                members=[[c, v] for c, v in _members],
-                definition=lambda _w, d=json.dumps([ledger_impact_definition(Wildcards(
-                    entry=_entry, bed=_bed, case=str(c), v=str(v))) for c, v in _members]): d,
+            log:
+                f"logs/ledger/{_entry}/impacts/{_bed}.run.log",
             threads: _ranks
             resources:
                 mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
                 tasks=_ranks,
                 cpus_per_task=1,
-            log:
-                f"logs/ledger/{_entry}/impacts/{_bed}.run.log",
+            params:
+                entry=_entry,
+                bed=_bed,
+                members=[[c, v] for c, v in _members],
+                definition=lambda _w, d=json.dumps(
+                    [
+                        ledger_impact_definition(Wildcards(entry=_entry, bed=_bed, case=str(c), v=str(v)))
+                        for c, v in _members
+                    ]
+                ): d,
             run:
-                log_path = job_log(log[0], f"ledger {params.entry}: {len(params.members)} impacts on {params.bed} "
-                                           f"on {resources.tasks} rank(s)")
+                log_path = job_log(
+                    log[0],
+                    f"ledger {params.entry}: {len(params.members)} impacts on {params.bed} "
+                    f"on {resources.tasks} rank(s)",
+                )
                 for (c, v), record in zip(params.members, output.records):
                     imp = ledger.impact(SETTINGS, params.entry, params.bed, c, v)
-                    simulate_impact(imp, Path(input.bed).parent, Path(record).parent, ranks=int(resources.tasks),
-                                    launcher=resources.mpi, job_log=log_path)
+                    simulate_impact(
+                        imp,
+                        Path(input.bed).parent,
+                        Path(record).parent,
+                        ranks=int(resources.tasks),
+                        launcher=resources.mpi,
+                        job_log=log_path,
+                    )
 
         workflow.ruleorder(f"ledger_impacts_run__{_name}", "ledger_impact_run")
+
 
 # every impact of an entry on a bed, analysed in one job
 for _entry in ledger.entries(SETTINGS):
@@ -195,15 +229,19 @@ for _entry in ledger.entries(SETTINGS):
                 sources=SUMMARY_STAMP,
             output:
                 summaries=[ledger.impact_summary_path(_entry, _bed, c, v) for c, v in _members],
+            log:
+                f"logs/ledger/{_entry}/impacts/{_bed}.log",
+            localrule: True
             params:
                 entry=_entry,
                 bed=_bed,
                 members=[[c, v] for c, v in _members],
-                definition=lambda _w, d=json.dumps([ledger_impact_definition(Wildcards(
-                    entry=_entry, bed=_bed, case=str(c), v=str(v))) for c, v in _members]): d,
-            localrule: True
-            log:
-                f"logs/ledger/{_entry}/impacts/{_bed}.log",
+                definition=lambda _w, d=json.dumps(
+                    [
+                        ledger_impact_definition(Wildcards(entry=_entry, bed=_bed, case=str(c), v=str(v)))
+                        for c, v in _members
+                    ]
+                ): d,
             run:
                 lines = []
                 for (c, v), record, summary in zip(params.members, input.records, output.summaries):

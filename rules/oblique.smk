@@ -20,8 +20,13 @@ def oblique_calibration(wildcards):
 
 def oblique_inputs(wildcards):
     o = config["oblique"]
-    return [oblique_path(law, kind, pair, o["v"], th) for law in o["laws"] for kind, pairs in o["pairs"].items()
-            for pair in pairs for th in o["angles"]]
+    return [
+        oblique_path(law, kind, pair, o["v"], th)
+        for law in o["laws"]
+        for kind, pairs in o["pairs"].items()
+        for pair in pairs
+        for th in o["angles"]
+    ]
 
 
 rule oblique_run:
@@ -31,10 +36,10 @@ rule oblique_run:
         calibration=oblique_calibration,
     output:
         record="results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}/run/run.json",
-    params:
-        definition=oblique_definition,
     log:
         "logs/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}.run.log",
+    params:
+        definition=oblique_definition,
     run:
         w = wildcards
         col = SETTINGS.oblique(w.law, w.kind, w.a, w.b, w.v, w.theta)
@@ -48,15 +53,18 @@ rule oblique:
         sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "oblique.py"))],
     output:
         summary="results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}/summary.json",
-    localrule: True
     log:
         "logs/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}.log",
+    localrule: True
     run:
         w = wildcards
         col = SETTINGS.oblique(w.law, w.kind, w.a, w.b, w.v, w.theta, resolve=False)
         s = summarise_oblique(col, float(w.theta), Path(input.record).parent)
-        job_log(log[0], f"e_n {s['normal_restitution']}, e_t {s['tangential_restitution']} (theory "
-                        f"{s['theory']['e_t']}), rebound angle {s['rebound_angle_deg']} deg")
+        job_log(
+            log[0],
+            f"e_n {s['normal_restitution']}, e_t {s['tangential_restitution']} (theory "
+            f"{s['theory']['e_t']}), rebound angle {s['rebound_angle_deg']} deg",
+        )
 
 
 rule oblique_figure:
@@ -84,11 +92,11 @@ for _name, _members in ensembles(oblique_inputs(None), OBLIQUE_TARGET, ("law", "
             calibration=sorted({t for _, w in _members for t in oblique_calibration(w)}),
         output:
             records=[run_record_path(p) for p, _ in _members],
+        log:
+            f"logs/oblique/{_name}.run.log",
         params:
             members=[vars(w) for _, w in _members],
             definition=lambda _w, d=json.dumps([oblique_definition(w) for _, w in _members]): d,
-        log:
-            f"logs/oblique/{_name}.run.log",
         run:
             log_path = job_log(log[0], f"{len(params.members)} oblique collisions")
             for w, record in zip(params.members, output.records):
@@ -103,17 +111,19 @@ for _name, _members in ensembles(oblique_inputs(None), OBLIQUE_TARGET, ("law", "
             sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "oblique.py"))],
         output:
             summaries=[p for p, _ in _members],
-        params:
-            members=[vars(w) for _, w in _members],
-        localrule: True
         log:
             f"logs/oblique/{_name}.log",
+        localrule: True
+        params:
+            members=[vars(w) for _, w in _members],
         run:
             lines = []
             for w, record in zip(params.members, input.records):
                 col = SETTINGS.oblique(w["law"], w["kind"], w["a"], w["b"], w["v"], w["theta"], resolve=False)
                 s = summarise_oblique(col, float(w["theta"]), Path(record).parent)
-                lines.append(f"theta {w['theta']}: e_n {s['normal_restitution']}, e_t {s['tangential_restitution']}")
+                lines.append(
+                    f"theta {w['theta']}: e_n {s['normal_restitution']}, e_t {s['tangential_restitution']}"
+                )
             job_log(log[0], "\n".join(lines))
 
     workflow.ruleorder(f"oblique_run__{_name}", "oblique_run")

@@ -13,21 +13,27 @@ rule study_friction_impact_run:
         bed="results/beds/gaebler/{bed}/run/run.json",
     output:
         record="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json",
-    params:
-        definition=study_definition,
+    log:
+        "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.run.log",
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
         tasks=bed_ranks,
         cpus_per_task=1,
-    log:
-        "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.run.log",
+    params:
+        definition=study_definition,
     run:
         w = wildcards
         imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
         log_path = job_log(log[0], f"study impact {dict(w)} on {resources.tasks} rank(s)")
-        simulate_impact(imp, Path(input.bed).parent, Path(output.record).parent, ranks=int(resources.tasks),
-                        launcher=resources.mpi, job_log=log_path)
+        simulate_impact(
+            imp,
+            Path(input.bed).parent,
+            Path(output.record).parent,
+            ranks=int(resources.tasks),
+            launcher=resources.mpi,
+            job_log=log_path,
+        )
 
 
 rule study_friction_impact:
@@ -37,9 +43,9 @@ rule study_friction_impact:
         sources=SUMMARY_STAMP,
     output:
         summary="results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/summary.json",
-    localrule: True
     log:
         "logs/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}.log",
+    localrule: True
     run:
         w = wildcards
         imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
@@ -69,8 +75,10 @@ rule study_friction:
 
 # The study's impacts on one bed (every variant, spin and speed) as one engine job and one analysis
 # job (common.smk ensembles); any other study target runs alone (rules above).
-STUDY_TARGET = (r"results/studies/friction/(?P<bed>[^/]+)/(?P<variant>\w+)/spin(?P<spin>[01])/case(?P<case>[0-9]+)/"
-                r"v(?P<v>[0-9.]+)/summary\.json")
+STUDY_TARGET = (
+    r"results/studies/friction/(?P<bed>[^/]+)/(?P<variant>\w+)/spin(?P<spin>[01])/case(?P<case>[0-9]+)/"
+    r"v(?P<v>[0-9.]+)/summary\.json"
+)
 for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, ("bed",)).items():
     _bed = _members[0][1].bed
     _ranks = SETTINGS.ranks_for(_bed)
@@ -84,22 +92,28 @@ for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, 
             bed=f"results/beds/gaebler/{_bed}/run/run.json",
         output:
             records=[run_record_path(p) for p, _ in _members],
-        params:
-            members=[vars(w) for _, w in _members],
-            definition=lambda _w, d=json.dumps([study_definition(w) for _, w in _members]): d,
+        log:
+            f"logs/studies/friction/{_name}.run.log",
         threads: _ranks
         resources:
             mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
             tasks=_ranks,
             cpus_per_task=1,
-        log:
-            f"logs/studies/friction/{_name}.run.log",
+        params:
+            members=[vars(w) for _, w in _members],
+            definition=lambda _w, d=json.dumps([study_definition(w) for _, w in _members]): d,
         run:
             log_path = job_log(log[0], f"{len(params.members)} study impacts on {resources.tasks} rank(s)")
             for w, record in zip(params.members, output.records):
                 imp = studies.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
-                simulate_impact(imp, Path(input.bed).parent, Path(record).parent, ranks=int(resources.tasks),
-                                launcher=resources.mpi, job_log=log_path)
+                simulate_impact(
+                    imp,
+                    Path(input.bed).parent,
+                    Path(record).parent,
+                    ranks=int(resources.tasks),
+                    launcher=resources.mpi,
+                    job_log=log_path,
+                )
 
     rule:
         name:
@@ -110,11 +124,11 @@ for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, 
             sources=SUMMARY_STAMP,
         output:
             summaries=[p for p, _ in _members],
-        params:
-            members=[vars(w) for _, w in _members],
-        localrule: True
         log:
             f"logs/studies/friction/{_name}.log",
+        localrule: True
+        params:
+            members=[vars(w) for _, w in _members],
         run:
             lines = []
             for w, record in zip(params.members, input.records):

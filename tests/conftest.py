@@ -3,6 +3,7 @@
 The engine tests run the real LIGGGHTS at build/bin/liggghts (`make test`
 builds it first); they do not mock it.
 """
+
 import sys
 from pathlib import Path
 
@@ -54,4 +55,5 @@ def _engine_only_when_marked(request, monkeypatch):
 
         def refuse(*args, **kwargs):
             raise AssertionError(f"{request.node.nodeid} starts the engine: it must use the engine fixture")
+
         monkeypatch.setattr(launcher, "_launch", refuse)

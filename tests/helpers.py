@@ -2,6 +2,7 @@
 
 ``dest`` gets the summary; the run directory is ``dest/run`` (as in results/).
 """
+
 import shutil
 from pathlib import Path
 
@@ -41,7 +42,7 @@ def assert_settled(st, s: dict, history_fraction: float = 0.01) -> None:
     incident's; every particle-particle and particle-wall contact's largest overlap so far
     (delta_max in the law's history) under ``history_fraction`` of its own pair's elastic limit
     (eq 4.8); no contact yielded (R_c = 0 in every history); contacts with particles and walls."""
-    ke_incident = 0.5 * st.incident.mass * 1.0 ** 2
+    ke_incident = 0.5 * st.incident.mass * 1.0**2
     assert s["valid"] and s["particles"] == st.bed.n_particles
     assert s["kinetic_energy_J"] < 1e-9 * ke_incident
     assert s["contacts"] > 0 and s["wall_contacts"] > 0
@@ -59,6 +60,7 @@ def assert_overlap_is_the_geometry(s: dict) -> None:
     import numpy as np
     from scipy.spatial.distance import pdist
     from postprocess.dump import read_dump
+
     tr = read_dump(dump_file(Path(s["run_dir"]), "dump.settled"))
     bed = tr["type"][0] == 1
     x = np.column_stack([tr[c][0][bed] for c in ("x", "y", "z")])

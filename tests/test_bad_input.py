@@ -1,4 +1,5 @@
 """Bad input gets a clear error that says what and where, before any run, and writes nothing."""
+
 import copy
 import os
 import subprocess
@@ -29,22 +30,25 @@ def _bad(cfg, path, value):
     return c
 
 
-@pytest.mark.parametrize("path,value,message", [
-    (("materials", "nylon", "nu"), 0.5, "materials.nylon: .*Poisson ratio must lie in \\(-1, 0.5\\)"),
-    (("materials", "nylon", "nu"), 0.7, "materials.nylon: .*Poisson ratio"),
-    (("materials", "steel", "E"), 0.0, "materials.steel: .*Young's modulus must be > 0"),
-    (("materials", "steel", "E"), -1e9, "materials.steel: .*Young's modulus must be > 0"),
-    (("materials", "steel", "sigma_y"), 0.0, "materials.steel: .*yield stress must be > 0"),
-    (("materials", "steel", "d"), -1e-3, "materials.steel: .*diameter must be > 0"),
-    (("dt_fraction",), 0.06, "dt_fraction = 0.06: .*twentieth of the Hertz contact time"),
-    (("collisions", "speeds"), [1.0, 0.0], "collisions.speeds\\[1\\] = 0.0: an impact speed must be > 0"),
-    (("collisions", "speeds"), [-2.0], "collisions.speeds\\[0\\] = -2.0"),
-    (("collisions", "energy_pair"), "steel-unobtainium", "unknown material 'unobtainium'"),
-    (("laws",), ["gaebler", "jkr"], "laws.1: 'jkr' is not one of"),
-    (("stock_restitution",), 1.5, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
-    (("hooke_characteristic_velocity",), 0.0, "hooke_characteristic_velocity"),
-    (("studies", "friction", "case"), 4, "studies.friction.case"),
-])
+@pytest.mark.parametrize(
+    "path,value,message",
+    [
+        (("materials", "nylon", "nu"), 0.5, "materials.nylon: .*Poisson ratio must lie in \\(-1, 0.5\\)"),
+        (("materials", "nylon", "nu"), 0.7, "materials.nylon: .*Poisson ratio"),
+        (("materials", "steel", "E"), 0.0, "materials.steel: .*Young's modulus must be > 0"),
+        (("materials", "steel", "E"), -1e9, "materials.steel: .*Young's modulus must be > 0"),
+        (("materials", "steel", "sigma_y"), 0.0, "materials.steel: .*yield stress must be > 0"),
+        (("materials", "steel", "d"), -1e-3, "materials.steel: .*diameter must be > 0"),
+        (("dt_fraction",), 0.06, "dt_fraction = 0.06: .*twentieth of the Hertz contact time"),
+        (("collisions", "speeds"), [1.0, 0.0], "collisions.speeds\\[1\\] = 0.0: an impact speed must be > 0"),
+        (("collisions", "speeds"), [-2.0], "collisions.speeds\\[0\\] = -2.0"),
+        (("collisions", "energy_pair"), "steel-unobtainium", "unknown material 'unobtainium'"),
+        (("laws",), ["gaebler", "jkr"], "laws.1: 'jkr' is not one of"),
+        (("stock_restitution",), 1.5, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
+        (("hooke_characteristic_velocity",), 0.0, "hooke_characteristic_velocity"),
+        (("studies", "friction", "case"), 4, "studies.friction.case"),
+    ],
+)
 def test_bad_config_is_rejected_with_its_location(cfg, path, value, message):
     with pytest.raises(InputError, match=message):
         validate(_bad(cfg, path, value))
@@ -80,8 +84,20 @@ def test_time_step_larger_than_a_twentieth_of_the_contact_time(settings):
 def _snakemake(tmp_path, cfg, *targets):
     cfgfile = tmp_path / "config.yaml"
     cfgfile.write_text(yaml.safe_dump(cfg))
-    cmd = [sys.executable, "-m", "snakemake", *targets, "-c1", "-n", "--snakefile", str(ROOT / "Snakefile"),
-           "--directory", str(tmp_path / "work"), "--configfile", str(cfgfile)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        *targets,
+        "-c1",
+        "-n",
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(tmp_path / "work"),
+        "--configfile",
+        str(cfgfile),
+    ]
     return subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
 
 
@@ -106,8 +122,11 @@ def test_shipped_default_materials_includes_match_the_config(settings):
     are what the workflow writes from config/config.yaml for those materials."""
     from liggghts_inputs.engine import DECKS
     from liggghts_inputs.includes import materials_include
-    for name, names in (("steel-nylon-perspex", ("steel", "nylon", "perspex")),
-                        ("nylon-steel-perspex-perspex", ("nylon", "steel", "perspex", "perspex"))):
+
+    for name, names in (
+        ("steel-nylon-perspex", ("steel", "nylon", "perspex")),
+        ("nylon-steel-perspex-perspex", ("nylon", "steel", "perspex", "perspex")),
+    ):
         types = [settings.materials[n] for n in names]
         mu = [[min(a.mu, b.mu) for b in types] for a in types]
         assert (DECKS / "materials" / f"{name}.in").read_text() == materials_include(types, mu, 1.0)
@@ -115,10 +134,13 @@ def test_shipped_default_materials_includes_match_the_config(settings):
 
 @pytest.mark.workflow
 @pytest.mark.workflow
-@pytest.mark.parametrize("beds,message", [
-    ({"nylon-7x1x3": 8}, "mpi.beds.nylon-7x1x3: bed nylon-7x1x3: 8 MPI ranks: a planar bed 7 particles wide"),
-    ({"nylon-7x1x3": 0}, "['mpi']['beds']['nylon-7x1x3']"),  # the schema, checked by Snakemake itself
-])
+@pytest.mark.parametrize(
+    "beds,message",
+    [
+        ({"nylon-7x1x3": 8}, "mpi.beds.nylon-7x1x3: bed nylon-7x1x3: 8 MPI ranks: a planar bed 7 particles wide"),
+        ({"nylon-7x1x3": 0}, "['mpi']['beds']['nylon-7x1x3']"),  # the schema, checked by Snakemake itself
+    ],
+)
 def test_impossible_rank_counts_are_rejected_before_any_run(tmp_path, cfg, beds, message):
     """Zero ranks, or more ranks than a planar bed has columns to give each sub-domain, stop the
     workflow with the key that says so; nothing is written."""
@@ -131,15 +153,24 @@ def test_impossible_rank_counts_are_rejected_before_any_run(tmp_path, cfg, beds,
 
 
 @pytest.mark.workflow
-@pytest.mark.parametrize("target,message", [
-    ("results/impacts/gaebler/nylon-42x1x9/steel/case1/v100000/summary.json",
-     "impact speed 100000 m/s: must lie in (0, 50] m/s (config max_speed = 50)"),
-    ("results/impacts/gaebler/nylon-42x1x9/steel/case1/v-1/summary.json",
-     "impact speed -1 m/s: must lie in (0, 50] m/s"),
-    ("results/collisions/gaebler/sphere-sphere/steel-nylon/v0/summary.json",
-     "collision gaebler/sphere-sphere/steel-nylon/v0: impact speed 0 m/s"),
-    ("results/fouling/main/impacts/w12/b2/v60/k1/summary.json", "impact b2/v60/k1: impact speed 60 m/s"),
-])
+@pytest.mark.parametrize(
+    "target,message",
+    [
+        (
+            "results/impacts/gaebler/nylon-42x1x9/steel/case1/v100000/summary.json",
+            "impact speed 100000 m/s: must lie in (0, 50] m/s (config max_speed = 50)",
+        ),
+        (
+            "results/impacts/gaebler/nylon-42x1x9/steel/case1/v-1/summary.json",
+            "impact speed -1 m/s: must lie in (0, 50] m/s",
+        ),
+        (
+            "results/collisions/gaebler/sphere-sphere/steel-nylon/v0/summary.json",
+            "collision gaebler/sphere-sphere/steel-nylon/v0: impact speed 0 m/s",
+        ),
+        ("results/fouling/main/impacts/w12/b2/v60/k1/summary.json", "impact b2/v60/k1: impact speed 60 m/s"),
+    ],
+)
 def test_a_target_speed_outside_the_configured_bound_is_refused(tmp_path, cfg, target, message):
     """A speed in a target path outside (0, max_speed] stops Snakemake before any run with the bound
     and the target it came from (not a run planned at 100 km/s, not a generic 'No rule')."""

@@ -1,4 +1,5 @@
 """Beds and impacts on small beds (a few layers, a few particles wide), real engine runs."""
+
 import dataclasses
 import json
 import itertools
@@ -25,8 +26,9 @@ def small(settings, engine, tmp_path_factory):
     return st, root, summary
 
 
-@pytest.mark.parametrize("law,tangential", [("gaebler", "history"), ("hertz", "kinetic_coulomb"),
-                                            ("thornton_ning", "kinetic_coulomb")])
+@pytest.mark.parametrize(
+    "law,tangential", [("gaebler", "history"), ("hertz", "kinetic_coulomb"), ("thornton_ning", "kinetic_coulomb")]
+)
 def test_the_settled_overlap_is_the_geometry_with_every_history(engine, settings, tmp_path, law, tangential):
     """The bed summary's largest overlap is read from the contact compute's column after the law's
     history, whose length differs from law to law (liggghts_inputs.collision.history_values):
@@ -61,13 +63,13 @@ def test_case_1_impact_is_left_right_symmetric(settings, engine, tmp_path):
     st = Settling("gaebler", bed, dry["steel"])
     settle(st, tmp_path / "bed")
     v = 2.0
-    s = impact(Impact(st, 1, v, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4),
-               tmp_path / "bed", tmp_path / "seq")
+    s = impact(Impact(st, 1, v, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4), tmp_path / "bed", tmp_path / "seq")
     W = bed.container_width
     assert s["start"]["x_m"] == pytest.approx(0.5 * W, abs=1e-15)
     p = bed.positions()
-    mirror = {i + 1: int(np.argmin((p[:, 0] - (W - p[i, 0])) ** 2 + (p[:, 2] - p[i, 2]) ** 2)) + 1
-              for i in range(len(p))}
+    mirror = {
+        i + 1: int(np.argmin((p[:, 0] - (W - p[i, 0])) ** 2 + (p[:, 2] - p[i, 2]) ** 2)) + 1 for i in range(len(p))
+    }
     frames = read_dump(dump(tmp_path / "seq", "dump.frames"))
     assert len(frames.steps) == 3
     f = -1
@@ -134,11 +136,11 @@ def _mechanical_energy(traj, frame, pair_pp, pair_pw, width):
     for i, j in itertools.combinations(range(len(m)), 2):
         d = r[i] + r[j] - np.linalg.norm(x[i] - x[j])
         if d > 0:
-            e += 0.4 * 4 / 3 * pair_pp.Estar * np.sqrt(r[i] * r[j] / (r[i] + r[j])) * d ** 2.5
+            e += 0.4 * 4 / 3 * pair_pp.Estar * np.sqrt(r[i] * r[j] / (r[i] + r[j])) * d**2.5
     for i in range(len(m)):
         for d in (r[i] - x[i, 2], r[i] - x[i, 0], r[i] - (width - x[i, 0])):
             if d > 0:
-                e += 0.4 * 4 / 3 * pair_pw.Estar * np.sqrt(r[i]) * d ** 2.5
+                e += 0.4 * 4 / 3 * pair_pw.Estar * np.sqrt(r[i]) * d**2.5
     return e
 
 
@@ -160,7 +162,7 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
     bed_mask = settled["type"][0] == 1
     e_bed0 = _mechanical_energy(_subset(settled, bed_mask), 0, pp, pw, W)
     m = inc["mass"][0, 0]
-    e0 = e_bed0 + 0.5 * m * 0.5 ** 2 + m * GRAVITY * inc["z"][0, 0]
+    e0 = e_bed0 + 0.5 * m * 0.5**2 + m * GRAVITY * inc["z"][0, 0]
     e1 = _mechanical_energy(final, 0, pp, pw, W)
     assert abs(e1 - e0) < 1e-3 * s["incident_kinetic_energy_J"]
     assert s["energy"]["remainder_J"] is not None
@@ -168,13 +170,17 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
 
 def _subset(traj, mask):
     from postprocess.dump import Trajectory
+
     return Trajectory(steps=traj.steps, columns={k: v[:, mask] for k, v in traj.columns.items()})
 
 
-@pytest.mark.parametrize("kwargs,message", [
-    (dict(layers=0), "at least one layer"),
-    (dict(layers=3, width=1), "at least 2 particles"),
-])
+@pytest.mark.parametrize(
+    "kwargs,message",
+    [
+        (dict(layers=0), "at least one layer"),
+        (dict(layers=3, width=1), "at least 2 particles"),
+    ],
+)
 def test_impossible_beds_are_rejected(settings, kwargs, message):
     with pytest.raises(InputError, match=message):
         Bed(settings.materials["nylon"], settings.materials["perspex"], **kwargs)
@@ -223,9 +229,9 @@ def test_picture_sequence_as_a_paraview_time_series(small, tmp_path):
     of the dump, every particle a vertex with its radius, velocity and type as in the dump."""
     import pyvista as pv
     from postprocess.paraview import sequence_series
+
     st, root, _ = small
-    impact(Impact(st, 1, 2.0, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4), root / "bed",
-           tmp_path / "seq")
+    impact(Impact(st, 1, 2.0, t_end=5e-4, frame_every=2.5e-4, frame_until=5e-4), root / "bed", tmp_path / "seq")
     pvd = sequence_series(tmp_path / "seq" / "summary.json", tmp_path / "pv")
     frames = read_dump(dump(tmp_path / "seq", "dump.frames"))
     reader = pv.get_reader(str(pvd))

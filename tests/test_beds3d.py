@@ -1,5 +1,6 @@
 """Beds of any depth and their containers (liggghts_inputs.bed): the lattices' geometry, the naming
 scheme of result paths, the containers' walls, and real settling and impact runs on them."""
+
 import shutil
 
 import numpy as np
@@ -22,8 +23,9 @@ def _pair_distances(p: np.ndarray, period: tuple[float, float] | None = None) ->
     return dist[np.triu_indices(len(p), 1)]
 
 
-@pytest.mark.parametrize("label,neighbours", [("nylon-6x6x4", 12), ("nylon-6x6x4-rect", 6),
-                                              ("nylon-6x6x4-periodic", 12)])
+@pytest.mark.parametrize(
+    "label,neighbours", [("nylon-6x6x4", 12), ("nylon-6x6x4-rect", 6), ("nylon-6x6x4-periodic", 12)]
+)
 def test_lattices_touch_without_overlap(settings, label, neighbours):
     """Hexagonal close packing (and simple cubic with -rect): no two spheres closer than d, every
     particle of the lattice's interior touching 12 (6) neighbours at exactly d, the layers
@@ -45,8 +47,14 @@ def test_lattices_touch_without_overlap(settings, label, neighbours):
         mid = (p[:, 2] > p[:, 2].min() + 1e-9) & (p[:, 2] < p[:, 2].max() - 1e-9)
     else:
         margin = 1.01 * d
-        mid = ((p[:, 0] > xlo + margin) & (p[:, 0] < xhi - margin) & (p[:, 1] > ylo + margin)
-               & (p[:, 1] < yhi - margin) & (p[:, 2] > p[:, 2].min() + 1e-9) & (p[:, 2] < p[:, 2].max() - 1e-9))
+        mid = (
+            (p[:, 0] > xlo + margin)
+            & (p[:, 0] < xhi - margin)
+            & (p[:, 1] > ylo + margin)
+            & (p[:, 1] < yhi - margin)
+            & (p[:, 2] > p[:, 2].min() + 1e-9)
+            & (p[:, 2] < p[:, 2].max() - 1e-9)
+        )
     assert mid.any() and np.all(count[mid] == neighbours)
     r = np.full(len(p), 0.5 * d)
     for w in bed.walls():
@@ -56,24 +64,36 @@ def test_lattices_touch_without_overlap(settings, label, neighbours):
     assert np.allclose(np.diff(layers) * d, bed.layer_spacing)
 
 
-@pytest.mark.parametrize("label", ["nylon-42x1x9", "steel_100Cr6-5x1x3-rect", "nylon-42x1x9-on-bottom_E1e6",
-                                   "nylon-12x12x6", "nylon-8x8x4-rect-periodic", "nylon-42x1x9-gap1.1",
-                                   "nylon-16x16x6-periodic-on-bottom_E1e8"])
+@pytest.mark.parametrize(
+    "label",
+    [
+        "nylon-42x1x9",
+        "steel_100Cr6-5x1x3-rect",
+        "nylon-42x1x9-on-bottom_E1e6",
+        "nylon-12x12x6",
+        "nylon-8x8x4-rect-periodic",
+        "nylon-42x1x9-gap1.1",
+        "nylon-16x16x6-periodic-on-bottom_E1e8",
+    ],
+)
 def test_one_naming_scheme(settings, label):
     """Every bed's name in a result path builds the bed that gives back the same name."""
     assert settings.bed(label).label == label
 
 
-@pytest.mark.parametrize("label,message", [
-    ("nylon-12x12", "is not <material>-<width>x<depth>x<layers>"),
-    ("nylon-12x12x6-hex", "is not <material>"),
-    ("nylon-4x4x0", "at least one layer"),
-    ("nylon-4x0x3", "at least one row"),
-    ("nylon-5x5x3-periodic", "even depth"),
-    ("nylon-6x2x3-gap1.5", "depth must be 1"),
-    ("nylon-42x1x9-gap0.9", "at least 1 particle diameters apart"),
-    ("copper-4x4x3", "unknown material 'copper'"),
-])
+@pytest.mark.parametrize(
+    "label,message",
+    [
+        ("nylon-12x12", "is not <material>-<width>x<depth>x<layers>"),
+        ("nylon-12x12x6-hex", "is not <material>"),
+        ("nylon-4x4x0", "at least one layer"),
+        ("nylon-4x0x3", "at least one row"),
+        ("nylon-5x5x3-periodic", "even depth"),
+        ("nylon-6x2x3-gap1.5", "depth must be 1"),
+        ("nylon-42x1x9-gap0.9", "at least 1 particle diameters apart"),
+        ("copper-4x4x3", "unknown material 'copper'"),
+    ],
+)
 def test_a_bed_that_cannot_be_built_is_rejected_by_name(settings, label, message):
     with pytest.raises(InputError, match=message):
         settings.bed(label)

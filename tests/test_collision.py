@@ -2,6 +2,7 @@
 
 Each test states the theory it checks and its tolerance; a wrong law fails it.
 """
+
 import dataclasses
 import json
 import math
@@ -165,19 +166,35 @@ def test_same_collision_twice_gives_identical_summaries(settings, engine, tmp_pa
 def test_summary_has_provenance_and_ledger(settings, engine, tmp_path):
     # undamped stock Hertz (restitution 1), so that eq 4.4 applies
     s = _run(Collision("hertz", settings.pair("steel-perspex", wall=True), 2.0, restitution=1.0), tmp_path, "h")
-    for key in ("contact_time_s", "restitution", "max_overlap_m", "max_force_N", "plastic_overlap_m",
-                "yielded", "dt_s"):
+    for key in (
+        "contact_time_s",
+        "restitution",
+        "max_overlap_m",
+        "max_force_N",
+        "plastic_overlap_m",
+        "yielded",
+        "dt_s",
+    ):
         assert key in s
-    for key in ("kinetic_in_J", "kinetic_out_J", "elastic_at_max_J", "plastic_J", "friction_J",
-                "adhesion_J", "closure_J"):
+    for key in (
+        "kinetic_in_J",
+        "kinetic_out_J",
+        "elastic_at_max_J",
+        "plastic_J",
+        "friction_J",
+        "adhesion_J",
+        "closure_J",
+    ):
         assert key in s["energy"]
     prov = s["provenance"]
     assert prov["engine_source_sha256"] == "c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a"
     assert len(prov["law_source_sha256"]) == 64 and len(prov["deck_sha256"]) == 64
     assert s["parameters"]["material_a"]["name"] == "steel"
     # undamped stock Hertz (restitution 1) against eq 4.4 with R* = R, m* = m
-    assert s["contact_time_s"] == pytest.approx(theory.hertz_contact_time(Pair(
-        settings.materials["steel"], settings.materials["perspex"], wall=True), 2), rel=5e-3)
+    assert s["contact_time_s"] == pytest.approx(
+        theory.hertz_contact_time(Pair(settings.materials["steel"], settings.materials["perspex"], wall=True), 2),
+        rel=5e-3,
+    )
 
 
 def test_measured_work_integrals_match_the_closed_form_ledger(engine, plastic):
@@ -190,5 +207,5 @@ def test_measured_work_integrals_match_the_closed_form_ledger(engine, plastic):
     e = s["energy"]
     assert e["loop_measured_J"] == pytest.approx(e["loop_closed_form_J"], abs=1e-4 * e["kinetic_in_J"])
     assert e["loop_measured_J"] == pytest.approx(e["normal_work_measured_J"], abs=1e-4 * e["kinetic_in_J"])
-    assert e["loading_work_measured_J"] == pytest.approx(0.5 * col.pair.mstar * col.v ** 2, rel=1e-3)
+    assert e["loading_work_measured_J"] == pytest.approx(0.5 * col.pair.mstar * col.v**2, rel=1e-3)
     assert set(e["definitions"]) >= {"plastic_J", "adhesion_J", "loop_measured_J"}

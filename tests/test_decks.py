@@ -1,4 +1,5 @@
 """The decks run by hand with their defaults, with either law, and under MPI."""
+
 import re
 import shutil
 import subprocess
@@ -11,8 +12,20 @@ from liggghts_inputs.engine import DECKS
 
 
 def _liggghts(engine, deck, out, *var, mpi=0):
-    cmd = [str(engine), "-in", deck, "-echo", "none", "-screen", "none", "-log", str(out / "log"),
-           "-var", "out", str(out)]
+    cmd = [
+        str(engine),
+        "-in",
+        deck,
+        "-echo",
+        "none",
+        "-screen",
+        "none",
+        "-log",
+        str(out / "log"),
+        "-var",
+        "out",
+        str(out),
+    ]
     for k, v in var:
         cmd += ["-var", k, str(v)]
     if mpi:
@@ -61,8 +74,8 @@ def test_two_processes_give_the_serial_result(engine, tmp_path):
     (own_min, own_max), (ghost_min, _) = _nlocal_nghost(log)
     assert own_min == own_max == 1 and ghost_min >= 1
     a, b = read_dump(serial / "dump.collision"), read_dump(par / "dump.collision")
-    assert a["x"][:, 0].max() < 0 < a["x"][:, 1].min()   # one sphere on each side, all along
-    assert np.abs(a["fx"][:, 0]).max() > 0            # they did touch
+    assert a["x"][:, 0].max() < 0 < a["x"][:, 1].min()  # one sphere on each side, all along
+    assert np.abs(a["fx"][:, 0]).max() > 0  # they did touch
     for col in ("x", "vx", "fx"):
         assert np.allclose(a[col], b[col], rtol=1e-10, atol=1e-10 * np.abs(a[col]).max())
 

@@ -5,6 +5,7 @@ longer builds (a renamed input, a plot that raises, a deck the engine refuses) f
 What it checks beyond Snakemake's own success: every target of the two commands exists and is not
 empty, and every rule of the workflow ran at least once but the ones no target of `make figures` or
 `make studies` needs (listed below with the reason)."""
+
 import re
 import subprocess
 import sys
@@ -22,8 +23,15 @@ from liggghts_inputs.config import load  # noqa: E402
 #: rules of the workflow that neither command needs: the engine rule (the copy's build/ is this
 #: checkout's, already built), and the one-run rules of runs that have an ensemble rule as well (the
 #: ensemble rule builds every configured run; the one-run rule a run asked for by hand, outside it)
-NOT_NEEDED = {"engine", "oblique_run", "oblique", "ledger_impact_run", "ledger_impact",
-              "study_friction_impact_run", "study_friction_impact"}
+NOT_NEEDED = {
+    "engine",
+    "oblique_run",
+    "oblique",
+    "ledger_impact_run",
+    "ledger_impact",
+    "study_friction_impact_run",
+    "study_friction_impact",
+}
 
 
 def _snakemake(work: Path, *args, check=True) -> str:
@@ -39,8 +47,11 @@ def tiny(engine, tmp_path_factory):
     work = tmp_path_factory.mktemp("every_target")
     copy_workflow(work)
     cfg = tiny_config(load())
-    parts = {"ledger.yaml": {"ledger": cfg.pop("ledger")}, "fouling.yaml": {"fouling": cfg.pop("fouling")},
-             "config.yaml": cfg}
+    parts = {
+        "ledger.yaml": {"ledger": cfg.pop("ledger")},
+        "fouling.yaml": {"fouling": cfg.pop("fouling")},
+        "config.yaml": cfg,
+    }
     for name, part in parts.items():  # each part replaced (a merged overlay could not drop an entry)
         (work / "config" / name).write_text(yaml.safe_dump(part, sort_keys=False))
     log = _snakemake(work, "--quiet", "rules")
@@ -68,8 +79,9 @@ def test_every_target_exists_and_is_not_empty(tiny):
 
 def test_every_rule_ran(tiny):
     work, log = tiny
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "--list-rules"], cwd=work,
-                          capture_output=True, text=True, check=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--list-rules"], cwd=work, capture_output=True, text=True, check=True
+    )
     listed = {r for r in proc.stdout.split() if re.fullmatch(r"\w+", r)}
     planned = set(re.findall(r"^(\w+)\s+\d+\s*$", log, flags=re.M)) - {"total"}
     assert planned, log[-2000:]

@@ -1,6 +1,7 @@
 """The fouling study (liggghts_inputs/fouling.py, postprocess/fouling.py): the classifier on
 hand-made states, a small poured bronze bed (pour, settling with the law's adhesion, impacts) run
 by the real engine, and the study's checks of bad input."""
+
 import copy
 import math
 
@@ -25,8 +26,16 @@ def small_config(gamma=0.01, **fouling_changes):
     for m in ("bronze", "bronze_plate"):
         cfg["materials"][m]["gamma"] = gamma
     f = cfg["fouling"]
-    f.update({"beds": {"small": {"particles": 100, "width": 5}}, "bed": "small", "speeds": [0.05, 5.0],
-              "ensemble": 2, "variants": {}, "map_batches": None})
+    f.update(
+        {
+            "beds": {"small": {"particles": 100, "width": 5}},
+            "bed": "small",
+            "speeds": [0.05, 5.0],
+            "ensemble": 2,
+            "variants": {},
+            "map_batches": None,
+        }
+    )
     f["batches"] = {k: f["batches"][k] for k in ("b1", "b2")}
     f["picture"] = {"batch": "b2"}
     f["calibration"] = {**f["calibration"], "variants": []}
@@ -48,8 +57,18 @@ def state(atoms):
     """atoms: (type, x, y, z, r, vz) -> the arrays classify reads (mass of bronze spheres)."""
     a = np.array(atoms, dtype=float)
     r = a[:, 4]
-    return {"id": np.arange(1, len(a) + 1), "type": a[:, 0], "x": a[:, 1], "y": a[:, 2], "z": a[:, 3],
-            "radius": r, "mass": 8960 * 4 / 3 * np.pi * r ** 3, "vx": 0 * r, "vy": 0 * r, "vz": a[:, 5]}
+    return {
+        "id": np.arange(1, len(a) + 1),
+        "type": a[:, 0],
+        "x": a[:, 1],
+        "y": a[:, 2],
+        "z": a[:, 3],
+        "radius": r,
+        "mass": 8960 * 4 / 3 * np.pi * r**3,
+        "vx": 0 * r,
+        "vy": 0 * r,
+        "vz": a[:, 5],
+    }
 
 
 R = 0.5 * D
@@ -76,16 +95,18 @@ def test_a_particle_leaving_upwards_bounces_and_a_slow_one_falls_back():
 
 
 def test_a_bed_particle_launched_out_is_removed_and_one_carried_off_too():
-    out = pf.classify(state(BED + [(1, 6 * R, 0.0, 4 * R, R, V_LEAVE), (2, 0.0, 0.0, 3 * R * 0.999, R, 0.0)]),
-                      (None, None), G, RISE)
+    out = pf.classify(
+        state(BED + [(1, 6 * R, 0.0, 4 * R, R, V_LEAVE), (2, 0.0, 0.0, 3 * R * 0.999, R, 0.0)]), (None, None), G, RISE
+    )
     assert out["outcome"] == "stick+removal" and out["removed"] == 1 and out["removed_ids"] == [3]
     # the incident leaving with a bed particle stuck to it: bounce, and that particle removed
     carried = state(BED + [(2, 0.0, 0.0, 6 * R, R, V_LEAVE), (1, 0.0, 0.0, 8 * R * 0.999, R, V_LEAVE)])
     out = pf.classify(carried, (None, None), G, RISE)
     assert out["outcome"] == "bounce+removal" and out["removed"] == 1 and out["carried_by_incident"] == 1
     # loose but slow: loosened, not removed
-    loose = pf.classify(state(BED + [(1, 6 * R, 0.0, 4 * R, R, 0.0), (2, 0.0, 0.0, 3 * R * 0.999, R, 0.0)]),
-                        (None, None), G, RISE)
+    loose = pf.classify(
+        state(BED + [(1, 6 * R, 0.0, 4 * R, R, 0.0), (2, 0.0, 0.0, 3 * R * 0.999, R, 0.0)]), (None, None), G, RISE
+    )
     assert loose["removed"] == 0 and loose["loosened"] == 1
 
 
@@ -104,11 +125,24 @@ def test_ensemble_tables():
     rows = []
     for v, outs in ((0.1, ["stick"] * 4), (1.0, ["stick", "bounce", "bounce+removal", "stick+removal"])):
         for k, o in enumerate(outs, 1):
-            rows.append({"batch": "b2", "member": k, "v_mps": v, "incident_diameter_m": 52e-6,
-                         "incident_kinetic_energy_J": 0.5 * 6.6e-10 * v * v, "outcome": o,
-                         "incident": o.split("+")[0], "removed": int("removal" in o), "loosened": 0,
-                         "rebound_ratio": None, "bed_kinetic_energy_end_J": 0.0, "t_end_s": 1e-5})
+            rows.append(
+                {
+                    "batch": "b2",
+                    "member": k,
+                    "v_mps": v,
+                    "incident_diameter_m": 52e-6,
+                    "incident_kinetic_energy_J": 0.5 * 6.6e-10 * v * v,
+                    "outcome": o,
+                    "incident": o.split("+")[0],
+                    "removed": int("removal" in o),
+                    "loosened": 0,
+                    "rebound_ratio": None,
+                    "bed_kinetic_energy_end_J": 0.0,
+                    "t_end_s": 1e-5,
+                }
+            )
     import pandas as pd
+
     reg = pf.regimes(pd.DataFrame(rows))
     lo = reg[reg.v_mps == 0.1].iloc[0]
     hi = reg[reg.v_mps == 1.0].iloc[0]
@@ -201,8 +235,10 @@ def test_sintered_necks_change_the_impact_on_the_same_bed(small, tmp_path):
     assert f"{study.bed().n_particles} settings made for property/atom" in log
     assert "settings made for property/atom" not in (tmp_path / "powdery" / "run" / "log.liggghts").read_text()
     assert out["powdery"]["removed"] >= 1
-    assert (out["sintered"]["removed"], out["sintered"]["loosened"]) != (out["powdery"]["removed"],
-                                                                        out["powdery"]["loosened"])
+    assert (out["sintered"]["removed"], out["sintered"]["loosened"]) != (
+        out["powdery"]["removed"],
+        out["powdery"]["loosened"],
+    )
 
 
 def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
@@ -218,27 +254,43 @@ def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
 
 
 # --- bad input -----------------------------------------------------------------------------------
-@pytest.mark.parametrize("change,message", [
-    ({"beds": {"small": {"particles": 100, "width": 3}}}, "is larger than half the bed's width"),
-    ({"speeds": [0.5, 0.0]}, "speeds[1] = 0.0 m/s: an impact speed must be > 0"),
-    ({"speeds": {"min": -1.0, "max": 5.0, "n": 3}}, "speeds.min = -1.0 m/s"),
-    ({"ensemble": 0}, "ensemble = 0: an ensemble needs at least one impact"),
-    ({"batches": {}}, "batches: no incident batch"),
-    ({"bed_batch": "b9"}, "batch 'b9': not in fouling.batches"),
-    ({"material": "unobtainium"}, "material: unknown material 'unobtainium'"),
-    ({"bottom": "bronze"}, "bottom 'bronze' is a particle material"),
-    ({"batches": {"b1": {"mean": 29e-6, "sd": 20e-6}}}, "sd = 2e-05 m"),
-    ({"friction_load": "half"}, "friction_load 'half'"),
-    ({"map_batches": ["b7"]}, "batch 'b7': not in fouling.batches"),
-    ({"calibration": {"batch": "b2", "speed": 0.53, "phenomenon": "removal", "probability": 0.1,
-                      "variants": ["nope"]}}, "calibration.variants: 'nope' is not in fouling.variants"),
-    ({"dt_speed": 1.0}, "dt_speed = 1.0 m/s: the time step must resolve the fastest impact, 5 m/s"),
-    ({"sinter": {"neck_ratio": 1.2, "layer": None}}, "sinter.neck_ratio: neck ratio X/D = 1.2 must lie in (0, 1)"),
-    ({"sinter": {"neck_ratio": 0.0, "layer": None}}, "sinter.neck_ratio: neck ratio X/D = 0.0 must lie in (0, 1)"),
-    ({"sinter": {"neck_ratio": 0.24, "layer": -1.0}}, "sinter.layer = -1.0: the sintered top layer's thickness"),
-    ({"sinter": {"neck_ratio": None, "layer": 2.0}}, "sinter.layer = 2.0: a sintered layer needs sinter.neck_ratio"),
-    ({"sintered_figure": {"variants": ["nope"]}}, "sintered_figure.variants: 'nope' is not in fouling.variants"),
-])
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"beds": {"small": {"particles": 100, "width": 3}}}, "is larger than half the bed's width"),
+        ({"speeds": [0.5, 0.0]}, "speeds[1] = 0.0 m/s: an impact speed must be > 0"),
+        ({"speeds": {"min": -1.0, "max": 5.0, "n": 3}}, "speeds.min = -1.0 m/s"),
+        ({"ensemble": 0}, "ensemble = 0: an ensemble needs at least one impact"),
+        ({"batches": {}}, "batches: no incident batch"),
+        ({"bed_batch": "b9"}, "batch 'b9': not in fouling.batches"),
+        ({"material": "unobtainium"}, "material: unknown material 'unobtainium'"),
+        ({"bottom": "bronze"}, "bottom 'bronze' is a particle material"),
+        ({"batches": {"b1": {"mean": 29e-6, "sd": 20e-6}}}, "sd = 2e-05 m"),
+        ({"friction_load": "half"}, "friction_load 'half'"),
+        ({"map_batches": ["b7"]}, "batch 'b7': not in fouling.batches"),
+        (
+            {
+                "calibration": {
+                    "batch": "b2",
+                    "speed": 0.53,
+                    "phenomenon": "removal",
+                    "probability": 0.1,
+                    "variants": ["nope"],
+                }
+            },
+            "calibration.variants: 'nope' is not in fouling.variants",
+        ),
+        ({"dt_speed": 1.0}, "dt_speed = 1.0 m/s: the time step must resolve the fastest impact, 5 m/s"),
+        ({"sinter": {"neck_ratio": 1.2, "layer": None}}, "sinter.neck_ratio: neck ratio X/D = 1.2 must lie in (0, 1)"),
+        ({"sinter": {"neck_ratio": 0.0, "layer": None}}, "sinter.neck_ratio: neck ratio X/D = 0.0 must lie in (0, 1)"),
+        ({"sinter": {"neck_ratio": 0.24, "layer": -1.0}}, "sinter.layer = -1.0: the sintered top layer's thickness"),
+        (
+            {"sinter": {"neck_ratio": None, "layer": 2.0}},
+            "sinter.layer = 2.0: a sintered layer needs sinter.neck_ratio",
+        ),
+        ({"sintered_figure": {"variants": ["nope"]}}, "sintered_figure.variants: 'nope' is not in fouling.variants"),
+    ],
+)
 def test_bad_input_is_refused_before_any_run(change, message):
     with pytest.raises(InputError) as err:
         fouling.Study(small_config(**change), where="test.yaml")
@@ -281,11 +333,26 @@ def test_the_calibration_interpolates_between_the_bracketing_variants():
 
     def frame(p_removed):
         n = 30
-        return pd.DataFrame([{"batch": "b2", "member": k, "v_mps": 0.53, "incident_diameter_m": 52e-6,
-                              "incident_kinetic_energy_J": 1e-10, "incident": "stick",
-                              "outcome": "stick+removal" if k <= p_removed * n else "stick",
-                              "removed": int(k <= p_removed * n), "loosened": 0, "rebound_ratio": None,
-                              "bed_kinetic_energy_end_J": 0.0, "t_end_s": 5e-5} for k in range(1, n + 1)])
+        return pd.DataFrame(
+            [
+                {
+                    "batch": "b2",
+                    "member": k,
+                    "v_mps": 0.53,
+                    "incident_diameter_m": 52e-6,
+                    "incident_kinetic_energy_J": 1e-10,
+                    "incident": "stick",
+                    "outcome": "stick+removal" if k <= p_removed * n else "stick",
+                    "removed": int(k <= p_removed * n),
+                    "loosened": 0,
+                    "rebound_ratio": None,
+                    "bed_kinetic_energy_end_J": 0.0,
+                    "t_end_s": 5e-5,
+                }
+                for k in range(1, n + 1)
+            ]
+        )
+
     frames = {"a": frame(0.3), "b": frame(0.0), "main": frame(0.5)}
     cal = pf.calibrate(frames, {"a": 0.01, "b": 0.05}, "b2", 0.53, "removal", 0.1)
     assert cal["gamma_J_m2"] == pytest.approx(0.01 * 5 ** (2 / 3), rel=1e-9)
@@ -303,14 +370,30 @@ def test_snakemake_refuses_a_bad_fouling_section_before_any_run(tmp_path):
 
     import yaml
     from conftest import ROOT
+
     cfg = copy.deepcopy(configuration.load())
     cfg["fouling"]["speeds"] = [0.5, -1.0]
     cfgfile = tmp_path / "config.yaml"
     cfgfile.write_text(yaml.safe_dump(cfg))
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "results/fouling/main/outcomes.csv", "-c1", "-n",
-                           "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path / "work"),
-                           "--configfile", str(cfgfile)], capture_output=True, text=True,
-                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "results/fouling/main/outcomes.csv",
+            "-c1",
+            "-n",
+            "--snakefile",
+            str(ROOT / "Snakefile"),
+            "--directory",
+            str(tmp_path / "work"),
+            "--configfile",
+            str(cfgfile),
+        ],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+    )
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0 and "fouling: speeds[1] = -1.0 m/s: an impact speed must be > 0" in out
     assert not (tmp_path / "work" / "results").exists()

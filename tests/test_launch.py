@@ -1,5 +1,6 @@
 """Launching the engine: no singleton daemon, bounded retries of launches that fail outside the run,
 no retry of runs that fail for their own reason, and nothing left behind by a killed run."""
+
 import json
 import os
 import signal
@@ -66,10 +67,11 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     scratch folder, which it had no chance to remove, is swept by the next run of the same target
     and by the workflow's start (sweep_scratch), after which nothing but the new result is left."""
     dest = tmp_path / "run"
-    code = ("import sys; sys.path.insert(0, %r)\n"
-            "from liggghts_inputs.engine import run_deck\n"
-            "run_deck('in.two_spheres', {'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}, {}, %r)\n"
-            % (str(ROOT), str(dest)))
+    code = (
+        "import sys; sys.path.insert(0, %r)\n"
+        "from liggghts_inputs.engine import run_deck\n"
+        "run_deck('in.two_spheres', {'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}, {}, %r)\n" % (str(ROOT), str(dest))
+    )
     proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
     deadline = time.time() + 60
     while time.time() < deadline and not list(tmp_path.glob(".run.tmp-*/dump.collision")):
@@ -80,10 +82,10 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     time.sleep(0.2)
     assert not dest.exists()
     stale = list(tmp_path.glob(".run.tmp-*"))
-    assert len(stale) == 1                         # the litter SIGKILL leaves ...
+    assert len(stale) == 1  # the litter SIGKILL leaves ...
     session = Path((stale[0] / "ompi_session_dir.txt").read_text().strip())
-    assert session.is_dir()                        # (and its private OpenMPI session directory)
-    assert sweep_scratch(tmp_path) == stale        # ... the workflow's start removes
+    assert session.is_dir()  # (and its private OpenMPI session directory)
+    assert sweep_scratch(tmp_path) == stale  # ... the workflow's start removes
     assert list(tmp_path.iterdir()) == [] and not session.exists()
     # and a rerun of the same target removes its own killed scratch before it starts
     (tmp_path / ".run.tmp-killed").mkdir()
@@ -99,12 +101,14 @@ def test_long_run_reports_its_progress(engine, tmp_path, monkeypatch, capfd):
     from liggghts_inputs.bed import Bed
     from liggghts_inputs.config import Settings, load
     from liggghts_inputs.impact import Settling, simulate_settling
+
     monkeypatch.setattr(eng, "PROGRESS_EVERY", 0.2)
     s = Settings(load())
     bed = Bed(s.materials["nylon"], s.materials["perspex"], layers=3, width=7)
     job_log = tmp_path / "job.log"
-    simulate_settling(Settling("gaebler", bed, s.materials["steel"], t_settle=0.2, t_check=0.01), tmp_path / "bed",
-                      job_log=job_log)
+    simulate_settling(
+        Settling("gaebler", bed, s.materials["steel"], t_settle=0.2, t_check=0.01), tmp_path / "bed", job_log=job_log
+    )
     err = capfd.readouterr().err
     assert "[engine] in.bed_settle: simulated" in err and "ms (" in err and "s left" in err
     assert "[engine] in.bed_settle: simulated" in job_log.read_text()

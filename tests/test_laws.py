@@ -1,5 +1,6 @@
 """The contact laws side by side: stock laws against the restitution they are given, the thesis
 law's speed dependence, the chapter-2 models in the elastic limit, thornton_ning's i/j asymmetry."""
+
 import copy
 from pathlib import Path
 import dataclasses
@@ -70,12 +71,15 @@ def test_calibrated_restitution_comes_from_the_thesis_law_run(settings, engine, 
     assert 0 < s["restitution"] < 1
 
 
-@pytest.mark.parametrize("change,message", [
-    ({"stock_restitution": 1.5}, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
-    ({"stock_restitution": 0.0}, "stock_restitution = 0.0: must lie in \\(0, 1\\]"),
-    ({"stock_restitution": {"steel-nylon": 1.2}}, "stock_restitution.steel-nylon = 1.2"),
-    ({"laws": ["gaebler", "dmt"]}, "laws.1: 'dmt' is not one of"),
-])
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"stock_restitution": 1.5}, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
+        ({"stock_restitution": 0.0}, "stock_restitution = 0.0: must lie in \\(0, 1\\]"),
+        ({"stock_restitution": {"steel-nylon": 1.2}}, "stock_restitution.steel-nylon = 1.2"),
+        ({"laws": ["gaebler", "dmt"]}, "laws.1: 'dmt' is not one of"),
+    ],
+)
 def test_bad_law_settings_are_rejected(settings, change, message):
     cfg = copy.deepcopy(settings.cfg)
     cfg.update(change)

@@ -1,5 +1,6 @@
 """The layout shows the split: liggghts_inputs/ turns the config into runs and launches them,
 postprocess/ reads what the runs wrote. The launching side never imports the analysis side."""
+
 import ast
 from pathlib import Path
 
@@ -19,8 +20,9 @@ def _imports(path: Path) -> set[str]:
 def test_the_launching_side_imports_nothing_from_the_analysis_side():
     modules = sorted((ROOT / "liggghts_inputs").rglob("*.py"))
     assert len(modules) >= 8
-    offenders = {str(p.relative_to(ROOT)): sorted(n for n in _imports(p) if n.split(".")[0] == "postprocess")
-                 for p in modules}
+    offenders = {
+        str(p.relative_to(ROOT)): sorted(n for n in _imports(p) if n.split(".")[0] == "postprocess") for p in modules
+    }
     assert not {k: v for k, v in offenders.items() if v}, offenders
 
 
@@ -46,8 +48,10 @@ def test_the_config_page_is_the_schema():
     import sys
 
     import yaml
-    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "config_table.py"), "--check"],
-                          capture_output=True, text=True)
+
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "config_table.py"), "--check"], capture_output=True, text=True
+    )
     assert proc.returncode == 0, proc.stderr
     page = (ROOT / "config" / "README.md").read_text()
     for key in yaml.safe_load((ROOT / "config" / "schema.yaml").read_text())["properties"]:
@@ -57,8 +61,13 @@ def test_the_config_page_is_the_schema():
 def test_the_docs_cite_what_a_reader_can_open():
     """Every local link of the README and the docs pages points at a file of the repository."""
     import re
-    pages = [ROOT / "README.md", ROOT / "bench" / "README.md", ROOT / "config" / "README.md",
-             *sorted((ROOT / "docs").glob("*.md"))]
+
+    pages = [
+        ROOT / "README.md",
+        ROOT / "bench" / "README.md",
+        ROOT / "config" / "README.md",
+        *sorted((ROOT / "docs").glob("*.md")),
+    ]
     for page in pages:
         for target in re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", page.read_text()):
             if target.startswith("http"):

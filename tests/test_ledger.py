@@ -1,5 +1,6 @@
 """The gap ledger: entries as config changes, shared runs, imperfect beds, and the switches it adds
 (bed preparation, rebound definition, sticking friction), each checked against what it claims."""
+
 import copy
 import json
 import math
@@ -25,20 +26,31 @@ def _with_entry(cfg, name, changes, item=9):
 
 
 # --- bad entries: a clear error naming the entry, before any run -------------------------------
-@pytest.mark.parametrize("changes,message", [
-    ({"beds": {"gap": 0.9}}, "ledger.entries.bad: beds.gap = 0.9: the front and back walls must stand at least one"),
-    ({"beds": {"imperfect": {"size_sd": -0.01}}}, "ledger.entries.bad: beds.imperfect.size_sd = -0.01: a tolerance"),
-    ({"beds": {"imperfect": {"size_sd": 0.005, "jitter": 0.05}}}, "ledger.entries.bad: .*out-of-plane positions "
-                                                                    "need the gap container"),
-    ({"beds": {"imperfect": {"size_sd": 0.005, "seeds": [1, 1]}}}, "ledger.entries.bad: .*every seed once"),
-    ({"materials": {"nylon": {"E": -1.0}}}, "ledger.entries.bad: materials.nylon: .*Young's modulus"),
-    ({"beds": {"bottom": "unobtainium"}}, "ledger.entries.bad: beds.bottom: unknown material 'unobtainium'"),
-    ({"beds": {"bottom": "steel"}}, "ledger.entries.bad: beds.bottom = 'steel': a particle material"),
-    ({"tangential": "static"}, "ledger.entries.bad: tangential: 'static' is not one of"),
-    ({"beds": {"preparation": "shaken"}}, "ledger.entries.bad: beds.preparation: 'shaken' is not one of"),
-    ({"impacts": {"rebound": {"separation": "middle"}}}, "ledger.entries.bad: impacts.rebound.separation"),
-    ({"ledger": {"speeds": [1]}}, "ledger.entries.bad.set: an entry cannot change the ledger itself"),
-])
+@pytest.mark.parametrize(
+    "changes,message",
+    [
+        (
+            {"beds": {"gap": 0.9}},
+            "ledger.entries.bad: beds.gap = 0.9: the front and back walls must stand at least one",
+        ),
+        (
+            {"beds": {"imperfect": {"size_sd": -0.01}}},
+            "ledger.entries.bad: beds.imperfect.size_sd = -0.01: a tolerance",
+        ),
+        (
+            {"beds": {"imperfect": {"size_sd": 0.005, "jitter": 0.05}}},
+            "ledger.entries.bad: .*out-of-plane positions need the gap container",
+        ),
+        ({"beds": {"imperfect": {"size_sd": 0.005, "seeds": [1, 1]}}}, "ledger.entries.bad: .*every seed once"),
+        ({"materials": {"nylon": {"E": -1.0}}}, "ledger.entries.bad: materials.nylon: .*Young's modulus"),
+        ({"beds": {"bottom": "unobtainium"}}, "ledger.entries.bad: beds.bottom: unknown material 'unobtainium'"),
+        ({"beds": {"bottom": "steel"}}, "ledger.entries.bad: beds.bottom = 'steel': a particle material"),
+        ({"tangential": "static"}, "ledger.entries.bad: tangential: 'static' is not one of"),
+        ({"beds": {"preparation": "shaken"}}, "ledger.entries.bad: beds.preparation: 'shaken' is not one of"),
+        ({"impacts": {"rebound": {"separation": "middle"}}}, "ledger.entries.bad: impacts.rebound.separation"),
+        ({"ledger": {"speeds": [1]}}, "ledger.entries.bad.set: an entry cannot change the ledger itself"),
+    ],
+)
 def test_a_bad_entry_is_rejected_with_its_name(cfg, changes, message):
     with pytest.raises(InputError, match=message):
         validate(_with_entry(cfg, "bad", changes))
@@ -65,13 +77,21 @@ def test_entries_run_only_what_they_change(cfg):
     c = copy.deepcopy(cfg)
     c["ledger"]["entries"] = {
         "reference": {"item": 0, "label": "ref", "hypothesis": "-", "set": {}},
-        "first": {"item": 8, "label": "first", "hypothesis": "-",
-                  "set": {"impacts": {"rebound": {"separation": "first"}}}},
+        "first": {
+            "item": 8,
+            "label": "first",
+            "hypothesis": "-",
+            "set": {"impacts": {"rebound": {"separation": "first"}}},
+        },
         "dt": {"item": 7, "label": "dt", "hypothesis": "-", "set": {"impacts": {"dt_fraction": 0.005}}},
         "mu0": {"item": 1, "label": "mu0", "hypothesis": "-", "set": {"materials": {"nylon": {"mu": 0.0}}}},
         "mu0_again": {"item": 1, "label": "mu0", "hypothesis": "-", "set": {"materials": {"nylon": {"mu": 0.0}}}},
-        "ens": {"item": 6, "label": "ens", "hypothesis": "-",
-                "set": {"beds": {"imperfect": {"size_sd": 0.005, "seeds": [1, 2, 3]}}}},
+        "ens": {
+            "item": 6,
+            "label": "ens",
+            "hypothesis": "-",
+            "set": {"beds": {"imperfect": {"size_sd": 0.005, "seeds": [1, 2, 3]}}},
+        },
     }
     s = Settings(validate(c))
     pipeline_impact = "results/impacts/gaebler/nylon-42x1x9/steel/case1/v1/run/run.json"
@@ -81,15 +101,20 @@ def test_entries_run_only_what_they_change(cfg):
     assert ledger.impact_run(s, "dt", "nylon-42x1x9", 1, 1).startswith("results/ledger/dt/impacts/")
     assert ledger.bed_run(s, "mu0", "nylon-42x1x9") == "results/ledger/mu0/beds/nylon-42x1x9/run/run.json"
     assert ledger.impact_run(s, "mu0_again", "nylon-42x1x9", 1, 1) == ledger.impact_run(s, "mu0", "nylon-42x1x9", 1, 1)
-    assert ledger.beds(s, "ens", 9) == ["nylon-42x1x9-sd0.005", "nylon-42x1x9-sd0.005-seed2",
-                                        "nylon-42x1x9-sd0.005-seed3"]
+    assert ledger.beds(s, "ens", 9) == [
+        "nylon-42x1x9-sd0.005",
+        "nylon-42x1x9-sd0.005-seed2",
+        "nylon-42x1x9-sd0.005-seed3",
+    ]
     n_grid = len(c["ledger"]["layers"]) * len(c["ledger"]["cases"]) * len(c["ledger"]["speeds"])
     assert len(ledger.targets(s)) == n_grid * (5 + 3)
 
 
 # --- imperfect lattices ------------------------------------------------------------------------
-@pytest.mark.parametrize("label", ["nylon-42x1x9-sd0.005-seed3", "nylon-42x1x5-sd0.02-seed7",
-                                   "nylon-42x1x9-sd0.005-jitter0.05-seed2-gap1.05"])
+@pytest.mark.parametrize(
+    "label",
+    ["nylon-42x1x9-sd0.005-seed3", "nylon-42x1x5-sd0.02-seed7", "nylon-42x1x9-sd0.005-jitter0.05-seed2-gap1.05"],
+)
 def test_an_imperfect_lattice_is_built_without_overlap_inside_its_container(settings, label):
     """Every sphere clears every other, the walls and the bottom (by the 1e-6 d clearance), rests
     on the row below (each sphere above the bottom row within 1e-3 d of touching one below), its
@@ -173,6 +198,8 @@ def test_sticking_friction_holds_a_sphere_on_a_slope_that_kinetic_friction_lets_
         assert st.variables()["sticking"] == int(tangential == "history")
         out[tangential] = settle(st, tmp_path / tangential)
         assert out[tangential]["valid"]
-    assert out["history"]["kinetic_energy_J"] < 1e-3 * out["kinetic_coulomb"]["kinetic_energy_J"] or \
-        out["history"]["kinetic_energy_J"] < 1e-20
+    assert (
+        out["history"]["kinetic_energy_J"] < 1e-3 * out["kinetic_coulomb"]["kinetic_energy_J"]
+        or out["history"]["kinetic_energy_J"] < 1e-20
+    )
     assert math.isfinite(out["history"]["kinetic_energy_J"])

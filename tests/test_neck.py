@@ -6,6 +6,7 @@ for delta_max = a_n^2 / R*, shifted to rest where it forms, holding on past the 
 it breaks at the tension F_adh = 1.5 pi R_c Gamma (eq 4.17 with the neck's R_c).
 :func:`liggghts_inputs.theory.neck_state` is the closed form; each test states its tolerance.
 """
+
 import math
 import re
 import shutil
@@ -21,8 +22,8 @@ from liggghts_inputs.collision import Collision, check_neck_ratio
 from liggghts_inputs.materials import InputError, Pair
 from test_fouling import small_config
 
-RATIO = 0.24          # X/D of the thesis's sintered bed
-DELTA_0 = 1.0e-9      # the geometric overlap the neck forms at [m]
+RATIO = 0.24  # X/D of the thesis's sintered bed
+DELTA_0 = 1.0e-9  # the geometric overlap the neck forms at [m]
 
 
 @pytest.fixture(scope="module")
@@ -36,8 +37,9 @@ def _neck_run(pair, dest, pull_fraction_per_period, periods):
     ns = theory.neck_state(pair, RATIO, DELTA_0)
     period = 2 * math.pi / math.sqrt(ns["stiffness"] / pair.mstar)
     rate = pull_fraction_per_period * ns["F_adh"] / period
-    col = Collision("gaebler", pair, 0.0, gap=-DELTA_0, dt_override=period / 200, tend=periods * period,
-                    pull_rate=rate, neck=RATIO)
+    col = Collision(
+        "gaebler", pair, 0.0, gap=-DELTA_0, dt_override=period / 200, tend=periods * period, pull_rate=rate, neck=RATIO
+    )
     run(col, dest)
     series = np.loadtxt(dest / "timeseries.csv.gz", delimiter=",", skiprows=1)
     return ns, rate, series
@@ -63,7 +65,7 @@ def test_a_pulled_neck_follows_its_closed_form_and_breaks_at_F_adh(bronze_pair, 
     d, F = ts[:, 1], ts[:, 2]
     held = np.nonzero(F < -1e-9 * ns["F_adh"])[0]
     i_break = held[-1]
-    assert np.all(np.abs(F[i_break + 1:]) < 1e-12 * ns["F_adh"])
+    assert np.all(np.abs(F[i_break + 1 :]) < 1e-12 * ns["F_adh"])
     on = np.arange(len(F)) <= i_break
     curve = theory.hertz_k(p, ns["R_c"]) * np.clip(d[on] + ns["offset"] - ns["delta_p"], 0, None) ** 1.5 - ns["F_adh"]
     assert np.max(np.abs(F[on] - curve)) < 1e-6 * ns["F_adh"]
@@ -99,11 +101,19 @@ def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
     `shift` puts the contact there): each rank sees the other's sphere as a ghost, whose neckRatio
     must be communicated (ghosts of periodic images need the same). The pulled neck's trajectory
     equals the serial run's to 1e-10 and breaks at the same F_adh (1e-3)."""
-    p = settings.pair("steel-nylon")   # in.two_spheres's default materials: steel (1) and nylon (2)
+    p = settings.pair("steel-nylon")  # in.two_spheres's default materials: steel (1) and nylon (2)
     ns = theory.neck_state(p, RATIO, 1e-7)
     period = 2 * math.pi / math.sqrt(ns["stiffness"] / p.mstar)
-    var = [("v", 0.0), ("gap", -1e-7), ("neck", RATIO), ("dt", period / 200), ("tend", 30 * period),
-           ("pull_rate", ns["F_adh"] / (20 * period)), ("dump_every", 20), ("shift", p.b.d / 2)]
+    var = [
+        ("v", 0.0),
+        ("gap", -1e-7),
+        ("neck", RATIO),
+        ("dt", period / 200),
+        ("tend", 30 * period),
+        ("pull_rate", ns["F_adh"] / (20 * period)),
+        ("dump_every", 20),
+        ("shift", p.b.d / 2),
+    ]
     for d in ("s", "p"):
         (tmp_path / d).mkdir()
     serial = _liggghts(engine, "in.two_spheres", tmp_path / "s", *var)
@@ -114,15 +124,15 @@ def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
     for col in ("x", "vx", "fx"):
         assert np.allclose(a[col], b[col], rtol=1e-10, atol=1e-10 * np.abs(a[col]).max())
     t = a.steps * period / 200
-    tension = -(a["fx"][:, 1] - ns["F_adh"] / (20 * period) * t)   # the contact's pull on sphere 2
+    tension = -(a["fx"][:, 1] - ns["F_adh"] / (20 * period) * t)  # the contact's pull on sphere 2
     assert tension.max() == pytest.approx(ns["F_adh"], rel=1e-3)
-
 
 
 def test_the_python_neck_reach_is_the_engines():
     """liggghts_inputs.theory.NECK_REACH (the bad-input check and the closed form) mirrors the law's
     Gaebler::NECK_REACH (how far past touching the engine computes a neck): they must agree."""
     from conftest import ROOT
+
     header = (ROOT / "custom_contact" / "src" / "normal_model_gaebler.h").read_text()
     m = re.search(r"static const double NECK_REACH = ([0-9.eE+-]+);", header)
     assert m and float(m.group(1)) == theory.NECK_REACH

@@ -6,6 +6,7 @@ slides. It slides throughout for tan(theta) > k mu (1 + e_n) (k = 1 without spin
 then e_t = 1 - mu (1 + e_n) / tan(theta); otherwise the contact point stops: e_t = 0 without spin,
 and with spin it rolls, e_t = 5/7, the spin after omega = (5/2) J_t / (m R).
 """
+
 import dataclasses
 
 import pytest
@@ -31,9 +32,11 @@ def test_rigid_body_theory_limits():
     assert rigid_body(0.8, 0.2, 5.0, False)["e_t"] == 0.0
     assert rigid_body(0.8, 0.2, 5.0, True)["e_t"] == pytest.approx(5.0 / 7.0)
     import math
+
     th = math.degrees(math.atan(3.5 * 0.2 * 1.8))
-    assert rigid_body(0.8, 0.2, th + 1e-6, True)["e_t"] == pytest.approx(rigid_body(0.8, 0.2, th - 1e-6, True)["e_t"],
-                                                                         abs=1e-6)
+    assert rigid_body(0.8, 0.2, th + 1e-6, True)["e_t"] == pytest.approx(
+        rigid_body(0.8, 0.2, th - 1e-6, True)["e_t"], abs=1e-6
+    )
 
 
 @pytest.mark.parametrize("kind,a,b", CASES)

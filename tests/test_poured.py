@@ -1,5 +1,6 @@
 """Beds poured at random by LIGGGHTS's own insertion (liggghts_inputs.bed.PouredBed), settled, and
 impacts at chosen or random points of their surface (liggghts_inputs.surface)."""
+
 import copy
 import math
 
@@ -92,15 +93,18 @@ def test_impact_on_a_poured_surface(settings, poured, tmp_path, case):
     assert s["n_contacts"] >= 1 and s["rebound_resolved"] and -1.0 < s["velocity_ratio"] < 1.0
 
 
-@pytest.mark.parametrize("label,message", [
-    ("nylon-poured100000-4x4", "do not fit"),
-    ("nylon-poured40-4x4-sd0.5", "relative standard deviation"),
-    ("nylon-poured40-8x1-gap1.1-sd0.1", "is not <material>"),
-    ("nylon-poured40-8x1-sd0.1-gap1.1", "at least 1.25 particle diameters apart"),
-    ("nylon-poured40-8x1", "depth of at least 2"),
-    ("nylon-poured40-4x2-gap1.5", "depth must be 1"),
-    ("nylon-poured0-4x4", "at least one particle"),
-])
+@pytest.mark.parametrize(
+    "label,message",
+    [
+        ("nylon-poured100000-4x4", "do not fit"),
+        ("nylon-poured40-4x4-sd0.5", "relative standard deviation"),
+        ("nylon-poured40-8x1-gap1.1-sd0.1", "is not <material>"),
+        ("nylon-poured40-8x1-sd0.1-gap1.1", "at least 1.25 particle diameters apart"),
+        ("nylon-poured40-8x1", "depth of at least 2"),
+        ("nylon-poured40-4x2-gap1.5", "depth must be 1"),
+        ("nylon-poured0-4x4", "at least one particle"),
+    ],
+)
 def test_a_poured_bed_that_cannot_be_built_is_rejected(settings, label, message):
     with pytest.raises(InputError, match=message):
         settings.bed(label)
@@ -116,8 +120,10 @@ def test_a_chosen_impact_point(settings):
     imp = s.impact("gaebler", BED, "steel", 7, 2.0)
     xlo, xhi, ylo, yhi = imp.settling.bed.box()
     assert imp.start()[:2] == pytest.approx((xlo + 0.25 * (xhi - xlo), ylo + 0.75 * (yhi - ylo)), abs=1e-15)
-    assert s.impact("gaebler", BED, "steel", 6, 2.0).start()[:2] == settings.impact("gaebler", BED, "steel", 6,
-                                                                                      2.0).start()[:2]
+    assert (
+        s.impact("gaebler", BED, "steel", 6, 2.0).start()[:2]
+        == settings.impact("gaebler", BED, "steel", 6, 2.0).start()[:2]
+    )
     for bad, message in (([0.01, 0.5], "would touch a side wall"), ([1.5, 0.5], "each in \\[0, 1\\]")):
         cfg["impacts"]["points"] = {7: bad}
         with pytest.raises(InputError, match=message):

@@ -9,6 +9,7 @@ The set-up: a 5 mm nylon sphere hits a frozen 5 mm nylon sphere at 3 m/s and yie
 a constant force of 0.94 N pushes it back, so it returns within 0.3 mm and hits again at
 about 2.5 m/s, well inside one neighbour-list interval (skin 1 mm).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -21,10 +22,10 @@ from liggghts_inputs.materials import Pair
 from postprocess.dump import dump_file, read_dump
 from postprocess.impact import contact_intervals
 
-V = 3.0          # first impact speed [m/s]
-PUSH = 0.94      # constant force towards the target [N]
-DT = 1.0e-7      # time step [s]: 1/200 of the nylon-nylon Hertz contact time at 3 m/s
-TEND = 6.0e-4    # two bounces and the flight after the second [s]
+V = 3.0  # first impact speed [m/s]
+PUSH = 0.94  # constant force towards the target [N]
+DT = 1.0e-7  # time step [s]: 1/200 of the nylon-nylon Hertz contact time at 3 m/s
+TEND = 6.0e-4  # two bounces and the flight after the second [s]
 
 
 def _nylon_perspex(settings):
@@ -35,25 +36,45 @@ def _includes(types, mu: float) -> dict:
     return {"materials.in": materials_include(types, [[mu] * 3 for _ in range(3)])}
 
 
-def _sphere_sphere(tmp_path, name, settings, *, neigh_every=0, v=V, gap=1e-6, d1=None, rho1=None,
-                   d2=None, target="nylon"):
+def _sphere_sphere(
+    tmp_path, name, settings, *, neigh_every=0, v=V, gap=1e-6, d1=None, rho1=None, d2=None, target="nylon"
+):
     """Sphere 1 (nylon unless d1/rho1 say otherwise) pushed onto a frozen sphere 2 of ``target``."""
     nylon, perspex = _nylon_perspex(settings)
     tgt = nylon if target == "nylon" else perspex
-    var = {"law": "gaebler", "materials": "{run}/materials.in",
-           "d1": repr(d1 or nylon.d), "rho1": repr(rho1 or nylon.rho),
-           "d2": repr(d2 or nylon.d), "rho2": repr(tgt.rho),
-           "v": repr(v), "dt": repr(DT), "tend": repr(TEND), "gap": repr(gap),
-           "push": repr(PUSH), "frozen2": 1, "type2": 2, "neigh_every": neigh_every}
+    var = {
+        "law": "gaebler",
+        "materials": "{run}/materials.in",
+        "d1": repr(d1 or nylon.d),
+        "rho1": repr(rho1 or nylon.rho),
+        "d2": repr(d2 or nylon.d),
+        "rho2": repr(tgt.rho),
+        "v": repr(v),
+        "dt": repr(DT),
+        "tend": repr(TEND),
+        "gap": repr(gap),
+        "push": repr(PUSH),
+        "frozen2": 1,
+        "type2": 2,
+        "neigh_every": neigh_every,
+    }
     out = run_deck("in.two_spheres", var, _includes([nylon, tgt, perspex], nylon.mu), tmp_path / name)
     return read_dump(dump_file(out, "dump.collision"))
 
 
 def _sphere_wall(tmp_path, name, settings):
     nylon, perspex = _nylon_perspex(settings)
-    var = {"law": "gaebler", "materials": "{run}/materials.in", "d1": repr(nylon.d),
-           "rho1": repr(nylon.rho), "v": repr(V), "dt": repr(DT), "tend": repr(TEND),
-           "gap": repr(1e-6), "push": repr(PUSH)}
+    var = {
+        "law": "gaebler",
+        "materials": "{run}/materials.in",
+        "d1": repr(nylon.d),
+        "rho1": repr(nylon.rho),
+        "v": repr(V),
+        "dt": repr(DT),
+        "tend": repr(TEND),
+        "gap": repr(1e-6),
+        "push": repr(PUSH),
+    }
     out = run_deck("in.sphere_wall", var, _includes([nylon, nylon, perspex], nylon.mu), tmp_path / name)
     return read_dump(dump_file(out, "dump.collision"))
 
@@ -68,8 +89,7 @@ def _episodes(gap):
 def recontact(settings, engine, tmp_path_factory):
     """The re-contact run with LIGGGHTS's default neighbour list and with a rebuild every step."""
     tmp = tmp_path_factory.mktemp("recontact")
-    return (_sphere_sphere(tmp, "default", settings),
-            _sphere_sphere(tmp, "every_step", settings, neigh_every=1))
+    return (_sphere_sphere(tmp, "default", settings), _sphere_sphere(tmp, "every_step", settings, neigh_every=1))
 
 
 def test_recontact_happens_inside_one_neighbour_interval(engine, recontact, settings):
@@ -81,8 +101,8 @@ def test_recontact_happens_inside_one_neighbour_interval(engine, recontact, sett
     episodes = _episodes(gap)
     assert len(episodes) == 2
     pair = Pair(nylon, nylon)
-    assert -gap[episodes[0][0]:episodes[0][1] + 1].min() > 2 * theory.elastic_limit_overlap(pair)
-    assert gap.max() < 0.5e-3   # below half the skin, 0.1 (d1 + d2) = 1 mm
+    assert -gap[episodes[0][0] : episodes[0][1] + 1].min() > 2 * theory.elastic_limit_overlap(pair)
+    assert gap.max() < 0.5e-3  # below half the skin, 0.1 (d1 + d2) = 1 mm
 
 
 def test_recontact_does_not_depend_on_the_neighbour_list(engine, recontact):
@@ -103,7 +123,7 @@ def test_second_collision_equals_a_first_collision(engine, recontact, settings, 
     nylon = settings.material("nylon")
     gap = -default["x"][:, 0] - nylon.d
     (_, end1), (start2, end2) = _episodes(gap)
-    k = start2 - 1                         # last step before the second touch
+    k = start2 - 1  # last step before the second touch
     v_in = float(default["vx"][k, 0])
     fresh = _sphere_sphere(tmp_path, "fresh", settings, v=v_in, gap=float(gap[k]))
     gap_f = -fresh["x"][:, 0] - nylon.d
@@ -112,8 +132,9 @@ def test_second_collision_equals_a_first_collision(engine, recontact, settings, 
     assert e_f - s_f == n
     v_out, v_out_f = default["vx"][end2 + 1, 0], fresh["vx"][e_f + 1, 0]
     assert v_out_f == pytest.approx(v_out, rel=1e-9)
-    assert np.abs(fresh["fx"][s_f:e_f + 1, 0]).max() == pytest.approx(
-        np.abs(default["fx"][start2:end2 + 1, 0]).max(), rel=1e-9)
+    assert np.abs(fresh["fx"][s_f : e_f + 1, 0]).max() == pytest.approx(
+        np.abs(default["fx"][start2 : end2 + 1, 0]).max(), rel=1e-9
+    )
     assert v_out < 0 < v_in
 
 
@@ -124,8 +145,9 @@ def test_wall_recontact_equals_a_particle_of_the_walls_effective_body(engine, se
     wall: overlap history and velocities agree to 1e-9 relative, through both contacts."""
     nylon, perspex = _nylon_perspex(settings)
     wall = _sphere_wall(tmp_path, "wall", settings)
-    big = _sphere_sphere(tmp_path, "particle", settings, d1=2 * nylon.d, rho1=nylon.rho / 8,
-                         d2=2 * nylon.d, target="perspex")
+    big = _sphere_sphere(
+        tmp_path, "particle", settings, d1=2 * nylon.d, rho1=nylon.rho / 8, d2=2 * nylon.d, target="perspex"
+    )
     gap_w = wall["z"][:, 0] - nylon.radius
     gap_p = -big["x"][:, 0] - 2 * nylon.d
     assert len(_episodes(gap_w)) == 2 and len(_episodes(gap_p)) == 2

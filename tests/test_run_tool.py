@@ -1,5 +1,6 @@
 """tools/run.py, the estimate and the progress of `make figures` and `make studies`: read from
 Snakemake's own lines, no engine."""
+
 import io
 import sys
 from pathlib import Path
@@ -50,4 +51,3 @@ def test_the_time_left_follows_what_this_run_measured():
     assert p.out.getvalue().rstrip().endswith("about 4 min left")  # (8 x 60 + 10 + 0.5) / 2 = 245 s
     t = p.timing(p.t0 + 120.0)
     assert t["jobs"] == 2 and abs(t["snakemake_share"] - (1 - 120.0 / 240.0)) < 0.01
-

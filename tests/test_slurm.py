@@ -1,6 +1,7 @@
 """A real one-node SLURM cluster (profiles/slurm/local_cluster.sh: Debian's slurm-wlm and munge,
 slurmctld and slurmd on this machine), a small sweep through the SLURM profile (profiles/slurm), and
 the same summaries as a local run. Skipped, with the reason, only where the daemons cannot start."""
+
 import json
 import os
 import subprocess
@@ -32,8 +33,19 @@ def cluster(engine, tmp_path_factory):
 def _snakemake(work: Path, env: dict, *extra) -> subprocess.CompletedProcess:
     work.mkdir(parents=True, exist_ok=True)
     (work / "mpi.yaml").write_text("mpi:\n  beds: {nylon-7x1x3: 2}\n")
-    cmd = [sys.executable, "-m", "snakemake", IMPACT, COLLISION, "--snakefile", str(ROOT / "Snakefile"),
-           "--configfile", str(ROOT / "config" / "config.yaml"), str(work / "mpi.yaml"), *extra]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        IMPACT,
+        COLLISION,
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--configfile",
+        str(ROOT / "config" / "config.yaml"),
+        str(work / "mpi.yaml"),
+        *extra,
+    ]
     proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, env=env, timeout=900)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return proc
@@ -45,9 +57,18 @@ def test_a_sweep_through_the_slurm_profile_gives_the_local_summaries(cluster, tm
     summaries equal a local run's (velocity ratio and restitution to 1e-12: the same engine on the
     same ranks)."""
     slurm = tmp_path / "slurm"
-    _snakemake(slurm, cluster, "--profile", str(ROOT / "profiles" / "slurm"), "--slurm-no-account",
-               "--slurm-keep-successful-logs",
-               "--default-resources", "slurm_partition=local", "-j", "4")
+    _snakemake(
+        slurm,
+        cluster,
+        "--profile",
+        str(ROOT / "profiles" / "slurm"),
+        "--slurm-no-account",
+        "--slurm-keep-successful-logs",
+        "--default-resources",
+        "slurm_partition=local",
+        "-j",
+        "4",
+    )
     local_env = {k: v for k, v in cluster.items() if k != "SLURM_CONF"}
     local = tmp_path / "local"
     _snakemake(local, local_env, "-c2")

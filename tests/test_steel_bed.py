@@ -1,4 +1,5 @@
 """The 5x1x3 rectangular steel bed (thesis 4.2.3) and the bottom, real engine runs."""
+
 import json
 
 import pytest
@@ -50,6 +51,7 @@ def test_repeated_steel_bed_runs_agree_exactly(settings, steel_bed, tmp_path):
 def test_bad_bottoms_are_rejected(settings):
     cfg = dict(settings.cfg)
     from liggghts_inputs.config import validate
+
     for change, msg in (({"E": 0.0}, "Young's modulus must be > 0"), ({"nu": 0.5}, "Poisson ratio")):
         c = json.loads(json.dumps(cfg))
         c["materials"]["bottom_E1e6"].update(change)

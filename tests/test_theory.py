@@ -1,4 +1,5 @@
 """Closed-form pieces against the reference values of docs/decisions.md (computed from Appendix C)."""
+
 import math
 
 import pytest

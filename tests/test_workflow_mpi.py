@@ -1,5 +1,6 @@
 """A bed's runs on several MPI ranks through the workflow: config mpi -> Snakemake resources
 (mpi=<launcher>, tasks=<ranks>, as many threads) -> the launcher -> LIGGGHTS's processor grid."""
+
 import json
 import os
 import shutil
@@ -19,8 +20,21 @@ def _run(tmp_path, name, ranks, *extra):
     cfg = tmp_path / f"{name}.yaml"
     cfg.write_text(yaml.safe_dump({"mpi": {"beds": {"nylon-7x1x3": ranks}}}))
     work = tmp_path / name
-    cmd = [sys.executable, "-m", "snakemake", TARGET, "-c2", "--snakefile", str(ROOT / "Snakefile"),
-           "--directory", str(work), "--configfile", str(ROOT / "config" / "config.yaml"), str(cfg), *extra]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        TARGET,
+        "-c2",
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(work),
+        "--configfile",
+        str(ROOT / "config" / "config.yaml"),
+        str(cfg),
+        *extra,
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert proc.returncode == 0, proc.stderr[-3000:]
     return work, proc.stdout + proc.stderr

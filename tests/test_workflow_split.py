@@ -4,6 +4,7 @@ changing a deck does. Run on a copy of the workflow (editing its files leaves th
 
 A bare `touch` replans nothing at all with Snakemake 9, which reruns a job for a newer input only if
 the input's checksum changed too; the tests therefore change the content (a comment line)."""
+
 import gzip
 import json
 import re

@@ -8,6 +8,7 @@ beds; a calibration pair, the reference, a sintered bed). Snakemake merges a --c
 key by key into the config and cannot remove an entry, so the test writes this, in its three parts,
 as the workflow copy's config/config.yaml, ledger.yaml and fouling.yaml.
 """
+
 from __future__ import annotations
 
 import copy

@@ -7,6 +7,7 @@
 The schema is the one place a key is described; this page is generated from it (tests/test_layout.py
 checks that it is up to date).
 """
+
 from __future__ import annotations
 
 import argparse

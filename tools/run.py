@@ -18,6 +18,7 @@ printed too. At the end it writes ``logs/<target>.timing.json``: the wall time a
 summed durations, whose difference is Snakemake's own share (bench/overhead.py sets it beside the
 engines' loop times). The exit status is Snakemake's.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -86,10 +87,16 @@ class Progress:
         runs = sum(n for r, n in self.counts.items() if is_run(r))
         total = sum(n * self.cost(r) for r, n in self.counts.items()) / self.cores
         unknown = sorted({family(r) for r in self.counts if not self.known(r)})
-        self.say(f"{jobs} jobs to run, {runs} of them start the engine: about {minutes(total)} on {self.cores} "
-                 f"cores (measured seconds per job: {COSTS.relative_to(ROOT)})"
-                 + (f"; no measured cost for {len(unknown)} rule(s) ({', '.join(unknown[:6])}"
-                    f"{', ...' if len(unknown) > 6 else ''}), {UNKNOWN_COST} s each assumed" if unknown else ""))
+        self.say(
+            f"{jobs} jobs to run, {runs} of them start the engine: about {minutes(total)} on {self.cores} "
+            f"cores (measured seconds per job: {COSTS.relative_to(ROOT)})"
+            + (
+                f"; no measured cost for {len(unknown)} rule(s) ({', '.join(unknown[:6])}"
+                f"{', ...' if len(unknown) > 6 else ''}), {UNKNOWN_COST} s each assumed"
+                if unknown
+                else ""
+            )
+        )
 
     def line(self, text: str) -> None:
         now = time.monotonic()
@@ -128,8 +135,9 @@ class Progress:
     def expected(self, rule: str) -> float:
         """Seconds one more job of ``rule`` takes: the mean of this run's own jobs of that rule (or of
         its family) once one has finished, else the measured cost table's."""
-        mine = self.durations.get(rule) or [d for r, ds in self.durations.items() if family(r) == family(rule)
-                                            for d in ds]
+        mine = self.durations.get(rule) or [
+            d for r, ds in self.durations.items() if family(r) == family(rule) for d in ds
+        ]
         return sum(mine) / len(mine) if mine else self.cost(rule)
 
     def report(self, now: float) -> None:
@@ -150,11 +158,17 @@ class Progress:
         wall = now - self.t0
         job_s = sum(sum(d) for d in self.durations.values())
         core_s = wall * self.cores
-        return {"target": self.target, "cores": self.cores, "started_epoch_s": round(self.epoch0, 1),
-                "wall_s": round(wall, 1),
-                "jobs": sum(len(d) for d in self.durations.values()), "job_core_s": round(job_s, 1),
-                "core_s": round(core_s, 1), "snakemake_share": round(1 - job_s / core_s, 4) if core_s else None,
-                "job_core_s_by_rule": {r: round(sum(d), 1) for r, d in sorted(self.durations.items())}}
+        return {
+            "target": self.target,
+            "cores": self.cores,
+            "started_epoch_s": round(self.epoch0, 1),
+            "wall_s": round(wall, 1),
+            "jobs": sum(len(d) for d in self.durations.values()),
+            "job_core_s": round(job_s, 1),
+            "core_s": round(core_s, 1),
+            "snakemake_share": round(1 - job_s / core_s, 4) if core_s else None,
+            "job_core_s_by_rule": {r: round(sum(d), 1) for r, d in sorted(self.durations.items())},
+        }
 
     def measured(self) -> dict:
         """Mean wall time of one job of each rule in this run, and of each family of generated rules
@@ -171,8 +185,11 @@ def main(argv=None) -> int:
     ap.add_argument("target", help="Snakemake target (a rule such as all or studies, or a file)")
     ap.add_argument("--cores", type=int, default=os.cpu_count())
     ap.add_argument("--every", type=float, default=30.0, help="seconds between progress lines")
-    ap.add_argument("--save-costs", action="store_true",
-                    help=f"write this run's measured seconds per job into {COSTS.relative_to(ROOT)}")
+    ap.add_argument(
+        "--save-costs",
+        action="store_true",
+        help=f"write this run's measured seconds per job into {COSTS.relative_to(ROOT)}",
+    )
     ap.add_argument("snakemake_args", nargs="*", help="after --: passed to Snakemake")
     a = ap.parse_args(argv)
     costs = {}
@@ -216,20 +233,37 @@ def main(argv=None) -> int:
     timing = p.timing(time.monotonic())
     (log.parent / f"{Path(a.target).name}.timing.json").write_text(json.dumps(timing, indent=1) + "\n")
     if timing["jobs"]:
-        p.say(f"{timing['jobs']} jobs took {timing['job_core_s']:.0f} core-s of the {timing['core_s']:.0f} the "
-              f"{a.cores} cores had in {minutes(timing['wall_s'])}: Snakemake's own share (DAG, scheduling, job "
-              f"start, idle cores) {100 * timing['snakemake_share']:.1f} % "
-              f"({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})")
+        p.say(
+            f"{timing['jobs']} jobs took {timing['job_core_s']:.0f} core-s of the {timing['core_s']:.0f} the "
+            f"{a.cores} cores had in {minutes(timing['wall_s'])}: Snakemake's own share (DAG, scheduling, job "
+            f"start, idle cores) {100 * timing['snakemake_share']:.1f} % "
+            f"({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})"
+        )
     if p.durations:
         known = {**costs, **p.measured()}
         LOCAL_COSTS.parent.mkdir(parents=True, exist_ok=True)
-        LOCAL_COSTS.write_text(json.dumps({"what": "this machine's seconds per job (tools/run.py)",
-                                           "seconds_per_job": dict(sorted(known.items()))}, indent=1) + "\n")
+        LOCAL_COSTS.write_text(
+            json.dumps(
+                {
+                    "what": "this machine's seconds per job (tools/run.py)",
+                    "seconds_per_job": dict(sorted(known.items())),
+                },
+                indent=1,
+            )
+            + "\n"
+        )
     if a.save_costs and p.durations:
-        COSTS.write_text(json.dumps({
-            "what": "mean wall time of one job of each rule on this machine [s] (tools/run.py --save-costs)",
-            "measured_by": f"tools/run.py {a.target} --cores {a.cores} --save-costs",
-            "seconds_per_job": dict(sorted(known.items()))}, indent=2) + "\n")
+        COSTS.write_text(
+            json.dumps(
+                {
+                    "what": "mean wall time of one job of each rule on this machine [s] (tools/run.py --save-costs)",
+                    "measured_by": f"tools/run.py {a.target} --cores {a.cores} --save-costs",
+                    "seconds_per_job": dict(sorted(known.items())),
+                },
+                indent=2,
+            )
+            + "\n"
+        )
         p.say(f"wrote {COSTS.relative_to(ROOT)}")
     return 0
 

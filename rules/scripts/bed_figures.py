@@ -1,4 +1,5 @@
 """Snakemake script of the bed figure rules: one function of postprocess.bed_figures per rule."""
+
 import logging
 import sys
 from pathlib import Path

@@ -1,4 +1,5 @@
 """Snakemake script of the law-comparison rules: one function of postprocess.comparison per rule."""
+
 import logging
 import sys
 from pathlib import Path
@@ -21,6 +22,7 @@ elif sm.rule == "laws_steel_bed":
 elif sm.rule == "laws_snapshot":
     cmp.snapshot_figure(settings, {k: Path(v) for k, v in dict(sm.input).items()}, Path(out.png))
 elif sm.rule == "law_comparison":
-    cmp.comparison_table(settings, Path(sm.input.restitution), Path(sm.input.ratio), Path(sm.input.steel),
-                         Path(out.csv), Path(out.html))
+    cmp.comparison_table(
+        settings, Path(sm.input.restitution), Path(sm.input.ratio), Path(sm.input.steel), Path(out.csv), Path(out.html)
+    )
 logging.info("rule %s wrote %s", sm.rule, ", ".join(out))

@@ -1,4 +1,5 @@
 """Snakemake script of the figure rules: one function of postprocess.figures per rule."""
+
 import logging
 import sys
 from pathlib import Path
@@ -10,7 +11,11 @@ from liggghts_inputs.config import Settings  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 settings = Settings(snakemake.config)  # noqa: F821
-make = {"fig4_1": figures.contact_time_figure, "fig4_4": figures.force_overlap_figure,
-        "fig4_5": figures.energy_figure, "restitution": figures.restitution_figure}[snakemake.rule]  # noqa: F821
+make = {
+    "fig4_1": figures.contact_time_figure,
+    "fig4_4": figures.force_overlap_figure,
+    "fig4_5": figures.energy_figure,
+    "restitution": figures.restitution_figure,
+}[snakemake.rule]  # noqa: F821
 make(settings, [Path(p) for p in snakemake.input], Path(snakemake.output.png), Path(snakemake.output.csv))  # noqa: F821
 logging.info("wrote %s and %s", snakemake.output.png, snakemake.output.csv)  # noqa: F821

@@ -1,5 +1,6 @@
 """Snakemake script of the fouling study's table and figure rules (rules/fouling.smk): one
 function per rule, each reading only the ensembles its rule names."""
+
 import json
 import sys
 from pathlib import Path
@@ -47,12 +48,26 @@ def variants():
 
 def calibration():
     cal = pf.calibrate(frames, sm.params.gammas, **sm.params.calibration)
-    rows = [{"variant": p["variant"], "gamma_J_m2": p["gamma_J_m2"], "probability": p["probability"], "n": p["n"]}
-            for p in cal["points"]]
-    rows.append({"variant": "calibrated (interpolated)", "gamma_J_m2": cal["gamma_J_m2"],
-                 "probability": cal["target_probability"], "n": None})
-    rows.append({"variant": "configured (materials.bronze.gamma)", "gamma_J_m2": sm.params.gamma,
-                 "probability": None, "n": None})
+    rows = [
+        {"variant": p["variant"], "gamma_J_m2": p["gamma_J_m2"], "probability": p["probability"], "n": p["n"]}
+        for p in cal["points"]
+    ]
+    rows.append(
+        {
+            "variant": "calibrated (interpolated)",
+            "gamma_J_m2": cal["gamma_J_m2"],
+            "probability": cal["target_probability"],
+            "n": None,
+        }
+    )
+    rows.append(
+        {
+            "variant": "configured (materials.bronze.gamma)",
+            "gamma_J_m2": sm.params.gamma,
+            "probability": None,
+            "n": None,
+        }
+    )
     table = pd.DataFrame(rows)
     table.insert(0, "target", f"p({cal['phenomenon']}) of {cal['batch']} at {cal['speed_mps']} m/s")
     table.to_csv(sm.output.csv, index=False)
@@ -70,5 +85,11 @@ def sintered():
     ff.plot_sintered(regs, dict(sm.params.sintered), sm.output.png)
 
 
-{"fouling_regimes": regimes, "fouling_ranges": ranges, "fouling_removal_energy": removal_energy,
- "fouling_variants": variants, "fouling_calibration": calibration, "fouling_sintered": sintered}[sm.rule]()
+{
+    "fouling_regimes": regimes,
+    "fouling_ranges": ranges,
+    "fouling_removal_energy": removal_energy,
+    "fouling_variants": variants,
+    "fouling_calibration": calibration,
+    "fouling_sintered": sintered,
+}[sm.rule]()

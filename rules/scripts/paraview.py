@@ -1,4 +1,5 @@
 """Snakemake script of rule `paraview`: a picture sequence as a ParaView time series."""
+
 import logging
 import sys
 from pathlib import Path

@@ -1,4 +1,5 @@
 """Snakemake script of rule `study_friction`: the study's table and figure (postprocess/studies.py)."""
+
 import logging
 import sys
 from pathlib import Path
