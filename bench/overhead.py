@@ -19,6 +19,9 @@ import re
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from liggghts_inputs.engine import read_log  # noqa: E402
+
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs")
 
 
@@ -33,11 +36,14 @@ def main(root: Path, wall: float, cores: int, since: float = 0.0) -> dict:
         runs += 1
         ranks = int(rec.get("mpi_ranks") or 1)
         engine += float((rec.get("launch") or {}).get("wall_s") or 0.0) * ranks
-        for log in run.glob("log.liggghts*"):
-            for line in log.read_text(errors="replace").splitlines():
-                m = LOOP.match(line)
-                if m:
-                    loops += float(m.group(1)) * int(m.group(2))
+        try:
+            text = read_log(run)
+        except FileNotFoundError:
+            continue
+        for line in text.splitlines():
+            m = LOOP.match(line)
+            if m:
+                loops += float(m.group(1)) * int(m.group(2))
     budget = wall * cores
     return {
         "runs": runs,

@@ -20,13 +20,16 @@ from pathlib import Path
 
 import pandas as pd
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from liggghts_inputs.engine import read_log  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on")
 KEYS = ("outcome", "incident", "removed")
 
 
-def loop_seconds(log: Path) -> float:
-    return sum(float(m.group(1)) for line in log.read_text(errors="replace").splitlines() if (m := LOOP.match(line)))
+def loop_seconds(run: Path) -> float:
+    return sum(float(m.group(1)) for line in read_log(run).splitlines() if (m := LOOP.match(line)))
 
 
 def snapshot(results: Path, out: Path) -> int:
@@ -44,7 +47,7 @@ def snapshot(results: Path, out: Path) -> int:
                 "incident": r.incident,
                 "removed": int(r.removed),
                 "t_end_s": float(r.t_end_s),
-                "loop_s": loop_seconds(run / "log.liggghts"),
+                "loop_s": loop_seconds(run),
                 "wall_s": record["launch"]["wall_s"],
                 "quiet": record["parameters"].get("quiet_time_s", 0.0) > 0,
             }

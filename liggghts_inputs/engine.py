@@ -8,9 +8,12 @@ the same run, or the workflow, starts again). Serial runs are isolated MPI
 singletons; launch failures outside the run are retried a bounded number of times.
 
 A finished run directory holds the engine's own outputs (dumps, gzipped, as
-``dump.<name>.gz``; restarts; text the deck printed), its log, the command,
-and ``run.json``: what was run (deck, variables, parameters), on how many ranks,
-its provenance, and what the engine itself reported. Reading the dumps is the
+``dump.<name>.gz``; restarts), its log (gzipped, ``log.liggghts.gz``: :func:`read_log`), and
+``run.json``: what was run (deck, variables, parameters, the command and the text of every include
+it read, ``inputs``), on how many ranks, its provenance, what the engine itself reported and the
+text the deck printed (``printed``). A results tree of thousands of runs stays small that way (one
+file per include or printed line would take a file system block each); ``tools/rerun.py`` writes
+the includes back out and runs a recorded run again by hand. Reading the dumps is the
 analysis side's work (:mod:`postprocess`); nothing here reads them.
 """
 
@@ -314,6 +317,40 @@ def _compress_dumps(work: Path) -> None:
         path.unlink()
 
 
+def _compress_log(work: Path, log_name: str) -> None:
+    """gzip the run's log in place (log.liggghts -> log.liggghts.gz, level 6: a log is small)."""
+    path = work / log_name
+    if path.is_file():
+        with open(path, "rb") as src, gzip.open(path.with_name(path.name + ".gz"), "wb") as dst:
+            shutil.copyfileobj(src, dst, 1 << 20)
+        path.unlink()
+
+
+def read_log(run_dir: str | Path, log_name: str = "log.liggghts") -> str:
+    """The text of a run's log: a finished run keeps it gzipped, a failed or running one plain."""
+    run_dir = Path(run_dir)
+    if (run_dir / f"{log_name}.gz").exists():
+        with gzip.open(run_dir / f"{log_name}.gz", "rt", errors="replace") as f:
+            return f.read()
+    if (run_dir / log_name).exists():
+        return (run_dir / log_name).read_text(errors="replace")
+    raise FileNotFoundError(f"{run_dir}: no {log_name} (or {log_name}.gz) in this run directory")
+
+
+def _fold_text_files(work: Path, files: dict[str, str], args: list[str]) -> tuple[dict, dict]:
+    """The run's inputs (its command with ``{run}`` for the run directory, the text of each include)
+    and what the deck printed (every ``*.txt`` it wrote), for ``run.json``; the files are removed."""
+    inputs = {"command": [a.replace(str(work), "{run}") for a in args], "files": dict(files)}
+    for name in files:
+        (work / name).unlink(missing_ok=True)
+    (work / "command.txt").unlink(missing_ok=True)
+    printed = {}
+    for path in sorted(work.glob("*.txt")):
+        printed[path.name] = path.read_text(errors="replace")
+        path.unlink()
+    return inputs, printed
+
+
 def _write_record(work: Path, record: dict) -> None:
     (work / RUN_RECORD).write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
 
@@ -472,7 +509,9 @@ def run_deck(
             full["engine"] = finish(work)
         # a finished run keeps its log only: the screen output is the same text (a failed run keeps both)
         (work / "screen.txt").unlink(missing_ok=True)
+        full["inputs"], full["printed"] = _fold_text_files(work, files, args)
         _compress_dumps(work)
+        _compress_log(work, log_name)
         _write_record(work, full)
         if dest.exists():
             shutil.rmtree(dest)

@@ -14,6 +14,7 @@ from liggghts_inputs.bed import Bed
 from liggghts_inputs.impact import GRAVITY, Impact, Settling
 from liggghts_inputs.materials import InputError, Pair
 from postprocess.dump import read_dump
+from liggghts_inputs.engine import read_log
 
 
 @pytest.fixture(scope="module")
@@ -213,7 +214,7 @@ def test_bed_impact_on_two_ranks_gives_the_serial_result(small, tmp_path):
     imp = Impact(st, 1, 3.0)
     a = impact(imp, root / "bed", tmp_path / "serial")
     b = impact(imp, root / "bed", tmp_path / "mpi", ranks=2)
-    log = (tmp_path / "mpi" / "run" / "log.liggghts").read_text()
+    log = read_log(tmp_path / "mpi" / "run")
     assert "2 by 1 by 1 MPI processor grid" in log and "on 2 procs" in log
     own_min = float(re.findall(r"Nlocal:\s+\S+ ave \S+ max (\S+) min", log)[-1])
     assert own_min >= 1

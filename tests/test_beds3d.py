@@ -10,6 +10,7 @@ from helpers import assert_settled, dump, impact, settle
 from liggghts_inputs.impact import Impact, Settling
 from liggghts_inputs.materials import InputError
 from postprocess.dump import read_dump
+from liggghts_inputs.engine import read_log
 
 
 def _pair_distances(p: np.ndarray, period: tuple[float, float] | None = None) -> np.ndarray:
@@ -160,7 +161,7 @@ def test_deep_bed_impact_on_two_ranks_gives_the_serial_result(deep, tmp_path):
     imp = Impact(st, 1, 3.0)
     a = impact(imp, root / "bed", tmp_path / "serial")
     b = impact(imp, root / "bed", tmp_path / "mpi", ranks=2)
-    log = (tmp_path / "mpi" / "run" / "log.liggghts").read_text()
+    log = read_log(tmp_path / "mpi" / "run")
     assert "2 by 1 by 1 MPI processor grid" in log
     assert b["velocity_ratio"] == pytest.approx(a["velocity_ratio"], abs=1e-9)
     fa, fb = read_dump(dump(tmp_path / "serial", "dump.final")), read_dump(dump(tmp_path / "mpi", "dump.final"))

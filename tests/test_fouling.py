@@ -15,6 +15,7 @@ from liggghts_inputs.impact import simulate_impact
 from liggghts_inputs.materials import InputError, Pair
 from postprocess import fouling as pf
 from postprocess.dump import read_dump
+from liggghts_inputs.engine import read_log
 
 D = 29.0e-6  # the bed's mean diameter (batch b1)
 
@@ -202,7 +203,9 @@ def test_above_the_threshold_the_law_yields_under_its_own_adhesion(engine, tmp_p
 
 def test_slow_impact_sticks_and_fast_one_removes(small):
     """52 um at 0.05 m/s stops in the bed (no particle leaves); at 5 m/s particles are knocked out.
-    The run is the real engine's; the classification reads its final state."""
+    The run is the real engine's; the classification reads its final state. The slow run ends once
+    its outcome is decided: the incident has come down to below the quiet speed (half the speed that
+    lifts a body one bed diameter, so that it has a quarter of the energy it would need to leave)."""
     study, root, _ = small
     out = {}
     for v in (0.05, 5.0):
@@ -210,7 +213,9 @@ def test_slow_impact_sticks_and_fast_one_removes(small):
         run = simulate_impact(imp, root / "bed" / "run", root / f"v{v}" / "run")
         out[v] = pf.summarise(imp, run, rise=study.f["classify"]["rise"])
     assert out[0.05]["outcome"] == "stick" and out[0.05]["incident_in_bed"]
-    assert abs(out[0.05]["incident_vz_mps"]) < 0.01 * 0.05
+    quiet = study.impact("b2", 0.05, 1).quiet_speed
+    assert quiet > 0
+    assert abs(out[0.05]["incident_vz_mps"]) < quiet
     assert out[5.0]["removed"] >= 1 and "removal" in out[5.0]["outcome"]
     assert out[5.0]["parameters"]["batch"] == "b2" and out[5.0]["provenance"]
 
@@ -231,9 +236,9 @@ def test_sintered_necks_change_the_impact_on_the_same_bed(small, tmp_path):
         out[name] = pf.summarise(imp, run, rise=st.f["classify"]["rise"], reach=st.classify_reach)
     assert out["sintered"]["parameters"]["neck_ratio"] == 0.24
     assert out["sintered"]["classification"]["contact_reach"] > 0
-    log = (tmp_path / "sintered" / "run" / "log.liggghts").read_text()
+    log = read_log(tmp_path / "sintered" / "run")
     assert f"{study.bed().n_particles} settings made for property/atom" in log
-    assert "settings made for property/atom" not in (tmp_path / "powdery" / "run" / "log.liggghts").read_text()
+    assert "settings made for property/atom" not in read_log(tmp_path / "powdery" / "run")
     assert out["powdery"]["removed"] >= 1
     assert (out["sintered"]["removed"], out["sintered"]["loosened"]) != (
         out["powdery"]["removed"],

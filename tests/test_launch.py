@@ -2,6 +2,7 @@
 no retry of runs that fail for their own reason, and nothing left behind by a killed run."""
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -11,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from liggghts_inputs.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, run_deck, sweep_scratch
+from liggghts_inputs.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, read_log, run_deck, sweep_scratch
 
 ROOT = Path(__file__).resolve().parent.parent
 SHORT = {"law": "gaebler", "v": "1.0", "tend": "1e-6"}
@@ -26,8 +27,30 @@ def test_serial_run_starts_no_daemon(engine, tmp_path):
     assert launch == {"ranks": 1, "attempts": 1, "failed_launches": []}
     env = engine_env(1, session_base=tmp_path)
     assert env["OMPI_MCA_orte_tmpdir_base"] == str(tmp_path)  # a session directory of its own
-    assert "on 1 procs" in (out / "log.liggghts").read_text()
+    assert "on 1 procs" in read_log(out)
     assert engine_env(1)["OMPI_MCA_ess_singleton_isolated"] == "1"
+
+
+def test_a_finished_run_keeps_its_inputs_in_its_record_and_runs_again_by_hand(engine, tmp_path):
+    """A finished run keeps its dumps and its log gzipped and, in run.json, its command, the text of
+    every include and what the deck printed, as no files of their own; tools/rerun.py writes the
+    includes back and runs it again: a serial run is deterministic, so it prints the same result."""
+    include = "# an include the run was given\n"
+    out = run_deck("in.two_spheres", SHORT, {"extra.in": include}, tmp_path / "run")
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["dump.collision.gz", "log.liggghts.gz", "run.json"], names
+    record = json.loads((out / "run.json").read_text())
+    assert record["inputs"]["files"] == {"extra.in": include}
+    assert "{run}" in " ".join(record["inputs"]["command"]) and str(out) not in " ".join(record["inputs"]["command"])
+    printed = record["printed"]["restitution.txt"]
+    assert math.isfinite(float(printed))
+    again = tmp_path / "again"
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "rerun.py"), str(out), str(again)], capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (again / "extra.in").read_text() == include
+    assert (again / "restitution.txt").read_text() == printed
 
 
 def test_launch_failure_is_retried_then_reported(engine, tmp_path, monkeypatch, capfd):

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from liggghts_inputs.engine import read_log
 
 ROOT = Path(__file__).resolve().parent.parent
 SCRIPT = ROOT / "profiles" / "slurm" / "local_cluster.sh"
@@ -78,7 +79,7 @@ def test_a_sweep_through_the_slurm_profile_gives_the_local_summaries(cluster, tm
     assert {"rule_settle_bed_run", "rule_impact_run"} <= set(ran), ran
     assert any(name.startswith(("rule_collision_run", "rule_collisions_run__")) for name in ran), ran
     assert not any(name in ran for name in ("rule_collision", "rule_settle_bed", "rule_impact"))
-    bed_log = (slurm / BED_RUN / "log.liggghts").read_text()
+    bed_log = read_log(slurm / BED_RUN)
     assert "2 by 1 by 1 MPI processor grid" in bed_log and "on 2 procs" in bed_log
     assert json.loads((slurm / BED_RUN / "run.json").read_text())["variables"].get("px") == "2"
     a, b = (json.loads((w / IMPACT).read_text()) for w in (slurm, local))

@@ -10,10 +10,11 @@ from pathlib import Path
 
 import pytest
 import yaml
+from liggghts_inputs.engine import read_log
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = "results/impacts/gaebler/nylon-7x1x3/steel/case1/v3/summary.json"
-BED_LOG = "results/beds/gaebler/nylon-7x1x3/run/log.liggghts"
+BED_RUN = "results/beds/gaebler/nylon-7x1x3/run"
 
 
 def _run(tmp_path, name, ranks, *extra):
@@ -49,10 +50,10 @@ def test_bed_runs_on_the_ranks_the_config_gives(engine, tmp_path):
     serial, _ = _run(tmp_path, "serial", 1)
     par, log = _run(tmp_path, "mpi", 2, "--printshellcmds")
     assert "tasks=2" in log
-    for path in (BED_LOG, str(Path(TARGET).parent / "run" / "log.liggghts")):
-        text = (par / path).read_text()
+    for path in (BED_RUN, str(Path(TARGET).parent / "run")):
+        text = read_log(par / path)
         assert "2 by 1 by 1 MPI processor grid" in text and "on 2 procs" in text, path
-        assert "on 1 procs" in (serial / path).read_text()
+        assert "on 1 procs" in read_log(serial / path)
     a = json.loads((serial / TARGET).read_text())
     b = json.loads((par / TARGET).read_text())
     assert (a["mpi_ranks"], b["mpi_ranks"]) == (1, 2)

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""How many digits does the fouling classification need? Every impact of a map classified from its
+final state as stored, and from the same state rounded to fewer significant digits.
+
+    .venv/bin/python bench/final_precision.py [RESULTS_DIR] [--variant main] [--digits 6]
+
+The classification (postprocess/fouling.py) finds the contacts of the final state geometrically: two
+bodies touch where they overlap. In a micron bed the overlaps are about 1e-10 m, below the 1e-9 m
+that LIGGGHTS's default dump format (6 significant digits of a position of 1e-4 m) resolves; the
+impact deck therefore writes dump.final to 10 digits. This prints one JSON object: the impacts
+compared, the contacts found at both precisions, and how many changed their class, what the incident
+did, their removal or their loosened count, with the changed ones listed (what a map drawn from
+6-digit final states got wrong).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+from liggghts_inputs import config as cfg, fouling  # noqa: E402
+from postprocess import fouling as pf  # noqa: E402
+
+KEYS = ("outcome", "incident", "removed", "loosened")
+
+
+def rounded(state: dict, digits: int) -> dict:
+    """``state`` with every float column rounded to ``digits`` significant digits (as %.<digits>g writes it)."""
+    out = dict(state)
+    for c in ("mass", "radius", "x", "y", "z", "vx", "vy", "vz"):
+        out[c] = np.array([float(f"{v:.{digits}g}") for v in np.asarray(state[c], dtype=float)])
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", nargs="?", type=Path, default=ROOT / "results")
+    ap.add_argument("--variant", default="main", help="the fouling map (main, or a name of fouling.variants)")
+    ap.add_argument("--digits", type=int, default=6, help="significant digits of the rounded state (6: LIGGGHTS's %%g)")
+    args = ap.parse_args(argv)
+    study = fouling.Study(cfg.load(), where="config").variant_study(args.variant)
+    rise = study.f["classify"]["rise"]
+    df = pd.read_csv(args.results / "fouling" / args.variant / "outcomes.csv")
+    changed, contacts = [], [0, 0]
+    for r in df.itertuples():
+        imp = study.impact(r.batch, r.v_mps, r.member)
+        run = next(
+            (args.results / "fouling" / args.variant / "impacts").glob(f"*/{r.batch}/v{r.v_mps:g}/k{r.member}/run")
+        )
+        state = pf.final_state(run)
+        s = imp.settling
+        both = [
+            pf.classify(x, s.bed.period(), s.gravity, rise * s.bed.d, reach=study.classify_reach)
+            for x in (state, rounded(state, args.digits))
+        ]
+        contacts[0] += both[0]["contacts"]
+        contacts[1] += both[1]["contacts"]
+        if any(both[0][k] != both[1][k] for k in KEYS):
+            changed.append(
+                {
+                    "impact": [r.batch, float(r.v_mps), int(r.member)],
+                    "stored": {k: both[0][k] for k in KEYS},
+                    f"{args.digits}_digits": {k: both[1][k] for k in KEYS},
+                }
+            )
+    result = {
+        "variant": args.variant,
+        "impacts": len(df),
+        "digits": args.digits,
+        "contacts_stored": contacts[0],
+        f"contacts_{args.digits}_digits": contacts[1],
+        "changed": len(changed),
+        "changed_outcome": sum(c["stored"]["outcome"] != c[f"{args.digits}_digits"]["outcome"] for c in changed),
+        "changed_removed": sum(c["stored"]["removed"] != c[f"{args.digits}_digits"]["removed"] for c in changed),
+        "changes": changed,
+    }
+    print(json.dumps(result, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
