@@ -55,10 +55,11 @@ def history_values(law: str, tangential: str) -> int:
     """How many values a contact's history holds in the engine (what compute pair/gran/local's
     ``history`` lists, before its ``delta``): gaebler's four (delta_max, delta_p, R_c, the neck
     offset) and three of `tangential history`'s shear; the stock laws' `tangential history` three
-    after their normal model's (hertz, hooke: none; LIGGGHTS 3.8's thornton_ning: twelve)."""
+    after their normal model's (hertz, hooke: none; thornton_ning, as custom_contact/patches/0005
+    rewrote it: four, the largest overlap, the detached flag and two LIGGGHTS keeps for others)."""
     if law == "gaebler":
         return 4 + (3 if tangential == "history" else 0)
-    return {"hertz": 3, "hooke": 3, "thornton_ning": 15}[law]
+    return {"hertz": 3, "hooke": 3, "thornton_ning": 7}[law]
 
 
 def tangential_variables(law: str, tangential: str) -> dict:

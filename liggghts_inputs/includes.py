@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from .materials import YIELD_PRESSURE_FACTOR, InputError, Material
+from .materials import InputError, Material
 
 #: atom types of the single-collision decks: sphere 1, sphere 2, wall
 N_TYPES = 3
@@ -30,14 +30,6 @@ def restitution_matrix(restitution, n: int) -> list[list[float]]:
             if not 0.0 < e <= 1.0:
                 raise InputError(f"restitution = {e}: a coefficient of restitution must lie in (0, 1]")
     return mat
-
-
-def tn_yield_ratio(m: Material) -> float:
-    """thornton_ning's per-type yield radius ratio a_y / R_i that puts its first yield at the thesis's
-    y = 1.59 sigma_y for two spheres of this material: a_y = pi R* y / (2 E*), R* = R_i/2,
-    E* = E / (2 (1 - nu^2)) (Thornton & Ning without adhesion), so a_y / R_i = pi y / (4 E*)."""
-    estar = m.E / (2.0 * (1.0 - m.nu**2))
-    return math.pi * YIELD_PRESSURE_FACTOR * m.sigma_y / (4.0 * estar)
 
 
 #: stock hooke's characteristic velocity [m/s] unless the config says otherwise
@@ -64,8 +56,8 @@ def materials_include(
     """The `fix property/global` lines for atom types 1..n, for every law the decks can run.
 
     Per type: youngsModulus, poissonsRatio, yieldStress, surfaceFreeEnergy (the thesis law mixes
-    them: E*, min sigma_y, Gamma = 2 sqrt(gamma_i gamma_j)) and thornton_ning's
-    coefficientYieldRatio (:func:`tn_yield_ratio`). Per type pair: coefficientFriction ``mu``,
+    them: E*, min sigma_y, Gamma = 2 sqrt(gamma_i gamma_j); thornton_ning reads yieldStress too,
+    custom_contact/patches/0005). Per type pair: coefficientFriction ``mu``,
     coefficientRestitution (stock laws: one number or a matrix) and surfaceEnergy = Gamma
     (thornton_ning's pull-off 1.5 pi R* gamma_s is then the thesis's). Scalar:
     characteristicVelocity (stock hooke's stiffness) [m/s]; repulsiveFriction (the thesis law's
@@ -88,7 +80,6 @@ def materials_include(
     per_pair("coefficientFriction", mu)
     per_pair("coefficientRestitution", e)
     per_pair("surfaceEnergy", [[2.0 * math.sqrt(a.gamma * b.gamma) for b in types] for a in types])
-    per_type("coefficientYieldRatio", [tn_yield_ratio(m) for m in types])
     lines.append(
         f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
         f"{_fmt(characteristic_velocity)}"

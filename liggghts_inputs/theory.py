@@ -265,3 +265,62 @@ def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dic
         "contact_time_s": float(b.t_events[0][0]),
         "max_overlap_m": d_max,
     }
+
+
+# ---- Thornton (1997) and Thornton & Ning (1998): the references of the thornton_ning law
+#      (custom_contact/patches/0005, custom_contact/README.md)
+
+
+def thornton_1997_restitution(pair: Pair, v: float) -> float:
+    """Thornton's (1997) closed-form restitution of elastic-perfectly plastic spheres without
+    adhesion (his eq 41), with v_y the speed at which yield starts (here eq 4.20's, the same onset:
+    p_0 = y): e = sqrt(6 sqrt(3)/5) sqrt(1 - (v_y/v)^2/6) [r / (r + 2 sqrt(6/5 - r^2/5))]^(1/4),
+    r = v_y / v; e = 1 for v <= v_y. The thesis law without adhesion is this model."""
+    v_y = limiting_elastic_velocity(pair)
+    if v <= v_y:
+        return 1.0
+    r = v_y / v
+    return (
+        math.sqrt(6.0 * math.sqrt(3.0) / 5.0)
+        * math.sqrt(1.0 - r * r / 6.0)
+        * (r / (r + 2.0 * math.sqrt(6.0 / 5.0 - r * r / 5.0))) ** 0.25
+    )
+
+
+def jkr_curve(pair: Pair, a, R=None):
+    """The JKR overlap and force at contact radius ``a`` [m] for radius R (default R*): delta =
+    a^2/R - sqrt(2 pi Gamma a / E*), F = 4 E* a^3/(3R) - sqrt(8 pi Gamma E* a^3) (Johnson, Kendall
+    & Roberts 1971; Thornton & Ning 1998 eqs 1-2)."""
+    R = pair.Rstar if R is None else R
+    a = np.asarray(a, dtype=float)
+    E, G = pair.Estar, pair.Gamma
+    return a * a / R - np.sqrt(2.0 * math.pi * G * a / E), 4.0 * E * a**3 / (3.0 * R) - np.sqrt(
+        8.0 * math.pi * G * E * a**3
+    )
+
+
+def jkr_separation_work(pair: Pair) -> float:
+    """The work [J] that separates an elastic JKR contact under displacement control: the area under
+    the attractive force from zero overlap (where the contact forms on approach, at -8/9 F_c) to the
+    pull-off (-5/9 F_c, where the curve turns back); the only loss of an elastic adhesive collision.
+    By quadrature of :func:`jkr_curve` (Thornton & Ning 1998 round it to 7.09 (Gamma^5 R^4 / E*^2)^(1/3))."""
+    from scipy.integrate import quad
+
+    R, E, G = pair.Rstar, pair.Estar, pair.Gamma
+    if G == 0.0:
+        return 0.0
+    c = math.sqrt(2.0 * math.pi * G / E)
+    a_pull, a_zero = (c * R / 4.0) ** (2.0 / 3.0), (c * R) ** (2.0 / 3.0)
+
+    def integrand(a):
+        force = float(jkr_curve(pair, a)[1])
+        return -force * (2.0 * a / R - 0.5 * c / math.sqrt(a))
+
+    return quad(integrand, a_pull, a_zero, epsabs=0.0, epsrel=1e-12)[0]
+
+
+def sticking_velocity_jkr(pair: Pair) -> float:
+    """The highest impact speed [m/s] at which elastic adhesive (JKR) spheres stick: the kinetic
+    energy m* v^2 / 2 the separation work takes (Thornton & Ning 1998, eq 23: v_s = 1.84 (Gamma^5 /
+    (rho^3 E*^2 R^5))^(1/6) for a sphere on a wall)."""
+    return math.sqrt(2.0 * jkr_separation_work(pair) / pair.mstar)

@@ -1,7 +1,9 @@
 """The contact laws side by side: stock laws against the restitution they are given, the thesis
-law's speed dependence, the chapter-2 models in the elastic limit, thornton_ning's i/j asymmetry."""
+law's speed dependence, the chapter-2 models in the elastic limit, thornton_ning against Thornton (1997) and Thornton &
+Ning (1998)."""
 
 import copy
+import math
 from pathlib import Path
 import dataclasses
 import pytest
@@ -44,15 +46,67 @@ def test_two_body_model_and_dem_agree_in_the_elastic_limit(settings, engine, tmp
     assert twobody.collide(p, v).e == 1.0
 
 
-def test_thornton_ning_depends_on_which_body_is_i(settings, engine, tmp_path):
-    """LIGGGHTS 3.8's thornton_ning takes the yield radius from particle i's type only
-    (yield_ratio[itype] * r_i), so steel hitting nylon and nylon hitting steel, the same relative
-    motion, do not give the same restitution. This records the asymmetry (docs/findings.md reports it); the
-    thesis law passes the same test with equality (test_collision.py)."""
+def test_thornton_ning_does_not_depend_on_which_body_is_i(settings, engine, tmp_path):
+    """thornton_ning's yield is the pair's (custom_contact/patches/0005: p_y = 1.59 min sigma_y at
+    R*, as the thesis law's); LIGGGHTS 3.8's own took the yield radius from particle i's type alone,
+    so that steel hitting nylon gave e = 0.755 at 1 m/s and nylon hitting steel 0.998. Now the same
+    relative motion gives the same restitution either way (1e-9) and it yields (e < 0.95)."""
     sn = run(Collision("thornton_ning", settings.pair("steel-nylon"), 1.0, restitution=0.9), tmp_path / "sn")
     ns = run(Collision("thornton_ning", settings.pair("nylon-steel"), 1.0, restitution=0.9), tmp_path / "ns")
-    assert sn["restitution"] is not None and ns["restitution"] is not None
-    assert abs(sn["restitution"] - ns["restitution"]) > 0.05
+    assert sn["restitution"] == pytest.approx(ns["restitution"], rel=1e-9)
+    assert 0 < sn["restitution"] < 0.95
+
+
+@pytest.mark.parametrize("v", [1.0, 4.5, 8.0])
+def test_thornton_ning_without_adhesion_is_thorntons_1997_law(settings, engine, tmp_path, v):
+    """With Gamma = 0 thornton_ning is Thornton's (1997) elastic-perfectly plastic law (Hertz, the
+    linear plastic branch, Hertzian unloading on the radius R_p), whose restitution has a closed
+    form (theory.thornton_1997_restitution); steel on nylon at 1, 4.5 and 8 m/s, to 2e-3 (the
+    time step: a five-hundredth of the Hertz contact time). LIGGGHTS 3.8's own gave 0.662, 0.450,
+    0.389 against Thornton's 0.847, 0.600, 0.521."""
+    dry = {k: dataclasses.replace(settings.materials[k], gamma=0.0) for k in ("steel", "nylon")}
+    p = Pair(dry["steel"], dry["nylon"])
+    s = run(Collision("thornton_ning", p, v, restitution=0.9), tmp_path / "dry")
+    assert s["restitution"] == pytest.approx(theory.thornton_1997_restitution(p, v), abs=2e-3)
+
+
+def _elastic_adhesive_pair(settings):
+    """Two 29 um bronze spheres that cannot yield (sigma_y 1000 times bronze's): JKR contacts."""
+    b = settings.materials["bronze"]
+    hard = dataclasses.replace(b, sigma_y=1000.0 * b.sigma_y)
+    return Pair(hard, hard)
+
+
+@pytest.mark.parametrize("ratio", [0.8, 1.5, 3.0])
+def test_thornton_ning_sticks_below_the_jkr_sticking_velocity(settings, engine, tmp_path, ratio):
+    """Elastic adhesive spheres (Thornton & Ning 1998): the only loss of a collision is the work
+    W that separates the JKR contact at its pull-off, so they stick below v_s = sqrt(2 W / m*)
+    (theory.sticking_velocity_jkr) and above it rebound with e = sqrt(1 - (v_s / v)^2). Two
+    29 um bronze spheres that cannot yield at 0.8, 1.5 and 3 v_s: stuck (no rebound), then e to
+    0.02. (LIGGGHTS 3.8's own cannot run them: its yield radius ratio a_y / r_i must lie below 1,
+    and for these spheres it is about 5.)"""
+    p = _elastic_adhesive_pair(settings)
+    v_s = theory.sticking_velocity_jkr(p)
+    v = ratio * v_s
+    assert v < 0.5 * theory.limiting_elastic_velocity(p)  # no yield
+    s = run(
+        Collision("thornton_ning", p, v, restitution=0.9, tend=400 * theory.hertz_contact_time(p, v)), tmp_path / "c"
+    )
+    if ratio < 1:
+        assert not s["restitution"], s["restitution"]
+    else:
+        assert s["restitution"] == pytest.approx(math.sqrt(1.0 - 1.0 / ratio**2), abs=0.02)
+
+
+@pytest.mark.parametrize("pair", ["steel_100Cr6-steel_100Cr6", "steel-nylon", "nylon-nylon", "steel-perspex"])
+def test_thornton_ning_collisions_of_the_law_comparison_finish(settings, engine, tmp_path, pair):
+    """Every thornton_ning collision of the law comparison finishes with a finite restitution in
+    (0, 1], 1 below yield to 1e-6 (the stock law ended every steel-steel collision in NaN: an unloading step past the
+    pull-off force was stored and the next took the square root of a negative number)."""
+    p = settings.pair(pair, wall=pair.endswith("perspex"))
+    for v in (1.0, 4.5, 8.0):
+        s = run(Collision("thornton_ning", p, v, restitution=0.9), tmp_path / f"{v}")
+        assert s["restitution"] is not None and 0 < s["restitution"] <= 1 + 1e-6, (v, s["restitution"])
 
 
 def test_calibrated_restitution_comes_from_the_thesis_law_run(settings, engine, tmp_path, monkeypatch):

@@ -1,5 +1,6 @@
 """Closed-form pieces against the reference values of docs/decisions.md (computed from Appendix C)."""
 
+import dataclasses
 import math
 
 import pytest
@@ -66,3 +67,28 @@ def test_rebound_velocities_conserve_momentum(settings):
     assert ma * r.v1_rebound + mb * r.v2_rebound == pytest.approx(ma * 4.0, rel=1e-12)
     assert (r.v2_rebound - r.v1_rebound) == pytest.approx(r.e * 4.0, rel=1e-12)
     assert not math.isnan(r.e)
+
+
+@pytest.mark.parametrize("v", [0.5, 1.0, 4.5, 8.0])
+def test_thorntons_1997_closed_form_is_the_thesis_law_without_adhesion(settings, v):
+    """Thornton's (1997) closed-form restitution of elastic-perfectly plastic spheres equals the
+    thesis law's collision without adhesion integrated as an ODE (its eqs 4.9-4.16 are that model),
+    steel on nylon, to 1e-8; it is 1 up to the limiting elastic velocity (eq 4.20)."""
+    dry = {k: dataclasses.replace(settings.materials[k], gamma=0.0) for k in ("steel", "nylon")}
+    p = Pair(dry["steel"], dry["nylon"])
+    e = theory.thornton_1997_restitution(p, v)
+    assert e == pytest.approx(theory.restitution_by_integration(p, v)["restitution"], abs=1e-8)
+    assert theory.thornton_1997_restitution(p, 0.99 * theory.limiting_elastic_velocity(p)) == 1.0
+
+
+def test_jkr_sticking_velocity_is_thornton_and_nings(settings):
+    """The separation work of an elastic JKR contact (by quadrature of the JKR curve) is Thornton &
+    Ning's (1998) 7.09 (Gamma^5 R^4 / E*^2)^(1/3), and the sticking velocity of a 29 um bronze sphere
+    on a bronze wall their v_s = 1.84 (Gamma^5 / (rho^3 E*^2 R^5))^(1/6), both to their constants'
+    rounding (1e-3)."""
+    b = settings.materials["bronze"]
+    p = settings.pair("bronze-bronze_plate", wall=True)
+    G, E, R = p.Gamma, p.Estar, p.Rstar
+    assert theory.jkr_separation_work(p) == pytest.approx(7.09 * (G**5 * R**4 / E**2) ** (1 / 3), rel=1e-3)
+    v_s = 1.84 * (G**5 / (b.rho**3 * E**2 * R**5)) ** (1 / 6)
+    assert theory.sticking_velocity_jkr(p) == pytest.approx(v_s, rel=1e-3)
