@@ -83,8 +83,9 @@ def test_thornton_ning_sticks_below_the_jkr_sticking_velocity(settings, engine, 
     W that separates the JKR contact at its pull-off, so they stick below v_s = sqrt(2 W / m*)
     (theory.sticking_velocity_jkr) and above it rebound with e = sqrt(1 - (v_s / v)^2). Two
     29 um bronze spheres that cannot yield at 0.8, 1.5 and 3 v_s: stuck (no rebound), then e to
-    0.01 (at a hundredth of the Hertz contact time a step; 1e-4 at a five-hundredth). (LIGGGHTS 3.8's own cannot run them: its yield radius ratio a_y / r_i must lie below 1,
-    and for these spheres it is about 5.)"""
+    0.01 (at a hundredth of the Hertz contact time a step; 1e-4 at a five-hundredth). (LIGGGHTS
+    3.8's own cannot run them: its yield radius ratio a_y / r_i must lie below 1, and for these
+    spheres it is about 5.)"""
     p = _elastic_adhesive_pair(settings)
     v_s = theory.sticking_velocity_jkr(p)
     v = ratio * v_s
