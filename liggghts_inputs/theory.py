@@ -324,3 +324,110 @@ def sticking_velocity_jkr(pair: Pair) -> float:
     energy m* v^2 / 2 the separation work takes (Thornton & Ning 1998, eq 23: v_s = 1.84 (Gamma^5 /
     (rho^3 E*^2 R^5))^(1/6) for a sphere on a wall)."""
     return math.sqrt(2.0 * jkr_separation_work(pair) / pair.mstar)
+
+
+def _tn_constants(pair: Pair) -> dict:
+    """thornton_ning's constants of a pair (custom_contact/README.md, patch 0005): c, a_y, delta_y, F_y."""
+    R, E, G, py = pair.Rstar, pair.Estar, pair.Gamma, pair.y
+    c = math.sqrt(2.0 * math.pi * G / E)
+    alpha, beta = 2.0 * E / (math.pi * R), math.sqrt(2.0 * G * E / math.pi)
+    a = py / alpha
+    for _ in range(200):  # 2 E a / (pi R) - sqrt(2 Gamma E / (pi a)) = p_y, from the Hertzian radius up
+        step = (alpha * a - beta / math.sqrt(a) - py) / (alpha + 0.5 * beta / a**1.5) if G else 0.0
+        a -= step
+        if abs(step) <= 1e-15 * a:
+            break
+    d_y = a * a / R - c * math.sqrt(a)
+    F_y = 4.0 * E * a**3 / (3.0 * R) - 2.0 * E * c * a**1.5
+    return {"c": c, "a_y": a, "delta_y": d_y, "F_y": F_y}
+
+
+def thornton_ning_force(pair: Pair, delta: float, delta_max: float) -> float | None:
+    """The normal force [N] of thornton_ning (Thornton & Ning 1998 as patch 0005 writes it) at overlap
+    ``delta`` of a contact whose largest overlap so far is ``delta_max``; None past the pull-off of
+    its curve (the contact has broken). Independent of the engine: the reference of its tests."""
+    from scipy.optimize import brentq
+
+    R, E, py = pair.Rstar, pair.Estar, pair.y
+    k = _tn_constants(pair)
+    c, a_y, d_y, F_y = k["c"], k["a_y"], k["delta_y"], k["F_y"]
+    Rx, dx = R, 0.0
+    if delta_max > d_y:
+        if delta >= delta_max:
+            return F_y + math.pi * py * R * (delta - d_y)
+        a_p = math.sqrt(a_y * a_y + R * (delta_max - d_y))
+        F_p = F_y + math.pi * py * R * (delta_max - d_y)
+        Rx = 4.0 * E * a_p**3 / (3.0 * (F_p + 2.0 * E * c * a_p**1.5))
+        dx = delta_max - a_p * a_p / Rx + c * math.sqrt(a_p)
+    a_pull = (c * Rx / 4.0) ** (2.0 / 3.0)
+    d_rel = delta - dx
+    if c == 0.0:
+        return 4.0 * E * math.sqrt(Rx) * d_rel**1.5 / 3.0 if d_rel >= 0 else None
+    if d_rel < a_pull * a_pull / Rx - c * math.sqrt(a_pull):
+        return None
+    hi = max(a_pull * 2.0, (Rx * (abs(d_rel) + c * 1.0)) ** 0.5)
+    while hi * hi / Rx - c * math.sqrt(hi) < d_rel:
+        hi *= 2.0
+    a = brentq(lambda x: x * x / Rx - c * math.sqrt(x) - d_rel, a_pull, hi, xtol=1e-18, rtol=1e-15)
+    return 4.0 * E * a**3 / (3.0 * Rx) - 2.0 * E * c * a**1.5
+
+
+def thornton_ning_restitution(pair: Pair, v: float, rtol: float = 1e-10) -> float:
+    """A head-on collision under thornton_ning's force (:func:`thornton_ning_force`) integrated as an
+    ODE, m* d^2 delta/dt^2 = -F: approach from delta = 0 (the contact forms there, JKR's snap-in),
+    loading to the turning point, unloading on the curve of that delta_max through the neck to its
+    pull-off. Returns e = -u_out / v; 0 if the bodies stick (they turn back inside the neck)."""
+    from scipy.integrate import solve_ivp
+
+    m = pair.mstar
+    t_scale = hertz_contact_time(pair, v)
+
+    def approach(t, y):
+        return [y[1], -thornton_ning_force(pair, max(y[0], 0.0), max(y[0], 0.0)) / m]
+
+    turn = lambda t, y: y[1]  # noqa: E731
+    turn.terminal, turn.direction = True, -1
+    a = solve_ivp(
+        approach, (0.0, 10 * t_scale), [0.0, v], method="DOP853", events=turn, rtol=rtol, atol=1e-14 * t_scale * v
+    )
+    d_max = float(a.y_events[0][0][0])
+    t1 = float(a.t_events[0][0])
+    k = _tn_constants(pair)
+    Rx = pair.Rstar
+    if d_max > k["delta_y"]:
+        a_p = math.sqrt(k["a_y"] ** 2 + pair.Rstar * (d_max - k["delta_y"]))
+        F_p = k["F_y"] + math.pi * pair.y * pair.Rstar * (d_max - k["delta_y"])
+        Rx = 4.0 * pair.Estar * a_p**3 / (3.0 * (F_p + 2.0 * pair.Estar * k["c"] * a_p**1.5))
+    # the pull-off overlap of the unloading curve
+    probe = d_max
+    lo = -abs(d_max) - (k["c"] * Rx) ** (4.0 / 3.0) / Rx * 10.0
+    # find the pull-off by bisection on where the force stops existing
+    hi_ok = probe
+    for _ in range(200):
+        mid = 0.5 * (lo + hi_ok)
+        if thornton_ning_force(pair, mid, d_max) is None:
+            lo = mid
+        else:
+            hi_ok = mid
+    d_off = hi_ok
+
+    def recede(t, y):
+        F = thornton_ning_force(pair, max(y[0], d_off), d_max)
+        return [y[1], -(F if F is not None else 0.0) / m]
+
+    gone = lambda t, y: y[0] - d_off  # noqa: E731
+    gone.terminal, gone.direction = True, -1
+    stop = lambda t, y: y[1]  # noqa: E731 -- turned back inside the neck: stuck
+    stop.terminal, stop.direction = True, 1
+    b = solve_ivp(
+        recede,
+        (t1, t1 + 50 * t_scale),
+        [d_max, 0.0],
+        method="DOP853",
+        events=[gone, stop],
+        rtol=rtol,
+        atol=1e-14 * t_scale * v,
+    )
+    if len(b.t_events[0]) == 0:
+        return 0.0
+    return float(-b.y_events[0][0][1] / v)

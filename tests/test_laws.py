@@ -98,6 +98,20 @@ def test_thornton_ning_sticks_below_the_jkr_sticking_velocity(settings, engine, 
         assert s["restitution"] == pytest.approx(math.sqrt(1.0 - 1.0 / ratio**2), abs=0.01)
 
 
+@pytest.mark.parametrize("v", [0.05, 0.5])
+def test_thornton_ning_yielding_adhesive_collision_follows_its_force_law(settings, engine, tmp_path, v):
+    """Two 29 um bronze spheres at 0.05 and 0.5 m/s, far above their limiting elastic velocity
+    (7.6 mm/s): JKR loading, the plastic branch, unloading on the curve of R_p through the neck.
+    The engine's restitution equals the same force law integrated as an ODE
+    (theory.thornton_ning_restitution) to 2e-3 (measured: 4e-4 at this step, a hundredth of the Hertz
+    contact time; 6e-5 at a five-hundredth)."""
+    p = Pair(settings.materials["bronze"], settings.materials["bronze"])
+    assert v > 5 * theory.limiting_elastic_velocity(p)
+    tau = theory.hertz_contact_time(p, v)
+    s = run(Collision("thornton_ning", p, v, restitution=0.9, dt_fraction=0.01, tend=20 * tau), tmp_path / "c")
+    assert s["restitution"] == pytest.approx(theory.thornton_ning_restitution(p, v), abs=2e-3)
+
+
 @pytest.mark.parametrize("pair", ["steel_100Cr6-steel_100Cr6", "steel-nylon", "nylon-nylon", "steel-perspex"])
 def test_thornton_ning_collisions_of_the_law_comparison_finish(settings, engine, tmp_path, pair):
     """Every thornton_ning collision of the law comparison finishes with a finite restitution in

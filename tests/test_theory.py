@@ -92,3 +92,20 @@ def test_jkr_sticking_velocity_is_thornton_and_nings(settings):
     assert theory.jkr_separation_work(p) == pytest.approx(7.09 * (G**5 * R**4 / E**2) ** (1 / 3), rel=1e-3)
     v_s = 1.84 * (G**5 / (b.rho**3 * E**2 * R**5)) ** (1 / 6)
     assert theory.sticking_velocity_jkr(p) == pytest.approx(v_s, rel=1e-3)
+
+
+def test_thornton_ning_ode_reduces_to_its_references(settings):
+    """The thornton_ning force law integrated as an ODE (theory.thornton_ning_restitution, independent
+    of the engine) gives Thornton's (1997) closed form without adhesion (steel on nylon, 1e-8) and,
+    for elastic adhesive spheres, the JKR energy balance e = sqrt(1 - (v_s / v)^2) (1e-8), sticking
+    below v_s."""
+    dry = {k: dataclasses.replace(settings.materials[k], gamma=0.0) for k in ("steel", "nylon")}
+    p = Pair(dry["steel"], dry["nylon"])
+    for v in (1.0, 4.5):
+        assert theory.thornton_ning_restitution(p, v) == pytest.approx(theory.thornton_1997_restitution(p, v), abs=1e-8)
+    b = settings.materials["bronze"]
+    hard = dataclasses.replace(b, sigma_y=1000.0 * b.sigma_y)
+    q = Pair(hard, hard)
+    v_s = theory.sticking_velocity_jkr(q)
+    assert theory.thornton_ning_restitution(q, 0.8 * v_s) == 0.0
+    assert theory.thornton_ning_restitution(q, 2.0 * v_s) == pytest.approx(math.sqrt(0.75), abs=1e-8)
