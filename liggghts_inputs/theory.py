@@ -216,55 +216,19 @@ def restitution_by_integration(pair: Pair, v: float, rtol: float = 1e-11) -> dic
     delta_p fixed there, until delta = 0. SciPy's adaptive Runge-Kutta (DOP853) with event location,
     tolerance ``rtol``. Returns e = -u_out / v, contact time and delta_max; e = 0 if the bodies stick.
     """
-    from scipy.integrate import solve_ivp
-
-    m = pair.mstar
     d_el = elastic_limit_overlap(pair)
 
-    def rc_loading(d):
-        return pair.Rstar if d <= d_el else unloading_state(pair, d)[1]
+    def approach(d):
+        d = max(d, 0.0)
+        R_c = pair.Rstar if d <= d_el else unloading_state(pair, d)[1]
+        return float(loading_force(pair, d)) - adhesion_force(pair, R_c)
 
-    def approach(t, y):
-        d = max(y[0], 0.0)
-        return [y[1], -(float(loading_force(pair, d)) - adhesion_force(pair, rc_loading(d))) / m]
+    def recede_from(d_max):
+        _, R_c, d_p = unloading_state(pair, d_max)
+        k_c, F_adh = hertz_k(pair, R_c), adhesion_force(pair, R_c)
+        return (lambda d: k_c * max(d - d_p, 0.0) ** 1.5 - F_adh), 0.0
 
-    turn = lambda t, y: y[1]  # noqa: E731
-    turn.terminal, turn.direction = True, -1
-    t_scale = hertz_contact_time(pair, v)
-    a = solve_ivp(
-        approach, (0.0, 10 * t_scale), [0.0, v], method="DOP853", events=turn, rtol=rtol, atol=1e-14 * t_scale * v
-    )
-    d_max = float(a.y_events[0][0][0])
-    _, R_c, d_p = unloading_state(pair, d_max)
-    k_c = hertz_k(pair, R_c)
-    F_adh = adhesion_force(pair, R_c)
-
-    def recede(t, y):
-        d = y[0]
-        F = k_c * max(d - d_p, 0.0) ** 1.5 - F_adh
-        return [y[1], -F / m]
-
-    out = lambda t, y: y[0]  # noqa: E731
-    out.terminal, out.direction = True, -1
-    stop = lambda t, y: y[1]  # noqa: E731 -- turned back by adhesion: stuck
-    stop.terminal, stop.direction = True, 1
-    t1 = float(a.t_events[0][0])
-    b = solve_ivp(
-        recede,
-        (t1, t1 + 10 * t_scale),
-        [d_max, 0.0],
-        method="DOP853",
-        events=[out, stop],
-        rtol=rtol,
-        atol=1e-14 * t_scale * v,
-    )
-    if len(b.t_events[0]) == 0:
-        return {"restitution": 0.0, "contact_time_s": None, "max_overlap_m": d_max}
-    return {
-        "restitution": float(-b.y_events[0][0][1] / v),
-        "contact_time_s": float(b.t_events[0][0]),
-        "max_overlap_m": d_max,
-    }
+    return _collide(pair, v, approach, recede_from, rtol)
 
 
 # ---- Thornton (1997) and Thornton & Ning (1998): the references of the thornton_ning law
@@ -342,92 +306,107 @@ def _tn_constants(pair: Pair) -> dict:
     return {"c": c, "a_y": a, "delta_y": d_y, "F_y": F_y}
 
 
+def _tn_curve(pair: Pair, delta_max: float) -> tuple[float, float]:
+    """The JKR curve (radius R_x, offset d_x) a thornton_ning contact unloads on after ``delta_max``:
+    R*, 0 until it yields; R_p and d_p after (custom_contact/README.md, patch 0005)."""
+    k = _tn_constants(pair)
+    if delta_max <= k["delta_y"]:
+        return pair.Rstar, 0.0
+    R, E, c = pair.Rstar, pair.Estar, k["c"]
+    a_p = math.sqrt(k["a_y"] ** 2 + R * (delta_max - k["delta_y"]))
+    F_p = k["F_y"] + math.pi * pair.y * R * (delta_max - k["delta_y"])
+    Rx = 4.0 * E * a_p**3 / (3.0 * (F_p + 2.0 * E * c * a_p**1.5))
+    return Rx, delta_max - a_p * a_p / Rx + c * math.sqrt(a_p)
+
+
+def _tn_pull_off(pair: Pair, Rx: float) -> float:
+    """The overlap, relative to its curve's offset, where a JKR curve of radius Rx turns back."""
+    c = _tn_constants(pair)["c"]
+    x = (c * Rx / 4.0) ** (1.0 / 3.0)  # x = sqrt(a): d delta / da = 0
+    return x**4 / Rx - c * x
+
+
 def thornton_ning_force(pair: Pair, delta: float, delta_max: float) -> float | None:
     """The normal force [N] of thornton_ning (Thornton & Ning 1998 as patch 0005 writes it) at overlap
     ``delta`` of a contact whose largest overlap so far is ``delta_max``; None past the pull-off of
     its curve (the contact has broken). Independent of the engine: the reference of its tests."""
     from scipy.optimize import brentq
 
-    R, E, py = pair.Rstar, pair.Estar, pair.y
     k = _tn_constants(pair)
-    c, a_y, d_y, F_y = k["c"], k["a_y"], k["delta_y"], k["F_y"]
-    Rx, dx = R, 0.0
-    if delta_max > d_y:
-        if delta >= delta_max:
-            return F_y + math.pi * py * R * (delta - d_y)
-        a_p = math.sqrt(a_y * a_y + R * (delta_max - d_y))
-        F_p = F_y + math.pi * py * R * (delta_max - d_y)
-        Rx = 4.0 * E * a_p**3 / (3.0 * (F_p + 2.0 * E * c * a_p**1.5))
-        dx = delta_max - a_p * a_p / Rx + c * math.sqrt(a_p)
-    a_pull = (c * Rx / 4.0) ** (2.0 / 3.0)
+    if delta_max > k["delta_y"] and delta >= delta_max:  # the plastic branch
+        return k["F_y"] + math.pi * pair.y * pair.Rstar * (delta - k["delta_y"])
+    E, c = pair.Estar, k["c"]
+    Rx, dx = _tn_curve(pair, delta_max)
     d_rel = delta - dx
     if c == 0.0:
         return 4.0 * E * math.sqrt(Rx) * d_rel**1.5 / 3.0 if d_rel >= 0 else None
-    if d_rel < a_pull * a_pull / Rx - c * math.sqrt(a_pull):
+    if d_rel < _tn_pull_off(pair, Rx):
         return None
-    hi = max(a_pull * 2.0, (Rx * (abs(d_rel) + c * 1.0)) ** 0.5)
+    a_pull = (c * Rx / 4.0) ** (2.0 / 3.0)
+    hi = 2.0 * a_pull
     while hi * hi / Rx - c * math.sqrt(hi) < d_rel:
         hi *= 2.0
     a = brentq(lambda x: x * x / Rx - c * math.sqrt(x) - d_rel, a_pull, hi, xtol=1e-18, rtol=1e-15)
     return 4.0 * E * a**3 / (3.0 * Rx) - 2.0 * E * c * a**1.5
 
 
-def thornton_ning_restitution(pair: Pair, v: float, rtol: float = 1e-10) -> float:
-    """A head-on collision under thornton_ning's force (:func:`thornton_ning_force`) integrated as an
-    ODE, m* d^2 delta/dt^2 = -F: approach from delta = 0 (the contact forms there, JKR's snap-in),
-    loading to the turning point, unloading on the curve of that delta_max through the neck to its
-    pull-off. Returns e = -u_out / v; 0 if the bodies stick (they turn back inside the neck)."""
+def _collide(pair: Pair, v: float, approach, recede_from, rtol: float) -> dict:
+    """A head-on collision m* d^2 delta/dt^2 = -F as an ODE (SciPy's DOP853 with event location):
+    ``approach(delta)`` the force from first contact to the turning point at delta_max, then
+    ``recede_from(delta_max)`` -> (force(delta), delta_out): the force on the way out and the overlap
+    where the bodies part. Returns e = -u_out / v (0 if they turn back before parting: stuck), the
+    contact time and delta_max."""
     from scipy.integrate import solve_ivp
 
-    m = pair.mstar
-    t_scale = hertz_contact_time(pair, v)
-
-    def approach(t, y):
-        return [y[1], -thornton_ning_force(pair, max(y[0], 0.0), max(y[0], 0.0)) / m]
-
+    m, t_scale = pair.mstar, hertz_contact_time(pair, v)
+    atol = 1e-14 * t_scale * v
     turn = lambda t, y: y[1]  # noqa: E731
     turn.terminal, turn.direction = True, -1
     a = solve_ivp(
-        approach, (0.0, 10 * t_scale), [0.0, v], method="DOP853", events=turn, rtol=rtol, atol=1e-14 * t_scale * v
+        lambda t, y: [y[1], -approach(y[0]) / m],
+        (0.0, 10 * t_scale),
+        [0.0, v],
+        method="DOP853",
+        events=turn,
+        rtol=rtol,
+        atol=atol,
     )
-    d_max = float(a.y_events[0][0][0])
-    t1 = float(a.t_events[0][0])
-    k = _tn_constants(pair)
-    Rx = pair.Rstar
-    if d_max > k["delta_y"]:
-        a_p = math.sqrt(k["a_y"] ** 2 + pair.Rstar * (d_max - k["delta_y"]))
-        F_p = k["F_y"] + math.pi * pair.y * pair.Rstar * (d_max - k["delta_y"])
-        Rx = 4.0 * pair.Estar * a_p**3 / (3.0 * (F_p + 2.0 * pair.Estar * k["c"] * a_p**1.5))
-    # the pull-off overlap of the unloading curve
-    probe = d_max
-    lo = -abs(d_max) - (k["c"] * Rx) ** (4.0 / 3.0) / Rx * 10.0
-    # find the pull-off by bisection on where the force stops existing
-    hi_ok = probe
-    for _ in range(200):
-        mid = 0.5 * (lo + hi_ok)
-        if thornton_ning_force(pair, mid, d_max) is None:
-            lo = mid
-        else:
-            hi_ok = mid
-    d_off = hi_ok
-
-    def recede(t, y):
-        F = thornton_ning_force(pair, max(y[0], d_off), d_max)
-        return [y[1], -(F if F is not None else 0.0) / m]
-
-    gone = lambda t, y: y[0] - d_off  # noqa: E731
-    gone.terminal, gone.direction = True, -1
-    stop = lambda t, y: y[1]  # noqa: E731 -- turned back inside the neck: stuck
+    d_max, t1 = float(a.y_events[0][0][0]), float(a.t_events[0][0])
+    force, d_out = recede_from(d_max)
+    out = lambda t, y: y[0] - d_out  # noqa: E731
+    out.terminal, out.direction = True, -1
+    stop = lambda t, y: y[1]  # noqa: E731 -- turned back by adhesion: stuck
     stop.terminal, stop.direction = True, 1
     b = solve_ivp(
-        recede,
+        lambda t, y: [y[1], -force(y[0]) / m],
         (t1, t1 + 50 * t_scale),
         [d_max, 0.0],
         method="DOP853",
-        events=[gone, stop],
+        events=[out, stop],
         rtol=rtol,
-        atol=1e-14 * t_scale * v,
+        atol=atol,
     )
     if len(b.t_events[0]) == 0:
-        return 0.0
-    return float(-b.y_events[0][0][1] / v)
+        return {"restitution": 0.0, "contact_time_s": None, "max_overlap_m": d_max}
+    return {
+        "restitution": float(-b.y_events[0][0][1] / v),
+        "contact_time_s": float(b.t_events[0][0]),
+        "max_overlap_m": d_max,
+    }
+
+
+def thornton_ning_restitution(pair: Pair, v: float, rtol: float = 1e-10) -> float:
+    """A head-on collision under thornton_ning's force (:func:`thornton_ning_force`) integrated as an
+    ODE: approach from delta = 0 (the contact forms there, JKR's snap-in), loading to the turning
+    point, unloading on the curve of that delta_max through the neck to its pull-off. Returns
+    e = -u_out / v; 0 if the bodies stick (they turn back inside the neck)."""
+
+    def recede_from(d_max):
+        Rx, dx = _tn_curve(pair, d_max)
+        d_out = dx + _tn_pull_off(pair, Rx)
+        return (lambda d: thornton_ning_force(pair, max(d, d_out), d_max) or 0.0), d_out
+
+    def approach(d):
+        return thornton_ning_force(pair, max(d, 0.0), max(d, 0.0))
+
+    return _collide(pair, v, approach, recede_from, rtol)["restitution"]
