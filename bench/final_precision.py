@@ -2,7 +2,7 @@
 """How many digits does the fouling classification need? Every impact of a map classified from its
 final state as stored, and from the same state rounded to fewer significant digits.
 
-    .venv/bin/python bench/final_precision.py [RESULTS_DIR] [--variant main] [--digits 6]
+    .venv/bin/python bench/final_precision.py [RESULTS_DIR] [--variant main] [--digits 6] [--round velocities]
 
 The classification (postprocess/fouling.py) finds the contacts of the final state geometrically: two
 bodies touch where they overlap. In a micron bed the overlaps are about 1e-10 m, below the 1e-9 m
@@ -10,7 +10,8 @@ that LIGGGHTS's default dump format (6 significant digits of a position of 1e-4 
 impact deck therefore writes dump.final to 10 digits. This prints one JSON object: the impacts
 compared, the contacts found at both precisions, and how many changed their class, what the incident
 did, their removal or their loosened count, with the changed ones listed (what a map drawn from
-6-digit final states got wrong).
+6-digit final states got wrong). ``--round velocities`` rounds the velocities alone (the deck writes
+them to 6 digits: on the main map and the sintered, gamma0005 and mu01 maps, 780 impacts, none changed).
 """
 
 from __future__ import annotations
@@ -31,10 +32,13 @@ from postprocess import fouling as pf  # noqa: E402
 KEYS = ("outcome", "incident", "removed", "loosened")
 
 
-def rounded(state: dict, digits: int) -> dict:
-    """``state`` with every float column rounded to ``digits`` significant digits (as %.<digits>g writes it)."""
+COLUMNS = {"all": ("mass", "radius", "x", "y", "z", "vx", "vy", "vz"), "velocities": ("vx", "vy", "vz")}
+
+
+def rounded(state: dict, digits: int, columns=COLUMNS["all"]) -> dict:
+    """``state`` with its float ``columns`` rounded to ``digits`` significant digits (as %.<digits>g writes it)."""
     out = dict(state)
-    for c in ("mass", "radius", "x", "y", "z", "vx", "vy", "vz"):
+    for c in columns:
         out[c] = np.array([float(f"{v:.{digits}g}") for v in np.asarray(state[c], dtype=float)])
     return out
 
@@ -44,6 +48,7 @@ def main(argv=None) -> int:
     ap.add_argument("results", nargs="?", type=Path, default=ROOT / "results")
     ap.add_argument("--variant", default="main", help="the fouling map (main, or a name of fouling.variants)")
     ap.add_argument("--digits", type=int, default=6, help="significant digits of the rounded state (6: LIGGGHTS's %%g)")
+    ap.add_argument("--round", choices=sorted(COLUMNS), default="all", help="the columns to round")
     args = ap.parse_args(argv)
     study = fouling.Study(cfg.load(), where="config").variant_study(args.variant)
     rise = study.f["classify"]["rise"]
@@ -58,7 +63,7 @@ def main(argv=None) -> int:
         s = imp.settling
         both = [
             pf.classify(x, s.bed.period(), s.gravity, rise * s.bed.d, reach=study.classify_reach)
-            for x in (state, rounded(state, args.digits))
+            for x in (state, rounded(state, args.digits, COLUMNS[args.round]))
         ]
         contacts[0] += both[0]["contacts"]
         contacts[1] += both[1]["contacts"]
@@ -74,6 +79,7 @@ def main(argv=None) -> int:
         "variant": args.variant,
         "impacts": len(df),
         "digits": args.digits,
+        "rounded": args.round,
         "contacts_stored": contacts[0],
         f"contacts_{args.digits}_digits": contacts[1],
         "changed": len(changed),
