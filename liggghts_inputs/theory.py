@@ -301,8 +301,7 @@ def _tn_constants(pair: Pair) -> dict:
         a -= step
         if abs(step) <= 1e-15 * a:
             break
-    d_y = a * a / R - c * math.sqrt(a)
-    F_y = 4.0 * E * a**3 / (3.0 * R) - 2.0 * E * c * a**1.5
+    d_y, F_y = (float(x) for x in jkr_curve(pair, a))
     return {"c": c, "a_y": a, "delta_y": d_y, "F_y": F_y}
 
 
@@ -347,7 +346,7 @@ def thornton_ning_force(pair: Pair, delta: float, delta_max: float) -> float | N
     while hi * hi / Rx - c * math.sqrt(hi) < d_rel:
         hi *= 2.0
     a = brentq(lambda x: x * x / Rx - c * math.sqrt(x) - d_rel, a_pull, hi, xtol=1e-18, rtol=1e-15)
-    return 4.0 * E * a**3 / (3.0 * Rx) - 2.0 * E * c * a**1.5
+    return float(jkr_curve(pair, a, Rx)[1])
 
 
 def _collide(pair: Pair, v: float, approach, recede_from, rtol: float) -> dict:
