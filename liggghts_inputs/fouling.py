@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import json
 import math
 from dataclasses import dataclass
 
@@ -377,6 +378,23 @@ class Study:
     @property
     def variants(self) -> list[str]:
         return [MAIN, *self.f.get("variants", {})]
+
+    def bed_run(self, variant: str, bed: str, root: str = "results/fouling") -> str:
+        """The run record of the settled bed ``bed`` that variant ``variant``'s impacts use: the
+        first variant's (``main`` first, then in config order) that settles it the same (the same
+        settling parameters and rest energy, the bed's validity limit), so that variants which
+        change only the impacts or the speeds settle their bed once (the sintered bed's three)."""
+        key = self._bed_key(variant, bed)
+        for other in self.variants:
+            if other == variant:
+                break
+            if bed in self.variant_study(other).beds and self._bed_key(other, bed) == key:
+                return f"{root}/{other}/beds/{bed}/run/run.json"
+        return f"{root}/{variant}/beds/{bed}/run/run.json"
+
+    def _bed_key(self, variant: str, bed: str) -> str:
+        s = self.variant_study(variant)
+        return json.dumps([s.settling(bed).parameters(), s.rest_energy], sort_keys=True)
 
     # --- what the workflow runs ----------------------------------------------------------------
     def bed(self, name: str | None = None) -> PouredBed:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, asdict
+from dataclasses import dataclass, fields
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 
@@ -79,7 +79,9 @@ class Material:
         return self.rho * math.pi * self.d**3 / 6.0
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        # its fields are scalars: a flat copy is dataclasses.asdict's result, without its deep copy
+        # (called for every run's parameters, thousands of times in a dry run)
+        return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
 @dataclass(frozen=True)

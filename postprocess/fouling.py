@@ -141,15 +141,16 @@ def bulk_solid_fraction(z: np.ndarray, r: np.ndarray, area: float, skip: float) 
     return float(vol.sum() / (area * (b - a)))
 
 
-def add_connectivity(summary_path: Path, period: tuple, d: float | None = None) -> dict:
+def add_connectivity(summary_path: Path, period: tuple, d: float | None = None, run_dir: Path | None = None) -> dict:
     """Add to a settled bed's summary how connected it is: the fraction of its particles in the
     clusters that touch the plate (``connected_fraction``; a bed whose contacts opened while it was
     prepared has particles lying loose, and its impacts say little) and the number of clusters; and
     with the mean diameter ``d`` its porosity: the bulk solid fraction (:func:`bulk_solid_fraction`,
-    2 d from the plate and the top) and the coordination number (2 contacts / particles)."""
+    2 d from the plate and the top) and the coordination number (2 contacts / particles). ``run_dir``:
+    the settling's run (default: ``run/`` beside the summary)."""
     summary_path = Path(summary_path)
     s = json.loads(summary_path.read_text())
-    tr = read_dump(dump_file(summary_path.parent / "run", "dump.settled"))
+    tr = read_dump(dump_file(Path(run_dir) if run_dir is not None else summary_path.parent / "run", "dump.settled"))
     st = {c: tr[c][0] for c in ("type", "radius", "x", "y", "z")}
     bed = st["type"] == 1
     pos = np.column_stack([st["x"], st["y"], st["z"]])[bed]

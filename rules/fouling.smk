@@ -1,6 +1,7 @@
 # The fouling study (thesis 3.1; liggghts_inputs/fouling.py plans its runs, postprocess/fouling.py
 # classifies them): micron bronze incidents on a poured powdery bronze bed.
-#   results/fouling/{fvariant}/beds/{fbed}/run/run.json, summary.json      the settled bed
+#   results/fouling/{fvariant}/beds/{fbed}/run/run.json, summary.json      the settled bed (the run
+#       of the first variant that settles it the same: Study.bed_run)
 #   results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/run/run.json   one impact
 #   results/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}/k{k}/summary.json   its classification
 #   results/fouling/{fvariant}/outcomes.csv                                 every impact of the map
@@ -77,9 +78,13 @@ rule fouling_bed_run:
         )
 
 
+def fouling_bed_run(wildcards):
+    return FOULING.bed_run(wildcards.fvariant, wildcards.fbed)
+
+
 rule fouling_bed:
     input:
-        record="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
+        record=fouling_bed_run,
         sources=SUMMARY_STAMP,
     output:
         summary="results/fouling/{fvariant}/beds/{fbed}/summary.json",
@@ -88,8 +93,10 @@ rule fouling_bed:
     localrule: True
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
-        s = summarise_settling(st, Path(input.record).parent)
-        s = fouling_analysis.add_connectivity(Path(output.summary), st.bed.period(), st.bed.d)
+        s = summarise_settling(st, Path(input.record).parent, dest=Path(output.summary).parent)
+        s = fouling_analysis.add_connectivity(
+            Path(output.summary), st.bed.period(), st.bed.d, run_dir=Path(input.record).parent
+        )
         job_log(
             log[0],
             f"kinetic energy {s['kinetic_energy_J']} J, {s['contacts']} contacts, "
@@ -123,24 +130,28 @@ def fouling_ensemble_definition(wildcards):
     )
 
 
+# one rule for every variant of the same members (a rule per variant would be many rules that
+# Snakemake matches every target against)
+_fouling_groups = {}
 for _fv in FOULING.variants:
+    _fouling_groups.setdefault(tuple(fouling_members(_fv)), []).append(_fv)
+for _i, (_members, _fvs) in enumerate(_fouling_groups.items()):
 
     rule:
         name:
-            f"fouling_impacts_run__{_fv}"
+            f"fouling_impacts_run__{len(_members)}_{_i}"
         input:
             engine=ENGINE,
             sources=RUN_STAMP,
-            bed="results/fouling/{fvariant}/beds/{fbed}/run/run.json",
+            bed=fouling_bed_run,
         output:
             records=[
-                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
-                for k in fouling_members(_fv)
+                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json" for k in _members
             ],
         log:
             "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.run.log",
         wildcard_constraints:
-            fvariant=_fv,
+            fvariant="|".join(re.escape(v) for v in _fvs),
         threads: fouling_ranks
         resources:
             mpi=fouling_launcher,
@@ -166,23 +177,21 @@ for _fv in FOULING.variants:
 
     rule:
         name:
-            f"fouling_impacts__{_fv}"
+            f"fouling_impacts__{len(_members)}_{_i}"
         input:
             records=[
-                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json"
-                for k in fouling_members(_fv)
+                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/run/run.json" for k in _members
             ],
             bed="results/fouling/{fvariant}/beds/{fbed}/summary.json",
             sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "fouling.py"))],
         output:
             summaries=[
-                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/summary.json"
-                for k in fouling_members(_fv)
+                f"results/fouling/{{fvariant}}/impacts/{{fbed}}/{{batch}}/v{{v}}/k{k}/summary.json" for k in _members
             ],
         log:
             "logs/fouling/{fvariant}/impacts/{fbed}/{batch}/v{v}.log",
         wildcard_constraints:
-            fvariant=_fv,
+            fvariant="|".join(re.escape(v) for v in _fvs),
         localrule: True
         run:
             study = fouling_study(wildcards)

@@ -156,99 +156,150 @@ def ledger_ensembles():
     return out
 
 
+def ledger_groups(ensembles):
+    """[(members, [(entry, bed), ...])]: the ensembles grouped by their members, so that a rule
+    stands for every ensemble of the same cases and speeds (a rule per ensemble would make
+    hundreds of rules, which Snakemake matches every target against)."""
+    groups = {}
+    for entry, beds in ensembles.items():
+        for bed, members in beds.items():
+            groups.setdefault(tuple(members), []).append((entry, bed))
+    return list(groups.items())
+
+
+def ledger_pair(wildcards):
+    """(entry, bed) of a grouped ensemble rule's {eb} wildcard, `<entry>/impacts/<bed>`."""
+    entry, _, bed = wildcards.eb.partition("/impacts/")
+    return entry, bed
+
+
+def ledger_group_template(members, pairs, path):
+    """``path(entry, bed, case, v)`` of each member with `<entry>/impacts/<bed>` as the {eb} wildcard
+    (the same for every pair of the group: its members are)."""
+    e, b = pairs[0]
+    prefix = f"results/ledger/{e}/impacts/{b}/"
+    out = []
+    for c, v in members:
+        p = path(e, b, c, v)
+        assert p.startswith(prefix), p
+        out.append("results/ledger/{eb}/" + p[len(prefix) :])
+    return out
+
+
+def ledger_group_constraint(pairs):
+    return "|".join(re.escape(f"{e}/impacts/{b}") for e, b in pairs)
+
+
+def ledger_group_definition(wildcards, members):
+    entry, bed = ledger_pair(wildcards)
+    return json.dumps(
+        [ledger_impact_definition(Wildcards(entry=entry, bed=bed, case=str(c), v=str(v))) for c, v in members]
+    )
+
+
+def ledger_group_ranks(wildcards):
+    entry, bed = ledger_pair(wildcards)
+    return SETTINGS.entry(entry).ranks_for(bed)
+
+
+def ledger_group_launcher(wildcards):
+    return config["mpi"]["launcher"] if ledger_group_ranks(wildcards) > 1 else ""
+
+
+def ledger_summary_path(e, b, c, v):
+    return ledger.impact_summary_path(e, b, c, v)
+
+
+def ledger_record_path(e, b, c, v):
+    return run_record_path(ledger.impact_summary_path(e, b, c, v))
+
+
 # An entry's own impacts on one bed (every case and speed) are one engine job, and every impact of
-# an entry on one bed (its own and those it shares) one analysis job (common.smk ensembles); any
-# other ledger target runs alone (rules above).
-for _entry, _beds in ledger_ensembles().items():
-    for _bed, _members in _beds.items():
-        if len(_members) < 2:
-            continue
-        _name = re.sub(r"[^A-Za-z0-9]+", "_", f"{_entry}_{_bed}")
-        _ranks = SETTINGS.entry(_entry).ranks_for(_bed)
+# an entry on one bed (its own and those it shares) one analysis job: one rule each for all the
+# ensembles of the same members, `{eb}` = `<entry>/impacts/<bed>`; any other ledger target runs
+# alone (rules above).
+_own_groups = ledger_groups(
+    {e: {b: m for b, m in beds.items() if len(m) >= 2} for e, beds in ledger_ensembles().items()}
+)
+for _i, (_members, _pairs) in enumerate(_own_groups):
 
-        rule:
-            name:
-                f"ledger_impacts_run__{_name}"
-            input:
-                engine=ENGINE,
-                sources=RUN_STAMP,
-                bed=ledger.bed_run(SETTINGS, _entry, _bed),
-            output:
-                records=[run_record_path(ledger.impact_summary_path(_entry, _bed, c, v)) for c, v in _members],
-            log:
-                f"logs/ledger/{_entry}/impacts/{_bed}.run.log",
-            threads: _ranks
-            resources:
-                mpi=config["mpi"]["launcher"] if _ranks > 1 else "",
-                tasks=_ranks,
-                cpus_per_task=1,
-            params:
-                entry=_entry,
-                bed=_bed,
-                members=[[c, v] for c, v in _members],
-                definition=lambda _w, d=json.dumps(
-                    [
-                        ledger_impact_definition(Wildcards(entry=_entry, bed=_bed, case=str(c), v=str(v)))
-                        for c, v in _members
-                    ]
-                ): d,
-            run:
-                log_path = job_log(
-                    log[0],
-                    f"ledger {params.entry}: {len(params.members)} impacts on {params.bed} "
-                    f"on {resources.tasks} rank(s)",
+    rule:
+        name:
+            f"ledger_impacts_run__{len(_members)}_{_i}"
+        input:
+            engine=ENGINE,
+            sources=RUN_STAMP,
+            bed=lambda w: ledger.bed_run(SETTINGS, *ledger_pair(w)),
+        output:
+            records=ledger_group_template(_members, _pairs, ledger_record_path),
+        log:
+            "logs/ledger/{eb}.run.log",
+        wildcard_constraints:
+            eb=ledger_group_constraint(_pairs),
+        threads: ledger_group_ranks
+        resources:
+            mpi=ledger_group_launcher,
+            tasks=ledger_group_ranks,
+            cpus_per_task=1,
+        params:
+            members=[[c, v] for c, v in _members],
+            definition=lambda w, m=_members: ledger_group_definition(w, m),
+        run:
+            entry, bed = ledger_pair(wildcards)
+            log_path = job_log(
+                log[0], f"ledger {entry}: {len(params.members)} impacts on {bed} on {resources.tasks} rank(s)"
+            )
+            for (c, v), record in zip(params.members, output.records):
+                simulate_impact(
+                    ledger.impact(SETTINGS, entry, bed, c, v),
+                    Path(input.bed).parent,
+                    Path(record).parent,
+                    ranks=int(resources.tasks),
+                    launcher=resources.mpi,
+                    job_log=log_path,
                 )
-                for (c, v), record in zip(params.members, output.records):
-                    imp = ledger.impact(SETTINGS, params.entry, params.bed, c, v)
-                    simulate_impact(
-                        imp,
-                        Path(input.bed).parent,
-                        Path(record).parent,
-                        ranks=int(resources.tasks),
-                        launcher=resources.mpi,
-                        job_log=log_path,
-                    )
 
-        workflow.ruleorder(f"ledger_impacts_run__{_name}", "ledger_impact_run")
+    workflow.ruleorder(f"ledger_impacts_run__{len(_members)}_{_i}", "ledger_impact_run")
 
 
 # every impact of an entry on a bed, analysed in one job
-for _entry in ledger.entries(SETTINGS):
-    _led = config["ledger"]
-    for _bed in sorted({label for n in _led["layers"] for label in ledger.beds(SETTINGS, _entry, n)}):
-        _members = [(c, v) for c in _led["cases"] for v in ledger.speeds(SETTINGS, _entry)]
-        _name = re.sub(r"[^A-Za-z0-9]+", "_", f"{_entry}_{_bed}")
-        _bed_summary = str(Path(ledger.bed_run(SETTINGS, _entry, _bed)).parent.parent / "summary.json")
+_led = config["ledger"]
+_all_groups = ledger_groups(
+    {
+        e: {
+            b: [(c, v) for c in _led["cases"] for v in ledger.speeds(SETTINGS, e)]
+            for b in sorted({label for n in _led["layers"] for label in ledger.beds(SETTINGS, e, n)})
+        }
+        for e in ledger.entries(SETTINGS)
+    }
+)
+for _i, (_members, _pairs) in enumerate(_all_groups):
 
-        rule:
-            name:
-                f"ledger_impacts__{_name}"
-            input:
-                records=[ledger.impact_run(SETTINGS, _entry, _bed, c, v) for c, v in _members],
-                bed=_bed_summary,
-                sources=SUMMARY_STAMP,
-            output:
-                summaries=[ledger.impact_summary_path(_entry, _bed, c, v) for c, v in _members],
-            log:
-                f"logs/ledger/{_entry}/impacts/{_bed}.log",
-            localrule: True
-            params:
-                entry=_entry,
-                bed=_bed,
-                members=[[c, v] for c, v in _members],
-                definition=lambda _w, d=json.dumps(
-                    [
-                        ledger_impact_definition(Wildcards(entry=_entry, bed=_bed, case=str(c), v=str(v)))
-                        for c, v in _members
-                    ]
-                ): d,
-            run:
-                lines = []
-                for (c, v), record, summary in zip(params.members, input.records, output.summaries):
-                    imp = ledger.impact(SETTINGS, params.entry, params.bed, c, v)
-                    s = summarise_impact(imp, Path(record).parent, dest=Path(summary).parent, bed_summary=input.bed)
-                    add_ledger_entry(summary, params.entry, record)
-                    lines.append(f"case{c} v{v}: velocity ratio {s['velocity_ratio']} (run {record})")
-                job_log(log[0], "\n".join(lines))
+    rule:
+        name:
+            f"ledger_impacts__{len(_members)}_{_i}"
+        input:
+            records=lambda w, m=_members: [ledger.impact_run(SETTINGS, *ledger_pair(w), c, v) for c, v in m],
+            bed=lambda w: str(Path(ledger.bed_run(SETTINGS, *ledger_pair(w))).parent.parent / "summary.json"),
+            sources=SUMMARY_STAMP,
+        output:
+            summaries=ledger_group_template(_members, _pairs, ledger_summary_path),
+        log:
+            "logs/ledger/{eb}.log",
+        wildcard_constraints:
+            eb=ledger_group_constraint(_pairs),
+        localrule: True
+        params:
+            members=[[c, v] for c, v in _members],
+            definition=lambda w, m=_members: ledger_group_definition(w, m),
+        run:
+            entry, bed = ledger_pair(wildcards)
+            lines = []
+            for (c, v), record, summary in zip(params.members, input.records, output.summaries):
+                imp = ledger.impact(SETTINGS, entry, bed, c, v)
+                s = summarise_impact(imp, Path(record).parent, dest=Path(summary).parent, bed_summary=input.bed)
+                add_ledger_entry(summary, entry, record)
+                lines.append(f"case{c} v{v}: velocity ratio {s['velocity_ratio']} (run {record})")
+            job_log(log[0], "\n".join(lines))
 
-        workflow.ruleorder(f"ledger_impacts__{_name}", "ledger_impact")
+    workflow.ruleorder(f"ledger_impacts__{len(_members)}_{_i}", "ledger_impact")

@@ -331,6 +331,31 @@ def test_a_bad_impact_or_variant_is_refused(small):
         fouling.Study(cfg)
 
 
+def test_variants_that_settle_a_bed_the_same_share_its_run():
+    """A variant that changes only the impacts (speeds, necks) uses the first variant's settled bed;
+    one that changes its settling (the pour, a material) or its validity limit settles its own."""
+    cfg = small_config(
+        variants={
+            "necks": {"set": {"fouling": {"sinter": {"neck_ratio": 0.24}}}},
+            "faster": {"set": {"fouling": {"speeds": [0.5, 5.0]}}},
+            "sticky": {"set": {"materials": {"bronze": {"gamma": 0.02}}}},
+            "sticky_necks": {
+                "set": {"materials": {"bronze": {"gamma": 0.02}}, "fouling": {"sinter": {"neck_ratio": 0.24}}}
+            },
+            "slow_relax": {"set": {"fouling": {"pour": {"relax_fall_times": 20.0}}}},
+        }
+    )
+    study = fouling.Study(cfg)
+    run = "results/fouling/{}/beds/small/run/run.json"
+    assert study.bed_run("main", "small") == run.format("main")
+    assert study.bed_run("necks", "small") == run.format("main")
+    # the lowest speed sets the rest energy, the limit of the bed's validity
+    assert study.bed_run("faster", "small") == run.format("faster")
+    assert study.bed_run("sticky", "small") == run.format("sticky")
+    assert study.bed_run("sticky_necks", "small") == run.format("sticky")
+    assert study.bed_run("slow_relax", "small") == run.format("slow_relax")
+
+
 def test_the_calibration_interpolates_between_the_bracketing_variants():
     """p(removal) of b2 at 0.53 m/s falls from 0.3 (gamma 0.01) to 0.0 (gamma 0.05): a target of 0.1
     lies between them, at log gamma interpolated linearly (2/3 of the way: 0.01 * 5^(2/3))."""
