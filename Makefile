@@ -9,7 +9,7 @@ SNAKE  := $(VENV)/bin/snakemake
 # Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
 RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
 
-.PHONY: figures studies test engine venv render-libs report bench clean
+.PHONY: figures studies mechanisms test engine venv render-libs report bench clean
 
 # every figure and table of the thesis's own study (minutes), then the HTML report
 figures: venv engine render-libs
@@ -20,6 +20,10 @@ figures: venv engine render-libs
 studies: venv engine render-libs
 	$(VENV)/bin/python tools/run.py studies --cores $(CORES)
 	$(SNAKE) studies --cores $(CORES) --report results/report_studies.html
+
+# the mechanism study of the fouling study's powdery bed (says how long before it starts)
+mechanisms: venv engine render-libs
+	$(VENV)/bin/python tools/run.py mechanisms --cores $(CORES)
 
 # lint and the formatters' check (ruff for Python, snakefmt for the Snakefile and rules/; settings in
 # pyproject.toml), then the suite on every core, one test file per worker

@@ -69,3 +69,10 @@ rule all:
 rule studies:
     input:
         study_figures(),
+
+
+# `make mechanisms`: the mechanism study of the fouling study's powdery bed (docs/fouling.md)
+rule mechanisms:
+    input:
+        "results/tables/fouling_mechanisms.csv",
+        "results/figures/fouling_mechanisms.png",

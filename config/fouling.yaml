@@ -73,6 +73,15 @@ fouling:
   sinter: {neck_ratio: null, layer: null}
   # the sintered bed's figure (results/figures/fouling_sintered.png): these variants beside 3.1.4
   sintered_figure: {variants: [sintered, sintered_top, powdery52]}
+  # the mechanism study (`make mechanisms`; docs/fouling.md, "What makes a bed give the incident
+  # back"): the variants below whose purpose is "mechanism", each a hypothesis written before its run,
+  # beside the configured study (main), at the main map's two speeds inside every batch's bounce window
+  # of the experiment (0.5 and 0.889 m/s; results/tables/fouling_mechanisms.csv)
+  mechanisms:
+    entries: [main, elastic_bed, bonded_elastic_bed, history_spin, thornton_ning, compacted, dt_half,
+              sintered_mech, sintered_history_spin, sintered_elastic]
+    # the entries on the sintered bed, compared with 3.1.4 (the incident always bounced)
+    sintered: [sintered_mech, sintered_history_spin, sintered_elastic]
   # variants: config changes (materials and fouling keys) under a name, each its own regime map
   # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
   # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the
@@ -194,3 +203,64 @@ fouling:
       set:
         fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
                   map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
+    # --- the mechanism study (fouling.mechanisms): config changes only, gamma as calibrated. The speeds
+    # are the main map's 5th and 6th (0.05 x 100^(i/8)), so that its ensembles are the reference
+    elastic_bed:
+      label: "elastic bed (its contacts cannot yield)"
+      purpose: "mechanism"
+      hypothesis: "the bed's own contacts, loaded past their tiny elastic limit by the impact, dissipate what the incident would need to leave: a bed that cannot yield (the incident still can) gives the energy back, and the incident bounces if the network's rigidity was missing"
+      set:
+        fouling: {bed_yields: false, speeds: &mechanism_speeds [0.5, 0.8891397050194614]}
+    bonded_elastic_bed:
+      label: "bonded elastic network (elastic bed, every contact a neck of X/D 0.24)"
+      purpose: "mechanism"
+      hypothesis: "an elastic bed whose contacts also hold in tension (necks) is a rigid network: the incident meets the stiffness of the whole bed instead of a few loose spheres, so if rigidity is what the powdery bed lacks, it bounces here most"
+      set:
+        fouling: {bed_yields: false, sinter: {neck_ratio: 0.24}, speeds: *mechanism_speeds}
+    history_spin:
+      label: "sticking friction (tangential spring) and spin"
+      purpose: "mechanism"
+      hypothesis: "the thesis law's kinetic friction (no tangential spring) dissipates every tangential motion and, without spin, the spheres can only slide: a Mindlin-type spring stores and returns tangential work and spin lets contacts roll, so the bed is stiffer in shear and gives more back"
+      set:
+        fouling: {tangential: history, spin: true, speeds: *mechanism_speeds}
+    thornton_ning:
+      label: "Thornton & Ning (1998) law (bed and incidents)"
+      purpose: "mechanism"
+      hypothesis: "the thesis law's adhesion is a constant force that acts until the plastic overlap is recovered; Thornton and Ning's JKR adhesion peaks at pull-off and lets go along the JKR curve: if the law's adhesion holds the incident, the other law lets it bounce"
+      set:
+        fouling: {law: thornton_ning, friction_load: net, speeds: *mechanism_speeds}
+    compacted:
+      label: "compacted bed (poured without friction, relaxed over 20 fall times)"
+      purpose: "mechanism"
+      hypothesis: "a denser bed has more contacts per sphere (coordination) and so a stiffer network: if the powdery bed is too loose to push the incident back, the compacted one bounces it"
+      set:
+        fouling: {pour: {mu: 0.0, relax_fall_times: 20.0}, speeds: *mechanism_speeds}
+    dt_half:
+      label: "half the time step"
+      purpose: "mechanism"
+      hypothesis: "velocity Verlet evaluates friction with the half-step velocity and the thesis law's kinetic friction is regularized per step, which can make adhesive grains stick that should not (LAMMPS's synchronized_verlet answers this): if sticking is an integration artefact, halving the step moves the bounce probability"
+      set:
+        fouling: {dt_fraction: 0.025, speeds: *mechanism_speeds}
+    # the sintered bed (thesis 3.1.4: it always bounces) under the same changes
+    sintered_mech:
+      label: "sintered bed (52 um, X/D = 0.24)"
+      purpose: "mechanism"
+      hypothesis: "the reference of the two below: the sintered variant's bed at the mechanism speeds"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  sinter: {neck_ratio: 0.24}, map_batches: [b2], speeds: *mechanism_speeds}
+    sintered_history_spin:
+      label: "sintered bed, sticking friction and spin"
+      purpose: "mechanism"
+      hypothesis: "as history_spin, on the sintered bed: if tangential elasticity is what the sintered bed lacks too, it bounces the incident always, as in the experiment"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  sinter: {neck_ratio: 0.24}, map_batches: [b2], tangential: history, spin: true,
+                  speeds: *mechanism_speeds}
+    sintered_elastic:
+      label: "sintered bed whose contacts cannot yield"
+      purpose: "mechanism"
+      hypothesis: "as elastic_bed, on the sintered bed: an elastic bonded network of 52 um spheres, the most rigid bed of the study"
+      set:
+        fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
+                  sinter: {neck_ratio: 0.24}, map_batches: [b2], bed_yields: false, speeds: *mechanism_speeds}

@@ -408,6 +408,7 @@ properties:
       friction_load: {type: string, description: "load of the Coulomb limit: net (eq 4.18, F_cn + F_adh) or repulsive (F_cn alone)"}
       spin: {type: boolean, description: "integrate rotation"}
       material: {type: string, description: "material of the bed's and the incidents' particles (its d is replaced by the batches')"}
+      bed_yields: {type: boolean, default: true, description: "false: a diagnostic bed whose particle-particle and particle-plate contacts cannot yield (yield stress x 1000; the incidents keep the material's)"}
       bottom: {type: string, description: "the plate under the bed (a material with d: null)"}
       batches:
         type: object
@@ -524,6 +525,14 @@ properties:
         description: "the sintered-bed figure and table (results/figures/fouling_sintered.png): these variants' maps beside thesis 3.1.4's ranges"
         properties:
           variants: {type: array, items: {type: string}}
+      mechanisms:
+        type: object
+        additionalProperties: false
+        default: {entries: []}
+        description: "the mechanism study of the powdery bed (results/tables/fouling_mechanisms.csv): these variants (main: the configured study) side by side at the speeds each maps"
+        properties:
+          entries: {type: array, items: {type: string}}
+          sintered: {type: array, items: {type: string}}
       variants:
         type: object
         default: {}
@@ -536,4 +545,5 @@ properties:
           properties:
             label: {type: string}
             purpose: {type: string}
+            hypothesis: {type: string}
             set: {type: object}

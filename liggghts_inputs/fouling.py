@@ -155,6 +155,11 @@ def log_speeds(lo: float, hi: float, n: int) -> list[float]:
     return [float(f"{v:.3g}") for v in np.geomspace(lo, hi, n)]
 
 
+#: a bed that cannot yield (fouling.bed_yields false): its yield stress this many times the material's
+#: (bronze's 300 MPa -> 300 GPa: the elastic limit overlap, (pi y / 2 E*)^2 R*, is then about 100 R*)
+NO_YIELD_FACTOR = 1000.0
+
+
 class Study:
     """The checked ``fouling`` section of the config (with the ``materials`` it names): the bed, its
     settling and every impact of the regime map. ``where`` says where a bad value is."""
@@ -174,12 +179,24 @@ class Study:
         self.material = self._material(f["material"], "material")
         if self.material.d is None:
             raise InputError(f"{w}: material {self.material.name!r} has no diameter d: the bed's particles need one")
+        # the incidents keep the material's yield stress when bed_yields is false: a diagnostic bed whose
+        # particle-particle and particle-plate contacts cannot yield (their yield stress NO_YIELD_FACTOR
+        # times higher), hit by incidents that yield as before (a contact yields at the softer
+        # body's 1.59 sigma_y: docs/decisions.md)
+        self.incident_material = self.material
+        self.bed_yields = f.get("bed_yields", True)
+        if not isinstance(self.bed_yields, bool):
+            raise InputError(f"{w}: bed_yields = {self.bed_yields!r}: true or false")
+        if not self.bed_yields:
+            self.material = dataclasses.replace(self.material, sigma_y=self.material.sigma_y * NO_YIELD_FACTOR)
         self.bottom = self._material(f["bottom"], "bottom")
         if self.bottom.d is not None:
             raise InputError(
                 f"{w}: bottom {self.bottom.name!r} is a particle material (it has a diameter d); "
                 "the plate under the bed needs d: null"
             )
+        if not self.bed_yields:
+            self.bottom = dataclasses.replace(self.bottom, sigma_y=self.bottom.sigma_y * NO_YIELD_FACTOR)
         if not f["batches"]:
             raise InputError(f"{w}: batches: no incident batch (at least one is needed)")
         self.batches = {}
@@ -240,6 +257,8 @@ class Study:
             for key, names in (
                 ("calibration.variants", cal["variants"]),
                 ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
+                ("mechanisms.entries", [e for e in (f.get("mechanisms") or {}).get("entries", []) if e != MAIN]),
+                ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
             ):
                 for name in names:
                     if name not in f.get("variants", {}):
@@ -463,7 +482,8 @@ class Study:
         return 2.0 * theory.neck_state(Pair(mean, mean), self.neck_ratio)["delta_r"] / self.bed().d
 
     def incident(self, d: float) -> Material:
-        return dataclasses.replace(self.material, name=f"{self.material.name}_incident", d=float(d))
+        m = self.incident_material
+        return dataclasses.replace(m, name=f"{m.name}_incident", d=float(d))
 
     def batch(self, name: str) -> Batch:
         if name not in self.batches:

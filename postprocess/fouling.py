@@ -378,6 +378,51 @@ def sintered_ranges(reg: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+# --- the mechanism study ------------------------------------------------------------------------
+def mechanisms(frames: dict, beds: dict, labels: dict, sintered: set, speeds=None) -> pd.DataFrame:
+    """Per entry (``frames``: name -> its outcomes), batch and speed (``speeds``: those of the first
+    entry that is not ``main``, default every speed of each): the probability that the incident
+    bounces (whatever it removes) and that removal happens, with 95 % Wilson intervals, the mean
+    rebound ratio of the bounces and the mean number removed; beside them the bed's solid fraction,
+    coordination number and connected fraction (``beds``: name -> its bed summary) and whether the
+    experiment saw the incident bounce at that speed (thesis 3.1.3 for a powdery bed, 3.1.4 for the
+    entries in ``sintered``: its bed always gave the incident back)."""
+    rows = []
+    for name, df in frames.items():
+        for (b, v), g in df.groupby(["batch", "v_mps"]):
+            if speeds is not None and not any(math.isclose(v, s, rel_tol=1e-6) for s in speeds):
+                continue
+            n = len(g)
+            bounce = g["incident"].eq("bounce")
+            removal = g["removed"].gt(0)
+            if name in sintered:
+                lo_hi = (min(r[0] for r in EXPERIMENT_SINTERED.values()), None)
+            else:
+                lo_hi = EXPERIMENT_POWDERY.get(b, {}).get("bounce", (None, None))
+            bed = beds.get(name, {})
+            row = {
+                "entry": name,
+                "label": labels.get(name, name),
+                "batch": b,
+                "v_mps": v,
+                "n": n,
+                "bed_solid_fraction": bed.get("solid_fraction"),
+                "bed_coordination_number": bed.get("coordination_number"),
+                "bed_connected_fraction": bed.get("connected_fraction"),
+            }
+            for key, sel in (("bounce", bounce), ("removal", removal)):
+                k = int(sel.sum())
+                lo, hi = wilson(k, n)
+                row.update({f"p_{key}": k / n, f"p_{key}_lo": lo, f"p_{key}_hi": hi})
+            row["mean_rebound_ratio"] = float(g.loc[bounce, "rebound_ratio"].mean()) if bounce.any() else None
+            row["mean_removed"] = float(g["removed"].mean())
+            row["experiment_bounce_lowest_mps"] = lo_hi[0]
+            row["experiment_bounce_highest_mps"] = lo_hi[1]
+            row["experiment_bounces_here"] = (lo_hi[0] is None or v >= lo_hi[0]) and (lo_hi[1] is None or v <= lo_hi[1])
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
 # --- calibration ---------------------------------------------------------------------------------
 def calibrate(frames: dict, gammas: dict, batch: str, speed: float, phenomenon: str, probability: float) -> dict:
     """The surface energy at which ``phenomenon``'s probability for ``batch`` at ``speed`` equals

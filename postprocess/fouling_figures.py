@@ -182,6 +182,50 @@ def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
     return _save(fig, path)
 
 
+def plot_mechanisms(table: pd.DataFrame, path: Path) -> Path:
+    """The mechanism study (:func:`postprocess.fouling.mechanisms` table): per batch and speed, the
+    probability that the incident bounces (filled) and that bed particles are removed (open) for each
+    entry, with 95 % intervals; the experiment saw bounce at every one of these speeds."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    groups = list(table.groupby(["batch", "v_mps"], sort=True))
+    entries = list(dict.fromkeys(table["entry"]))
+    labels = dict(zip(table["entry"], table["label"]))
+    fig, axes = plt.subplots(1, len(groups), figsize=(2.6 * len(groups) + 3.2, 0.36 * len(entries) + 1.9), sharey=True)
+    axes = np.atleast_1d(axes)
+    y_of = {e: i for i, e in enumerate(entries)}
+    for ax, ((b, v), g) in zip(axes, groups):
+        for key, off, fill in (("bounce", -0.15, True), ("removal", 0.15, False)):
+            c = COLOURS[key]
+            y = np.array([y_of[e] for e in g["entry"]]) + off
+            p = g[f"p_{key}"].to_numpy()
+            err = np.vstack([p - g[f"p_{key}_lo"].to_numpy(), g[f"p_{key}_hi"].to_numpy() - p])
+            ax.errorbar(
+                p,
+                y,
+                xerr=err,
+                fmt="o",
+                color=c,
+                mfc=c if fill else "none",
+                ms=5,
+                lw=1,
+                capsize=2,
+                label={"bounce": "incident bounces", "removal": "removal"}[key],
+            )
+        ax.set_xlim(-0.03, 1.03)
+        ax.set_title(f"{BATCH_LABEL.get(b, b)}\n{v:.3g} m/s (experiment: bounce)", fontsize=9)
+        ax.set_xlabel("probability (95 % interval)")
+        ax.grid(axis="x", alpha=0.3)
+    axes[0].set_yticks(range(len(entries)))
+    axes[0].set_yticklabels([labels[e] for e in entries], fontsize=8)
+    axes[0].invert_yaxis()
+    axes[-1].legend(fontsize=7, loc="lower right")
+    return _save(fig, path)
+
+
 def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> Path:
     """The final state of an impact that removed particles (PyVista, off screen): the bed's particles
     grey, the removed ones red, the incident dark; seen from the side, slightly above."""

@@ -47,8 +47,12 @@ def fouling_outcome_inputs(wildcards):
     return fouling_study(wildcards).targets()
 
 
+#: the mechanism study's own variants (rule fouling_mechanisms, `make mechanisms`): not in the variants table
+FOULING_MECHANISM_VARIANTS = {v for v in FOULING.f["mechanisms"]["entries"] if v != "main"}
+
+
 def fouling_variants_outcomes(wildcards):
-    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.variants}
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.variants if v not in FOULING_MECHANISM_VARIANTS}
 
 
 rule fouling_bed_run:
@@ -311,6 +315,40 @@ rule fouling_sintered:
     localrule: True
     params:
         sintered={v: FOULING.f["variants"][v].get("label", v) for v in FOULING.f["sintered_figure"]["variants"]},
+    script:
+        "scripts/fouling.py"
+
+
+def fouling_mechanism_outcomes(wildcards):
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.f["mechanisms"]["entries"]}
+
+
+def fouling_mechanism_speeds():
+    """The speeds of the mechanism study: every speed its entries other than main map."""
+    return sorted(
+        {v for e in FOULING.f["mechanisms"]["entries"] if e != "main" for v in FOULING.variant_study(e).speeds}
+    )
+
+
+# the mechanism study of the powdery bed (`make mechanisms`; docs/fouling.md)
+rule fouling_mechanisms:
+    input:
+        unpack(fouling_mechanism_outcomes),
+    output:
+        csv="results/tables/fouling_mechanisms.csv",
+        png=report(
+            "results/figures/fouling_mechanisms.png", caption="report/fouling_mechanisms.rst", category="Fouling layer"
+        ),
+    log:
+        "logs/figures/fouling_mechanisms.log",
+    localrule: True
+    params:
+        labels={
+            v: (FOULING.f["variants"][v].get("label", v) if v != "main" else "as configured")
+            for v in FOULING.f["mechanisms"]["entries"]
+        },
+        sintered=FOULING.f["mechanisms"].get("sintered", []),
+        speeds=fouling_mechanism_speeds(),
     script:
         "scripts/fouling.py"
 

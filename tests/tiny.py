@@ -4,7 +4,8 @@ builds from it in a minute or two (tests/test_every_target.py).
 The same study with the smallest beds (5 particles wide, a 4 x 4 x 3 box bed, micron beds of 100
 particles), one or two speeds, one case and two members per ensemble, and of the gap ledger and the
 fouling variants one entry of each kind (an entry that changes the impacts, the beds, the imperfect
-beds; a calibration pair, the reference, a sintered bed). Snakemake merges a --configfile overlay
+beds; a calibration pair, the reference, a sintered bed; of the mechanism study an elastic bed, the
+other law and a sintered bed). Snakemake merges a --configfile overlay
 key by key into the config and cannot remove an entry, so the test writes this, in its three parts,
 as the workflow copy's config/config.yaml, ledger.yaml and fouling.yaml.
 """
@@ -14,7 +15,17 @@ from __future__ import annotations
 import copy
 
 LEDGER_ENTRIES = ("reference", "mu0", "touching", "imperfect")
-FOULING_VARIANTS = ("gamma0005", "gamma001", "reference", "sintered", "sintered_top", "powdery52")
+FOULING_VARIANTS = (
+    "gamma0005",
+    "gamma001",
+    "reference",
+    "sintered",
+    "sintered_top",
+    "powdery52",
+    "elastic_bed",
+    "thornton_ning",
+    "sintered_mech",
+)
 MICRON_BED = {"particles": 100, "width": 7}
 
 
@@ -45,6 +56,10 @@ def tiny_config(cfg: dict) -> dict:
     f.update(ensemble=2, speeds={"min": 0.3, "max": 1.0, "n": 2})
     f["calibration"]["variants"] = ["gamma0005", "gamma001"]
     f["variants"] = {k: f["variants"][k] for k in FOULING_VARIANTS}
+    f["mechanisms"] = {
+        "entries": ["main", "elastic_bed", "thornton_ning", "sintered_mech"],
+        "sintered": ["sintered_mech"],
+    }
     for v in f["variants"].values():
         fs = v["set"].get("fouling", {})
         for bed in fs.get("beds", {}).values():

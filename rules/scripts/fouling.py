@@ -85,7 +85,20 @@ def sintered():
     ff.plot_sintered(regs, dict(sm.params.sintered), sm.output.png)
 
 
+def mechanisms():
+    """The mechanism study of the powdery bed (fouling.mechanisms): every entry at the speeds its
+    variants map (the configured study's ensembles at the same speeds)."""
+    beds = {}
+    for name in frames:
+        found = sorted(Path(sm.input[name]).parent.glob("beds/*/summary.json"))
+        beds[name] = json.loads(found[0].read_text()) if found else {}
+    table = pf.mechanisms(frames, beds, dict(sm.params.labels), set(sm.params.sintered), speeds=sm.params.speeds)
+    table.to_csv(sm.output.csv, index=False)
+    ff.plot_mechanisms(table, sm.output.png)
+
+
 {
+    "fouling_mechanisms": mechanisms,
     "fouling_regimes": regimes,
     "fouling_ranges": ranges,
     "fouling_removal_energy": removal_energy,
