@@ -71,8 +71,10 @@ rule studies:
         study_figures(),
 
 
-# `make mechanisms`: the mechanism study of the fouling study's powdery bed (docs/fouling.md)
+# `make mechanisms`: the mechanism study of the fouling study's powdery bed and its single contact (docs/fouling.md)
 rule mechanisms:
     input:
         "results/tables/fouling_mechanisms.csv",
         "results/figures/fouling_mechanisms.png",
+        "results/tables/fouling_single_contact.csv",
+        "results/figures/fouling_single_contact.png",

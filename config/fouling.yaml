@@ -76,12 +76,15 @@ fouling:
   # the mechanism study (`make mechanisms`; docs/fouling.md, "What makes a bed give the incident
   # back"): the variants below whose purpose is "mechanism", each a hypothesis written before its run,
   # beside the configured study (main), at the main map's two speeds inside every batch's bounce window
-  # of the experiment (0.5 and 0.889 m/s; results/tables/fouling_mechanisms.csv)
+  # of the experiment (0.5 and 0.889 m/s; results/tables/fouling_mechanisms.csv), and the single contact of
+  # each batch with the plate and a bed particle (liggghts_inputs/single_contact.py)
   mechanisms:
     entries: [main, elastic_bed, bonded_elastic_bed, history_spin, thornton_ning, compacted, dt_half,
               sintered_mech, sintered_history_spin, sintered_elastic]
     # the entries on the sintered bed, compared with 3.1.4 (the incident always bounced)
     sintered: [sintered_mech, sintered_history_spin, sintered_elastic]
+    # the single contact: these laws, and these batches' incidents (null: all)
+    single_contact: {laws: [gaebler, thornton_ning], batches: null}
   # variants: config changes (materials and fouling keys) under a name, each its own regime map
   # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
   # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the
@@ -204,13 +207,14 @@ fouling:
         fouling: {bed_batch: b2, beds: {s12: {particles: 1200, width: 12}}, bed: s12, pour: {relax_fall_times: 20.0},
                   map_batches: [b2], speeds: {min: 0.1, max: 5.0, n: 7}}
     # --- the mechanism study (fouling.mechanisms): config changes only, gamma as calibrated. The speeds
-    # are the main map's 5th and 6th (0.05 x 100^(i/8)), so that its ensembles are the reference
+    # are the main map's 5th and 6th (0.05 x 100^(i/8), rounded to 3 digits as its grid is), so that its
+    # ensembles are the reference
     elastic_bed:
       label: "elastic bed (its contacts cannot yield)"
       purpose: "mechanism"
       hypothesis: "the bed's own contacts, loaded past their tiny elastic limit by the impact, dissipate what the incident would need to leave: a bed that cannot yield (the incident still can) gives the energy back, and the incident bounces if the network's rigidity was missing"
       set:
-        fouling: {bed_yields: false, speeds: &mechanism_speeds [0.5, 0.8891397050194614]}
+        fouling: {bed_yields: false, speeds: &mechanism_speeds [0.5, 0.889]}
     bonded_elastic_bed:
       label: "bonded elastic network (elastic bed, every contact a neck of X/D 0.24)"
       purpose: "mechanism"

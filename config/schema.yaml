@@ -533,6 +533,14 @@ properties:
         properties:
           entries: {type: array, items: {type: string}}
           sintered: {type: array, items: {type: string}}
+          single_contact:
+            type: object
+            additionalProperties: false
+            default: {laws: [gaebler, thornton_ning], batches: null}
+            description: "the single contact (liggghts_inputs/single_contact.py): laws (gaebler, thornton_ning) and the batches whose incident hits the plate and a bed particle (null: all)"
+            properties:
+              laws: {type: array, items: {type: string, enum: [gaebler, thornton_ning]}}
+              batches: {type: ["array", "null"], items: {type: string}}
       variants:
         type: object
         default: {}

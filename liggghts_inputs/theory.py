@@ -345,7 +345,9 @@ def thornton_ning_force(pair: Pair, delta: float, delta_max: float) -> float | N
     hi = 2.0 * a_pull
     while hi * hi / Rx - c * math.sqrt(hi) < d_rel:
         hi *= 2.0
-    a = brentq(lambda x: x * x / Rx - c * math.sqrt(x) - d_rel, a_pull, hi, xtol=1e-18, rtol=1e-15)
+    f = lambda x: x * x / Rx - c * math.sqrt(x) - d_rel  # noqa: E731
+    # at the pull-off itself f(a_pull) = 0 up to rounding, which may give it either sign
+    a = a_pull if f(a_pull) >= 0.0 else brentq(f, a_pull, hi, xtol=1e-18, rtol=1e-15)
     return float(jkr_curve(pair, a, Rx)[1])
 
 

@@ -224,6 +224,9 @@ def analyse(traj: Trajectory, col: Collision):
         "hertz_max_overlap_m": theory.hertz_max_overlap(pair, col.v) if col.v > 0 else None,
         "v_normal_in_mps": v_in,
         "v_normal_out_mps": v_out,
+        # the normal force at the end: 0 once the contact has broken (an adhesive neck holds on past
+        # touching, so "separated", the overlap's sign, alone does not say the bodies are free)
+        "normal_force_end_N": float(F_n[-1]),
         "energy": {
             "kinetic_in_J": ke_in,
             "kinetic_out_J": ke_out,

@@ -423,6 +423,40 @@ def mechanisms(frames: dict, beds: dict, labels: dict, sintered: set, speeds=Non
     return pd.DataFrame(rows)
 
 
+# --- the single contact ---------------------------------------------------------------------------
+def single_contact_table(summaries) -> pd.DataFrame:
+    """One row per single-contact summary (liggghts_inputs/single_contact.py): the sticking velocity
+    from the engine (bisection), the ODE and the closed form, their ratios, and the yield velocity."""
+    rows = []
+    for s in summaries:
+        eng, ode, closed = (
+            s["sticking_velocity_engine_mps"],
+            s["sticking_velocity_ode_mps"],
+            s["sticking_velocity_closed_form_mps"],
+        )
+        rows.append(
+            {
+                "law": s["law"],
+                "batch": s["batch"],
+                "contact": s["contact"],
+                "incident_diameter_um": 1e6 * s["incident_diameter_m"],
+                "target_diameter_um": 1e6 * s["target_diameter_m"] if s["target_diameter_m"] else None,
+                "v_stick_engine_mps": eng,
+                "v_stick_engine_lo_mps": s["sticking_velocity_engine_bracket_mps"][0],
+                "v_stick_engine_hi_mps": s["sticking_velocity_engine_bracket_mps"][1],
+                "engine_not_found": s.get("sticking_velocity_engine_not_found"),
+                "v_stick_ode_mps": ode,
+                "engine_over_ode": eng / ode if eng else None,
+                "v_stick_closed_form_mps": closed,
+                "engine_over_closed_form": eng / closed if (eng and closed) else None,
+                "ode_over_closed_form": ode / closed if closed else None,
+                "v_yield_mps": s["yield_velocity_mps"],
+                "engine_runs": len(s["runs"]),
+            }
+        )
+    return pd.DataFrame(rows).sort_values(["law", "contact", "batch"]).reset_index(drop=True)
+
+
 # --- calibration ---------------------------------------------------------------------------------
 def calibrate(frames: dict, gammas: dict, batch: str, speed: float, phenomenon: str, probability: float) -> dict:
     """The surface energy at which ``phenomenon``'s probability for ``batch`` at ``speed`` equals

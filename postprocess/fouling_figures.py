@@ -226,6 +226,64 @@ def plot_mechanisms(table: pd.DataFrame, path: Path) -> Path:
     return _save(fig, path)
 
 
+def plot_single_contact(summaries, path: Path) -> Path:
+    """e(v) of the single contact (one panel per law and contact): the law integrated as an ODE (lines)
+    and the engine's collisions (markers) for each batch, with the regime boundaries: the critical
+    sticking velocity (engine, dashed; Thornton & Ning's closed form, a triangle) and the yield
+    velocity (dotted)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    laws = list(dict.fromkeys(s["law"] for s in summaries))
+    contacts = list(dict.fromkeys(s["contact"] for s in summaries))
+    colours = {"b1": "#1f77b4", "b2": "#ff7f0e", "b3": "#2ca02c"}
+    fig, axes = plt.subplots(len(laws), len(contacts), figsize=(5.2 * len(contacts), 3.6 * len(laws)), squeeze=False)
+    for s in summaries:
+        ax = axes[laws.index(s["law"])][contacts.index(s["contact"])]
+        c = colours.get(s["batch"], "k")
+        ode = sorted(s["ode"], key=lambda r: r["v_mps"])
+        ax.plot(
+            [r["v_mps"] for r in ode],
+            [r["restitution"] for r in ode],
+            "-",
+            color=c,
+            lw=1.2,
+            label=f"{BATCH_LABEL.get(s['batch'], s['batch'])}: ODE",
+        )
+        runs = [r for r in s["runs"]]
+        ax.plot(
+            [r["v_mps"] for r in runs],
+            [r["restitution"] or 0.0 for r in runs],
+            "o",
+            color=c,
+            mfc="none",
+            ms=4,
+            label="engine",
+        )
+        if s["sticking_velocity_engine_mps"]:
+            ax.axvline(s["sticking_velocity_engine_mps"], color=c, ls="--", lw=0.9)
+        ax.axvline(s["yield_velocity_mps"], color=c, ls=":", lw=0.9)
+        if s["sticking_velocity_closed_form_mps"]:
+            ax.plot([s["sticking_velocity_closed_form_mps"]], [0.02], "^", color=c, ms=7)
+    for i, law in enumerate(laws):
+        for j, contact in enumerate(contacts):
+            ax = axes[i][j]
+            ax.set_xscale("log")
+            ax.set_ylim(-0.03, 1.03)
+            d = next((x["target_diameter_m"] for x in summaries if x["contact"] == contact), None)
+            what = "the plate" if contact == "plate" else f"one bed particle ({1e6 * (d or 0):.0f} um)"
+            ax.set_title(f"{law}: incident on {what}", fontsize=9)
+            ax.set_xlabel("impact speed [m/s] (dashed: v_stick, engine; dotted: yield starts)")
+            ax.set_ylabel("coefficient of restitution")
+            ax.grid(alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    seen = dict(zip(labels, handles))
+    axes[0][-1].legend(seen.values(), seen.keys(), fontsize=7, loc="lower right")
+    return _save(fig, path)
+
+
 def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> Path:
     """The final state of an impact that removed particles (PyVista, off screen): the bed's particles
     grey, the removed ones red, the incident dark; seen from the side, slightly above."""

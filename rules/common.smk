@@ -62,7 +62,7 @@ def impact_calibration(wildcards):
 
 # modules that only decide which runs exist and which they share (a run's definition, its params,
 # holds everything they pass on): editing them reruns no simulation
-PLANNING_ONLY = {"ledger.py", "fouling.py"}
+PLANNING_ONLY = {"ledger.py", "fouling.py", "single_contact.py"}  # (the last: an input of its own rule)
 # what a simulation depends on besides the engine and its config entries: liggghts_inputs/, its
 # decks and the code that writes their variables and launches them (never the analysis)
 RUN_SOURCES = sorted(

@@ -319,6 +319,89 @@ rule fouling_sintered:
         "scripts/fouling.py"
 
 
+# the single contact (liggghts_inputs/single_contact.py): one incident of each batch on the plate and
+# on one bed particle, each law, the sticking velocity by bisection of engine collisions and e(v)
+single_contact = LazyModule("liggghts_inputs.single_contact")
+SINGLE_CONTACT = FOULING.f["mechanisms"].get("single_contact") or {}
+SINGLE_CONTACT_LAWS = tuple(SINGLE_CONTACT.get("laws") or ("gaebler", "thornton_ning"))
+SINGLE_CONTACTS = ("plate", "particle")
+
+
+def single_contact_targets():
+    batches = SINGLE_CONTACT.get("batches") or list(FOULING.batches)
+    for b in batches:
+        FOULING.batch(b)  # an unknown batch stops here, naming the batches defined
+    return [
+        f"results/fouling/single_contact/{law}/{b}-{c}/summary.json"
+        for law in SINGLE_CONTACT_LAWS
+        for b in batches
+        for c in SINGLE_CONTACTS
+    ]
+
+
+rule fouling_single_contact_run:
+    input:
+        engine=ENGINE,
+        sources=[RUN_STAMP, SUMMARY_STAMP, str(Path(workflow.basedir, "liggghts_inputs", "single_contact.py"))],
+    output:
+        summary="results/fouling/single_contact/{law}/{batch}-{contact}/summary.json",
+    log:
+        "logs/fouling/single_contact/{law}/{batch}-{contact}.log",
+    wildcard_constraints:
+        law="|".join(SINGLE_CONTACT_LAWS),
+        contact="|".join(SINGLE_CONTACTS),
+    params:
+        definition=lambda w: json.dumps(
+            {
+                "pair": single_contact.pair(FOULING, w.batch, w.contact, w.law).label,
+                "materials": [
+                    m.as_dict()
+                    for m in (
+                        single_contact.pair(FOULING, w.batch, w.contact, w.law).a,
+                        single_contact.pair(FOULING, w.batch, w.contact, w.law).b,
+                    )
+                ],
+                "v_max": max(FOULING.speeds),
+            },
+            sort_keys=True,
+        ),
+    run:
+        p = single_contact.pair(FOULING, wildcards.batch, wildcards.contact, wildcards.law)
+        s = single_contact.locate(
+            wildcards.law,
+            p,
+            wildcards.contact,
+            Path(output.summary).parent,
+            max(FOULING.speeds),
+            lambda col, d: simulate_collision(col, d, job_log=Path(log[0])),
+            summarise_collision,
+        )
+        s["batch"] = wildcards.batch
+        write_json(output.summary, s)
+        job_log(
+            log[0],
+            f"v_s engine {s['sticking_velocity_engine_mps'] or s['sticking_velocity_engine_not_found']} m/s, "
+            f"ODE {s['sticking_velocity_ode_mps']:.4g} m/s, {len(s['runs'])} engine runs",
+        )
+
+
+rule fouling_single_contact:
+    input:
+        single_contact_targets(),
+    output:
+        csv="results/tables/fouling_single_contact.csv",
+        png=report(
+            "results/figures/fouling_single_contact.png",
+            caption="report/fouling_single_contact.rst",
+            category="Fouling layer",
+        ),
+    log:
+        "logs/figures/fouling_single_contact.log",
+    localrule: True
+    script:
+        "scripts/fouling.py"
+
+
 def fouling_mechanism_outcomes(wildcards):
     return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.f["mechanisms"]["entries"]}
 

@@ -59,6 +59,7 @@ def tiny_config(cfg: dict) -> dict:
     f["mechanisms"] = {
         "entries": ["main", "elastic_bed", "thornton_ning", "sintered_mech"],
         "sintered": ["sintered_mech"],
+        "single_contact": {"laws": ["thornton_ning"], "batches": ["b2"]},
     }
     for v in f["variants"].values():
         fs = v["set"].get("fouling", {})

@@ -97,7 +97,16 @@ def mechanisms():
     ff.plot_mechanisms(table, sm.output.png)
 
 
+def single_contact():
+    """The single contact: one row per law, batch and contact; e(v) with the regime boundaries."""
+    summaries = [json.loads(Path(p).read_text()) for p in sm.input]
+    table = pf.single_contact_table(summaries)
+    table.to_csv(sm.output.csv, index=False)
+    ff.plot_single_contact(summaries, sm.output.png)
+
+
 {
+    "fouling_single_contact": single_contact,
     "fouling_mechanisms": mechanisms,
     "fouling_regimes": regimes,
     "fouling_ranges": ranges,
