@@ -41,6 +41,7 @@ def small_config(gamma=0.01, **fouling_changes):
     f["picture"] = {"batch": "b2"}
     f["calibration"] = {**f["calibration"], "variants": []}
     f["sintered_figure"] = {"variants": []}
+    f["mechanisms"] = {"entries": [], "sintered": []}
     f.update(fouling_changes)
     return cfg
 
@@ -294,6 +295,8 @@ def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
             "sinter.layer = 2.0: a sintered layer needs sinter.neck_ratio",
         ),
         ({"sintered_figure": {"variants": ["nope"]}}, "sintered_figure.variants: 'nope' is not in fouling.variants"),
+        ({"mechanisms": {"entries": ["main", "nope"]}}, "mechanisms.entries: 'nope' is not in fouling.variants"),
+        ({"bed_yields": "no"}, "bed_yields = 'no': true or false"),
     ],
 )
 def test_bad_input_is_refused_before_any_run(change, message):

@@ -4,8 +4,8 @@ builds from it in a minute or two (tests/test_every_target.py).
 The same study with the smallest beds (5 particles wide, a 4 x 4 x 3 box bed, micron beds of 100
 particles), one or two speeds, one case and two members per ensemble, and of the gap ledger and the
 fouling variants one entry of each kind (an entry that changes the impacts, the beds, the imperfect
-beds; a calibration pair, the reference, a sintered bed; of the mechanism study an elastic bed, the
-other law and a sintered bed). Snakemake merges a --configfile overlay
+beds; a calibration pair, the reference, a sintered bed; of the mechanism study an elastic bed and a
+sintered bed, and one batch's single contact under thornton_ning). Snakemake merges a --configfile overlay
 key by key into the config and cannot remove an entry, so the test writes this, in its three parts,
 as the workflow copy's config/config.yaml, ledger.yaml and fouling.yaml.
 """
@@ -23,7 +23,6 @@ FOULING_VARIANTS = (
     "sintered_top",
     "powdery52",
     "elastic_bed",
-    "thornton_ning",
     "sintered_mech",
 )
 MICRON_BED = {"particles": 100, "width": 7}
@@ -57,7 +56,7 @@ def tiny_config(cfg: dict) -> dict:
     f["calibration"]["variants"] = ["gamma0005", "gamma001"]
     f["variants"] = {k: f["variants"][k] for k in FOULING_VARIANTS}
     f["mechanisms"] = {
-        "entries": ["main", "elastic_bed", "thornton_ning", "sintered_mech"],
+        "entries": ["main", "elastic_bed", "sintered_mech"],
         "sintered": ["sintered_mech"],
         "single_contact": {"laws": ["thornton_ning"], "batches": ["b2"]},
     }
