@@ -83,8 +83,9 @@ fouling:
               sintered_mech, sintered_history_spin, sintered_elastic]
     # the entries on the sintered bed, compared with 3.1.4 (the incident always bounced)
     sintered: [sintered_mech, sintered_history_spin, sintered_elastic]
-    # the single contact: these laws, and these batches' incidents (null: all)
-    single_contact: {laws: [gaebler, thornton_ning], batches: null}
+    # the single contact: these laws, these batches' incidents (null: all), the engine's bisection of the
+    # sticking velocity to `rel` of the speed, and `grid_points` speeds of e(v)
+    single_contact: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
   # variants: config changes (materials and fouling keys) under a name, each its own regime map
   # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
   # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the

@@ -536,11 +536,13 @@ properties:
           single_contact:
             type: object
             additionalProperties: false
-            default: {laws: [gaebler, thornton_ning], batches: null}
-            description: "the single contact (liggghts_inputs/single_contact.py): laws (gaebler, thornton_ning) and the batches whose incident hits the plate and a bed particle (null: all)"
+            default: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
+            description: "the single contact (liggghts_inputs/single_contact.py): laws (gaebler, thornton_ning), the batches whose incident hits the plate and a bed particle (null: all), the bisection's relative width and the e(v) grid's points"
             properties:
               laws: {type: array, items: {type: string, enum: [gaebler, thornton_ning]}}
               batches: {type: ["array", "null"], items: {type: string}}
+              rel: {type: number, exclusiveMinimum: 0, maximum: 1}
+              grid_points: {type: integer, minimum: 2}
       variants:
         type: object
         default: {}

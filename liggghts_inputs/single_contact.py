@@ -131,12 +131,22 @@ def collision(law: str, p: Pair, v: float) -> Collision:
     )
 
 
-def grid(v_s: float, v_max: float) -> list[float]:
-    """The e(v) speeds: GRID_POINTS log-spaced from v_s / 2 to v_max."""
-    return [float(v) for v in np.geomspace(0.5 * v_s, v_max, GRID_POINTS)]
+def grid(v_s: float, v_max: float, points: int = GRID_POINTS) -> list[float]:
+    """The e(v) speeds: ``points`` log-spaced from v_s / 2 to v_max."""
+    return [float(v) for v in np.geomspace(0.5 * v_s, v_max, points)]
 
 
-def locate(law: str, p: Pair, contact: str, dest: Path, v_max: float, simulate, summarise, rel: float = REL) -> dict:
+def locate(
+    law: str,
+    p: Pair,
+    contact: str,
+    dest: Path,
+    v_max: float,
+    simulate,
+    summarise,
+    rel: float = REL,
+    points: int = GRID_POINTS,
+) -> dict:
     """Run the engine's collisions of ``law`` for ``p`` into ``dest``/v{v}/ (``simulate(col, run_dir)``
     runs one, ``summarise(col, run_dir)`` returns its summary): bisection of v_s from the ODE's value
     to ``rel``, then the e(v) grid. Returns the single contact's summary (without writing it)."""
@@ -161,7 +171,7 @@ def locate(law: str, p: Pair, contact: str, dest: Path, v_max: float, simulate, 
     except NoBracket as err:
         lo = hi = None
         not_found = str(err)
-    for v in grid(v_ode, v_max):
+    for v in grid(v_ode, v_max, points):
         restitution(v)
     closed = theory.sticking_velocity_jkr(p) if law == "thornton_ning" else None
     v_y = theory.limiting_elastic_velocity(p)
@@ -182,5 +192,6 @@ def locate(law: str, p: Pair, contact: str, dest: Path, v_max: float, simulate, 
         "yield_velocity_mps": v_y,
         "sticks_below_yield": v_ode < v_y,
         "runs": sorted(runs.values(), key=lambda r: r["v_mps"]),
-        "ode": [{"v_mps": v, "restitution": ode_restitution(law, p, v)} for v in grid(v_ode, v_max)],
+        "ode": [{"v_mps": v, "restitution": ode_restitution(law, p, v)} for v in grid(v_ode, v_max, points)],
+        "bisection_rel": rel,
     }

@@ -362,6 +362,8 @@ rule fouling_single_contact_run:
                     )
                 ],
                 "v_max": max(FOULING.speeds),
+                "rel": SINGLE_CONTACT.get("rel", 0.01),
+                "grid_points": SINGLE_CONTACT.get("grid_points", 12),
             },
             sort_keys=True,
         ),
@@ -375,6 +377,8 @@ rule fouling_single_contact_run:
             max(FOULING.speeds),
             lambda col, d: simulate_collision(col, d, job_log=Path(log[0])),
             summarise_collision,
+            rel=SINGLE_CONTACT.get("rel", 0.01),
+            points=SINGLE_CONTACT.get("grid_points", 12),
         )
         s["batch"] = wildcards.batch
         write_json(output.summary, s)

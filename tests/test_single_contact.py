@@ -49,7 +49,9 @@ def test_the_engine_locates_thornton_ning_s_sticking_velocity(study, engine, tmp
     touching), stick where the closed form says, to 2 %; above it, at the grid's speeds from 2 v_s up,
     the engine's e equals the ODE's to 0.01 (a hundredth of the Hertz contact time a step)."""
     p = single_contact.pair(study, "b2", "particle", "thornton_ning")
-    s = single_contact.locate("thornton_ning", p, "particle", tmp_path, 0.1, lambda col, d: simulate(col, d), summarise)
+    s = single_contact.locate(
+        "thornton_ning", p, "particle", tmp_path, 0.1, lambda col, d: simulate(col, d), summarise, points=5
+    )
     assert s["sticking_velocity_engine_not_found"] is None
     assert s["sticking_velocity_engine_mps"] == pytest.approx(theory.sticking_velocity_jkr(p), rel=0.02)
     checked = 0

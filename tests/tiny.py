@@ -58,7 +58,7 @@ def tiny_config(cfg: dict) -> dict:
     f["mechanisms"] = {
         "entries": ["main", "elastic_bed", "sintered_mech"],
         "sintered": ["sintered_mech"],
-        "single_contact": {"laws": ["thornton_ning"], "batches": ["b2"]},
+        "single_contact": {"laws": ["thornton_ning"], "batches": ["b2"], "rel": 0.25, "grid_points": 3},
     }
     for v in f["variants"].values():
         fs = v["set"].get("fouling", {})
