@@ -77,47 +77,33 @@ class NoBracket(ValueError):
     """No speed bracket of the sticking velocity was found (the engine's collisions part, or stick, throughout)."""
 
 
-def _bisect(bounces, lo: float, hi: float, rel: float) -> tuple[float, float, list]:
-    """Narrow [lo, hi] (``bounces(lo)`` false, ``bounces(hi)`` true) in log speed to hi / lo <= 1 + rel;
-    returns the bracket and every (v, result) tried."""
-    tried = []
+def _bisect(bounces, lo: float, hi: float, rel: float) -> tuple[float, float]:
+    """Narrow [lo, hi] (``bounces(lo)`` false, ``bounces(hi)`` true) in log speed to hi / lo <= 1 + rel."""
     while hi / lo > 1.0 + rel:
         mid = math.sqrt(lo * hi)
-        b = bounces(mid)
-        tried.append((mid, b))
-        lo, hi = (lo, mid) if b else (mid, hi)
-    return lo, hi, tried
+        lo, hi = (lo, mid) if bounces(mid) else (mid, hi)
+    return lo, hi
 
 
-def _bracket(bounces, guess: float, lo_limit: float = 0.0, hi_limit: float = 10.0) -> tuple[float, float, list]:
+def _bracket(bounces, guess: float, lo_limit: float = 0.0, hi_limit: float = 10.0) -> tuple[float, float]:
     """Speeds lo < hi around ``guess`` with bounces(lo) false and bounces(hi) true (widening by 2)."""
-    tried = []
     lo, hi = guess / 1.5, guess * 1.5
-    while True:
-        b_lo = bounces(lo)
-        tried.append((lo, b_lo))
-        if not b_lo:
-            break
+    while bounces(lo):
         hi, lo = lo, lo / 2.0
         if lo < lo_limit:
             raise NoBracket(f"the bodies part at every speed down to {lo_limit:.3g} m/s")
-    while True:
-        b_hi = bounces(hi)
-        tried.append((hi, b_hi))
-        if b_hi:
-            break
+    while not bounces(hi):
         lo, hi = hi, hi * 2.0
         if hi > hi_limit:
             raise NoBracket(f"the bodies stick at every speed up to {hi_limit:.3g} m/s")
-    return lo, hi, tried
+    return lo, hi
 
 
 def ode_sticking_velocity(law: str, p: Pair, rel: float = 1e-4) -> float:
     """The ODE's critical sticking velocity [m/s]: the geometric middle of a bracket narrowed to ``rel``."""
     bounces = lambda v: ode_restitution(law, p, v) > 0.0  # noqa: E731
     guess = theory.sticking_velocity_jkr(p) if p.Gamma > 0 else 1e-3
-    lo, hi, _ = _bracket(bounces, guess, lo_limit=1e-12)
-    lo, hi, _ = _bisect(bounces, lo, hi, rel)
+    lo, hi = _bisect(bounces, *_bracket(bounces, guess, lo_limit=1e-12), rel)
     return math.sqrt(lo * hi)
 
 
@@ -165,8 +151,8 @@ def locate(
 
     v_ode = ode_sticking_velocity(law, p)
     try:
-        lo, hi, _ = _bracket(lambda v: bool(restitution(v)), v_ode, lo_limit=SEARCH_DOWN * v_ode)
-        lo, hi, _ = _bisect(lambda v: bool(restitution(v)), lo, hi, rel)
+        bounces = lambda v: bool(restitution(v))  # noqa: E731
+        lo, hi = _bisect(bounces, *_bracket(bounces, v_ode, lo_limit=SEARCH_DOWN * v_ode), rel)
         not_found = None
     except NoBracket as err:
         lo = hi = None

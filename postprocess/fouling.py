@@ -380,8 +380,8 @@ def sintered_ranges(reg: pd.DataFrame) -> pd.DataFrame:
 
 # --- the mechanism study ------------------------------------------------------------------------
 def mechanisms(frames: dict, beds: dict, labels: dict, sintered: set, speeds=None) -> pd.DataFrame:
-    """Per entry (``frames``: name -> its outcomes), batch and speed (``speeds``: those of the first
-    entry that is not ``main``, default every speed of each): the probability that the incident
+    """Per entry (``frames``: name -> its outcomes), batch and speed (only those in ``speeds``, to a
+    millionth, if given: the configured study maps more): the probability that the incident
     bounces (whatever it removes) and that removal happens, with 95 % Wilson intervals, the mean
     rebound ratio of the bounces and the mean number removed; beside them the bed's solid fraction,
     coordination number and connected fraction (``beds``: name -> its bed summary) and whether the

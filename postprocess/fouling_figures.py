@@ -185,7 +185,7 @@ def plot_sintered(regs: dict, labels: dict, path: Path) -> Path:
 def plot_mechanisms(table: pd.DataFrame, path: Path) -> Path:
     """The mechanism study (:func:`postprocess.fouling.mechanisms` table): per batch and speed, the
     probability that the incident bounces (filled) and that bed particles are removed (open) for each
-    entry, with 95 % intervals; the experiment saw bounce at every one of these speeds."""
+    entry, with 95 % intervals; each panel's title says whether the experiment saw bounce there."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -216,7 +216,8 @@ def plot_mechanisms(table: pd.DataFrame, path: Path) -> Path:
                 label={"bounce": "incident bounces", "removal": "removal"}[key],
             )
         ax.set_xlim(-0.03, 1.03)
-        ax.set_title(f"{BATCH_LABEL.get(b, b)}\n{v:.3g} m/s (experiment: bounce)", fontsize=9)
+        seen = "bounce" if g["experiment_bounces_here"].all() else "no bounce"
+        ax.set_title(f"{BATCH_LABEL.get(b, b)}\n{v:.3g} m/s (experiment: {seen})", fontsize=9)
         ax.set_xlabel("probability (95 % interval)")
         ax.grid(axis="x", alpha=0.3)
     axes[0].set_yticks(range(len(entries)))

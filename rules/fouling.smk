@@ -48,7 +48,8 @@ def fouling_outcome_inputs(wildcards):
 
 
 #: the mechanism study's own variants (rule fouling_mechanisms, `make mechanisms`): not in the variants table
-FOULING_MECHANISM_VARIANTS = {v for v in FOULING.f["mechanisms"]["entries"] if v != "main"}
+MECHANISMS = FOULING.f["mechanisms"]
+FOULING_MECHANISM_VARIANTS = {v for v in MECHANISMS["entries"] if v != "main"}
 
 
 def fouling_variants_outcomes(wildcards):
@@ -321,10 +322,12 @@ rule fouling_sintered:
 
 # the single contact (liggghts_inputs/single_contact.py): one incident of each batch on the plate and
 # on one bed particle, each law, the sticking velocity by bisection of engine collisions and e(v)
-single_contact = LazyModule("liggghts_inputs.single_contact")
-SINGLE_CONTACT = FOULING.f["mechanisms"].get("single_contact") or {}
-SINGLE_CONTACT_LAWS = tuple(SINGLE_CONTACT.get("laws") or ("gaebler", "thornton_ning"))
-SINGLE_CONTACTS = ("plate", "particle")
+from liggghts_inputs import single_contact  # noqa: E402
+
+SINGLE_CONTACT = MECHANISMS.get("single_contact") or {}
+SINGLE_CONTACT_LAWS = tuple(SINGLE_CONTACT.get("laws") or single_contact.LAWS_COMPARED)
+SINGLE_CONTACT_REL = SINGLE_CONTACT.get("rel", single_contact.REL)
+SINGLE_CONTACT_POINTS = SINGLE_CONTACT.get("grid_points", single_contact.GRID_POINTS)
 
 
 def single_contact_targets():
@@ -335,8 +338,26 @@ def single_contact_targets():
         f"results/fouling/single_contact/{law}/{b}-{c}/summary.json"
         for law in SINGLE_CONTACT_LAWS
         for b in batches
-        for c in SINGLE_CONTACTS
+        for c in single_contact.CONTACTS
     ]
+
+
+def single_contact_pair(wildcards):
+    return single_contact.pair(FOULING, wildcards.batch, wildcards.contact, wildcards.law)
+
+
+def single_contact_definition(wildcards):
+    p = single_contact_pair(wildcards)
+    return json.dumps(
+        {
+            "pair": p.label,
+            "materials": [p.a.as_dict(), p.b.as_dict()],
+            "v_max": max(FOULING.speeds),
+            "rel": SINGLE_CONTACT_REL,
+            "grid_points": SINGLE_CONTACT_POINTS,
+        },
+        sort_keys=True,
+    )
 
 
 rule fouling_single_contact_run:
@@ -349,36 +370,20 @@ rule fouling_single_contact_run:
         "logs/fouling/single_contact/{law}/{batch}-{contact}.log",
     wildcard_constraints:
         law="|".join(SINGLE_CONTACT_LAWS),
-        contact="|".join(SINGLE_CONTACTS),
+        contact="|".join(single_contact.CONTACTS),
     params:
-        definition=lambda w: json.dumps(
-            {
-                "pair": single_contact.pair(FOULING, w.batch, w.contact, w.law).label,
-                "materials": [
-                    m.as_dict()
-                    for m in (
-                        single_contact.pair(FOULING, w.batch, w.contact, w.law).a,
-                        single_contact.pair(FOULING, w.batch, w.contact, w.law).b,
-                    )
-                ],
-                "v_max": max(FOULING.speeds),
-                "rel": SINGLE_CONTACT.get("rel", 0.01),
-                "grid_points": SINGLE_CONTACT.get("grid_points", 12),
-            },
-            sort_keys=True,
-        ),
+        definition=single_contact_definition,
     run:
-        p = single_contact.pair(FOULING, wildcards.batch, wildcards.contact, wildcards.law)
         s = single_contact.locate(
             wildcards.law,
-            p,
+            single_contact_pair(wildcards),
             wildcards.contact,
             Path(output.summary).parent,
             max(FOULING.speeds),
             lambda col, d: simulate_collision(col, d, job_log=Path(log[0])),
             summarise_collision,
-            rel=SINGLE_CONTACT.get("rel", 0.01),
-            points=SINGLE_CONTACT.get("grid_points", 12),
+            rel=SINGLE_CONTACT_REL,
+            points=SINGLE_CONTACT_POINTS,
         )
         s["batch"] = wildcards.batch
         write_json(output.summary, s)
@@ -407,14 +412,12 @@ rule fouling_single_contact:
 
 
 def fouling_mechanism_outcomes(wildcards):
-    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.f["mechanisms"]["entries"]}
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in MECHANISMS["entries"]}
 
 
 def fouling_mechanism_speeds():
     """The speeds of the mechanism study: every speed its entries other than main map."""
-    return sorted(
-        {v for e in FOULING.f["mechanisms"]["entries"] if e != "main" for v in FOULING.variant_study(e).speeds}
-    )
+    return sorted({v for e in MECHANISMS["entries"] if e != "main" for v in FOULING.variant_study(e).speeds})
 
 
 # the mechanism study of the powdery bed (`make mechanisms`; docs/fouling.md)
@@ -432,9 +435,9 @@ rule fouling_mechanisms:
     params:
         labels={
             v: (FOULING.f["variants"][v].get("label", v) if v != "main" else "as configured")
-            for v in FOULING.f["mechanisms"]["entries"]
+            for v in MECHANISMS["entries"]
         },
-        sintered=FOULING.f["mechanisms"].get("sintered", []),
+        sintered=MECHANISMS.get("sintered", []),
         speeds=fouling_mechanism_speeds(),
     script:
         "scripts/fouling.py"

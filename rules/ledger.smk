@@ -197,17 +197,10 @@ def ledger_group_definition(wildcards, members):
     )
 
 
-def ledger_group_ranks(wildcards):
+def ledger_pair_wildcards(wildcards):
+    """The {eb} wildcard as the entry and bed wildcards of the one-run rules (bed_ranks, bed_launcher)."""
     entry, bed = ledger_pair(wildcards)
-    return SETTINGS.entry(entry).ranks_for(bed)
-
-
-def ledger_group_launcher(wildcards):
-    return config["mpi"]["launcher"] if ledger_group_ranks(wildcards) > 1 else ""
-
-
-def ledger_summary_path(e, b, c, v):
-    return ledger.impact_summary_path(e, b, c, v)
+    return Wildcards(entry=entry, bed=bed)
 
 
 def ledger_record_path(e, b, c, v):
@@ -236,10 +229,10 @@ for _i, (_members, _pairs) in enumerate(_own_groups):
             "logs/ledger/{eb}.run.log",
         wildcard_constraints:
             eb=ledger_group_constraint(_pairs),
-        threads: ledger_group_ranks
+        threads: lambda w: bed_ranks(ledger_pair_wildcards(w))
         resources:
-            mpi=ledger_group_launcher,
-            tasks=ledger_group_ranks,
+            mpi=lambda w: bed_launcher(ledger_pair_wildcards(w)),
+            tasks=lambda w: bed_ranks(ledger_pair_wildcards(w)),
             cpus_per_task=1,
         params:
             members=[[c, v] for c, v in _members],
@@ -283,7 +276,7 @@ for _i, (_members, _pairs) in enumerate(_all_groups):
             bed=lambda w: str(Path(ledger.bed_run(SETTINGS, *ledger_pair(w))).parent.parent / "summary.json"),
             sources=SUMMARY_STAMP,
         output:
-            summaries=ledger_group_template(_members, _pairs, ledger_summary_path),
+            summaries=ledger_group_template(_members, _pairs, ledger.impact_summary_path),
         log:
             "logs/ledger/{eb}.log",
         wildcard_constraints:
