@@ -10,8 +10,9 @@ that LIGGGHTS's default dump format (6 significant digits of a position of 1e-4 
 impact deck therefore writes dump.final to 10 digits. This prints one JSON object: the impacts
 compared, the contacts found at both precisions, and how many changed their class, what the incident
 did, their removal or their loosened count, with the changed ones listed (what a map drawn from
-6-digit final states got wrong). ``--round velocities`` rounds the velocities alone (the deck writes
-them to 6 digits: on the main map and the sintered, gamma0005 and mu01 maps, 780 impacts, none changed).
+6-digit final states got wrong). ``--round velocities`` rounds the velocities alone (at 6 digits: on
+the main map and the sintered, gamma0005 and mu01 maps, 780 impacts, none changed; at 4, which the deck
+writes: on the main map and the mechanism study's sintered_mech, 580 impacts stored at 6, none changed).
 """
 
 from __future__ import annotations

@@ -478,7 +478,7 @@ properties:
           t_free: {type: number, description: "contact-free time of the incident that ends a run [s]"}
           t_check: {type: number, description: "interval of the contact check [s]"}
           t_max: {type: number, description: "longest run [s]"}
-          incident_every: {type: integer, minimum: 1, description: "interval of the incident's dump [steps]"}
+          incident_every: {type: integer, minimum: 0, description: "interval of the incident's dump [steps]; 0: none"}
           quiet_fraction: {type: number, default: 0.0, description: "a run whose outcome is decided ends (docs: the end of a fouling impact): an atom is at rest below this fraction of the speed sqrt(2 g rise d) that lifts a cluster classify.rise mean bed diameters; 0: off"}
           quiet_time: {type: number, default: 0.0, description: "after the incident's first contact, the run ends once every atom has been at rest, or above the bed (one mean bed diameter over its highest centre) moving up, for this long [s]; 0: off"}
       classify:

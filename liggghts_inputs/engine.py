@@ -8,7 +8,8 @@ the same run, or the workflow, starts again). Serial runs are isolated MPI
 singletons; launch failures outside the run are retried a bounded number of times.
 
 A finished run directory holds the engine's own outputs (dumps, gzipped, as
-``dump.<name>.gz``; restarts), its log (gzipped, ``log.liggghts.gz``: :func:`read_log`), and
+``dump.<name>.gz``; restarts, gzipped, as ``<name>.restart.gz``: :func:`staged_restart`), its log
+(gzipped, ``log.liggghts.gz``: :func:`read_log`), and
 ``run.json``: what was run (deck, variables, parameters, the command and the text of every include
 it read, ``inputs``), on how many ranks, its provenance, what the engine itself reported and the
 text the deck printed (``printed``). A results tree of thousands of runs stays small that way (one
@@ -324,6 +325,39 @@ def _compress_dumps(work: Path) -> None:
         path.unlink()
 
 
+RESTART_SUFFIX = ".restart"
+
+
+def compress_restarts(work: Path) -> None:
+    """gzip every restart of a run in place (bed.restart -> bed.restart.gz, level 6, without a name or
+    time in the header: the same restart gives the same bytes, so its sha256 in the provenance of the
+    runs that read it is the restart's). A settled bed's restart is binary and compresses 4 to 6 times
+    (the studies' 195 restarts: 33 MB -> about 7 MB); a run that reads one gets it back with
+    :func:`staged_restart`."""
+    for path in sorted(work.glob("*" + RESTART_SUFFIX)):
+        with open(path, "rb") as src, open(path.with_name(path.name + ".gz"), "wb") as raw:
+            with gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as dst:
+                shutil.copyfileobj(src, dst, 1 << 20)
+        path.unlink()
+
+
+def staged_restart(run_dir: Path, name: str = "bed" + RESTART_SUFFIX) -> Path:
+    """The restart ``name`` a finished run keeps in ``run_dir``: ``<name>.gz`` (run_deck's ``stage``
+    decompresses it into the scratch directory of the run that reads it), or ``<name>`` as LIGGGHTS
+    wrote it (a run directory from before restarts were gzipped)."""
+    gz = Path(run_dir) / (name + ".gz")
+    return gz if gz.exists() else Path(run_dir) / name
+
+
+def stage_files(work: Path, stage: dict[str, Path]) -> None:
+    """Write each staged file into the scratch directory ``work``: a ``.gz`` decompressed, another copied."""
+    for name, source in stage.items():
+        source = Path(source)
+        opener = gzip.open if source.suffix == ".gz" else open
+        with opener(source, "rb") as src, open(work / name, "wb") as dst:
+            shutil.copyfileobj(src, dst, 1 << 20)
+
+
 def _compress_log(work: Path, log_name: str) -> None:
     """gzip the run's log in place (log.liggghts -> log.liggghts.gz, level 6: a log is small)."""
     path = work / log_name
@@ -405,6 +439,7 @@ def run_deck(
     record: dict | None = None,
     finish=None,
     job_log: Path | None = None,
+    stage: dict[str, Path] | None = None,
 ) -> Path:
     """Run ``liggghts_inputs/<deck>`` with ``-var`` overrides and move the run to ``dest``.
 
@@ -425,8 +460,13 @@ def run_deck(
                       printed), read before the run is moved into place; stored as
                       ``run.json["engine"]``
     job_log : Path    the job's log: progress and retry lines go there as well as to stderr
+    stage : dict      files another run keeps, written into the run directory for the engine to
+                      read (name -> source; a ``.gz`` source decompressed) and removed when it has
+                      run: a settled bed's gzipped restart (:func:`staged_restart`); recorded as
+                      ``run.json["staged"]`` (``tools/rerun.py`` stages them again)
 
-    Dumps are gzipped in the scratch directory before the move (:func:`_compress_dumps`).
+    Dumps and restarts are gzipped in the scratch directory before the move (:func:`_compress_dumps`,
+    :func:`compress_restarts`).
     A launch that fails before the run began (OpenMPI says MPI could not start: MPI_Init failed,
     no daemon could be started) is outside the run: it is retried, up to
     ``LAUNCH_ATTEMPTS`` in all, each retry said on stderr and recorded in ``run.json["launch"]``.
@@ -445,6 +485,7 @@ def run_deck(
     try:
         for name, text in files.items():
             (work / name).write_text(text)
+        stage_files(work, stage or {})
         args = cmd + [
             "-echo",
             "none",
@@ -494,8 +535,11 @@ def run_deck(
             "mpi_ranks": ranks,
             "launcher": resolve_launcher(launcher) if ranks > 1 else None,
             "launch": launch,
+            **({"staged": {k: str(Path(v).resolve()) for k, v in stage.items()}} if stage else {}),
             "engine_failure": None,
         }
+        for name in stage or {}:
+            (work / name).unlink(missing_ok=True)
         if proc.returncode != 0:
             started = not launch_failed
             what = "failed" if started else f"could not be launched ({LAUNCH_ATTEMPTS} attempts)"
@@ -518,6 +562,7 @@ def run_deck(
         (work / "screen.txt").unlink(missing_ok=True)
         full["inputs"], full["printed"] = _fold_text_files(work, files, args)
         _compress_dumps(work)
+        compress_restarts(work)
         _compress_log(work, log_name)
         _write_record(work, full)
         if dest.exists():

@@ -92,12 +92,13 @@ class Batch:
 @dataclass(frozen=True)
 class FoulingImpact(Impact):
     """An impact of the fouling study: :class:`Impact` with the study's one time step ``time_step``
-    [s], the incident's dump every ``incident_every`` steps (the analysis needs the final state), and
+    [s], the incident's dump every ``incident_every`` steps (0: none; the analysis reads the final state), and
     the sintered necks the bed's contacts become at the start: X/D ``neck_ratio`` (0: none) in the
     particles whose centres lie within ``neck_layer`` [m] of the bed's highest (inf: all)."""
 
     time_step: float = 0.0
-    incident_every: int = 1
+    incident_every: int = 0
+    final_dump: bool = True
     quiet_speed: float = 0.0
     quiet_time: float = 0.0
     batch: str = ""

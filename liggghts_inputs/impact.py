@@ -27,7 +27,7 @@ import numpy as np
 from . import theory
 from .bed import Bed, PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_tangential, history_values, tangential_variables
-from .engine import EngineFailure, read_record, record_only, run_deck
+from .engine import EngineFailure, read_record, record_only, run_deck, staged_restart
 from .includes import HOOKE_CHARACTERISTIC_VELOCITY, materials_include, per_pair_line, restitution_matrix
 from .materials import InputError, Material, Pair
 from .provenance import provenance
@@ -381,6 +381,9 @@ class Impact:
                           container's width and depth (config impacts.points; default: the case's own)
     free_every : int      the incident's dump interval while it flies up free of contact [steps]
                           (every step while it touches anything or moves down; 1: every step)
+    final_dump : bool     write every atom's final state (``dump.final``; the fouling study classifies
+                          from it); the thesis's impacts need only the bed's kinetic energy, which
+                          the deck prints
     keep_every : int      what of the incident's dump is stored (:func:`thin_incident_dump`): in
                           every stretch of frames in which it touches something, or touches
                           nothing, the first, the last and every keep_every-th (1: every frame)
@@ -405,6 +408,7 @@ class Impact:
     free_every: int = 1
     keep_every: int = 1
     rebound: tuple[str, str] = ("last", "vertical")
+    final_dump: bool = False
 
     def __post_init__(self):
         where = f"impact on {self.settling.bed.label}"
@@ -494,6 +498,7 @@ class Impact:
             "contacts": int(self.contacts),
             "spin": int(s.spin),
             "free_every": int(self.free_every),
+            "final_dump": int(self.final_dump),
             **tangential_variables(s.law, s.tangential),
         }
 
@@ -577,7 +582,8 @@ def simulate_impact(
     says what happened, and the analysis reports it instead of losing the comparison."""
     s = imp.settling
     bed_record = read_record(bed_run)
-    restart = Path(bed_run) / "bed.restart"
+    restart = staged_restart(bed_run)  # gzipped: decompressed into the run's scratch directory
+    stage = {"bed.restart": restart} if restart.suffix == ".gz" else {}
     types, mu_m = _materials(s.bed, imp.projectile, mu)
     mats = materials_include(
         types,
@@ -600,7 +606,8 @@ def simulate_impact(
         "settled_bed": bed_record["engine"],
         "first_touch": dataclasses.asdict(touch) if touch is not None else None,
     }
-    variables = {k: (str(restart.resolve()) if v == "{restart}" else v) for k, v in imp.variables(touch).items()}
+    read_as = "{run}/bed.restart" if stage else str(restart.resolve())
+    variables = {k: (read_as if v == "{restart}" else v) for k, v in imp.variables(touch).items()}
     variables.update(_grid_variables(s.bed, ranks))
     if not bed_record["engine"]["valid"]:
         because = "; ".join(bed_record["engine"]["not_valid_because"])
@@ -631,6 +638,7 @@ def simulate_impact(
             record=record,
             job_log=job_log,
             finish=finish,
+            stage=stage,
         )
     except EngineFailure as err:
         if err.run_dir is None:

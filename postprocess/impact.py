@@ -23,7 +23,6 @@ from liggghts_inputs.engine import read_record
 from liggghts_inputs.impact import CONTACT_FORCE_FRACTION, GRAVITY, Impact, Settling
 from liggghts_inputs.materials import Pair
 
-from .collision import kinetic_energy
 from .dump import dump_file, read_dump, read_local_dump
 from .summary import from_record, write_json
 
@@ -209,6 +208,14 @@ def failure_summary(imp: Impact, log_tail: list[str]) -> dict:
     }
 
 
+def printed_bed_energy(out: Path) -> float:
+    """The bed's kinetic energy at the end of the run [J], translational and rotational, as the deck
+    printed it (``impact.txt``: LIGGGHTS's ``compute ke`` and ``erotate/sphere`` of the bed's atoms, type 1,
+    summed over every atom as the engine holds it); the thesis's impacts keep no final state of the bed."""
+    words = read_record(out)["printed"]["impact.txt"].split()
+    return float(words[words.index("ke_bed") + 1]) + float(words[words.index("rke_bed") + 1])
+
+
 def analyse(imp: Impact, out: Path) -> dict:
     s = imp.settling
     inc = read_dump(dump_file(out, "dump.incident"))
@@ -226,8 +233,7 @@ def analyse(imp: Impact, out: Path) -> dict:
     t_sep = intervals[-1][1]
     free = t_sep is not None and (t[-1] - t_sep) >= imp.t_free - 1e-12
     v_rebound = float(vz[-1] + g * (t[-1] - t_sep)) if t_sep is not None else None
-    final = read_dump(dump_file(out, "dump.final"))
-    ke_bed = kinetic_energy(final, 0, mask=final["type"][0] == 1)
+    ke_bed = printed_bed_energy(out)
     ke_inc = 0.5 * m * imp.v**2
     # free flight: the horizontal components stay as they left the bed, v_z gains g (t - t_sep)
     v_lateral = float(np.hypot(inc["vx"][-1, 0], inc["vy"][-1, 0]))

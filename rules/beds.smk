@@ -1,6 +1,6 @@
 # Beds and impacts on them (thesis 4.2.2), each a simulation job (.../run/run.json: the run
 # directory with its dumps and log) and an analysis job (.../summary.json beside it):
-#   results/beds/{law}/{bed}/                          settled bed (run/bed.restart)
+#   results/beds/{law}/{bed}/                          settled bed (run/bed.restart.gz)
 #   results/impacts/{law}/{bed}/{incident}/case{case}/v{v}/
 #       one impact, run until its rebound is known
 #   results/sequences/{law}/{bed}/{incident}/case{case}/v{v}/{seq}/

@@ -1,20 +1,28 @@
 """Beds and impacts on small beds (a few layers, a few particles wide), real engine runs."""
 
 import dataclasses
+import gzip
 import json
 import itertools
 import re
 import shutil
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from helpers import assert_overlap_is_the_geometry, assert_settled, dump, impact, settle
 from liggghts_inputs.bed import Bed
-from liggghts_inputs.impact import GRAVITY, Impact, Settling
+from liggghts_inputs.impact import GRAVITY, Impact, Settling, simulate_impact
+from liggghts_inputs.provenance import sha256_file
 from liggghts_inputs.materials import InputError, Pair
+from postprocess.collision import kinetic_energy
 from postprocess.dump import read_dump
-from liggghts_inputs.engine import read_log
+from liggghts_inputs.engine import compress_restarts, read_log
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -149,12 +157,13 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
     """With mu = 0, gamma = 0 and an impact below yield (nylon on nylon at 0.5 m/s), the law is
     Hertz and conservative: kinetic + gravitational + contact elastic energy of the whole bed at
     the end equals that at the start to 1e-3 of the incident's kinetic energy (velocity Verlet
-    at dt = 1 % of the contact time)."""
+    at dt = 1 % of the contact time). The bed's kinetic energy the deck prints (the summary's) is the
+    final state's to 2e-3 (the dump's velocities to 4 significant digits: each v^2 to 1e-3)."""
     dry = {n: dataclasses.replace(settings.materials[n], mu=0.0, gamma=0.0) for n in ("nylon", "perspex")}
     bed = Bed(dry["nylon"], dry["perspex"], layers=3, width=7)
     st = Settling("gaebler", bed, dry["nylon"])
     settle(st, tmp_path / "bed")
-    s = impact(Impact(st, 1, 0.5), tmp_path / "bed", tmp_path / "imp")
+    s = impact(Impact(st, 1, 0.5, final_dump=True), tmp_path / "bed", tmp_path / "imp")
     pp, pw = Pair(dry["nylon"], dry["nylon"]), Pair(dry["nylon"], dry["perspex"], wall=True)
     W = bed.container_width
     settled = read_dump(dump(tmp_path / "bed", "dump.settled"))
@@ -167,6 +176,8 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
     e1 = _mechanical_energy(final, 0, pp, pw, W)
     assert abs(e1 - e0) < 1e-3 * s["incident_kinetic_energy_J"]
     assert s["energy"]["remainder_J"] is not None
+    ke_final = kinetic_energy(final, 0, mask=final["type"][0] == 1)
+    assert s["bed_kinetic_energy_end_J"] == pytest.approx(ke_final, rel=2e-3)
 
 
 def _subset(traj, mask):
@@ -202,6 +213,34 @@ def test_bad_case_and_narrow_bed_are_rejected(settings):
         settings.impact("gaebler", "nylon-42x1x9", "steel", 5, 2.0)
 
 
+def test_the_settled_restart_is_kept_gzipped_and_staged_for_each_impact(small, tmp_path):
+    """A settled bed keeps its restart gzipped (bed.restart.gz, the same bytes each time it is
+    written: its sha256 is the impact's provenance); an impact gets it decompressed into its scratch
+    directory, keeps no copy, names it in run.json["staged"], and tools/rerun.py stages it again: the
+    rerun, serial and deterministic, prints what the impact printed."""
+    st, root, _ = small
+    bed_run = root / "bed" / "run"
+    assert (bed_run / "bed.restart.gz").exists() and not (bed_run / "bed.restart").exists()
+    imp = Impact(st, 1, 2.0, t_max=2e-3)
+    out = simulate_impact(imp, bed_run, tmp_path / "imp" / "run")
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["dump.incident.gz", "log.liggghts.gz", "run.json"], names  # no final state, no restart
+    record = json.loads((out / "run.json").read_text())
+    assert record["staged"] == {"bed.restart": str((bed_run / "bed.restart.gz").resolve())}
+    assert record["provenance"]["bed_restart_sha256"] == sha256_file(bed_run / "bed.restart.gz")
+    again_gz = tmp_path / "regzip"
+    again_gz.mkdir()
+    (again_gz / "bed.restart").write_bytes(gzip.decompress((bed_run / "bed.restart.gz").read_bytes()))
+    compress_restarts(again_gz)
+    assert (again_gz / "bed.restart.gz").read_bytes() == (bed_run / "bed.restart.gz").read_bytes()
+    again = tmp_path / "again"
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "rerun.py"), str(out), str(again)], capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (again / "impact.txt").read_text() == record["printed"]["impact.txt"]
+
+
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="OpenMPI's mpirun not installed")
 def test_bed_impact_on_two_ranks_gives_the_serial_result(small, tmp_path):
     """The same case-1 impact at 3 m/s on 1 and on 2 ranks (LIGGGHTS's grid cuts the flat bed at its
@@ -211,7 +250,7 @@ def test_bed_impact_on_two_ranks_gives_the_serial_result(small, tmp_path):
     bed's many contacts amplify over a run; the velocity ratio must agree to 1e-9 and every particle's
     final position to 1e-9 of a diameter. (Measured on this bed: bit-identical.)"""
     st, root, _ = small
-    imp = Impact(st, 1, 3.0)
+    imp = Impact(st, 1, 3.0, final_dump=True)
     a = impact(imp, root / "bed", tmp_path / "serial")
     b = impact(imp, root / "bed", tmp_path / "mpi", ranks=2)
     log = read_log(tmp_path / "mpi" / "run")

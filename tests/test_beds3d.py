@@ -158,7 +158,7 @@ def test_deep_bed_impact_on_two_ranks_gives_the_serial_result(deep, tmp_path):
     contacts cross the sub-domain boundary): the velocity ratio agrees to 1e-9, every final
     position to 1e-9 d (different summation orders may round differently)."""
     st, root, _ = deep
-    imp = Impact(st, 1, 3.0)
+    imp = Impact(st, 1, 3.0, final_dump=True)
     a = impact(imp, root / "bed", tmp_path / "serial")
     b = impact(imp, root / "bed", tmp_path / "mpi", ranks=2)
     log = read_log(tmp_path / "mpi" / "run")

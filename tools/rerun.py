@@ -10,7 +10,8 @@ A finished run keeps its command and the text of every include it read in ``run.
 for the run directory, on one rank, with this checkout's engine and decks; a ``-var NAME VALUE`` replaces the
 recorded value of NAME (LIGGGHTS keeps the first value given for an index variable). The engine's
 outputs (log.liggghts, dumps, the lines the deck prints) land in OUT, uncompressed, as LIGGGHTS writes
-them. A run that restarts from a settled bed reads that bed's restart where the results tree keeps it.
+them. A run that restarts from a settled bed gets that bed's restart, decompressed, from where the results
+tree keeps it (``run.json["staged"]``).
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-from liggghts_inputs.engine import DECKS, engine_env, engine_path  # noqa: E402
+from liggghts_inputs.engine import DECKS, stage_files, engine_env, engine_path  # noqa: E402
 
 
 def command(record: dict, out: Path, overrides: dict[str, str]) -> list[str]:
@@ -66,6 +67,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     for name, text in record["inputs"]["files"].items():
         (out / name).write_text(text)
+    stage_files(out, record.get("staged", {}))  # a settled bed's gzipped restart, decompressed
     cmd = command(record, out, overrides)
     if args.print:
         print(" ".join(cmd))
