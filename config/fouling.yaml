@@ -87,6 +87,10 @@ fouling:
     # the single contact: these laws, these batches' incidents (null: all), the engine's bisection of the
     # sticking velocity to `rel` of the speed, and `grid_points` speeds of e(v)
     single_contact: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
+  # the thresholds located (results/tables/fouling_edges.csv; postprocess/fouling_edges.py): each
+  # variant's removal onset and bounce window edges, bracketed by its map's speeds and bisected with a
+  # full ensemble at each new speed until the bracket lies within `width` of its middle
+  edges: {variants: [main], kinds: [removal_onset, bounce_low, bounce_high], width: 0.1}
   # variants: config changes (materials and fouling keys) under a name, each its own regime map
   # (results/fouling/<name>/). The gamma* variants (gamma0005: 0.005 J/m^2, ...) calibrate bronze's surface energy on ONE
   # experiment, the onset of removal by 52 um incidents at 0.53 m/s (thesis 3.1.3, Table 3.1): the

@@ -543,6 +543,15 @@ properties:
               batches: {type: ["array", "null"], items: {type: string}}
               rel: {type: number, exclusiveMinimum: 0, maximum: 1}
               grid_points: {type: integer, minimum: 2}
+      edges:
+        type: object
+        additionalProperties: false
+        default: {variants: [main], kinds: [removal_onset, bounce_low, bounce_high], width: 0.1}
+        description: "the thresholds located by bisection (results/tables/fouling_edges.csv): these variants' (main: the configured study) edges of these kinds, to `width` of the speed"
+        properties:
+          variants: {type: array, items: {type: string}}
+          kinds: {type: array, items: {type: string, enum: [removal_onset, bounce_low, bounce_high]}}
+          width: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       variants:
         type: object
         default: {}

@@ -260,6 +260,7 @@ class Study:
                 ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
                 ("mechanisms.entries", [e for e in (f.get("mechanisms") or {}).get("entries", []) if e != MAIN]),
                 ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
+                ("edges.variants", [e for e in (f.get("edges") or {}).get("variants", []) if e != MAIN]),
             ):
                 for name in names:
                     if name not in f.get("variants", {}):

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .fouling import EXPERIMENT_POWDERY, EXPERIMENT_SINTERED, final_state
+from .fouling import EXPERIMENT_POWDERY, EXPERIMENT_REMOVAL_ENERGY, EXPERIMENT_SINTERED, final_state
 
 COLOURS = {"stick": "#1f77b4", "bounce": "#2ca02c", "removal": "#d62728"}
 BATCH_LABEL = {"b1": "29 um (batch 1)", "b2": "52 um (batch 2)", "b3": "75 um (batch 3)"}
@@ -306,3 +306,56 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
     pl.camera_position = [tuple(focus + np.array([0.35 * span, -1.9 * span, 1.0 * span])), tuple(focus), (0, 0, 1)]
     pl.add_text(title, position="upper_left", font_size=11, color="black")
     return screenshot(pl, path)
+
+
+# --- the located thresholds (postprocess/fouling_edges.py) ---------------------------------------
+def plot_edges(table: pd.DataFrame, path: Path) -> Path:
+    """Per variant and batch, the located edges (removal onset, the bounce window's two ends) with
+    their brackets, beside the experiment's onset of removal (Table 3.1) and bounce range (Fig 3.7)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    groups = list(dict.fromkeys(zip(table["variant"], table["batch"])))
+    fig, ax = plt.subplots(figsize=(7.5, 1.0 + 0.9 * len(groups)))
+    ticks, labels = [], []
+    for i, (variant, b) in enumerate(groups):
+        y = 2 * i
+        lo, hi = EXPERIMENT_POWDERY.get(b, {}).get("bounce", (None, None))
+        if lo and hi:
+            ax.plot([lo, hi], [y + 0.3, y + 0.3], color=COLOURS["bounce"], lw=6, alpha=0.35, solid_capstyle="butt")
+        onset = EXPERIMENT_REMOVAL_ENERGY.get(b, (None, None, None))[1]
+        if onset:
+            ax.plot([onset], [y + 0.3], "D", mfc="none", color=COLOURS["removal"], ms=8)
+        g = table[(table["variant"] == variant) & (table["batch"] == b)]
+        notes = []
+        for r in g.itertuples():
+            colour = COLOURS[r.phenomenon]
+            if pd.notna(r.edge_mps):
+                ax.errorbar(
+                    [r.edge_mps],
+                    [y - 0.3],
+                    xerr=[[r.edge_mps - r.bracket_lo_mps], [r.bracket_hi_mps - r.edge_mps]],
+                    fmt="D" if r.edge == "removal_onset" else ("<" if r.edge == "bounce_low" else ">"),
+                    color=colour,
+                    ms=7,
+                    capsize=4,
+                )
+            else:
+                notes.append(f"{r.edge}: {r.not_located}")
+        if notes:
+            ax.annotate("\n".join(notes), (0.01, y - 0.3), xycoords=("axes fraction", "data"), fontsize=6, va="center")
+        ticks.append(y)
+        labels.append(f"{variant}: {BATCH_LABEL.get(b, b)}")
+    ax.set_yticks(ticks, labels, fontsize=8)
+    ax.set_xscale("log")
+    ax.set_xlabel("impact speed [m/s]")
+    ax.set_title(
+        "located edges (dark, bracket as error bar): removal onset (D), bounce window (<, >);\n"
+        "experiment (light): bounce range (Fig 3.7), onset of removal (open D, Table 3.1)",
+        fontsize=8,
+    )
+    ax.invert_yaxis()
+    ax.grid(alpha=0.3, axis="x")
+    return _save(fig, path)

@@ -426,6 +426,8 @@ FOULING_PRODUCTS = [
     "results/figures/fouling_removal.png",
     "results/figures/fouling_sintered.png",
     "results/tables/fouling_sintered.csv",
+    "results/tables/fouling_edges.csv",
+    "results/figures/fouling_edges.png",
 ]
 
 

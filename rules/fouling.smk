@@ -478,3 +478,95 @@ rule fouling_picture:
             f"{s['removed']} particles removed (red), {s['outcome']}",
         )
         job_log(log[0], f"drew {base}")
+
+
+# The thresholds located (postprocess/fouling_edges.py): step 0 brackets each edge between two speeds
+# of the variant's map; every later step (a checkpoint: its next speed is the previous step's result)
+# runs the ensemble at the bracket's middle through the map's own ensemble rules, which take any speed,
+# and keeps the half that holds the edge.
+#   results/fouling/{fvariant}/edges/{batch}/{edge}/step{n}.json
+fouling_edges = LazyModule("postprocess.fouling_edges")
+from postprocess.fouling_edges import KINDS as EDGE_KINDS, steps_needed  # noqa: E402
+
+EDGES = FOULING.f["edges"]
+
+
+def fouling_edge_state(variant, batch, edge, step):
+    return f"results/fouling/{variant}/edges/{batch}/{edge}/step{step}.json"
+
+
+def fouling_edge_inputs(wildcards):
+    step = int(wildcards.step)
+    if step == 0:
+        return {"outcomes": f"results/fouling/{wildcards.fvariant}/outcomes.csv"}
+    previous = checkpoints.fouling_edge.get(**{**dict(wildcards), "step": str(step - 1)}).output.state
+    v = json.loads(Path(previous).read_text())["next_mps"]
+    study = FOULING.variant_study(wildcards.fvariant)
+    members = (
+        []
+        if v is None
+        else [fouling.impact_path(wildcards.fvariant, study.f["bed"], wildcards.batch, v, k) for k in study.members()]
+    )
+    return {"previous": previous, "members": members}
+
+
+checkpoint fouling_edge:
+    input:
+        unpack(fouling_edge_inputs),
+        sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "fouling_edges.py"))],
+    output:
+        state="results/fouling/{fvariant}/edges/{batch}/{edge}/step{step}.json",
+    log:
+        "logs/fouling/{fvariant}/edges/{batch}/{edge}/step{step}.log",
+    wildcard_constraints:
+        edge="|".join(EDGE_KINDS),
+        step=r"\d+",
+    localrule: True
+    run:
+        if int(wildcards.step) == 0:
+            import pandas as pd
+
+            s = fouling_edges.start(pd.read_csv(input.outcomes), wildcards.batch, wildcards.edge, EDGES["width"])
+        else:
+            members = list(getattr(input, "members", []))
+            ensemble = fouling_analysis.collect(members) if members else None
+            s = fouling_edges.step(json.loads(Path(input.previous).read_text()), ensemble)
+        s["variant"] = wildcards.fvariant
+        write_json(output.state, s)
+        job_log(
+            log[0],
+            f"bracket {s['lo_mps']}-{s['hi_mps']} m/s, next {s['next_mps']}, "
+            f"{'located at %.4g m/s' % s['edge_mps'] if s['located'] else s['not_located'] or 'narrowing'}",
+        )
+
+
+def fouling_edge_finals(wildcards):
+    """Every configured edge's last step (as many as the widest bracket of its variant's speeds needs)."""
+    out = {}
+    for v in EDGES["variants"]:
+        study = FOULING.variant_study(v)
+        n = steps_needed(study.speeds, EDGES["width"])
+        for b in study.map_batches:
+            for e in EDGES["kinds"]:
+                out[f"{v}/{b}/{e}"] = fouling_edge_state(v, b, e, n)
+    return out
+
+
+rule fouling_edges:
+    input:
+        unpack(fouling_edge_finals),
+    output:
+        csv="results/tables/fouling_edges.csv",
+        png=report("results/figures/fouling_edges.png", caption="report/fouling_edges.rst", category="Fouling layer"),
+    log:
+        "logs/figures/fouling_edges.log",
+    localrule: True
+    run:
+        states = {}
+        for key, path in input.items():
+            states.setdefault(key.split("/")[0], []).append(json.loads(Path(path).read_text()))
+        table = fouling_edges.table(states)
+        Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
+        table.to_csv(output.csv, index=False)
+        fouling_figures.plot_edges(table, output.png)
+        job_log(log[0], f"{int(table['edge_mps'].notna().sum())} of {len(table)} edges located")

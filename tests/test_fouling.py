@@ -296,6 +296,7 @@ def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
         ),
         ({"sintered_figure": {"variants": ["nope"]}}, "sintered_figure.variants: 'nope' is not in fouling.variants"),
         ({"mechanisms": {"entries": ["main", "nope"]}}, "mechanisms.entries: 'nope' is not in fouling.variants"),
+        ({"edges": {"variants": ["main", "nope"]}}, "edges.variants: 'nope' is not in fouling.variants"),
         ({"bed_yields": "no"}, "bed_yields = 'no': true or false"),
     ],
 )

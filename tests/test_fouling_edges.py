@@ -1,0 +1,95 @@
+"""The fouling study's thresholds located by bisection (postprocess/fouling_edges.py), on synthetic
+ensembles whose phenomena switch at known speeds: the bisection must bracket the true edge, narrow it
+to the configured width in the predicted number of steps, and say why where the map brackets nothing."""
+
+import math
+
+import pandas as pd
+import pytest
+from postprocess import fouling_edges as fe
+
+SPEEDS = [0.05, 0.0889, 0.158, 0.281, 0.5, 0.889, 1.58, 2.81, 5.0]  # the main map's grid
+N = 20
+
+
+def ensemble(v: float, removal_from: float, bounce: tuple[float, float], batch: str = "b2") -> pd.DataFrame:
+    """N members at v: every member removes a particle at and above removal_from; below it, every
+    member bounces inside the bounce window [lo, hi] and sticks outside it."""
+    removed = 1 if v >= removal_from else 0
+    incident = "bounce" if (bounce[0] <= v <= bounce[1] and not removed) else "stick"
+    m = 1e-10
+    return pd.DataFrame(
+        {
+            "batch": batch,
+            "member": range(1, N + 1),
+            "v_mps": v,
+            "removed": removed,
+            "incident": incident,
+            "incident_kinetic_energy_J": 0.5 * m * v * v,
+        }
+    )
+
+
+def locate(kind: str, removal_from: float, bounce: tuple[float, float], width: float = 0.1) -> dict:
+    outcomes = pd.concat([ensemble(v, removal_from, bounce) for v in SPEEDS])
+    state = fe.start(outcomes, "b2", kind, width)
+    for _ in range(fe.steps_needed(SPEEDS, width)):
+        v = state["next_mps"]
+        state = fe.step(state, ensemble(v, removal_from, bounce) if v is not None else None)
+    return state
+
+
+@pytest.mark.parametrize(
+    "kind,true_edge",
+    [("removal_onset", 0.61), ("bounce_low", 0.2), ("bounce_high", 0.43), ("bounce_high", 0.29)],
+)
+@pytest.mark.parametrize("width", [0.1, 0.25])
+def test_the_bisection_brackets_the_true_edge_within_the_width(kind, true_edge, width):
+    """A step function of the phenomenon at a known speed: after steps_needed(grid, width) bisections
+    (2 for the main map's factor-1.78 grid at 10 %) the bracket holds the true edge and lies within
+    ``width`` of its geometric middle, which is the located edge; the energy is a mean incident's there."""
+    removal_from, bounce = (true_edge, (0.1, 0.45)) if kind == "removal_onset" else (3.0, (0.1, 0.45))
+    if kind == "bounce_low":
+        bounce = (true_edge, 0.45)
+    elif kind == "bounce_high":
+        bounce = (0.1, true_edge)
+    s = locate(kind, removal_from, bounce, width)
+    assert s["located"], s["not_located"]
+    lo, hi = s["lo_mps"], s["hi_mps"]
+    # a lower edge: not seen at lo, seen at hi (the edge in (lo, hi]); a higher edge: seen at lo, not at hi
+    assert lo < true_edge <= hi if kind != "bounce_high" else lo <= true_edge < hi
+    assert hi / lo <= (1 + width) / (1 - width)
+    assert s["edge_mps"] == pytest.approx(math.sqrt(lo * hi))
+    assert abs(s["edge_mps"] / true_edge - 1) <= width
+    seen = {r["v_mps"]: r["seen"] for r in s["tried"]}
+    assert seen[lo] != seen[hi]
+    assert len(s["tried"]) >= len(SPEEDS)  # the map's speeds, then one ensemble per bisection that ran
+    row = fe.table({"main": [s]}).iloc[0]
+    assert row["kinetic_energy_J"] == pytest.approx(0.5 * 1e-10 * s["edge_mps"] ** 2)
+
+
+def test_steps_needed_follow_the_grid():
+    """Bisection k halves log(hi/lo): a factor 1.78 needs 2 halvings to reach (1.1/0.9) = 1.22, a
+    factor 10 needs 4 (10^(1/16) = 1.155), a grid already fine enough none, one speed none."""
+    assert fe.steps_needed(SPEEDS, 0.1) == 2
+    assert fe.steps_needed([0.1, 1.0], 0.1) == 4
+    assert fe.steps_needed([1.0, 1.1], 0.1) == 0
+    assert fe.steps_needed([1.0], 0.1) == 0
+
+
+def test_an_edge_the_map_does_not_bracket_is_not_located_and_says_why():
+    never = locate("bounce_low", 3.0, (10.0, 20.0))
+    assert not never["located"] and "not seen at any speed of the map" in never["not_located"]
+    below = locate("removal_onset", 0.01, (0.1, 0.2))
+    assert not below["located"] and "lowest speed, 0.05 m/s" in below["not_located"]
+    above = locate("bounce_high", 30.0, (0.01, 9.0))
+    assert not above["located"] and "highest speed, 5 m/s" in above["not_located"]
+    assert len(never["tried"]) == len(below["tried"]) == len(above["tried"]) == len(SPEEDS)  # nothing run
+
+
+def test_the_probabilities_carry_their_95_percent_intervals():
+    """Each tried speed: k of n with the Wilson interval (0 of 20: 0-0.16; 20 of 20: 0.84-1)."""
+    s = locate("removal_onset", 0.61, (0.1, 0.45))
+    by_v = {r["v_mps"]: r for r in s["tried"]}
+    assert by_v[0.05]["k"] == 0 and by_v[0.05]["p_hi"] == pytest.approx(0.161, abs=1e-3)
+    assert by_v[5.0]["k"] == N and by_v[5.0]["p_lo"] == pytest.approx(0.839, abs=1e-3)
