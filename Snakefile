@@ -78,3 +78,6 @@ rule mechanisms:
         "results/figures/fouling_mechanisms.png",
         "results/tables/fouling_single_contact.csv",
         "results/figures/fouling_single_contact.png",
+        "results/tables/fouling_mechanism_edges.csv",
+        "results/figures/fouling_mechanism_maps.png",
+        "results/figures/fouling_mechanism_edges.png",

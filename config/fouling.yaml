@@ -64,6 +64,9 @@ fouling:
   # the picture of a removal (results/figures/fouling_removal.png): the first member of this batch at
   # the map's highest speed that removed particles
   picture: {batch: b2}
+  # the picture of a bounce (results/figures/fouling_bounce.png): this variant's first member of `batch`
+  # at the speed where most of its incidents bounced, run again with `frames` full-bed frames
+  bounce_picture: {variant: sintered, batch: b2, frames: 12}
   # the batches of the regime map (null: all)
   map_batches: null
   # MPI ranks of each run (1: the two cores run two impacts at a time)
@@ -80,6 +83,11 @@ fouling:
   # of the experiment (0.5 and 0.889 m/s; results/tables/fouling_mechanisms.csv), and the single contact of
   # each batch with the plate and a bed particle (liggghts_inputs/single_contact.py)
   mechanisms:
+    # the speeds of the table (every entry maps at least these)
+    speeds: &mechanism_speeds [0.5, 0.889]
+    # the entries mapped at every speed of the main map, their regime maps beside the configured study's
+    # and their edges located (results/figures/fouling_mechanism_maps.png, tables/fouling_mechanism_edges.csv)
+    maps: [elastic_bed]
     entries: [main, elastic_bed, bonded_elastic_bed, history_spin, thornton_ning, compacted, dt_half,
               sintered_mech, sintered_history_spin, sintered_elastic]
     # the entries on the sintered bed, compared with 3.1.4 (the incident always bounced)
@@ -220,7 +228,7 @@ fouling:
       purpose: "mechanism"
       hypothesis: "the bed's own contacts, loaded past their tiny elastic limit by the impact, dissipate what the incident would need to leave: a bed that cannot yield (the incident still can) gives the energy back, and the incident bounces if the network's rigidity was missing"
       set:
-        fouling: {bed_yields: false, speeds: &mechanism_speeds [0.5, 0.889]}
+        fouling: {bed_yields: false}
     bonded_elastic_bed:
       label: "bonded elastic network (elastic bed, every contact a neck of X/D 0.24)"
       purpose: "mechanism"

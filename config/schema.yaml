@@ -504,6 +504,15 @@ properties:
         required: [batch]
         properties:
           batch: {type: string, description: "the batch whose impact at the highest speed is drawn"}
+      bounce_picture:
+        type: object
+        additionalProperties: false
+        default: {variant: sintered, batch: b2, frames: 12}
+        description: "the picture of a bounce (results/figures/fouling_bounce.png): the variant's first member of the batch at the speed where most incidents bounced, run again with full-bed frames"
+        properties:
+          variant: {type: string}
+          batch: {type: string}
+          frames: {type: integer, minimum: 4}
       map_batches:
         type: [array, "null"]
         items: {type: string}
@@ -531,6 +540,8 @@ properties:
         default: {entries: []}
         description: "the mechanism study of the powdery bed (results/tables/fouling_mechanisms.csv): these variants (main: the configured study) side by side at the speeds each maps"
         properties:
+          speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "the table's speeds (null: every speed the entries other than main map)"}
+          maps: {type: array, items: {type: string}, description: "entries mapped at the main map's speeds: their regime maps beside the configured study's, and their edges located"}
           entries: {type: array, items: {type: string}}
           sintered: {type: array, items: {type: string}}
           single_contact:

@@ -254,13 +254,20 @@ class Study:
         if not (math.isfinite(cal["speed"]) and cal["speed"] > 0):
             raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
         self.batch(f["picture"]["batch"])
+        if f.get("bounce_picture"):
+            self.batch(f["bounce_picture"]["batch"])
         if variant == MAIN:
             for key, names in (
                 ("calibration.variants", cal["variants"]),
                 ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
                 ("mechanisms.entries", [e for e in (f.get("mechanisms") or {}).get("entries", []) if e != MAIN]),
                 ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
+                ("mechanisms.maps", (f.get("mechanisms") or {}).get("maps", [])),
                 ("edges.variants", [e for e in (f.get("edges") or {}).get("variants", []) if e != MAIN]),
+                (
+                    "bounce_picture.variant",
+                    [e for e in [(f.get("bounce_picture") or {}).get("variant")] if e and e != MAIN],
+                ),
             ):
                 for name in names:
                     if name not in f.get("variants", {}):

@@ -4,8 +4,10 @@ and the two edges of its bounce window, narrowed by bisection with a full ensemb
 An edge is where a phenomenon starts or stops being seen, in the sense the experiment states its
 ranges (thesis 3.1.3, Figs 3.7 and 3.8; Table 3.1 for the onset of removal): the lowest (``removal_onset``,
 ``bounce_low``) or the highest (``bounce_high``) impact speed at which any impact of the ensemble
-showed it. The phenomena are the regime map's (:func:`postprocess.fouling.regimes`): *removal*, any bed
-particle leaves (whatever the incident does); *bounce*, the incident leaves and removes none.
+showed it. *Removal*: any bed particle leaves (whatever the incident does), as the regime map counts
+it (:func:`postprocess.fouling.regimes`); *bounce*: the incident leaves the bed, whether it removes
+particles or not (the map's "bounce" counts only bounces without removal; the bounce window is where
+the incident comes back at all, the experiment's question).
 
 Step 0 brackets the edge between two neighbouring speeds of the variant's map, one where the
 phenomenon was seen and one where it was not. Each later step runs the ensemble (every member, the
@@ -38,10 +40,10 @@ SPEED_DIGITS = 3
 
 
 def _seen(df: pd.DataFrame, phenomenon: str) -> pd.Series:
-    """Per impact: did it show ``phenomenon`` (as :func:`postprocess.fouling.regimes` counts it)."""
+    """Per impact: did it show ``phenomenon`` (removal: any particle removed; bounce: the incident left)."""
     if phenomenon == "removal":
         return df["removed"].gt(0)
-    return df["incident"].eq("bounce") & df["removed"].eq(0)
+    return df["incident"].eq("bounce")
 
 
 def tried(df: pd.DataFrame, phenomenon: str) -> dict:

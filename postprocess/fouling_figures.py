@@ -51,32 +51,51 @@ def _experiment_panel(ax, g: pd.DataFrame, ranges: dict, colours: dict, title: s
 def plot_regimes(reg: pd.DataFrame, path: Path, title: str = "") -> Path:
     """For each batch: the probability of stick, bounce and removal against the impact speed (95 %
     Wilson bands), with the experiment's ranges (3.1.3) as bars above."""
+    return plot_regime_maps({"": reg}, path, title)
+
+
+def _regime_panel(ax, g: pd.DataFrame, b: str, label: str = "") -> None:
+    """One batch's probabilities of stick, bounce and removal against speed, with 95 % bands and the
+    experiment's ranges above."""
+    for name, c in COLOURS.items():
+        ax.plot(
+            g["v_mps"],
+            g[f"p_{name}"],
+            "o-",
+            color=c,
+            label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""),
+        )
+        ax.fill_between(g["v_mps"], g[f"p_{name}_lo"], g[f"p_{name}_hi"], color=c, alpha=0.15, lw=0)
+    head = f"{label}: " if label else ""
+    _experiment_panel(
+        ax,
+        g,
+        EXPERIMENT_POWDERY.get(b, {}),
+        COLOURS,
+        f"{head}{BATCH_LABEL.get(b, b)} on 29 um bed ({int(g['n'].iloc[0])} impacts a speed)",
+    )
+
+
+def plot_regime_maps(regs: dict, path: Path, title: str = "") -> Path:
+    """The regime maps of several variants side by side (label -> regime table): a row per variant,
+    a column per batch (:func:`plot_regimes` for one)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    batches = list(dict.fromkeys(reg["batch"]))
-    fig, axes = plt.subplots(1, len(batches), figsize=(4.6 * len(batches), 4.2), sharey=True, squeeze=False)
-    for ax, b in zip(axes[0], batches):
-        g = reg[reg["batch"] == b].sort_values("v_mps")
-        for name, c in COLOURS.items():
-            ax.plot(
-                g["v_mps"],
-                g[f"p_{name}"],
-                "o-",
-                color=c,
-                label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""),
-            )
-            ax.fill_between(g["v_mps"], g[f"p_{name}_lo"], g[f"p_{name}_hi"], color=c, alpha=0.15, lw=0)
-        _experiment_panel(
-            ax,
-            g,
-            EXPERIMENT_POWDERY.get(b, {}),
-            COLOURS,
-            f"{BATCH_LABEL.get(b, b)} on 29 um bed ({int(g['n'].iloc[0])} impacts a speed)",
-        )
-    axes[0][0].set_ylabel("probability (bars: speeds seen in the experiment)")
+    batches = list(dict.fromkeys(b for reg in regs.values() for b in reg["batch"]))
+    fig, axes = plt.subplots(
+        len(regs), len(batches), figsize=(4.6 * len(batches), 4.2 * len(regs)), sharey=True, squeeze=False
+    )
+    for row, (label, reg) in zip(axes, regs.items()):
+        for ax, b in zip(row, batches):
+            g = reg[reg["batch"] == b].sort_values("v_mps")
+            if len(g):
+                _regime_panel(ax, g, b, label)
+            else:
+                ax.set_axis_off()
+        row[0].set_ylabel("probability (bars: speeds seen in the experiment)")
     axes[0][-1].legend(fontsize=7, loc="center right")
     if title:
         fig.suptitle(title, fontsize=10)
@@ -306,6 +325,42 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
     pl.camera_position = [tuple(focus + np.array([0.35 * span, -1.9 * span, 1.0 * span])), tuple(focus), (0, 0, 1)]
     pl.add_text(title, position="upper_left", font_size=11, color="black")
     return screenshot(pl, path)
+
+
+def bounce_frames(vz: np.ndarray) -> list[int]:
+    """The frames a bounce's picture shows, from the incident's vertical velocity in each frame: the
+    first (its approach), its turn (the first frame moving up), its fastest rebound after the turn, and
+    the last."""
+    up = np.flatnonzero(vz >= 0.0)
+    turn = int(up[0]) if len(up) else len(vz) // 2
+    fastest = turn + int(np.argmax(vz[turn:]))
+    return sorted({0, turn, fastest, len(vz) - 1})
+
+
+def render_bounce(run_dir: Path, imp, summary: dict, path: Path) -> Path:
+    """A bouncing impact cut open through the incident (PyVista, off screen): the bed by speed, the
+    incident red, at the frames of :func:`bounce_frames`, from the run's full-bed frames."""
+    from .dump import dump_file, read_dump
+    from .render import render_cutaway
+
+    traj = read_dump(dump_file(Path(run_dir), "dump.frames"))
+    inc = int(np.flatnonzero(traj["type"][0] == 2)[0])
+    vz = traj["vz"][:, inc]
+    frames = bounce_frames(vz)
+    t = (traj.steps - traj.steps[0]) * imp.dt
+    names = dict(zip(frames, ("approach", "turn", "fastest rebound", "end")))
+    names[frames[-1]] = "end"
+    labels = [f"{1e6 * t[f]:.2f} us: {names[f]}, incident v_z = {vz[f]:+.3f} m/s" for f in frames]
+    ratio = summary.get("rebound_ratio")
+    title = (
+        f"{1e6 * imp.projectile.d:.0f} um at {imp.v:g} m/s: {summary['outcome']}"
+        + (f", rebound ratio {ratio:.2f}" if ratio is not None else "")
+        + f", {summary['removed']} removed"
+    )
+    y_inc = float(traj["y"][0, inc])
+    return render_cutaway(
+        traj, frames, 1e3 * t[frames], path, imp.settling.bed.box(), y_inc, title=title, labels=labels
+    )
 
 
 # --- the located thresholds (postprocess/fouling_edges.py) ---------------------------------------

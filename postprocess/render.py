@@ -72,13 +72,21 @@ def render_sequence(
 
 
 def render_cutaway(
-    traj: Trajectory, frames: list[int], times_ms, path: Path, box, cut_y: float, title: str = "", window=(1400, 1000)
+    traj: Trajectory,
+    frames: list[int],
+    times_ms,
+    path: Path,
+    box,
+    cut_y: float,
+    title: str = "",
+    window=(1400, 1000),
+    labels: list[str] | None = None,
 ) -> Path:
     """A three-dimensional bed and its impact, cut open: one panel per frame of ``frames``, every
     particle behind the vertical plane y = ``cut_y`` through the impact point (the front half
     removed), the bed coloured by its speed |v| (one logarithmic scale for all panels, so the
     spreading wave can be compared), the incident in red, seen obliquely from the front.
-    ``box``: (xlo, xhi, ylo, yhi) of the container."""
+    ``box``: (xlo, xhi, ylo, yhi) of the container; ``labels``: each panel's text (default: its time)."""
     xlo, xhi, ylo, yhi = box
     x_all, v_all = traj.vector("x"), traj.vector("v")
     types_all = traj["type"].astype(int)
@@ -128,7 +136,8 @@ def render_cutaway(
             (cx, 0.5 * (cut_y + yhi), 0.25 * zmax),
             (0, 0, 1),
         ]
-        pl.add_text(f"t = {times_ms[k]:.2f} ms after the start", position="upper_left", font_size=11, color="black")
+        text = labels[k] if labels else f"t = {times_ms[k]:.2f} ms after the start"
+        pl.add_text(text, position="upper_left", font_size=11, color="black")
     if title:
         pl.subplot(rows - 1, 0)
         pl.add_text(title, position="lower_left", font_size=8, color="black")

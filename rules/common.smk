@@ -428,6 +428,7 @@ FOULING_PRODUCTS = [
     "results/tables/fouling_sintered.csv",
     "results/tables/fouling_edges.csv",
     "results/figures/fouling_edges.png",
+    "results/figures/fouling_bounce.png",
 ]
 
 

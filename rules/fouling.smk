@@ -416,7 +416,9 @@ def fouling_mechanism_outcomes(wildcards):
 
 
 def fouling_mechanism_speeds():
-    """The speeds of the mechanism study: every speed its entries other than main map."""
+    """The speeds of the mechanism study's table: as configured, or every speed its entries other than main map."""
+    if MECHANISMS.get("speeds"):
+        return sorted(float(v) for v in MECHANISMS["speeds"])
     return sorted({v for e in MECHANISMS["entries"] if e != "main" for v in FOULING.variant_study(e).speeds})
 
 
@@ -540,16 +542,29 @@ checkpoint fouling_edge:
         )
 
 
-def fouling_edge_finals(wildcards):
-    """Every configured edge's last step (as many as the widest bracket of its variant's speeds needs)."""
+def edge_finals(variants):
+    """Every configured edge's last step of these variants (as many steps as the widest bracket of a
+    variant's speeds needs), by "variant/batch/edge"."""
     out = {}
-    for v in EDGES["variants"]:
+    for v in variants:
         study = FOULING.variant_study(v)
         n = steps_needed(study.speeds, EDGES["width"])
         for b in study.map_batches:
             for e in EDGES["kinds"]:
                 out[f"{v}/{b}/{e}"] = fouling_edge_state(v, b, e, n)
     return out
+
+
+def fouling_edge_finals(wildcards):
+    return edge_finals(EDGES["variants"])
+
+
+def edge_table(states_by_key):
+    """The edges table of ``input`` items "variant/batch/edge" -> last step's state file."""
+    states = {}
+    for key, path in states_by_key:
+        states.setdefault(key.split("/")[0], []).append(json.loads(Path(path).read_text()))
+    return fouling_edges.table(states)
 
 
 rule fouling_edges:
@@ -562,11 +577,148 @@ rule fouling_edges:
         "logs/figures/fouling_edges.log",
     localrule: True
     run:
-        states = {}
-        for key, path in input.items():
-            states.setdefault(key.split("/")[0], []).append(json.loads(Path(path).read_text()))
-        table = fouling_edges.table(states)
+        table = edge_table(input.items())
         Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
         table.to_csv(output.csv, index=False)
         fouling_figures.plot_edges(table, output.png)
         job_log(log[0], f"{int(table['edge_mps'].notna().sum())} of {len(table)} edges located")
+
+
+# The picture of a bounce: the configured variant's first member of the batch at the speed where most
+# of its incidents bounced, run again as it ran (the same start, step and bed) for as long as it ran,
+# with full-bed frames, and drawn cut open through the incident at its approach, its turn, its fastest
+# rebound and the end.
+BOUNCE = FOULING.f["bounce_picture"]
+BOUNCE_DIR = "results/fouling/bounce_picture"
+
+
+def bounce_picture_inputs(wildcards):
+    study = FOULING.variant_study(BOUNCE["variant"])
+    return {
+        "outcomes": f"results/fouling/{BOUNCE['variant']}/outcomes.csv",
+        "bed": FOULING.bed_run(BOUNCE["variant"], study.f["bed"]),
+    }
+
+
+def bounce_impact(choice: dict):
+    """The chosen impact as the picture runs it: a fixed length with frames (liggghts_inputs/impact.py)."""
+    import dataclasses
+
+    imp = FOULING.variant_study(choice["variant"]).impact(choice["batch"], choice["v_mps"], choice["member"])
+    t = choice["t_end_s"]
+    return dataclasses.replace(imp, t_end=t, frame_every=t / choice["frames"], frame_until=t)
+
+
+rule fouling_bounce_run:
+    input:
+        unpack(bounce_picture_inputs),
+        engine=ENGINE,
+        sources=RUN_STAMP,
+    output:
+        record=f"{BOUNCE_DIR}/run/run.json",
+        choice=f"{BOUNCE_DIR}/choice.json",
+    log:
+        "logs/fouling/bounce_picture.run.log",
+    params:
+        picture=json.dumps(BOUNCE, sort_keys=True),
+    run:
+        import pandas as pd
+
+        df = pd.read_csv(input.outcomes)
+        g = df[(df["batch"] == BOUNCE["batch"]) & (df["incident"] == "bounce")]
+        if len(g) == 0:
+            raise ValueError(
+                f"no incident of batch {BOUNCE['batch']} bounced on variant {BOUNCE['variant']}: nothing to draw "
+                "(config fouling.bounce_picture)"
+            )
+        v = float(g.groupby("v_mps").size().idxmax())  # (the lowest of equal counts)
+        k = int(g.loc[g["v_mps"] == v, "member"].min())
+        study = FOULING.variant_study(BOUNCE["variant"])
+        original = json.loads(
+            Path(fouling.impact_path(BOUNCE["variant"], study.f["bed"], BOUNCE["batch"], v, k)).read_text()
+        )
+        choice = {
+            "variant": BOUNCE["variant"],
+            "batch": BOUNCE["batch"],
+            "v_mps": v,
+            "member": k,
+            "t_end_s": original["t_end_s"],
+            "frames": BOUNCE["frames"],
+            "original_outcome": original["outcome"],
+            "original_rebound_ratio": original["rebound_ratio"],
+        }
+        log_path = job_log(log[0], f"bounce picture: {choice}")
+        simulate_impact(bounce_impact(choice), Path(input.bed).parent, Path(output.record).parent, job_log=log_path)
+        write_json(output.choice, choice)
+
+
+rule fouling_bounce_picture:
+    input:
+        record=f"{BOUNCE_DIR}/run/run.json",
+        choice=f"{BOUNCE_DIR}/choice.json",
+        sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "fouling.py"))],
+    output:
+        summary=f"{BOUNCE_DIR}/summary.json",
+        png=report("results/figures/fouling_bounce.png", caption="report/fouling_bounce.rst", category="Fouling layer"),
+    log:
+        "logs/figures/fouling_bounce.log",
+    localrule: True
+    run:
+        choice = json.loads(Path(input.choice).read_text())
+        imp = bounce_impact(choice)
+        study = FOULING.variant_study(choice["variant"])
+        run_dir = Path(input.record).parent
+        s = fouling_analysis.summarise(imp, run_dir, rise=study.f["classify"]["rise"], reach=study.classify_reach)
+        fouling_figures.render_bounce(run_dir, imp, s, output.png)
+        job_log(log[0], f"the rerun: {s['outcome']} (originally {choice['original_outcome']}), drew {output.png}")
+
+
+# the best entries of the mechanism study mapped at every speed (fouling.mechanisms.maps): their regime
+# maps beside the configured study's, and their edges located as the configured study's are
+def fouling_mechanism_map_inputs(wildcards):
+    maps = ["main"] + [v for v in MECHANISMS.get("maps", []) if v != "main"]
+    return {
+        **{f"outcomes/{v}": f"results/fouling/{v}/outcomes.csv" for v in maps},
+        **{f"edges/{k}": p for k, p in edge_finals(maps).items()},
+    }
+
+
+rule fouling_mechanism_maps:
+    input:
+        unpack(fouling_mechanism_map_inputs),
+    output:
+        csv="results/tables/fouling_mechanism_edges.csv",
+        png=report(
+            "results/figures/fouling_mechanism_maps.png",
+            caption="report/fouling_mechanism_maps.rst",
+            category="Fouling layer",
+        ),
+        edges=report(
+            "results/figures/fouling_mechanism_edges.png",
+            caption="report/fouling_edges.rst",
+            category="Fouling layer",
+        ),
+    log:
+        "logs/figures/fouling_mechanism_maps.log",
+    localrule: True
+    params:
+        labels={
+            v: (FOULING.f["variants"][v].get("label", v) if v != "main" else "as configured")
+            for v in ["main"] + MECHANISMS.get("maps", [])
+        },
+    run:
+        import pandas as pd
+
+        regs = {
+            params.labels[k.split("/", 1)[1]]: fouling_analysis.regimes(pd.read_csv(p))
+            for k, p in input.items()
+            if k.startswith("outcomes/")
+        }
+        table = edge_table((k.split("/", 1)[1], p) for k, p in input.items() if k.startswith("edges/"))
+        Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
+        table.to_csv(output.csv, index=False)
+        fouling_figures.plot_regime_maps(
+            regs, output.png, "the configured study beside the mechanism study's mapped entries"
+        )
+        fouling_figures.plot_edges(table, output.edges)
+        job_log(log[0], f"{len(regs)} maps, {int(table['edge_mps'].notna().sum())} of {len(table)} edges located")

@@ -58,6 +58,7 @@ def tiny_config(cfg: dict) -> dict:
     f["variants"] = {k: f["variants"][k] for k in FOULING_VARIANTS}
     f["mechanisms"] = {
         "entries": ["main", "elastic_bed", "sintered_mech"],
+        "maps": ["elastic_bed"],
         "sintered": ["sintered_mech"],
         "single_contact": {"laws": ["thornton_ning"], "batches": ["b2"], "rel": 0.25, "grid_points": 3},
     }
