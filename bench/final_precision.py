@@ -11,8 +11,9 @@ impact deck therefore writes dump.final to 10 digits. This prints one JSON objec
 compared, the contacts found at both precisions, and how many changed their class, what the incident
 did, their removal or their loosened count, with the changed ones listed (what a map drawn from
 6-digit final states got wrong). ``--round velocities`` rounds the velocities alone (at 6 digits: on
-the main map and the sintered, gamma0005 and mu01 maps, 780 impacts, none changed; at 4, which the deck
-writes: on the main map and the mechanism study's sintered_mech, 580 impacts stored at 6, none changed).
+the main map and the sintered, gamma0005 and mu01 maps, 780 impacts, none changed; at 4: on the main
+map and the mechanism study's sintered_mech, 580 impacts stored at 6, none changed); with ``--decimals``
+the digits are decimals of m/s (the deck writes 5, 10 um/s: on the same 580 impacts, none changed).
 """
 
 from __future__ import annotations
@@ -36,11 +37,13 @@ KEYS = ("outcome", "incident", "removed", "loosened")
 COLUMNS = {"all": ("mass", "radius", "x", "y", "z", "vx", "vy", "vz"), "velocities": ("vx", "vy", "vz")}
 
 
-def rounded(state: dict, digits: int, columns=COLUMNS["all"]) -> dict:
-    """``state`` with its float ``columns`` rounded to ``digits`` significant digits (as %.<digits>g writes it)."""
+def rounded(state: dict, digits: int, columns=COLUMNS["all"], decimals: bool = False) -> dict:
+    """``state`` with its float ``columns`` rounded to ``digits`` significant digits (as %.<digits>g
+    writes it), or with ``decimals`` to ``digits`` decimals of the SI unit (as %.<digits>f writes it)."""
     out = dict(state)
+    fmt = f".{digits}f" if decimals else f".{digits}g"
     for c in columns:
-        out[c] = np.array([float(f"{v:.{digits}g}") for v in np.asarray(state[c], dtype=float)])
+        out[c] = np.array([float(format(v, fmt)) for v in np.asarray(state[c], dtype=float)])
     return out
 
 
@@ -50,6 +53,7 @@ def main(argv=None) -> int:
     ap.add_argument("--variant", default="main", help="the fouling map (main, or a name of fouling.variants)")
     ap.add_argument("--digits", type=int, default=6, help="significant digits of the rounded state (6: LIGGGHTS's %%g)")
     ap.add_argument("--round", choices=sorted(COLUMNS), default="all", help="the columns to round")
+    ap.add_argument("--decimals", action="store_true", help="--digits counts decimals (%%.Nf), not significant digits")
     args = ap.parse_args(argv)
     study = fouling.Study(cfg.load(), where="config").variant_study(args.variant)
     rise = study.f["classify"]["rise"]
@@ -64,7 +68,7 @@ def main(argv=None) -> int:
         s = imp.settling
         both = [
             pf.classify(x, s.bed.period(), s.gravity, rise * s.bed.d, reach=study.classify_reach)
-            for x in (state, rounded(state, args.digits, COLUMNS[args.round]))
+            for x in (state, rounded(state, args.digits, COLUMNS[args.round], args.decimals))
         ]
         contacts[0] += both[0]["contacts"]
         contacts[1] += both[1]["contacts"]
@@ -81,6 +85,7 @@ def main(argv=None) -> int:
         "impacts": len(df),
         "digits": args.digits,
         "rounded": args.round,
+        "decimals": args.decimals,
         "contacts_stored": contacts[0],
         f"contacts_{args.digits}_digits": contacts[1],
         "changed": len(changed),

@@ -7,6 +7,7 @@ summaries) it shows, and writes its PNG (and GIF) and the CSV behind it.
 from __future__ import annotations
 
 import json
+import tempfile
 from pathlib import Path
 
 import imageio.v2 as imageio
@@ -185,10 +186,10 @@ def positions_figure(settings, summary_path: Path, png: Path, gif: Path):
     s, traj, times = _sequence(summary_path)
     bed = settings.bed(s["bed"])
     height = bed.top_z + 6 * bed.d
-    frames_dir = Path(png).parent / (Path(png).stem + "_frames")
     title = f"{s['law']}, {s['bed']}, case {s['case']}, {s['v_mps']:g} m/s"
-    files = render_sequence(traj, times, frames_dir, bed.container_width, height, title)
-    images = [imageio.imread(f) for f in files]
+    with tempfile.TemporaryDirectory() as frames_dir:  # the frames live on in the GIF and the panel
+        files = render_sequence(traj, times, Path(frames_dir), bed.container_width, height, title)
+        images = [imageio.imread(f) for f in files]
     imageio.mimsave(gif, images, duration=0.6, loop=0)
     cols = 2
     rows = int(np.ceil(len(images) / cols))

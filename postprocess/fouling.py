@@ -33,6 +33,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from .dump import dump_file, read_dump
+from .impact import printed_bed_energy
 from .summary import from_record, write_json
 
 #: the thesis's regimes for the powdery bed (3.1.3, Figs 3.7, 3.8): incident batch ->
@@ -184,10 +185,7 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None, reach: 
     d_bed = s.bed.d
     final = final_state(run_dir)
     out = classify(final, s.bed.period(), s.gravity, rise * d_bed, reach=reach)
-    bed = final["type"] == 1
-    ke_bed = float(
-        0.5 * np.sum(final["mass"][bed] * (final["vx"][bed] ** 2 + final["vy"][bed] ** 2 + final["vz"][bed] ** 2))
-    )
+    ke_bed = printed_bed_energy(run_dir)  # (the final state's velocities are rounded to 10 um/s)
     inc = imp.projectile
     ke_in = 0.5 * inc.mass * imp.v**2
     summary = {

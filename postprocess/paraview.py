@@ -3,7 +3,8 @@
 Every frame of a sequence's ``dump.frames`` becomes an unstructured grid of vertices (one per
 particle) with the point data DEM users colour and glyph by: ``radius`` [m], ``velocity`` [m/s]
 (vector), ``speed`` [m/s], ``type`` (1 bed, 2 incident), ``id``, and ``omega`` [rad/s] where the dump
-has it. ``series.pvd`` gives each frame its simulated time [s] after the impact's start, so ParaView's
+has it, in single precision (7 significant digits: a picture needs no more, and a series takes half
+the space). ``series.pvd`` gives each frame its simulated time [s] after the impact's start, so ParaView's
 time controls step through the impact (open series.pvd; Glyph filter, Sphere, scale by radius,
 scale factor 2, shows the particles to size).
 """
@@ -23,16 +24,18 @@ def frame_grid(traj: Trajectory, k: int):
     """Frame ``k`` of a dump as a PyVista unstructured grid of vertices with the point data above."""
     import pyvista as pv
 
-    pts = np.column_stack([traj["x"][k], traj["y"][k], traj["z"][k]])
+    f32 = np.float32
+    pts = np.column_stack([traj["x"][k], traj["y"][k], traj["z"][k]]).astype(f32)
     grid = pv.PolyData(pts).cast_to_unstructured_grid()
     vel = np.column_stack([traj["vx"][k], traj["vy"][k], traj["vz"][k]])
-    grid.point_data["radius"] = traj["radius"][k]
-    grid.point_data["velocity"] = vel
-    grid.point_data["speed"] = np.linalg.norm(vel, axis=1)
+    grid.point_data["radius"] = traj["radius"][k].astype(f32)
+    grid.point_data["velocity"] = vel.astype(f32)
+    grid.point_data["speed"] = np.linalg.norm(vel, axis=1).astype(f32)
     grid.point_data["type"] = traj["type"][k].astype(np.int32)
-    grid.point_data["id"] = traj["id"][k].astype(np.int64)
+    grid.point_data["id"] = traj["id"][k].astype(np.int32)
     if "omegax" in traj.columns:
-        grid.point_data["omega"] = np.column_stack([traj["omegax"][k], traj["omegay"][k], traj["omegaz"][k]])
+        omega = np.column_stack([traj["omegax"][k], traj["omegay"][k], traj["omegaz"][k]])
+        grid.point_data["omega"] = omega.astype(f32)
     return grid
 
 

@@ -158,7 +158,7 @@ def test_elastic_frictionless_bed_conserves_energy(settings, engine, tmp_path):
     Hertz and conservative: kinetic + gravitational + contact elastic energy of the whole bed at
     the end equals that at the start to 1e-3 of the incident's kinetic energy (velocity Verlet
     at dt = 1 % of the contact time). The bed's kinetic energy the deck prints (the summary's) is the
-    final state's to 2e-3 (the dump's velocities to 4 significant digits: each v^2 to 1e-3)."""
+    final state's to 2e-3 (the dump's velocities to 10 um/s)."""
     dry = {n: dataclasses.replace(settings.materials[n], mu=0.0, gamma=0.0) for n in ("nylon", "perspex")}
     bed = Bed(dry["nylon"], dry["perspex"], layers=3, width=7)
     st = Settling("gaebler", bed, dry["nylon"])
