@@ -4,6 +4,7 @@
 import json
 import re
 import sys
+import threading
 import time
 from types import SimpleNamespace
 
@@ -83,6 +84,11 @@ SUMMARY_SOURCES = [
 # files for Snakemake to check for every job (with thousands of jobs, its scheduling time).
 RUN_STAMP = "results/.sources/run.json"
 SUMMARY_STAMP = "results/.sources/summary.json"
+
+# matplotlib (its mathtext parser) and VTK are not thread-safe, and `run:` blocks run in Snakemake's
+# own threads (profile force-use-threads): every `run:` block that draws holds this lock (a `script:`
+# runs in a process of its own)
+DRAWING = threading.Lock()
 
 
 class Wildcards(SimpleNamespace):

@@ -472,13 +472,14 @@ rule fouling_picture:
         v, k = float(row["v_mps"]), int(row["member"])
         base = Path(fouling.impact_path("main", params.bed, params.batch, v, k)).parent
         s = json.loads((base / "summary.json").read_text())
-        fouling_figures.render_removal(
-            base / "run",
-            s["removed_ids"],
-            output.png,
-            title=f"{s['incident_diameter_m'] * 1e6:.0f} um at {v:g} m/s: "
-            f"{s['removed']} particles removed (red), {s['outcome']}",
-        )
+        with DRAWING:
+            fouling_figures.render_removal(
+                base / "run",
+                s["removed_ids"],
+                output.png,
+                title=f"{s['incident_diameter_m'] * 1e6:.0f} um at {v:g} m/s: "
+                f"{s['removed']} particles removed (red), {s['outcome']}",
+            )
         job_log(log[0], f"drew {base}")
 
 
@@ -580,7 +581,8 @@ rule fouling_edges:
         table = edge_table(input.items())
         Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
         table.to_csv(output.csv, index=False)
-        fouling_figures.plot_edges(table, output.png)
+        with DRAWING:
+            fouling_figures.plot_edges(table, output.png)
         job_log(log[0], f"{int(table['edge_mps'].notna().sum())} of {len(table)} edges located")
 
 
@@ -669,7 +671,8 @@ rule fouling_bounce_picture:
         study = FOULING.variant_study(choice["variant"])
         run_dir = Path(input.record).parent
         s = fouling_analysis.summarise(imp, run_dir, rise=study.f["classify"]["rise"], reach=study.classify_reach)
-        fouling_figures.render_bounce(run_dir, imp, s, output.png)
+        with DRAWING:
+            fouling_figures.render_bounce(run_dir, imp, s, output.png)
         job_log(log[0], f"the rerun: {s['outcome']} (originally {choice['original_outcome']}), drew {output.png}")
 
 
@@ -717,8 +720,10 @@ rule fouling_mechanism_maps:
         table = edge_table((k.split("/", 1)[1], p) for k, p in input.items() if k.startswith("edges/"))
         Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
         table.to_csv(output.csv, index=False)
-        fouling_figures.plot_regime_maps(
-            regs, output.png, "the configured study beside the mechanism study's mapped entries"
-        )
-        fouling_figures.plot_edges(table, output.edges)
+        with DRAWING:
+            fouling_figures.plot_regime_maps(
+                regs, output.png, "the configured study beside the mechanism study's mapped entries"
+            )
+        with DRAWING:
+            fouling_figures.plot_edges(table, output.edges)
         job_log(log[0], f"{len(regs)} maps, {int(table['edge_mps'].notna().sum())} of {len(table)} edges located")
