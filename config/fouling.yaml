@@ -65,8 +65,9 @@ fouling:
   # the map's highest speed that removed particles
   picture: {batch: b2}
   # the picture of a bounce (results/figures/fouling_bounce.png): this variant's first member of `batch`
-  # at the speed where most of its incidents bounced, run again with `frames` full-bed frames
-  bounce_picture: {variant: sintered, batch: b2, frames: 12}
+  # at the speed where most of its incidents bounced, run again for its first `window` [s] (its contact;
+  # the whole run is mostly the free flight after it) with `frames` full-bed frames
+  bounce_picture: {variant: sintered, batch: b2, frames: 12, window: 3.0e-6}
   # the batches of the regime map (null: all)
   map_batches: null
   # MPI ranks of each run (1: the two cores run two impacts at a time)

@@ -507,12 +507,13 @@ properties:
       bounce_picture:
         type: object
         additionalProperties: false
-        default: {variant: sintered, batch: b2, frames: 12}
+        default: {variant: sintered, batch: b2, frames: 12, window: 3.0e-6}
         description: "the picture of a bounce (results/figures/fouling_bounce.png): the variant's first member of the batch at the speed where most incidents bounced, run again with full-bed frames"
         properties:
           variant: {type: string}
           batch: {type: string}
           frames: {type: integer, minimum: 4}
+          window: {type: number, exclusiveMinimum: 0, description: "how long the picture's run lasts at most [s]"}
       map_batches:
         type: [array, "null"]
         items: {type: string}

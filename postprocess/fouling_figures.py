@@ -66,6 +66,9 @@ def _regime_panel(ax, g: pd.DataFrame, b: str, label: str = "") -> None:
             label=f"DEM {name}" + (" (without removal)" if name != "removal" else ""),
         )
         ax.fill_between(g["v_mps"], g[f"p_{name}_lo"], g[f"p_{name}_hi"], color=c, alpha=0.15, lw=0)
+    if "n_bounce+removal" in g:  # the incident's bounce whatever it removes (the edges' bounce)
+        p = (g["n_bounce"] + g["n_bounce+removal"]) / g["n"]
+        ax.plot(g["v_mps"], p, "s--", color=COLOURS["bounce"], ms=4, label="DEM incident bounces (any removal)")
     head = f"{label}: " if label else ""
     _experiment_panel(
         ax,
@@ -339,12 +342,19 @@ def bounce_frames(vz: np.ndarray) -> list[int]:
 
 def render_bounce(run_dir: Path, imp, summary: dict, path: Path) -> Path:
     """A bouncing impact cut open through the incident (PyVista, off screen): the bed by speed, the
-    incident red, at the frames of :func:`bounce_frames`, from the run's full-bed frames."""
-    from .dump import dump_file, read_dump
+    incident red, at the frames of :func:`bounce_frames`, from the run's full-bed frames; the periodic
+    cell is drawn shifted (its images wrapped) so that the incident comes down over its middle."""
+    from .dump import Trajectory, dump_file, read_dump
     from .render import render_cutaway
 
     traj = read_dump(dump_file(Path(run_dir), "dump.frames"))
     inc = int(np.flatnonzero(traj["type"][0] == 2)[0])
+    xlo, xhi, ylo, yhi = imp.settling.bed.box()
+    cols = dict(traj.columns)
+    for c, lo, hi in (("x", xlo, xhi), ("y", ylo, yhi)):
+        span = hi - lo
+        cols[c] = lo + np.mod(traj[c] - traj[c][0, inc] + 0.5 * span, span)
+    traj = Trajectory(steps=traj.steps, columns=cols)
     vz = traj["vz"][:, inc]
     frames = bounce_frames(vz)
     t = (traj.steps - traj.steps[0]) * imp.dt
@@ -358,9 +368,8 @@ def render_bounce(run_dir: Path, imp, summary: dict, path: Path) -> Path:
         + f", {summary['removed']} removed"
     )
     y_inc = float(traj["y"][0, inc])
-    return render_cutaway(
-        traj, frames, 1e3 * t[frames], path, imp.settling.bed.box(), y_inc, title=title, labels=labels
-    )
+    box = (xlo, xhi, ylo, yhi)
+    return render_cutaway(traj, frames, 1e3 * t[frames], path, box, y_inc, title=title, labels=labels)
 
 
 # --- the located thresholds (postprocess/fouling_edges.py) ---------------------------------------

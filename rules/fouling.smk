@@ -587,8 +587,8 @@ rule fouling_edges:
 
 
 # The picture of a bounce: the configured variant's first member of the batch at the speed where most
-# of its incidents bounced, run again as it ran (the same start, step and bed) for as long as it ran,
-# with full-bed frames, and drawn cut open through the incident at its approach, its turn, its fastest
+# of its incidents bounced, run again as it ran (the same start, step and bed) for its first `window`
+# (or as long as it ran), with full-bed frames, and drawn cut open through the incident at its approach, its turn, its fastest
 # rebound and the end.
 BOUNCE = FOULING.f["bounce_picture"]
 BOUNCE_DIR = "results/fouling/bounce_picture"
@@ -607,7 +607,7 @@ def bounce_impact(choice: dict):
     import dataclasses
 
     imp = FOULING.variant_study(choice["variant"]).impact(choice["batch"], choice["v_mps"], choice["member"])
-    t = choice["t_end_s"]
+    t = min(choice["t_end_s"], choice["window_s"])
     return dataclasses.replace(imp, t_end=t, frame_every=t / choice["frames"], frame_until=t)
 
 
@@ -646,6 +646,7 @@ rule fouling_bounce_run:
             "member": k,
             "t_end_s": original["t_end_s"],
             "frames": BOUNCE["frames"],
+            "window_s": BOUNCE["window"],
             "original_outcome": original["outcome"],
             "original_rebound_ratio": original["rebound_ratio"],
         }
@@ -705,10 +706,7 @@ rule fouling_mechanism_maps:
         "logs/figures/fouling_mechanism_maps.log",
     localrule: True
     params:
-        labels={
-            v: (FOULING.f["variants"][v].get("label", v) if v != "main" else "as configured")
-            for v in ["main"] + MECHANISMS.get("maps", [])
-        },
+        labels={v: (v if v != "main" else "as configured") for v in ["main"] + MECHANISMS.get("maps", [])},
     run:
         import pandas as pd
 
