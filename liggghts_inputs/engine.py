@@ -329,10 +329,10 @@ RESTART_SUFFIX = ".restart"
 
 
 def compress_restarts(work: Path) -> None:
-    """gzip every restart of a run in place (bed.restart -> bed.restart.gz, level 6, without a name or
+    """gzip every restart of a run in place (bed.restart -> bed.restart.gz, level 9, without a name or
     time in the header: the same restart gives the same bytes, so its sha256 in the provenance of the
     runs that read it is the restart's). A settled bed's restart is binary and compresses 4 to 6 times
-    (the studies' 195 restarts: 33 MB -> about 7 MB); a run that reads one gets it back with
+    (the studies' 198 restarts: 33 MB -> 6.6 MB); a run that reads one gets it back with
     :func:`staged_restart`."""
     for path in sorted(work.glob("*" + RESTART_SUFFIX)):
         with open(path, "rb") as src, open(path.with_name(path.name + ".gz"), "wb") as raw:

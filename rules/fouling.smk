@@ -588,8 +588,8 @@ rule fouling_edges:
 
 # The picture of a bounce: the configured variant's first member of the batch at the speed where most
 # of its incidents bounced, run again as it ran (the same start, step and bed) for its first `window`
-# (or as long as it ran), with full-bed frames, and drawn cut open through the incident at its approach, its turn, its fastest
-# rebound and the end.
+# (or as long as it ran), with full-bed frames, and drawn cut open through the incident at its
+# approach, its turn, its fastest rebound and the end.
 BOUNCE = FOULING.f["bounce_picture"]
 BOUNCE_DIR = "results/fouling/bounce_picture"
 
@@ -722,6 +722,5 @@ rule fouling_mechanism_maps:
             fouling_figures.plot_regime_maps(
                 regs, output.png, "the configured study beside the mechanism study's mapped entries"
             )
-        with DRAWING:
             fouling_figures.plot_edges(table, output.edges)
         job_log(log[0], f"{len(regs)} maps, {int(table['edge_mps'].notna().sum())} of {len(table)} edges located")

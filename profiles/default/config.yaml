@@ -6,3 +6,7 @@ force-use-threads: true
 # The greedy scheduler: the default ILP one solves a linear program (a CBC process) every time a
 # job finishes, over a thousand times in `make figures`, for no gain with jobs of equal priority.
 scheduler: greedy
+# Each scheduling round looks at no more than 16 of the ready jobs, chosen at random: with a hundred
+# and more engine jobs ready (the studies' beds and ensembles), a round re-reads the input sizes of
+# every ready job, and the Snakemake process took a fifth to a third of a core (bench/README.md)
+scheduler-subsample: 16
