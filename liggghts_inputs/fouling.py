@@ -569,5 +569,24 @@ def bed_path(variant: str, bed: str, root: str = "results/fouling") -> str:
     return f"{root}/{variant}/beds/{bed}/summary.json"
 
 
+#: the thresholds located by bisection (postprocess/fouling_edges.py): edge -> (phenomenon, which end of
+#: the speeds it was seen at); which runs they add is the plan's, so it lives here
+EDGE_KINDS = {
+    "removal_onset": ("removal", "lowest"),
+    "bounce_low": ("bounce", "lowest"),
+    "bounce_high": ("bounce", "highest"),
+}
+
+
+def edge_steps(speeds, width: float) -> int:
+    """Bisections that narrow the widest bracket of neighbouring ``speeds`` to ``width``."""
+    s = sorted(speeds)
+    if len(s) < 2:
+        return 0
+    widest = max(b / a for a, b in zip(s, s[1:]))
+    target = (1.0 + width) / (1.0 - width)
+    return max(0, math.ceil(math.log2(math.log(widest) / math.log(target)))) if widest > target else 0
+
+
 def impact_path(variant: str, bed: str, batch: str, v: float, k: int, root: str = "results/fouling") -> str:
     return f"{root}/{variant}/impacts/{bed}/{batch}/v{float(v):g}/k{int(k)}/summary.json"

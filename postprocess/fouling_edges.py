@@ -27,14 +27,10 @@ import math
 
 import pandas as pd
 
+from liggghts_inputs.fouling import EDGE_KINDS as KINDS, edge_steps as steps_needed  # noqa: F401 (the plan's)
+
 from .fouling import EXPERIMENT_POWDERY, EXPERIMENT_REMOVAL_ENERGY, wilson
 
-#: edge -> (phenomenon, which end of the speeds it was seen at)
-KINDS = {
-    "removal_onset": ("removal", "lowest"),
-    "bounce_low": ("bounce", "lowest"),
-    "bounce_high": ("bounce", "highest"),
-}
 #: significant digits of a new speed (its directory name, v<speed>)
 SPEED_DIGITS = 3
 
@@ -136,16 +132,6 @@ def step(previous: dict, ensemble: pd.DataFrame) -> dict:
     else:
         state["lo_mps"] = v
     return _next(state)
-
-
-def steps_needed(speeds, width: float) -> int:
-    """Bisections that narrow the widest bracket of neighbouring ``speeds`` to ``width``."""
-    s = sorted(speeds)
-    if len(s) < 2:
-        return 0
-    widest = max(b / a for a, b in zip(s, s[1:]))
-    target = (1.0 + width) / (1.0 - width)
-    return max(0, math.ceil(math.log2(math.log(widest) / math.log(target)))) if widest > target else 0
 
 
 def table(states: dict) -> pd.DataFrame:

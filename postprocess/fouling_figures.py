@@ -275,7 +275,7 @@ def plot_single_contact(summaries, path: Path) -> Path:
             lw=1.2,
             label=f"{BATCH_LABEL.get(s['batch'], s['batch'])}: ODE",
         )
-        runs = [r for r in s["runs"]]
+        runs = s["runs"]
         ax.plot(
             [r["v_mps"] for r in runs],
             [r["restitution"] or 0.0 for r in runs],

@@ -489,7 +489,6 @@ rule fouling_picture:
 # and keeps the half that holds the edge.
 #   results/fouling/{fvariant}/edges/{batch}/{edge}/step{n}.json
 fouling_edges = LazyModule("postprocess.fouling_edges")
-from postprocess.fouling_edges import KINDS as EDGE_KINDS, steps_needed  # noqa: E402
 
 EDGES = FOULING.f["edges"]
 
@@ -522,7 +521,7 @@ checkpoint fouling_edge:
     log:
         "logs/fouling/{fvariant}/edges/{batch}/{edge}/step{step}.log",
     wildcard_constraints:
-        edge="|".join(EDGE_KINDS),
+        edge="|".join(fouling.EDGE_KINDS),
         step=r"\d+",
     localrule: True
     run:
@@ -549,7 +548,7 @@ def edge_finals(variants):
     out = {}
     for v in variants:
         study = FOULING.variant_study(v)
-        n = steps_needed(study.speeds, EDGES["width"])
+        n = fouling.edge_steps(study.speeds, EDGES["width"])
         for b in study.map_batches:
             for e in EDGES["kinds"]:
                 out[f"{v}/{b}/{e}"] = fouling_edge_state(v, b, e, n)
