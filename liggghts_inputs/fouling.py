@@ -101,6 +101,8 @@ class FoulingImpact(Impact):
     final_dump: bool = True
     quiet_speed: float = 0.0
     quiet_time: float = 0.0
+    quiet_flight: bool = False
+    flight_skin: float = 0.0
     batch: str = ""
     member: int = 0
     neck_ratio: float = 0.0
@@ -120,6 +122,8 @@ class FoulingImpact(Impact):
                     "z_escape": repr(float(self.settling.bed.d)),
                 }
             )
+            if self.quiet_flight:
+                var.update({"flight": "1", "flight_skin": repr(float(self.flight_skin))})
         if self.neck_ratio:
             # the deck's layer is a length; a whole bed's is one no bed reaches (1 m)
             var.update(
@@ -137,7 +141,16 @@ class FoulingImpact(Impact):
             "member": self.member,
             "incident_diameter_m": self.projectile.d,
             "time_step_s": self.time_step,
-            **({"quiet_speed_mps": self.quiet_speed, "quiet_time_s": self.quiet_time} if self.quiet_time > 0 else {}),
+            **(
+                {
+                    "quiet_speed_mps": self.quiet_speed,
+                    "quiet_time_s": self.quiet_time,
+                    "quiet_flight": self.quiet_flight,
+                    "flight_skin_m": self.flight_skin,
+                }
+                if self.quiet_time > 0
+                else {}
+            ),
             **(
                 {
                     "neck_ratio": self.neck_ratio,
@@ -235,6 +248,11 @@ class Study:
         if (f["impact"].get("quiet_time", 0.0) > 0) != (f["impact"].get("quiet_fraction", 0.0) > 0):
             raise InputError(
                 f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both > 0, or both 0"
+            )
+        if f["impact"].get("quiet_flight", False) and not f["impact"].get("quiet_time", 0.0) > 0:
+            raise InputError(
+                f"{w}: impact.quiet_flight ends a run whose atoms are in flight, a part of the quiet rule: it "
+                "needs quiet_time and quiet_fraction > 0"
             )
         for key, val in f["settle"].items():
             if not val > 0:
@@ -531,6 +549,8 @@ class Study:
                 member=k,
                 quiet_speed=self.quiet_speed(st),
                 quiet_time=imp.get("quiet_time", 0.0),
+                quiet_flight=bool(imp.get("quiet_flight", False)),
+                flight_skin=self.flight_skin(st, d),
                 neck_ratio=self.neck_ratio,
                 neck_layer=layer,
             )
@@ -542,6 +562,13 @@ class Study:
         quiet_fraction of sqrt(2 g rise d), the speed that lifts a cluster the classification's rise)."""
         rise = self.f["classify"]["rise"] * st.bed.d
         return self.f["impact"].get("quiet_fraction", 0.0) * math.sqrt(2.0 * st.gravity * rise)
+
+    def flight_skin(self, st, d_incident: float) -> float:
+        """How far past touching [m] two atoms still touch for the end of a run (fouling.impact
+        quiet_flight): the classification's reach times the largest r_i + r_j of the impact (the
+        incident's and the bed's largest radius), so an atom the classification could join to another
+        is never in flight; 0 on a powdery bed."""
+        return self.classify_reach * 0.5 * (d_incident + max(st.bed.diameters()))
 
     def members(self) -> range:
         return range(1, self.ensemble + 1)
