@@ -49,13 +49,11 @@ fouling:
   # a run ends t_free [s] after the incident's last contact (checked every t_check), at t_max, or once
   # its outcome is decided: after the first contact, every atom for quiet_time either slower than
   # quiet_fraction of sqrt(2 g rise d) (the speed that lifts a body `rise` mean bed diameters: classify
-  # below; at half of it a body has a quarter of the energy it needs) or above the bed and moving up,
-  # or in flight: moving up with no atom within quiet_flight bed diameters, too slow to cover half of
-  # that by t_max (docs/fouling.md; bench/quiet_end.py
-  # compares the map's outcomes under two rules); incident_every: the incident's dump interval
-  # [steps], 0: none (the classification reads the final state only)
+  # below; at half of it a body has a quarter of the energy it needs) or above the bed and moving up
+  # (docs/fouling.md; bench/quiet_end.py compares the map's outcomes under two rules); incident_every:
+  # the incident's dump interval [steps], 0: none (the classification reads the final state only)
   impact: {t_free: 1.0e-5, t_check: 5.0e-7, t_max: 5.0e-5, incident_every: 0,
-           quiet_fraction: 0.5, quiet_time: 2.0e-6, quiet_flight: 0.1}
+           quiet_fraction: 0.5, quiet_time: 2.0e-6}
   # a body out of contact with the bed leaves it if it moves up fast enough to rise `rise` bed
   # diameters (ballistically, under gravity; no force acts out of contact)
   classify: {rise: 1.0}

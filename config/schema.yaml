@@ -481,7 +481,6 @@ properties:
           incident_every: {type: integer, minimum: 0, description: "interval of the incident's dump [steps]; 0: none"}
           quiet_fraction: {type: number, default: 0.0, description: "a run whose outcome is decided ends (docs: the end of a fouling impact): an atom is at rest below this fraction of the speed sqrt(2 g rise d) that lifts a cluster classify.rise mean bed diameters; 0: off"}
           quiet_time: {type: number, default: 0.0, description: "after the incident's first contact, the run ends once every atom has been at rest, or above the bed (one mean bed diameter over its highest centre) moving up, for this long [s]; 0: off"}
-          quiet_flight: {type: number, default: 0.0, description: "with the quiet rule: an atom in flight is quiet too (it moves up, no other atom is within this clearance [mean bed diameters] of its surface, and it cannot cover half of it by t_max: it meets nothing, only gravity acts on it); 0: off"}
       classify:
         type: object
         additionalProperties: false

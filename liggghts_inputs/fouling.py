@@ -101,7 +101,6 @@ class FoulingImpact(Impact):
     final_dump: bool = True
     quiet_speed: float = 0.0
     quiet_time: float = 0.0
-    flight_skin: float = 0.0
     batch: str = ""
     member: int = 0
     neck_ratio: float = 0.0
@@ -121,8 +120,6 @@ class FoulingImpact(Impact):
                     "z_escape": repr(float(self.settling.bed.d)),
                 }
             )
-            if self.flight_skin > 0:
-                var.update({"flight": "1", "flight_skin": repr(float(self.flight_skin))})
         if self.neck_ratio:
             # the deck's layer is a length; a whole bed's is one no bed reaches (1 m)
             var.update(
@@ -140,15 +137,7 @@ class FoulingImpact(Impact):
             "member": self.member,
             "incident_diameter_m": self.projectile.d,
             "time_step_s": self.time_step,
-            **(
-                {
-                    "quiet_speed_mps": self.quiet_speed,
-                    "quiet_time_s": self.quiet_time,
-                    "flight_skin_m": self.flight_skin,
-                }
-                if self.quiet_time > 0
-                else {}
-            ),
+            **({"quiet_speed_mps": self.quiet_speed, "quiet_time_s": self.quiet_time} if self.quiet_time > 0 else {}),
             **(
                 {
                     "neck_ratio": self.neck_ratio,
@@ -247,14 +236,6 @@ class Study:
             raise InputError(
                 f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both > 0, or both 0"
             )
-        flight = f["impact"].get("quiet_flight", 0.0)
-        if not (math.isfinite(flight) and flight >= 0):
-            raise InputError(f"{w}: impact.quiet_flight = {flight}: a clearance in mean bed diameters, >= 0 (0: off)")
-        if flight and not f["impact"].get("quiet_time", 0.0) > 0:
-            raise InputError(
-                f"{w}: impact.quiet_flight = {flight}: an atom in flight is one more kind of quiet atom, so it "
-                "needs the quiet rule on (quiet_time and quiet_fraction > 0)"
-            )
         for key, val in f["settle"].items():
             if not val > 0:
                 raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
@@ -319,10 +300,6 @@ class Study:
             self._check_fits(name, bed)
             if self.neck_ratio:
                 self._check_necks(name, bed)
-            try:
-                self.flight_skin(self.settling(name), 0.0)  # refuses a clearance too small for the bed
-            except InputError as err:
-                raise InputError(f"{w}: beds.{name}: {err}") from None
         self._variants: dict[str, Study] = {}
         if variant == MAIN:
             for name in f.get("variants", {}):
@@ -554,7 +531,6 @@ class Study:
                 member=k,
                 quiet_speed=self.quiet_speed(st),
                 quiet_time=imp.get("quiet_time", 0.0),
-                flight_skin=self.flight_skin(st, d),
                 neck_ratio=self.neck_ratio,
                 neck_layer=layer,
             )
@@ -566,24 +542,6 @@ class Study:
         quiet_fraction of sqrt(2 g rise d), the speed that lifts a cluster the classification's rise)."""
         rise = self.f["classify"]["rise"] * st.bed.d
         return self.f["impact"].get("quiet_fraction", 0.0) * math.sqrt(2.0 * st.gravity * rise)
-
-    def flight_skin(self, st, d_incident: float) -> float:
-        """The clearance [m] of an atom in flight when a run ends (fouling.impact.quiet_flight, in mean
-        bed diameters; 0: off): no other atom's surface within it. On a sintered bed it reaches past the
-        classification's reach too (its reach times the largest r_i + r_j of the impact), so an atom the
-        classification could join to another is never in flight."""
-        clearance = self.f["impact"].get("quiet_flight", 0.0)
-        if not clearance:
-            return 0.0
-        # a quiet atom must not cover half the clearance by t_max either, or one in flight could meet it
-        reach = 2.0 * self.quiet_speed(st) * self.f["impact"]["t_max"]
-        if reach > clearance * st.bed.d:
-            raise InputError(
-                f"impact.quiet_flight = {clearance}: a clearance of {clearance * st.bed.d:.3g} m, less "
-                f"than twice what an atom at the quiet speed covers by t_max ({reach:.3g} m): raise it to at least "
-                f"{reach / st.bed.d:.3g} bed diameters"
-            )
-        return clearance * st.bed.d + self.classify_reach * 0.5 * (d_incident + max(st.bed.diameters()))
 
     def members(self) -> range:
         return range(1, self.ensemble + 1)

@@ -3,7 +3,6 @@ hand-made states, a small poured bronze bed (pour, settling with the law's adhes
 by the real engine, and the study's checks of bad input."""
 
 import copy
-import json
 import math
 
 import numpy as np
@@ -46,10 +45,6 @@ def small_config(gamma=0.01, **fouling_changes):
     f["bounce_picture"] = {"variant": "main", "batch": "b2", "frames": 4, "window": 3.0e-6}
     f.update(fouling_changes)
     return cfg
-
-
-#: the shipped config's fouling impacts (the bad-input cases change one key of it)
-IMPACT = configuration.load()["fouling"]["impact"]
 
 
 @pytest.fixture(scope="module")
@@ -227,31 +222,6 @@ def test_slow_impact_sticks_and_fast_one_removes(small):
     assert out[5.0]["parameters"]["batch"] == "b2" and out[5.0]["provenance"]
 
 
-def test_an_atom_in_flight_ends_a_run_no_differently(small, tmp_path):
-    """The quiet rule's flight clause (fouling.impact.quiet_flight): an atom moving up with no other
-    within a clearance that neither it nor a quiet atom can cover by t_max meets no body before t_max,
-    and out of contact only gravity acts on it, so its classification cannot change. The same 5 m/s
-    impact, which knocks particles out, is run with the clause on and off: the same class, incident
-    outcome and removal count, and the run with it ends no later. Fails if the clause counted an atom
-    in contact as in flight (the run would end while particles are still being knocked loose) or if
-    the deck ignored it (config, variables)."""
-    study, root, _ = small
-    off = fouling.Study(small_config(impact={**small_config()["fouling"]["impact"], "quiet_flight": 0.0}))
-    out, steps = {}, {}
-    for name, st in (("on", study), ("off", off)):
-        imp = st.impact("b2", 5.0, 2)
-        assert (imp.flight_skin > 0) == (name == "on") and imp.variables().get("flight", "0") == (
-            "1" if name == "on" else "0"
-        )
-        run = simulate_impact(imp, root / "bed" / "run", tmp_path / name / "run")
-        out[name] = pf.summarise(imp, run, rise=st.f["classify"]["rise"])
-        steps[name] = int(json.loads((run / "run.json").read_text())["printed"]["impact.txt"].split()[1])
-    assert out["on"]["removed"] >= 1
-    for key in ("outcome", "incident", "removed"):
-        assert out["on"][key] == out["off"][key], key
-    assert steps["on"] <= steps["off"]
-
-
 def test_sintered_necks_change_the_impact_on_the_same_bed(small, tmp_path):
     """The same settled bed and the same 5 m/s impact, once powdery and once with every contact of the
     bed sintered at the start (X/D 0.24, sinter.in): every bed particle is flagged for the one step,
@@ -329,12 +299,6 @@ def test_a_fixed_seed_repeats_the_impact_bit_for_bit(small, tmp_path):
         ({"mechanisms": {"entries": ["main", "nope"]}}, "mechanisms.entries: 'nope' is not in fouling.variants"),
         ({"edges": {"variants": ["main", "nope"]}}, "edges.variants: 'nope' is not in fouling.variants"),
         ({"bed_yields": "no"}, "bed_yields = 'no': true or false"),
-        ({"impact": {**IMPACT, "quiet_flight": -0.1}}, "impact.quiet_flight = -0.1: a clearance in mean bed diameters"),
-        ({"impact": {**IMPACT, "quiet_flight": 0.01}}, "beds.small: impact.quiet_flight = 0.01: a clearance of"),
-        (
-            {"impact": {**IMPACT, "quiet_time": 0.0, "quiet_fraction": 0.0}},
-            "impact.quiet_flight = 0.1: an atom in flight is one more kind of quiet atom",
-        ),
     ],
 )
 def test_bad_input_is_refused_before_any_run(change, message):
