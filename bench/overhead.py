@@ -9,7 +9,7 @@ Sums, over every run directory under RESULTS_DIR, LIGGGHTS's ``Loop time of T on
 ``launch.wall_s``: start-up, reading the restart, the loops, writing the dumps). Of the cores'
 WALL_SECONDS x CORES the rest is the workflow's: Snakemake (DAG, scheduling, job start), the
 analysis jobs, gzip of the dumps. With tools/run.py's timing file instead of the wall time, only
-the runs written since that run started count, and beside the engines stand the jobs' summed
+the runs written while that run ran count, and beside the engines stand the jobs' summed
 durations: what of the cores' time no job filled is Snakemake's own share (DAG, scheduling, job
 start, idle cores). Prints one JSON line.
 """
@@ -25,12 +25,12 @@ from liggghts_inputs.engine import read_log  # noqa: E402
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs")
 
 
-def main(root: Path, wall: float, cores: int, since: float = 0.0) -> dict:
+def main(root: Path, wall: float, cores: int, since: float = 0.0, until: float = float("inf")) -> dict:
     loops = engine = 0.0
     runs = 0
     for record in root.rglob("run.json"):
         run = record.parent
-        if run.name.startswith(".") or record.stat().st_mtime < since:
+        if run.name.startswith(".") or not since <= record.stat().st_mtime <= until:
             continue
         rec = json.loads(record.read_text())
         runs += 1
@@ -61,7 +61,7 @@ if __name__ == "__main__":
     root = Path(sys.argv[1])
     if sys.argv[2].endswith(".json"):
         t = json.loads(Path(sys.argv[2]).read_text())
-        out = main(root, t["wall_s"], t["cores"], since=t["started_epoch_s"])
+        out = main(root, t["wall_s"], t["cores"], since=t["started_epoch_s"], until=t["started_epoch_s"] + t["wall_s"])
         out.update(jobs=t["jobs"], job_core_s=t["job_core_s"], snakemake_share=t["snakemake_share"])
         print(json.dumps(out))
     else:
