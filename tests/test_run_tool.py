@@ -51,3 +51,11 @@ def test_the_time_left_follows_what_this_run_measured():
     assert p.out.getvalue().rstrip().endswith("about 4 min left")  # (8 x 60 + 10 + 0.5) / 2 = 245 s
     t = p.timing(p.t0 + 120.0)
     assert t["jobs"] == 2 and abs(t["snakemake_share"] - (1 - 120.0 / 240.0)) < 0.01
+
+
+def test_what_follows_the_double_dash_goes_to_snakemake():
+    a = run.parse(["studies", "--cores", "2", "--", "--dry-run", "--profile", "profiles/slurm"])
+    assert (a.target, a.cores, a.snakemake_args) == ("studies", 2, ["--dry-run", "--profile", "profiles/slurm"])
+    assert run.parse(["all"]).snakemake_args == []
+    with pytest.raises(SystemExit):
+        run.parse(["all", "--dry-run"])  # Snakemake's options only after --

@@ -180,7 +180,11 @@ class Progress:
         return {r: round(sum(d) / len(d), 4) for r, d in sorted({**by_family, **self.durations}.items()) if d}
 
 
-def main(argv=None) -> int:
+def parse(argv) -> argparse.Namespace:
+    """The tool's own arguments, and everything after ``--`` as Snakemake's (split off before argparse,
+    which would otherwise match the empty Snakemake list right after the target and refuse the rest)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    cut = argv.index("--") if "--" in argv else len(argv)
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("target", help="Snakemake target (a rule such as all or studies, or a file)")
     ap.add_argument("--cores", type=int, default=os.cpu_count())
@@ -190,8 +194,13 @@ def main(argv=None) -> int:
         action="store_true",
         help=f"write this run's measured seconds per job into {COSTS.relative_to(ROOT)}",
     )
-    ap.add_argument("snakemake_args", nargs="*", help="after --: passed to Snakemake")
-    a = ap.parse_args(argv)
+    a = ap.parse_args(argv[:cut])
+    a.snakemake_args = argv[cut + 1 :]
+    return a
+
+
+def main(argv=None) -> int:
+    a = parse(argv)
     costs = {}
     for path in (COSTS, LOCAL_COSTS):
         if path.exists():
