@@ -59,3 +59,12 @@ def test_what_follows_the_double_dash_goes_to_snakemake():
     assert run.parse(["all"]).snakemake_args == []
     with pytest.raises(SystemExit):
         run.parse(["all", "--dry-run"])  # Snakemake's options only after --
+
+
+def test_no_share_when_the_jobs_add_up_to_more_than_the_cores_had():
+    """On a cluster a job's duration, start line to finished line, holds its time in the queue."""
+    p = _progress({})
+    p.durations["ledger_impacts_run__ref"] = [1e6]
+    assert p.timing(p.t0 + 10.0)["snakemake_share"] is None
+    p.durations["ledger_impacts_run__ref"] = [5.0]
+    assert p.timing(p.t0 + 10.0)["snakemake_share"] == pytest.approx(0.75)

@@ -166,7 +166,9 @@ class Progress:
             "jobs": sum(len(d) for d in self.durations.values()),
             "job_core_s": round(job_s, 1),
             "core_s": round(core_s, 1),
-            "snakemake_share": round(1 - job_s / core_s, 4) if core_s else None,
+            # a job's duration runs from its start line to its finished line: on a cluster (profile
+            # slurm) that holds its time in the queue, so the jobs can add up to more than the cores had
+            "snakemake_share": round(1 - job_s / core_s, 4) if core_s and job_s <= core_s else None,
             "job_core_s_by_rule": {r: round(sum(d), 1) for r, d in sorted(self.durations.items())},
         }
 
@@ -242,11 +244,16 @@ def main(argv=None) -> int:
     timing = p.timing(time.monotonic())
     (log.parent / f"{Path(a.target).name}.timing.json").write_text(json.dumps(timing, indent=1) + "\n")
     if timing["jobs"]:
+        share = timing["snakemake_share"]
         p.say(
             f"{timing['jobs']} jobs took {timing['job_core_s']:.0f} core-s of the {timing['core_s']:.0f} the "
-            f"{a.cores} cores had in {minutes(timing['wall_s'])}: Snakemake's own share (DAG, scheduling, job "
-            f"start, idle cores) {100 * timing['snakemake_share']:.1f} % "
-            f"({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})"
+            f"{a.cores} cores had in {minutes(timing['wall_s'])}: "
+            + (
+                f"Snakemake's own share (DAG, scheduling, job start, idle cores) {100 * share:.1f} %"
+                if share is not None
+                else "more than the cores had, so the jobs' times hold waiting (a cluster's queue): no share"
+            )
+            + f" ({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})"
         )
     if p.durations:
         known = {**costs, **p.measured()}
