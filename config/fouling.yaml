@@ -89,8 +89,8 @@ fouling:
     # the entries mapped at every speed of the main map, their regime maps beside the configured study's
     # and their edges located (results/figures/fouling_mechanism_maps.png, tables/fouling_mechanism_edges.csv)
     maps: [elastic_bed]
-    entries: [main, elastic_bed, bonded_elastic_bed, history_spin, thornton_ning, compacted, dt_half,
-              sintered_mech, sintered_history_spin, sintered_elastic]
+    entries: [main, elastic_bed, bonded_elastic_bed, history_spin, rolling, thornton_ning,
+              compacted, dt_half, sintered_mech, sintered_history_spin, sintered_elastic]
     # the entries on the sintered bed, compared with 3.1.4 (the incident always bounced)
     sintered: [sintered_mech, sintered_history_spin, sintered_elastic]
     # the single contact: these laws, these batches' incidents (null: all), the engine's bisection of the
@@ -241,6 +241,13 @@ fouling:
       purpose: "mechanism"
       hypothesis: "the thesis law's kinetic friction (no tangential spring) dissipates every tangential motion and, without spin, the spheres can only slide: a Mindlin-type spring stores and returns tangential work and spin lets contacts roll, so the bed is stiffer in shear and gives more back"
       set:
+        fouling: {tangential: history, spin: true, speeds: *mechanism_speeds}
+    rolling:
+      label: "rolling resistance (epsd2, mu_r 0.1), sticking friction and spin"
+      purpose: "mechanism"
+      hypothesis: "loose adhesive packings are held by their resistance to sliding and rolling: with sticking friction and spin alone (history_spin) the spheres roll freely out of the incident's way; a rolling torque up to mu_r R* |F_n| (LIGGGHTS's epsd2 beside the law; mu_r = 0.1 assumed, the order fine powders are modelled with) makes the network stiff in rolling too, and the incident bounces if that was what the bed lacked (the limit's load is the study's: the repulsive force, which an adhesive contact at rest keeps)"
+      set:
+        materials: {bronze: {mu_r: 0.1}}
         fouling: {tangential: history, spin: true, speeds: *mechanism_speeds}
     thornton_ning:
       label: "Thornton & Ning (1998) law (bed and incidents)"

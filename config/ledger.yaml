@@ -77,9 +77,9 @@ ledger:
       set: {beds: {settle: {t_settle: 0.1, damping_time: 3.0e-4}}}
     settle_gentle:
       item: 7
-      label: "settling 0.2 s, drag 3 ms"
-      hypothesis: "the settling of the imperfect beds (items 5, 6: 0.2 s with a relaxation time of 3 ms, which lets their spheres slide into place) on the ideal lattice: it should change nothing, so that items 5 and 6 differ from the reference by their beds alone"
-      set: {beds: {settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+      label: "settling until at rest, drag 3 ms"
+      hypothesis: "the settling of the imperfect beds (items 5, 6: a relaxation time of 3 ms, which lets their spheres slide into place, until the bed's kinetic energy is below 1e-6 N m g d, at most 0.2 s) on the ideal lattice: it should change nothing, so that items 5 and 6 differ from the reference by their beds alone"
+      set: {beds: {settle: {t_settle: 0.2, damping_time: 3.0e-3, until_rest: 1.0e-6}}}
     first_separation:
       item: 8
       label: "rebound at first separation"
@@ -143,22 +143,22 @@ ledger:
       label: "imperfect beds (10)"
       hypothesis: "a real bed is not a perfect lattice: diameters scatter (assumed: standard deviation 0.5 % of d, 25 um, the order of commercial plastic balls' tolerance), and the spheres then sit where their sizes put them, with gaps; force chains branch, the ratio of each impact scatters as the experiment's do, and its mean may move"
       set: {beds: {imperfect: {size_sd: 0.005, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
-                    settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+                    settle: {t_settle: 0.2, damping_time: 3.0e-3, until_rest: 1.0e-6}}}
     imperfect_fine:
       item: 6
       label: "imperfect beds, sd 0.1 % (10)"
       hypothesis: "how the imperfect beds' ratios depend on the tolerance: a five times tighter one (5 um on 5 mm, precision-ground balls); if the ratio returns to the lattice's, the perfect lattice is only the limit of a tight tolerance"
       set: {beds: {imperfect: {size_sd: 0.001, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
-                    settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+                    settle: {t_settle: 0.2, damping_time: 3.0e-3, until_rest: 1.0e-6}}}
     gap105:
       item: 5
       label: "quasi-2D, gap 1.05 d (10)"
       hypothesis: "the experiment's container: front and back walls a little more than one diameter apart, the imperfect beds of item 6 placed at random across the gap (a perfect bed would never leave its plane); the spheres' wall contacts and out-of-plane motion take energy the planar bed keeps"
       set: {beds: {gap: 1.05, imperfect: {size_sd: 0.005, jitter: 0.05, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
-                    settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+                    settle: {t_settle: 0.2, damping_time: 3.0e-3, until_rest: 1.0e-6}}}
     gap12:
       item: 5
       label: "quasi-2D, gap 1.2 d (10)"
       hypothesis: "a wider gap: more room to leave the plane, a looser bed"
       set: {beds: {gap: 1.2, imperfect: {size_sd: 0.005, jitter: 0.2, seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
-                    settle: {t_settle: 0.2, damping_time: 3.0e-3}}}
+                    settle: {t_settle: 0.2, damping_time: 3.0e-3, until_rest: 1.0e-6}}}

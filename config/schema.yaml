@@ -14,6 +14,7 @@ $defs:
       rho: {type: number, description: "density [kg/m^3], > 0"}
       gamma: {type: number, description: "surface free energy [J/m^2], >= 0; Gamma = 2 sqrt(gamma_i gamma_j)"}
       mu: {type: number, description: "friction coefficient [-], >= 0"}
+      mu_r: {type: number, default: 0, description: "rolling friction coefficient [-], >= 0: LIGGGHTS's epsd2 rolling resistance, torque <= mu_r R* |F_n| (0: none, the thesis; needs the thesis law, tangential: history and spin)"}
       d:
         type: [number, "null"]
         description: "particle diameter [m], > 0; null for a wall-only material"
@@ -157,13 +158,15 @@ properties:
       settle:
         type: object
         additionalProperties: false
-        description: "settling stage: dt [s], damping_time (m/c of the temporary drag c) [s], t_settle (damped) and t_check (undamped) [s]"
+        description: "settling stage: dt [s], damping_time (m/c of the temporary drag c) [s], t_settle (damped) and t_check (undamped) [s], optionally damped only until at rest (until_rest)"
         default: {}
         properties:
           dt: {type: number, default: 1.0e-6, description: "time step of the settling [s]"}
           damping_time: {type: number, default: 1.5e-4, description: "relaxation time m/c of the drag c of the damped stage [s]"}
           t_settle: {type: number, default: 0.05, description: "damped settling time [s]"}
           t_check: {type: number, default: 0.005, description: "undamped time after the drag is removed [s]"}
+          until_rest: {type: number, default: 0, description: "> 0: the damped stage ends at the first check at which the bed's kinetic energy is below this fraction of N m g d (t_settle is then its longest); 0: damped for t_settle"}
+          rest_every: {type: number, default: 0.005, description: "interval of those checks [s]"}
       pour:
         type: object
         additionalProperties: false

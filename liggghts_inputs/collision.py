@@ -51,15 +51,39 @@ def check_neck_ratio(ratio, where: str) -> float:
     return float(ratio)
 
 
-def history_values(law: str, tangential: str) -> int:
+def history_values(law: str, tangential: str, rolling: bool = False) -> int:
     """How many values a contact's history holds in the engine (what compute pair/gran/local's
     ``history`` lists, before its ``delta``): gaebler's four (delta_max, delta_p, R_c, the neck
-    offset) and three of `tangential history`'s shear; the stock laws' `tangential history` three
-    after their normal model's (hertz, hooke: none; thornton_ning, as custom_contact/patches/0005
-    rewrote it: four, the largest overlap, the detached flag and two LIGGGHTS keeps for others)."""
+    offset), three of `tangential history`'s shear and three of the epsd2 rolling torque; the stock
+    laws' `tangential history` three after their normal model's (hertz, hooke: none; thornton_ning,
+    as custom_contact/patches/0005 rewrote it: four, the largest overlap, the detached flag and two
+    LIGGGHTS keeps for others)."""
     if law == "gaebler":
-        return 4 + (3 if tangential == "history" else 0)
+        return 4 + (3 if tangential == "history" else 0) + (3 if rolling else 0)
     return {"hertz": 3, "hooke": 3, "thornton_ning": 7}[law]
+
+
+def rolling_on(materials) -> bool:
+    """Whether any of ``materials`` has rolling resistance (mu_r > 0): the decks then run LIGGGHTS's
+    epsd2 rolling model beside the thesis law (liggghts_inputs.includes.materials_include)."""
+    return any(m.mu_r > 0 for m in materials)
+
+
+def check_rolling(law: str, tangential: str, spin: bool, materials, where: str) -> None:
+    """Rolling resistance (a material's mu_r > 0) exists only where it can act: with the thesis law
+    and its sticking friction (the one combination custom_contact/style_contact_model.whitelist
+    compiles: epsd2's spring is k_t R*^2, k_t the law's 8 G* a) and with spin (a torque on spheres
+    that do not rotate does nothing)."""
+    names = [m.name for m in materials if m.mu_r > 0]
+    if not names:
+        return
+    what = f"{where}: rolling friction (mu_r > 0 of {', '.join(sorted(set(names)))})"
+    if law != "gaebler":
+        raise InputError(f"{what} is compiled for the thesis law (gaebler) only, not {law!r}")
+    if tangential != "history":
+        raise InputError(f"{what} needs tangential: history (LIGGGHTS's epsd2 rides on its sticking friction)")
+    if not spin:
+        raise InputError(f"{what} needs spin: true (a rolling torque on spheres that do not rotate does nothing)")
 
 
 def tangential_variables(law: str, tangential: str) -> dict:
@@ -94,6 +118,7 @@ class Collision:
                         (LIGGGHTS's Coulomb friction with sticking); the stock laws have 'history'
     neck : float        thesis law, sphere-sphere: > 0 starts the spheres joined by a sintered neck
                         of this X/D (:func:`liggghts_inputs.theory.neck_state`; give a gap < 0)
+    wy : float          sphere-wall, spin: the sphere's initial spin about y [rad/s] (rolling tests)
     """
 
     law: str
@@ -111,11 +136,15 @@ class Collision:
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
     tangential: str = "kinetic_coulomb"
     neck: float = 0.0
+    wy: float = 0.0
 
     def __post_init__(self):
         if self.law not in LAWS:
             raise InputError(f"law {self.law!r}: unknown contact law (known: {', '.join(LAWS)})")
         check_tangential(self.tangential)
+        check_rolling(self.law, self.tangential, self.spin, [self.pair.a, self.pair.b], f"collision {self.pair.label}")
+        if self.wy and not (self.pair.wall and self.spin):
+            raise InputError(f"wy = {self.wy} rad/s: an initial spin needs the sphere-wall deck and spin")
         if not (isinstance(self.v, (int, float)) and math.isfinite(self.v)):
             raise InputError(f"impact speed v = {self.v!r}: not a number")
         if self.dt_override is None and not self.v > 0:
@@ -180,9 +209,11 @@ class Collision:
             "vt": repr(float(self.vt)),
             "dt": repr(self.dt),
             "tend": repr(tend),
-            "gap": repr(gap),
+            "gap": repr(float(gap)),
             "spin": int(self.spin),
         }
+        if self.wy:
+            var["wy"] = repr(float(self.wy))
         var.update(tangential_variables(self.law, self.tangential))
         if self.pair.wall:
             var["g"] = repr(float(self.gravity))
@@ -214,6 +245,7 @@ class Collision:
             "pull_rate_Nps": self.pull_rate,
             "hooke_characteristic_velocity_mps": self.characteristic_velocity,
             "neck_ratio": self.neck,
+            **({"initial_spin_y_radps": self.wy} if self.wy else {}),
             "deck_variables": self.variables(),
         }
 

@@ -28,7 +28,7 @@ import yaml
 from .bed import LABEL as BED_LABEL
 from .bed import Bed, PouredBed
 from .collision import Collision, LAWS, STOCK_LAWS
-from .impact import Impact, Settling
+from .impact import MAX_SETTLED_KINETIC_ENERGY, Impact, Settling
 from .materials import InputError, Material, NAME_RE, Pair
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -298,7 +298,13 @@ class Settings:
             if law not in LAWS:
                 raise InputError(f"{where}: beds.laws[{i}]: unknown contact law {law!r}")
         for key, val in beds["settle"].items():
-            if not val > 0:
+            if key == "until_rest":
+                if not 0 <= val < MAX_SETTLED_KINETIC_ENERGY:
+                    raise InputError(
+                        f"{where}: beds.settle.until_rest = {val}: must be >= 0 (0: off) and below the "
+                        f"settled bed's rest ({MAX_SETTLED_KINETIC_ENERGY} N m g d)"
+                    )
+            elif not val > 0:
                 raise InputError(f"{where}: beds.settle.{key} = {val}: must be > 0")
         for i, c in enumerate(imp["cases"]):
             if c not in (1, 2, 3):
@@ -548,6 +554,8 @@ class Settings:
             damping_time=st["damping_time"],
             t_settle=st["t_settle"],
             t_check=st["t_check"],
+            until_rest=st["until_rest"],
+            rest_every=st["rest_every"],
             pour_fall_times=pour["fall_times"],
             pour_damping_fall_times=pour["damping_fall_times"],
             spin=self.cfg["spin"],

@@ -26,7 +26,15 @@ import numpy as np
 
 from . import theory
 from .bed import Bed, PouredBed
-from .collision import LAWS, MAX_DT_FRACTION, check_tangential, history_values, tangential_variables
+from .collision import (
+    LAWS,
+    MAX_DT_FRACTION,
+    check_rolling,
+    check_tangential,
+    history_values,
+    rolling_on,
+    tangential_variables,
+)
 from .engine import EngineFailure, read_record, record_only, run_deck, staged_restart
 from .includes import HOOKE_CHARACTERISTIC_VELOCITY, materials_include, per_pair_line, restitution_matrix
 from .materials import InputError, Material, Pair
@@ -77,6 +85,9 @@ class Settling:
     dt : float        time step [s]
     damping_time : float  relaxation time m / c of the settling drag c [s]
     t_settle, t_check : float   damped and undamped durations [s]
+    until_rest : float  > 0: the damped stage ends early, at the first check (every ``rest_every`` s)
+                      at which the bed's kinetic energy is below this fraction of N m g d; t_settle
+                      is then its longest duration (0: damped for t_settle)
     spin : bool; restitution : float or 4x4 matrix of atom-type pairs (stock laws)
     characteristic_velocity : float  stock hooke's characteristicVelocity [m/s]
     pour_fall_times : float  a poured bed's pour: its duration, in fall times sqrt(d/g) of one diameter
@@ -110,6 +121,8 @@ class Settling:
     damping_time: float = 1.5e-4
     t_settle: float = 0.01
     t_check: float = 0.005
+    until_rest: float = 0.0
+    rest_every: float = 0.005
     spin: bool = False
     restitution: float | tuple = 1.0
     characteristic_velocity: float = HOOKE_CHARACTERISTIC_VELOCITY
@@ -127,6 +140,7 @@ class Settling:
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
         check_tangential(self.tangential)
+        check_rolling(self.law, self.tangential, self.spin, self.bed.atom_types(self.incident), f"bed {self.bed.label}")
         if self.friction_load not in FRICTION_LOADS:
             raise InputError(
                 f"bed {self.bed.label}: friction_load {self.friction_load!r}: known are {', '.join(FRICTION_LOADS)}"
@@ -152,12 +166,18 @@ class Settling:
             "damping_time",
             "t_settle",
             "t_check",
+            "rest_every",
             "pour_fall_times",
             "pour_damping_fall_times",
             "pour_gravity",
         ):
             if not getattr(self, name) > 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be > 0")
+        if not 0 <= self.until_rest < MAX_SETTLED_KINETIC_ENERGY:
+            raise InputError(
+                f"bed settling: until_rest = {self.until_rest}: must be >= 0 (0: off) and below the "
+                f"rest the settled bed is checked against ({MAX_SETTLED_KINETIC_ENERGY} N m g d)"
+            )
         for name in ("pour_relax_fall_times", "pour_relax_gravity"):
             if not getattr(self, name) >= 0:
                 raise InputError(f"bed settling: {name} = {getattr(self, name)}: must be >= 0")
@@ -166,6 +186,12 @@ class Settling:
         if self.pour_mu is not None and not isinstance(self.bed, PouredBed):
             raise InputError(f"bed {self.bed.label}: pour_mu is a poured bed's (a lattice is not poured)")
         self.incident.radius
+
+    @property
+    def weight_energy(self) -> float:
+        """N m g d: the bed's weight lifted by one diameter [J] (mean mass; the scale of rest)."""
+        b = self.bed
+        return b.n_particles * b.material.mass * GRAVITY * b.d
 
     @property
     def gravity(self) -> float:
@@ -195,8 +221,17 @@ class Settling:
             "t_settle": repr(t_settle),
             "t_check": repr(t_check),
             "spin": int(self.spin),
+            # the early end of the damped stage, when on (the deck's defaults: off)
+            **(
+                {
+                    "ke_rest": repr(self.until_rest * self.weight_energy),
+                    "rest_every": repr(self.rest_every),
+                }
+                if self.until_rest > 0 and self.preparation == "settled"
+                else {}
+            ),
             # compute pair/gran/local's columns: ids (3), the history, then the overlap
-            "overlap_column": 4 + history_values(self.law, self.tangential),
+            "overlap_column": 4 + history_values(self.law, self.tangential, rolling_on(b.atom_types(self.incident))),
             **tangential_variables(self.law, self.tangential),
         }
 
@@ -313,16 +348,14 @@ def simulate_settling(
     prov = provenance("in.bed_settle", [f"laws/{s.law}.in"], materials=mats)
 
     def finish(work: Path) -> dict:
-        ke, max_overlap, count = (float(x) for x in (work / "settle.txt").read_text().split()[:3])
+        ke, max_overlap, count, damped = (float(x) for x in (work / "settle.txt").read_text().split()[:4])
         max_overlap = max(max_overlap, 0.0)  # the reduction of no contact at all is -1e20
         reasons = []
         if not (math.isfinite(ke) and max_overlap < MAX_SETTLED_OVERLAP * s.bed.d):
             reasons.append(
                 f"collapsed: largest overlap {max_overlap:.3g} m (>= {MAX_SETTLED_OVERLAP} d) or kinetic energy {ke}"
             )
-        ke_limit = s.rest_energy or (
-            MAX_SETTLED_KINETIC_ENERGY * s.bed.n_particles * s.bed.material.mass * GRAVITY * s.bed.d
-        )
+        ke_limit = s.rest_energy or MAX_SETTLED_KINETIC_ENERGY * s.weight_energy
         limit_text = "the configured rest energy" if s.rest_energy else f"{MAX_SETTLED_KINETIC_ENERGY} N m g d"
         if math.isfinite(ke) and ke >= ke_limit:
             reasons.append(
@@ -339,6 +372,7 @@ def simulate_settling(
             "kinetic_energy_J": ke,
             "max_overlap_m": max_overlap,
             "particles": int(count),
+            "damped_s": damped,
             "valid": not reasons,
             "not_valid_because": reasons,
             "valid_definition": f"every particle there, at rest (kinetic energy < {limit_text}, {ke_limit:.3g} J), "
@@ -429,6 +463,9 @@ class Impact:
             raise InputError(f"{where}: keep_every = {self.keep_every!r}: an interval in frames, an integer >= 1")
         if self.point is not None and not self.poured:
             raise InputError(f"{where}: a chosen point is for poured beds; a lattice's impact cases are 1, 2 and 3")
+        s = self.settling
+        if self.incident is not None:
+            check_rolling(s.law, s.tangential, s.spin, s.bed.atom_types(self.incident), where)
         self._point()  # checks case and width
 
     @property

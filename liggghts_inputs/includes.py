@@ -61,7 +61,9 @@ def materials_include(
     coefficientRestitution (stock laws: one number or a matrix) and surfaceEnergy = Gamma
     (thornton_ning's pull-off 1.5 pi R* gamma_s is then the thesis's). Scalar:
     characteristicVelocity (stock hooke's stiffness) [m/s]; repulsiveFriction (the thesis law's
-    Coulomb limit on the net normal force of eq 4.18, 0, or on its repulsive part alone, 1).
+    Coulomb limit on the net normal force of eq 4.18, 0, or on its repulsive part alone, 1). With a
+    material's rolling friction mu_r > 0: coefficientRollingFriction per pair (the smaller mu_r) and
+    the deck variable ``rolling`` = 1 (laws/gaebler.in adds LIGGGHTS's epsd2 rolling model).
     """
     n = len(types)
     e = restitution_matrix(restitution, n)
@@ -80,6 +82,11 @@ def materials_include(
     per_pair("coefficientFriction", mu)
     per_pair("coefficientRestitution", e)
     per_pair("surfaceEnergy", [[2.0 * math.sqrt(a.gamma * b.gamma) for b in types] for a in types])
+    if any(m.mu_r > 0 for m in types):
+        # LIGGGHTS's epsd2 rolling resistance beside the thesis law (laws/gaebler.in reads `rolling`):
+        # the pair's coefficient is the smaller of the two, as the friction coefficient's
+        per_pair("coefficientRollingFriction", [[min(a.mu_r, b.mu_r) for b in types] for a in types])
+        lines.append("variable rolling index 1")
     lines.append(
         f"fix mat_characteristicVelocity all property/global characteristicVelocity scalar "
         f"{_fmt(characteristic_velocity)}"

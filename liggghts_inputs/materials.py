@@ -36,6 +36,9 @@ class Material:
     gamma : float  surface free energy [J/m^2]
     mu : float     friction coefficient [-]
     d : float or None  particle diameter [m]; None for a wall-only material
+    mu_r : float   rolling friction coefficient [-]: LIGGGHTS's epsd2 rolling resistance, its torque
+                   limited to mu_r R* |F_n| (0: none, the thesis; needs the thesis law with
+                   ``tangential: history`` and spin, :func:`check_rolling`)
     """
 
     name: str
@@ -46,6 +49,7 @@ class Material:
     gamma: float
     mu: float
     d: float | None = None
+    mu_r: float = 0.0
 
     def __post_init__(self):
         where = f"material {self.name!r}"
@@ -62,6 +66,7 @@ class Material:
             (self.gamma >= 0, f"gamma = {self.gamma} J/m^2: surface energy must be >= 0"),
             (self.mu >= 0, f"mu = {self.mu}: friction coefficient must be >= 0"),
             (self.d is None or self.d > 0, f"d = {self.d} m: diameter must be > 0"),
+            (self.mu_r >= 0, f"mu_r = {self.mu_r}: rolling friction coefficient must be >= 0"),
         ]
         for ok, msg in checks:
             if not (isinstance(ok, bool) and ok):
@@ -80,8 +85,9 @@ class Material:
 
     def as_dict(self) -> dict:
         # its fields are scalars: a flat copy is dataclasses.asdict's result, without its deep copy
-        # (called for every run's parameters, thousands of times in a dry run)
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        # (called for every run's parameters, thousands of times in a dry run); mu_r only when on,
+        # so that a run without rolling resistance keeps the record it had before mu_r existed
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "mu_r" or self.mu_r}
 
 
 @dataclass(frozen=True)

@@ -55,6 +55,8 @@ def summarise_settling(s: Settling, run_dir: Path, dest: Path | None = None) -> 
         "container_width_m": s.bed.container_width,
         "container_depth_m": s.bed.container_depth,
         "kinetic_energy_J": eng["kinetic_energy_J"],
+        # the damped stage's length (shorter than t_settle when it ends at rest: until_rest)
+        "damped_s": eng["damped_s"],
         "contacts": int(len(contacts)),
         "max_overlap_m": float(overlaps.max()) if len(overlaps) else 0.0,
         "max_history_overlap_m": float(hist_max.max()) if (len(hist_max) and s.law == "gaebler") else None,

@@ -213,6 +213,41 @@ def test_bad_case_and_narrow_bed_are_rejected(settings):
         settings.impact("gaebler", "nylon-42x1x9", "steel", 5, 2.0)
 
 
+def test_settling_until_rest_ends_early_with_the_fixed_time_beds_state(settings, engine, tmp_path):
+    """until_rest ends the damped stage at the first check (every rest_every) at which the bed's
+    kinetic energy is below until_rest N m g d. It must end before t_settle, at a multiple of
+    rest_every, with the energy below the bound then (the undamped stretch after it adds little), and
+    the bed must be the one a fixed damped stage of that length gives, to the last digit (the chunks
+    are one run: LIGGGHTS's later chunks skip the setup); a bound no bed reaches runs t_settle."""
+    bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=3, width=6)
+    kw = dict(t_settle=0.05, t_check=0.002, damping_time=1.5e-4)
+    st = Settling("gaebler", bed, settings.materials["steel"], until_rest=1e-11, rest_every=0.002, **kw)
+    early = settle(st, tmp_path / "early")
+    t = early["damped_s"]
+    assert 0 < t < 0.05 and abs(t / 0.002 - round(t / 0.002)) < 1e-9
+    assert early["valid"] and early["kinetic_energy_J"] < 1e-5 * st.weight_energy
+    # a fixed stage of t: ceil(t_settle / dt) steps, so t_settle half a step short of t
+    fixed = settle(dataclasses.replace(st, until_rest=0.0, t_settle=t - 0.5 * st.dt), tmp_path / "fixed")
+    assert fixed["damped_s"] == pytest.approx(t, rel=1e-12)
+    a, b = (read_dump(dump(tmp_path / name, "dump.settled")) for name in ("early", "fixed"))
+    for col in ("x", "z", "vx", "vz"):
+        assert np.array_equal(a[col][0], b[col][0]), col
+    # one check earlier the bed was not yet at rest: the rule took the first check below the bound
+    assert t > 0.003, "the bound must take more than one check to test this"
+    st_short = dataclasses.replace(st, until_rest=0.0, t_settle=t - 0.002 - 0.5 * st.dt, t_check=1e-6)
+    before = settle(st_short, tmp_path / "before")
+    assert before["kinetic_energy_J"] >= 1e-11 * st.weight_energy
+    never = settle(dataclasses.replace(st, until_rest=1e-30, t_settle=0.006), tmp_path / "never")
+    assert never["damped_s"] == pytest.approx(0.006)
+
+
+def test_until_rest_out_of_range_is_rejected(settings):
+    bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=3, width=6)
+    for bad in (-1e-6, 1e-5, 1.0):
+        with pytest.raises(InputError, match="until_rest"):
+            Settling("gaebler", bed, settings.materials["steel"], until_rest=bad)
+
+
 def test_the_settled_restart_is_kept_gzipped_and_staged_for_each_impact(small, tmp_path):
     """A settled bed keeps its restart gzipped (bed.restart.gz, the same bytes each time it is
     written: its sha256 is the impact's provenance); an impact gets it decompressed into its scratch
