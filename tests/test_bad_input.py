@@ -47,6 +47,11 @@ def _bad(cfg, path, value):
         (("stock_restitution",), 1.5, "stock_restitution = 1.5: must lie in \\(0, 1\\]"),
         (("hooke_characteristic_velocity",), 0.0, "hooke_characteristic_velocity"),
         (("studies", "friction", "case"), 4, "studies.friction.case"),
+        (("beds", "settle", "until_rest"), -1e-6, "beds.settle.until_rest = -1e-06: must be >= 0"),
+        (("beds", "settle", "until_rest"), 1e-4, "beds.settle.until_rest = 0.0001: .*below the settled bed's rest"),
+        (("materials", "nylon", "mu_r"), -0.1, "materials.nylon: .*rolling friction coefficient must be >= 0"),
+        # rolling resistance where it cannot act: the pipeline's collisions and beds have no spin
+        (("materials", "nylon", "mu_r"), 0.1, "rolling friction \\(mu_r > 0 of nylon\\)"),
     ],
 )
 def test_bad_config_is_rejected_with_its_location(cfg, path, value, message):
