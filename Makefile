@@ -26,12 +26,13 @@ mechanisms: venv engine render-libs
 	$(VENV)/bin/python tools/run.py mechanisms --cores $(CORES)
 
 # lint and the formatters' check (ruff for Python, snakefmt for the Snakefile and rules/; settings in
-# pyproject.toml), then the suite on every core, one test file per worker
+# pyproject.toml), then the suite on every core, one test file per worker, the longest files first
+# (tests/conftest.py LONGEST_FIRST)
 test: venv engine
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
 	$(VENV)/bin/snakefmt --check Snakefile rules
-	$(VENV)/bin/pytest -n $(CORES) --dist loadfile tests
+	$(VENV)/bin/pytest -n $(CORES) --dist loadfile --no-loadscope-reorder tests
 
 engine:
 	bash custom_contact/build_engine.sh

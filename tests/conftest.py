@@ -31,11 +31,30 @@ MPI_MODULES = {"test_workflow_mpi", "test_slurm"}
 SLURM_MODULES = {"test_slurm"}
 
 
+#: the test files that take longest, longest first (their tests' summed durations on 2026-12-18:
+#: `pytest --junitxml`, 111, 63, 47, 46, 34, 26, 17, 16, 16 s; every other file under 10 s). `make test`
+#: runs the files on two workers, whole (`--dist loadfile`), in this order (`--no-loadscope-reorder`:
+#: xdist would order them by their number of tests), so that no long file starts last
+LONGEST_FIRST = (
+    "test_every_target",
+    "test_slurm",
+    "test_poured",
+    "test_bad_input",
+    "test_fouling",
+    "test_workflow_split",
+    "test_single_contact",
+    "test_ledger",
+    "test_workflow_mpi",
+)
+
+
 def pytest_collection_modifyitems(config, items):
-    """Markers by what a test needs, so that `pytest -m "not engine"` runs in seconds without the
-    engine: `engine` (it uses the engine fixture, directly or through another fixture), `mpi` (it
-    runs on two ranks: its name says so, or its module runs MPI throughout), `slurm` (the local
-    SLURM cluster, profiles/slurm)."""
+    """The longest files first (LONGEST_FIRST; the rest as collected), and markers by what a test
+    needs, so that `pytest -m "not engine"` runs in seconds without the engine: `engine` (it uses
+    the engine fixture, directly or through another fixture), `mpi` (it runs on two ranks: its name
+    says so, or its module runs MPI throughout), `slurm` (the local SLURM cluster, profiles/slurm)."""
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.module.__name__.rsplit(".", 1)[-1], len(rank)))  # stable
     for item in items:
         module = item.module.__name__.rsplit(".", 1)[-1]
         if "engine" in item.fixturenames or module in MPI_MODULES:
