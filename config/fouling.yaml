@@ -90,7 +90,7 @@ fouling:
     # and their edges located (results/figures/fouling_mechanism_maps.png, tables/fouling_mechanism_edges.csv)
     maps: [elastic_bed]
     entries: [main, elastic_bed, bonded_elastic_bed, history_spin, rolling, thornton_ning,
-              compacted, dt_half, sintered_mech, sintered_history_spin, sintered_elastic]
+              compacted, deposited, dt_half, sintered_mech, sintered_history_spin, sintered_elastic]
     # the entries on the sintered bed, compared with 3.1.4 (the incident always bounced)
     sintered: [sintered_mech, sintered_history_spin, sintered_elastic]
     # the single contact: these laws, these batches' incidents (null: all), the engine's bisection of the
@@ -261,6 +261,12 @@ fouling:
       hypothesis: "a denser bed has more contacts per sphere (coordination) and so a stiffer network: if the powdery bed is too loose to push the incident back, the compacted one bounces it"
       set:
         fouling: {pour: {mu: 0.0, relax_fall_times: 20.0}, speeds: *mechanism_speeds}
+    deposited:
+      label: "bed grown by deposition (hit and stick, as impaction grows a fouling layer)"
+      purpose: "mechanism"
+      hypothesis: "a fouling layer grows by impaction, each particle stuck where it lands (Vold's ballistic deposition: solid fraction about 0.15, two contacts a particle), not by a pour that packs it to about half: if the poured bed's structure is what the DEM gets wrong, the deposited bed's outcomes differ from it; since its particles hang on one or two contacts, it is expected to give even less back (no bounce, more removal: a chain breaks off more easily than a packed particle is knocked out)"
+      set:
+        fouling: {beds: {w12dep: {particles: 1200, width: 12, deposited: true}}, bed: w12dep, speeds: *mechanism_speeds}
     dt_half:
       label: "half the time step"
       purpose: "mechanism"

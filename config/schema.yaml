@@ -427,7 +427,7 @@ properties:
       bed_batch: {type: string, description: "the batch the bed is poured from"}
       beds:
         type: object
-        description: "bed name -> particles, width (and depth, default the width) of the periodic cell in mean diameters, seed"
+        description: "bed name -> particles, width (and depth, default the width) of the periodic cell in mean diameters, seed; deposited: grown by hit-and-stick deposition instead of poured"
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
         additionalProperties:
           type: object
@@ -438,6 +438,7 @@ properties:
             width: {type: integer}
             depth: {type: integer}
             seed: {type: integer}
+            deposited: {type: boolean, default: false, description: "true: the bed grows by ballistic deposition, each particle stuck where it first touches (liggghts_inputs/deposited.py; the pour's settings are not used)"}
       bed: {type: string, description: "the bed of the regime map (a name in beds)"}
       pour:
         type: object

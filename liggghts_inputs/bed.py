@@ -33,7 +33,8 @@ size distribution (mean and standard deviation), then settled.
 Names, as in result paths (:attr:`Bed.label`, :attr:`PouredBed.label`):
 ``<material>-<width>x<depth>x<layers>[-rect][-sd<s>][-jitter<j>][-seed<k>][-periodic | -gap<g>][-on-<bottom>]``
 (an imperfect lattice: diameters and positions scattered, :class:`Bed`) or
-``<material>-poured<particles>-<width>x<depth>[-sd<s>][-seed<k>][-periodic | -gap<g>][-on-<bottom>]``,
+``<material>-poured<particles>-<width>x<depth>[-sd<s>][-seed<k>][-periodic | -gap<g>][-on-<bottom>]``
+(``-deposited<particles>`` for a bed grown by deposition, :class:`DepositedBed`),
 e.g. ``nylon-42x1x9``, ``steel_100Cr6-5x1x3-rect``, ``nylon-12x12x6``, ``nylon-16x16x6-periodic``,
 ``nylon-42x1x9-gap1.1``, ``nylon-42x1x9-on-bottom_E1e6``, ``nylon-poured200-8x8-sd0.1-seed3``.
 """
@@ -46,6 +47,7 @@ import re
 from .container import CONTAINERS, Container, Wall  # noqa: F401
 from .lattice import CASE_ANGLE_DEG, STACKINGS, Bed  # noqa: F401
 from .poured import MAX_POURED_HEIGHT, PouredBed, normal_classes  # noqa: F401
+from .deposited import DepositedBed  # noqa: F401  (a PouredBed grown by hit-and-stick deposition)
 
 #: a bed's name (:attr:`Bed.label`, :attr:`PouredBed.label`): material, then a lattice
 #: (width x depth x layers, stacking) or a pour (particles, container width x depth in mean

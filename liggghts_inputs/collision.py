@@ -63,12 +63,6 @@ def history_values(law: str, tangential: str, rolling: bool = False) -> int:
     return {"hertz": 3, "hooke": 3, "thornton_ning": 7}[law]
 
 
-def rolling_on(materials) -> bool:
-    """Whether any of ``materials`` has rolling resistance (mu_r > 0): the decks then run LIGGGHTS's
-    epsd2 rolling model beside the thesis law (liggghts_inputs.includes.materials_include)."""
-    return any(m.mu_r > 0 for m in materials)
-
-
 def check_rolling(law: str, tangential: str, spin: bool, materials, where: str) -> None:
     """Rolling resistance (a material's mu_r > 0) exists only where it can act: with the thesis law
     and its sticking friction (the one combination custom_contact/style_contact_model.whitelist

@@ -43,7 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import theory
-from .bed import PouredBed
+from .bed import DepositedBed, PouredBed
 from .collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
 from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
 from .config import check_speed, merged
@@ -336,8 +336,9 @@ class Study:
 
     def _bed(self, name: str, spec: dict) -> PouredBed:
         pb = self.batch(self.f["bed_batch"])
+        kind = DepositedBed if spec.get("deposited") else PouredBed
         try:
-            return PouredBed(
+            return kind(
                 dataclasses.replace(self.material, d=pb.mean),
                 self.bottom,
                 particles=spec["particles"],
@@ -410,19 +411,21 @@ class Study:
     def bed_run(self, variant: str, bed: str, root: str = "results/fouling") -> str:
         """The run record of the settled bed ``bed`` that variant ``variant``'s impacts use: the
         first variant's (``main`` first, then in config order) that settles it the same (the same
-        settling parameters and rest energy, the bed's validity limit), so that variants which
-        change only the impacts or the speeds settle their bed once (the sintered bed's three)."""
-        key = self._bed_key(variant, bed)
+        settling parameters) and judges it at rest by the same or a stricter limit (a rest energy
+        no higher than this variant's: a bed at rest by that limit is at rest by this one), so that
+        variants which change only the impacts or the speeds settle their bed once (the reference of
+        the size variants, the sintered bed's three)."""
+        key, limit = self._bed_key(variant, bed), self.variant_study(variant).rest_energy
         for other in self.variants:
             if other == variant:
                 break
-            if bed in self.variant_study(other).beds and self._bed_key(other, bed) == key:
+            study = self.variant_study(other)
+            if bed in study.beds and self._bed_key(other, bed) == key and study.rest_energy <= limit:
                 return f"{root}/{other}/beds/{bed}/run/run.json"
         return f"{root}/{variant}/beds/{bed}/run/run.json"
 
     def _bed_key(self, variant: str, bed: str) -> str:
-        s = self.variant_study(variant)
-        return json.dumps([s.settling(bed).parameters(), s.rest_energy], sort_keys=True)
+        return json.dumps(self.variant_study(variant).settling(bed).parameters(), sort_keys=True)
 
     # --- what the workflow runs ----------------------------------------------------------------
     def bed(self, name: str | None = None) -> PouredBed:

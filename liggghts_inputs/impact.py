@@ -32,12 +32,11 @@ from .collision import (
     check_rolling,
     check_tangential,
     history_values,
-    rolling_on,
     tangential_variables,
 )
 from .engine import EngineFailure, read_record, record_only, run_deck, staged_restart
 from .includes import HOOKE_CHARACTERISTIC_VELOCITY, materials_include, per_pair_line, restitution_matrix
-from .materials import InputError, Material, Pair
+from .materials import InputError, Material, Pair, rolling_on
 from .provenance import provenance
 from .surface import first_touch, settled_spheres
 
@@ -254,9 +253,10 @@ class Settling:
         return math.sqrt(self.bed.d / self.pour_gravity)
 
     def bed_include(self) -> str:
-        """The lattice's atoms, or the pour of a poured bed (its duration and drag from the fall time)."""
+        """The lattice's atoms, the pour of a poured bed (its duration and drag from the fall time), or a
+        deposited bed's grown particles."""
         b = self.bed
-        if isinstance(b, PouredBed):
+        if isinstance(b, PouredBed) and b.deposition is None:
             tau = self.pour_damping_fall_times * self.fall_time
             friction = None
             if self.pour_mu is not None:
@@ -318,9 +318,10 @@ class Settling:
                     "seeds": b.seeds(),
                     "insert_fraction": b.insert_fraction,
                 }
-                if isinstance(b, PouredBed)
+                if isinstance(b, PouredBed) and b.deposition is None
                 else None
             ),
+            **({"deposition": b.deposition} if isinstance(b, PouredBed) and b.deposition is not None else {}),
             "hooke_characteristic_velocity_mps": self.characteristic_velocity,
             "deck_variables": self.variables(),
         }

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from .materials import InputError, Material
+from .materials import InputError, Material, rolling_on
 
 #: atom types of the single-collision decks: sphere 1, sphere 2, wall
 N_TYPES = 3
@@ -82,7 +82,7 @@ def materials_include(
     per_pair("coefficientFriction", mu)
     per_pair("coefficientRestitution", e)
     per_pair("surfaceEnergy", [[2.0 * math.sqrt(a.gamma * b.gamma) for b in types] for a in types])
-    if any(m.mu_r > 0 for m in types):
+    if rolling_on(types):
         # LIGGGHTS's epsd2 rolling resistance beside the thesis law (laws/gaebler.in reads `rolling`):
         # the pair's coefficient is the smaller of the two, as the friction coefficient's
         per_pair("coefficientRollingFriction", [[min(a.mu_r, b.mu_r) for b in types] for a in types])

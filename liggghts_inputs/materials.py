@@ -147,3 +147,9 @@ class Pair:
     def mass_ratio(self) -> float:
         """C_m = m_b / m_a (infinite for a wall)."""
         return math.inf if self.wall else self.b.mass / self.a.mass
+
+
+def rolling_on(materials) -> bool:
+    """Whether any of ``materials`` has rolling resistance (mu_r > 0): the decks then run LIGGGHTS's
+    epsd2 rolling model beside the thesis law (liggghts_inputs.includes.materials_include)."""
+    return any(m.mu_r > 0 for m in materials)

@@ -129,6 +129,11 @@ class PouredBed(Container):
         return False
 
     @property
+    def deposition(self) -> dict | None:
+        """How a grown bed was made (:class:`~liggghts_inputs.deposited.DepositedBed`); None: poured."""
+        return None
+
+    @property
     def from_surface(self) -> bool:
         """Impacts take their height from the settled surface (it is random)."""
         return True

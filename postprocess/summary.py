@@ -22,9 +22,11 @@ def from_record(summary: dict, record: dict, run_dir: Path) -> dict:
 
 
 def write_json(path: Path, data: dict) -> None:
-    """Write ``data`` as JSON next to ``path`` and move it into place (never a half-written summary)."""
+    """Write ``data`` as JSON next to ``path`` and move it into place (never a half-written summary).
+    Indented by one space a level: a fouling impact's summary then fits one 4 kB block of the disk
+    (4.0 kB against 4.4 kB at two), and the results tree keeps thousands of them."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.partial")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    tmp.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     tmp.replace(path)

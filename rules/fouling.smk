@@ -484,32 +484,40 @@ rule fouling_picture:
 
 
 # The thresholds located (postprocess/fouling_edges.py): step 0 brackets each edge between two speeds
-# of the variant's map; every later step (a checkpoint: its next speed is the previous step's result)
-# runs the ensemble at the bracket's middle through the map's own ensemble rules, which take any speed,
-# and keeps the half that holds the edge.
-#   results/fouling/{fvariant}/edges/{batch}/{edge}/step{n}.json
+# of the variant's map; every later step (a checkpoint: its next speeds are the previous step's
+# result) runs the ensembles at the brackets' middles through the map's own ensemble rules, which take
+# any speed, and keeps the half of each bracket that holds its edge. Every edge of a variant (its
+# batches times the configured kinds) moves in the same step, one checkpoint for all of them: each
+# checkpoint's outputs make Snakemake rebuild the jobs behind it, a dry run too, so one per edge and
+# step (36 for the main map) cost seconds for every `snakemake` call on a full results tree.
+#   results/fouling/{fvariant}/edges/step{n}.json   {"variant", "step", "edges": {"batch/edge": state}}
 fouling_edges = LazyModule("postprocess.fouling_edges")
 
 EDGES = FOULING.f["edges"]
 
 
-def fouling_edge_state(variant, batch, edge, step):
-    return f"results/fouling/{variant}/edges/{batch}/{edge}/step{step}.json"
+def fouling_edge_state(variant, step):
+    return f"results/fouling/{variant}/edges/step{step}.json"
+
+
+def edge_keys(variant):
+    """"batch/edge" of every edge of ``variant``, in the order of its table's rows."""
+    return [f"{b}/{e}" for b in FOULING.variant_study(variant).map_batches for e in EDGES["kinds"]]
 
 
 def fouling_edge_inputs(wildcards):
     step = int(wildcards.step)
     if step == 0:
         return {"outcomes": f"results/fouling/{wildcards.fvariant}/outcomes.csv"}
-    previous = checkpoints.fouling_edge.get(**{**dict(wildcards), "step": str(step - 1)}).output.state
-    v = json.loads(Path(previous).read_text())["next_mps"]
+    previous = checkpoints.fouling_edge.get(fvariant=wildcards.fvariant, step=str(step - 1)).output.state
+    edges = json.loads(Path(previous).read_text())["edges"]
     study = FOULING.variant_study(wildcards.fvariant)
-    members = (
-        []
-        if v is None
-        else [fouling.impact_path(wildcards.fvariant, study.f["bed"], wildcards.batch, v, k) for k in study.members()]
-    )
-    return {"previous": previous, "members": members}
+    members = {}  # (two edges of a batch may ask for the same speed: one ensemble serves both)
+    for s in edges.values():
+        if s["next_mps"] is not None:
+            for k in study.members():
+                members[fouling.impact_path(wildcards.fvariant, study.f["bed"], s["batch"], s["next_mps"], k)] = None
+    return {"previous": previous, "members": list(members)}
 
 
 checkpoint fouling_edge:
@@ -517,41 +525,50 @@ checkpoint fouling_edge:
         unpack(fouling_edge_inputs),
         sources=[SUMMARY_STAMP, str(Path(workflow.basedir, "postprocess", "fouling_edges.py"))],
     output:
-        state="results/fouling/{fvariant}/edges/{batch}/{edge}/step{step}.json",
+        state="results/fouling/{fvariant}/edges/step{step}.json",
     log:
-        "logs/fouling/{fvariant}/edges/{batch}/{edge}/step{step}.log",
+        "logs/fouling/{fvariant}/edges/step{step}.log",
     wildcard_constraints:
-        edge="|".join(fouling.EDGE_KINDS),
         step=r"\d+",
     localrule: True
     run:
         if int(wildcards.step) == 0:
             import pandas as pd
 
-            s = fouling_edges.start(pd.read_csv(input.outcomes), wildcards.batch, wildcards.edge, EDGES["width"])
+            outcomes = pd.read_csv(input.outcomes)
+            edges = {
+                key: fouling_edges.start(outcomes, *key.split("/"), EDGES["width"])
+                for key in edge_keys(wildcards.fvariant)
+            }
         else:
+            previous = json.loads(Path(input.previous).read_text())["edges"]
             members = list(getattr(input, "members", []))
             ensemble = fouling_analysis.collect(members) if members else None
-            s = fouling_edges.step(json.loads(Path(input.previous).read_text()), ensemble)
-        s["variant"] = wildcards.fvariant
-        write_json(output.state, s)
+            edges = {}
+            for key, s in previous.items():
+                mine = None
+                if s["next_mps"] is not None:  # this edge's own speed of the ensembles run
+                    v = s["next_mps"]
+                    mine = ensemble[(ensemble["batch"] == s["batch"]) & ((ensemble["v_mps"] - v).abs() <= 1e-9 * v)]
+                edges[key] = fouling_edges.step(s, mine)
+        write_json(output.state, {"variant": wildcards.fvariant, "step": int(wildcards.step), "edges": edges})
         job_log(
             log[0],
-            f"bracket {s['lo_mps']}-{s['hi_mps']} m/s, next {s['next_mps']}, "
-            f"{'located at %.4g m/s' % s['edge_mps'] if s['located'] else s['not_located'] or 'narrowing'}",
+            "; ".join(
+                f"{key}: {s['lo_mps']}-{s['hi_mps']} m/s, next {s['next_mps']}, "
+                f"{'located at %.4g m/s' % s['edge_mps'] if s['located'] else s['not_located'] or 'narrowing'}"
+                for key, s in edges.items()
+            ),
         )
 
 
 def edge_finals(variants):
-    """Every configured edge's last step of these variants (as many steps as the widest bracket of a
-    variant's speeds needs), by "variant/batch/edge"."""
+    """Every configured variant's last step (as many steps as the widest bracket of its speeds needs),
+    by variant."""
     out = {}
     for v in variants:
         study = FOULING.variant_study(v)
-        n = fouling.edge_steps(study.speeds, EDGES["width"])
-        for b in study.map_batches:
-            for e in EDGES["kinds"]:
-                out[f"{v}/{b}/{e}"] = fouling_edge_state(v, b, e, n)
+        out[v] = fouling_edge_state(v, fouling.edge_steps(study.speeds, EDGES["width"]))
     return out
 
 
@@ -559,11 +576,11 @@ def fouling_edge_finals(wildcards):
     return edge_finals(EDGES["variants"])
 
 
-def edge_table(states_by_key):
-    """The edges table of ``input`` items "variant/batch/edge" -> last step's state file."""
+def edge_table(states_by_variant):
+    """The edges table of ``input`` items variant -> its last step's file."""
     states = {}
-    for key, path in states_by_key:
-        states.setdefault(key.split("/")[0], []).append(json.loads(Path(path).read_text()))
+    for variant, path in states_by_variant:
+        states[variant] = list(json.loads(Path(path).read_text())["edges"].values())
     return fouling_edges.table(states)
 
 

@@ -33,6 +33,13 @@ def ledger_impact_inputs(wildcards):
     }
 
 
+# On a cluster (profiles/slurm) an entry's bed and the impacts on it are one job (a Snakemake job
+# group: one connected part of the DAG per job; groups are ignored when run locally): the imperfect
+# beds settle in a second or two, and an `sbatch` job of its own held a slot for some 15 s more
+# (bench/README.md). The profile's group-components can put several beds in one job.
+LEDGER_GROUP = "ledger_bed"
+
+
 rule ledger_bed_run:
     input:
         engine=ENGINE,
@@ -41,6 +48,8 @@ rule ledger_bed_run:
         record="results/ledger/{entry}/beds/{bed}/run/run.json",
     log:
         "logs/ledger/{entry}/beds/{bed}.run.log",
+    group:
+        LEDGER_GROUP
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
@@ -86,6 +95,8 @@ rule ledger_impact_run:
         record="results/ledger/{entry}/impacts/{bed}/case{case}/v{v}/run/run.json",
     log:
         "logs/ledger/{entry}/impacts/{bed}/case{case}/v{v}.run.log",
+    group:
+        LEDGER_GROUP
     threads: bed_ranks
     resources:
         mpi=bed_launcher,
@@ -229,6 +240,8 @@ for _i, (_members, _pairs) in enumerate(_own_groups):
             "logs/ledger/{eb}.run.log",
         wildcard_constraints:
             eb=ledger_group_constraint(_pairs),
+        group:
+            LEDGER_GROUP
         threads: lambda w: bed_ranks(ledger_pair_wildcards(w))
         resources:
             mpi=lambda w: bed_launcher(ledger_pair_wildcards(w)),

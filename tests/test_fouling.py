@@ -337,12 +337,14 @@ def test_a_bad_impact_or_variant_is_refused(small):
 
 
 def test_variants_that_settle_a_bed_the_same_share_its_run():
-    """A variant that changes only the impacts (speeds, necks) uses the first variant's settled bed;
-    one that changes its settling (the pour, a material) or its validity limit settles its own."""
+    """A variant that changes only the impacts (speeds, necks) uses the first variant's settled bed if
+    that bed was judged at rest by the same or a stricter limit; one that changes its settling (the
+    pour, a material) or asks for a stricter limit settles its own."""
     cfg = small_config(
         variants={
             "necks": {"set": {"fouling": {"sinter": {"neck_ratio": 0.24}}}},
             "faster": {"set": {"fouling": {"speeds": [0.5, 5.0]}}},
+            "slower": {"set": {"fouling": {"speeds": [0.01, 5.0]}}},
             "sticky": {"set": {"materials": {"bronze": {"gamma": 0.02}}}},
             "sticky_necks": {
                 "set": {"materials": {"bronze": {"gamma": 0.02}}, "fouling": {"sinter": {"neck_ratio": 0.24}}}
@@ -354,8 +356,11 @@ def test_variants_that_settle_a_bed_the_same_share_its_run():
     run = "results/fouling/{}/beds/small/run/run.json"
     assert study.bed_run("main", "small") == run.format("main")
     assert study.bed_run("necks", "small") == run.format("main")
-    # the lowest speed sets the rest energy, the limit of the bed's validity
-    assert study.bed_run("faster", "small") == run.format("faster")
+    # the lowest speed sets the rest energy, the limit of the bed's validity: a higher one accepts the
+    # bed main judged at rest, a lower one (a slower, gentler incident) judges its own
+    assert study.variant_study("faster").rest_energy > study.rest_energy > study.variant_study("slower").rest_energy
+    assert study.bed_run("faster", "small") == run.format("main")
+    assert study.bed_run("slower", "small") == run.format("slower")
     assert study.bed_run("sticky", "small") == run.format("sticky")
     assert study.bed_run("sticky_necks", "small") == run.format("sticky")
     assert study.bed_run("slow_relax", "small") == run.format("slow_relax")
