@@ -501,7 +501,7 @@ def fouling_edge_state(variant, step):
 
 
 def edge_keys(variant):
-    """"batch/edge" of every edge of ``variant``, in the order of its table's rows."""
+    """The key "batch/edge" of every edge of ``variant``, in the order of its table's rows."""
     return [f"{b}/{e}" for b in FOULING.variant_study(variant).map_batches for e in EDGES["kinds"]]
 
 

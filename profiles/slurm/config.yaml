@@ -7,6 +7,11 @@
 # resources tasks/mpi, config `mpi`); the analyses and figures are local rules that run in the
 # submitting Snakemake (they take milliseconds to seconds). The local one-node cluster of
 # profiles/slurm/local_cluster.sh has no accounts: add --slurm-no-account there.
+#
+# A gap-ledger bed and the impacts on it are one sbatch job (the rules' job group `ledger_bed`,
+# rules/ledger.smk: its imperfect beds settle in seconds, and a job of their own held a slot for
+# some 15 s more). On nodes with many cores, several such groups can share one job:
+#   --group-components ledger_bed=<n>    (it asks for n cores)
 executor: slurm
 jobs: 100
 latency-wait: 60
