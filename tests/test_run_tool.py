@@ -68,3 +68,14 @@ def test_no_share_when_the_jobs_add_up_to_more_than_the_cores_had():
     assert p.timing(p.t0 + 10.0)["snakemake_share"] is None
     p.durations["ledger_impacts_run__ref"] = [5.0]
     assert p.timing(p.t0 + 10.0)["snakemake_share"] == pytest.approx(0.75)
+
+
+def test_a_target_is_estimated_from_its_own_measured_costs(tmp_path):
+    """A rule measured on two targets (a fouling ensemble: 56 s in the studies, 120 s in the mechanism
+    study) keeps both; each target's estimate takes its own, another target the latest of any."""
+    table = tmp_path / "costs.json"
+    run.write_costs(table, "studies", {"fouling_impacts_run": 56.0, "fouling_bed_run": 55.0}, "test")
+    run.write_costs(table, "mechanisms", {"fouling_impacts_run": 120.0}, "test")
+    assert run.load_costs("studies", [table]) == {"fouling_impacts_run": 56.0, "fouling_bed_run": 55.0}
+    assert run.load_costs("mechanisms", [table])["fouling_impacts_run"] == 120.0
+    assert run.load_costs("all", [table])["fouling_impacts_run"] == 120.0  # the latest of any target

@@ -8,7 +8,11 @@ Snakemake prints, before it runs anything, how many jobs of each rule it will ru
 table). This script reads that table and says how many engine runs that is and about how long they
 take on this machine: each rule's jobs times the measured seconds one job of that rule takes
 (``bench/job_costs.json``, written by this script from a finished run: ``--save-costs``; over it this
-machine's own, ``results/.job_costs.json``, updated after every finished run), over the cores.
+machine's own, ``results/.job_costs.json``, updated after every finished run), over the cores. Each
+table holds the costs measured on each target apart (``by_target``) beside the latest of any: one
+rule can cost very differently in two targets (a fouling ensemble of the mechanism study, with a
+tangential spring and spin, takes twice as long as one of the studies), so a target's estimate
+takes its own target's measurement first.
 While Snakemake runs it prints, at most every ``--every`` seconds, the jobs and runs done and
 the time left: the jobs still to run, each at what its rule's jobs took in this run so far (the
 measured cost until one has finished), over the cores.
@@ -182,6 +186,35 @@ class Progress:
         return {r: round(sum(d) / len(d), 4) for r, d in sorted({**by_family, **self.durations}.items()) if d}
 
 
+def load_costs(target: str, paths) -> dict:
+    """Seconds per job by rule for ``target``'s estimate: the latest measurement of each rule on any
+    target, over it ``target``'s own (``by_target``), from each table of ``paths`` in turn."""
+    tables = [json.loads(Path(p).read_text()) for p in paths if Path(p).exists()]
+    costs = {}
+    for t in tables:
+        costs.update(t["seconds_per_job"])
+    for t in tables:
+        costs.update(t.get("by_target", {}).get(target, {}))
+    return costs
+
+
+def write_costs(path: Path, target: str, measured: dict, what: str, **extra) -> None:
+    """Merge one finished run's ``measured`` seconds per job into the cost table ``path``: as the
+    latest of any target (``seconds_per_job``) and as ``target``'s own (``by_target``)."""
+    old = json.loads(path.read_text()) if path.exists() else {}
+    latest = {**old.get("seconds_per_job", {}), **measured}
+    by_target = {**old.get("by_target", {})}
+    by_target[target] = dict(sorted({**by_target.get(target, {}), **measured}.items()))
+    table = {
+        "what": what,
+        **({k: v for k, v in old.items() if k not in ("what", "seconds_per_job", "by_target")}),
+        **extra,
+        "seconds_per_job": dict(sorted(latest.items())),
+        "by_target": dict(sorted(by_target.items())),
+    }
+    path.write_text(json.dumps(table, indent=1) + "\n")
+
+
 def parse(argv) -> argparse.Namespace:
     """The tool's own arguments, and everything after ``--`` as Snakemake's (split off before argparse,
     which would otherwise match the empty Snakemake list right after the target and refuse the rest)."""
@@ -203,10 +236,7 @@ def parse(argv) -> argparse.Namespace:
 
 def main(argv=None) -> int:
     a = parse(argv)
-    costs = {}
-    for path in (COSTS, LOCAL_COSTS):
-        if path.exists():
-            costs.update(json.loads(path.read_text())["seconds_per_job"])
+    costs = load_costs(Path(a.target).name, (COSTS, LOCAL_COSTS))
     log = ROOT / "logs" / f"{Path(a.target).name}.snakemake.log"
     log.parent.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, "-m", "snakemake", a.target, "--cores", str(a.cores), *a.snakemake_args]
@@ -256,29 +286,15 @@ def main(argv=None) -> int:
             + f" ({(log.parent / (Path(a.target).name + '.timing.json')).relative_to(ROOT)})"
         )
     if p.durations:
-        known = {**costs, **p.measured()}
         LOCAL_COSTS.parent.mkdir(parents=True, exist_ok=True)
-        LOCAL_COSTS.write_text(
-            json.dumps(
-                {
-                    "what": "this machine's seconds per job (tools/run.py)",
-                    "seconds_per_job": dict(sorted(known.items())),
-                },
-                indent=1,
-            )
-            + "\n"
-        )
+        write_costs(LOCAL_COSTS, Path(a.target).name, p.measured(), "this machine's seconds per job (tools/run.py)")
     if a.save_costs and p.durations:
-        COSTS.write_text(
-            json.dumps(
-                {
-                    "what": "mean wall time of one job of each rule on this machine [s] (tools/run.py --save-costs)",
-                    "measured_by": f"tools/run.py {a.target} --cores {a.cores} --save-costs",
-                    "seconds_per_job": dict(sorted(known.items())),
-                },
-                indent=2,
-            )
-            + "\n"
+        write_costs(
+            COSTS,
+            Path(a.target).name,
+            p.measured(),
+            "mean wall time of one job of each rule on this machine [s] (tools/run.py --save-costs)",
+            measured_by=f"tools/run.py {a.target} --cores {a.cores} --save-costs",
         )
         p.say(f"wrote {COSTS.relative_to(ROOT)}")
     return 0
