@@ -577,10 +577,12 @@ def fouling_edge_finals(wildcards):
 
 
 def edge_table(states_by_variant):
-    """The edges table of ``input`` items variant -> its last step's file."""
+    """The edges table of ``input`` items variant -> its last step's file, its rows in the order of
+    edge_keys (batch by batch, the configured kinds in their order; the file's keys are sorted)."""
     states = {}
     for variant, path in states_by_variant:
-        states[variant] = list(json.loads(Path(path).read_text())["edges"].values())
+        edges = json.loads(Path(path).read_text())["edges"]
+        states[variant] = [edges[key] for key in edge_keys(variant)]
     return fouling_edges.table(states)
 
 
