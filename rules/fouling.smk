@@ -489,7 +489,7 @@ rule fouling_picture:
 # any speed, and keeps the half of each bracket that holds its edge. Every edge of a variant (its
 # batches times the configured kinds) moves in the same step, one checkpoint for all of them: each
 # checkpoint's outputs make Snakemake rebuild the jobs behind it, a dry run too, so one per edge and
-# step (36 for the main map) cost seconds for every `snakemake` call on a full results tree.
+# step (27 for the main map: 9 edges, steps 0-2) cost seconds for every `snakemake` call on a full tree.
 #   results/fouling/{fvariant}/edges/step{n}.json   {"variant", "step", "edges": {"batch/edge": state}}
 fouling_edges = LazyModule("postprocess.fouling_edges")
 
