@@ -7,9 +7,9 @@ of the periodic cell, and stop at their first contact, with the plate or with a 
 there. What a fast adhesive particle does on arrival (it sticks; thesis 3.1.3: the small ones stick,
 and the DEM of this package finds every incident of the powdery bed sticking) is the limit the model
 takes; no rearrangement follows. The layer is open, its solid fraction about 0.15 in the bulk and most
-particles held by the one or two contacts they landed on, where a poured bed (``liggghts_inputs/poured.py``)
-packs to about 0.5 with three to four contacts a particle: docs/fouling.md, "What makes a bed give the
-incident back".
+particles held by the one or two contacts they landed on, where the fouling study's poured bed
+(``liggghts_inputs/poured.py``) packs to 0.60 with three contacts a particle: docs/fouling.md,
+"What makes a bed give the incident back".
 """
 
 from __future__ import annotations

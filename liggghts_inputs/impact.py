@@ -256,7 +256,7 @@ class Settling:
         """The lattice's atoms, the pour of a poured bed (its duration and drag from the fall time), or a
         deposited bed's grown particles."""
         b = self.bed
-        if isinstance(b, PouredBed) and b.deposition is None:
+        if isinstance(b, PouredBed):  # (a deposited bed's include takes the pour's settings and ignores them)
             tau = self.pour_damping_fall_times * self.fall_time
             friction = None
             if self.pour_mu is not None:
