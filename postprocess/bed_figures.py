@@ -22,6 +22,7 @@ from matplotlib.patches import Circle  # noqa: E402
 
 from . import thesis  # noqa: E402
 from .dump import read_dump, run_dump  # noqa: E402
+from .png import save_figure  # noqa: E402
 
 CASE_STYLE = {
     1: dict(marker="o", color="tab:blue"),
@@ -88,7 +89,7 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
     for ax, n in zip(axes[0], layers):
         _ratio_panel(ax, df, n)
     fig.suptitle("5 mm steel on a 42x1xn nylon bed: velocity ratio (thesis Fig 4.9/4.10)")
-    fig.savefig(png, dpi=130, bbox_inches="tight")
+    save_figure(fig, png, dpi=130, bbox_inches="tight")
     plt.close(fig)
     df.to_csv(csv, index=False, float_format="%.6g")
 
@@ -200,7 +201,7 @@ def positions_figure(settings, summary_path: Path, png: Path, gif: Path):
     for ax, im in zip(axes.flat, images):
         ax.imshow(im)
     fig.suptitle(f"Bed after impact ({title}); thesis Fig {'4.7' if s['case'] == 1 else 'G.1'}")
-    fig.savefig(png, dpi=110, bbox_inches="tight")
+    save_figure(fig, png, dpi=110, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -255,7 +256,7 @@ def vectors_figure(settings, summary_path: Path, png: Path, csv: Path):
         f"Velocity vectors of the bed particles, {s['law']}, {s['bed']}, case {s['case']}, "
         f"{s['v_mps']:g} m/s (arrow length ∝ speed, max {vmax:.2f} m/s; thesis Fig 4.8)"
     )
-    fig.savefig(png, dpi=120, bbox_inches="tight")
+    save_figure(fig, png, dpi=120, bbox_inches="tight")
     plt.close(fig)
     pd.concat(rows).to_csv(csv, index=False, float_format="%.6g")
 
@@ -316,7 +317,7 @@ def regions_figure(settings, paths, png: Path, csv: Path):
     handles.append(Circle((0, 0), 1, color="black", label="incident particle"))
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
     fig.suptitle(f"Regions 8 ms after impact (|v_z| > {frac:g} x impact speed counts as moving; thesis Fig 4.12)")
-    fig.savefig(png, dpi=120, bbox_inches="tight")
+    save_figure(fig, png, dpi=120, bbox_inches="tight")
     plt.close(fig)
     pd.DataFrame(rows).to_csv(csv, index=False)
 

@@ -22,6 +22,7 @@ from matplotlib.patches import Circle  # noqa: E402
 
 from . import thesis, twobody  # noqa: E402
 from .dump import read_dump, run_dump  # noqa: E402
+from .png import save_figure  # noqa: E402
 
 LAW_STYLE = {
     "gaebler": dict(color="tab:blue", marker="o", label="thesis law (gaebler)"),
@@ -85,7 +86,7 @@ def restitution_figure(settings, paths, png: Path, csv: Path):
         f"Restitution per contact law (stock laws calibrated to the thesis law at "
         f"{settings.cfg['restitution_reference_speed']:g} m/s)"
     )
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
     pd.concat([df] + model_rows, ignore_index=True).to_csv(csv, index=False, float_format="%.6g")
 
@@ -149,7 +150,7 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
                 ax.set_ylabel("velocity ratio $v_{z,\\mathrm{out}}/v_\\mathrm{in}$ (vertical)")
     axes[0, 0].legend(fontsize=7)
     fig.suptitle("Velocity ratio on the nylon beds per contact law (grey: experiment)")
-    fig.savefig(png, dpi=120)
+    save_figure(fig, png, dpi=120)
     plt.close(fig)
     df.to_csv(csv, index=False, float_format="%.6g")
 
@@ -179,7 +180,7 @@ def steel_bed_figure(settings, table_csv: Path, png: Path):
         ax.set_title(title, fontsize=9)
         ax.legend(fontsize=7)
     fig.suptitle("Steel bed (Fig 4.11) per contact law")
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
 
 
@@ -215,7 +216,7 @@ def snapshot_figure(settings, paths: dict, png: Path):
         t_ms = 1e3 * (fr.steps[i] - fr.steps[0]) * s["dt_s"]
         ax.set_title(f"{LAW_STYLE[law]['label']}: t = {t_ms:.1f} ms", fontsize=9)
     fig.suptitle("The bed 8 ms after impact per contact law")
-    fig.savefig(png, dpi=120)
+    save_figure(fig, png, dpi=120)
     plt.close(fig)
 
 

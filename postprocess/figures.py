@@ -19,6 +19,7 @@ import pandas as pd  # noqa: E402
 from liggghts_inputs import theory  # noqa: E402
 
 from . import twobody  # noqa: E402
+from .png import save_figure  # noqa: E402
 
 LAW_STYLE = {
     "gaebler": dict(marker="o", ls="none", label="DEM, thesis law (gaebler)"),
@@ -55,7 +56,7 @@ def load_summaries(paths) -> pd.DataFrame:
 
 def _save(fig, png: Path, df: pd.DataFrame, csv: Path):
     png.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(png, dpi=130, bbox_inches="tight")
+    save_figure(fig, png, dpi=130, bbox_inches="tight")
     plt.close(fig)
     df.to_csv(csv, index=False, float_format="%.8g")
 

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from .fouling import EXPERIMENT_POWDERY, EXPERIMENT_REMOVAL_ENERGY, EXPERIMENT_SINTERED, final_state
+from .png import save_figure
 
 COLOURS = {"stick": "#1f77b4", "bounce": "#2ca02c", "removal": "#d62728"}
 BATCH_LABEL = {"b1": "29 um (batch 1)", "b2": "52 um (batch 2)", "b3": "75 um (batch 3)"}
@@ -21,7 +22,7 @@ def _save(fig, path: Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
     return path
 

@@ -26,6 +26,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from . import thesis  # noqa: E402
+from .png import save_figure  # noqa: E402
 
 #: an entry "reproduces" the thesis's DEM when every quoted value is matched within this
 TOLERANCE = 0.03
@@ -163,7 +164,7 @@ def figure(t: pd.DataFrame, png: Path, case: int = 1, speeds=None) -> None:
         "Gap ledger: the nylon beds under each hypothesis (thesis law; grey lines: this package as configured)",
         fontsize=10,
     )
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
 
 

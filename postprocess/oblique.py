@@ -32,6 +32,7 @@ from liggghts_inputs.engine import read_record
 from .collision import analyse
 from .dump import dump_file, read_dump
 from .summary import from_record, write_json
+from .png import save_figure
 
 #: solid spheres: the contact point's tangential compliance with spin, in units of 1/m*
 ROLLING_FACTOR = 3.5
@@ -206,6 +207,6 @@ def outputs(paths, csv: Path, png: Path):
             ax.set_xlabel("incidence angle from the normal [deg]")
             ax.grid(alpha=0.3)
         axes[0, col].legend(fontsize=7)
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
     return df

@@ -14,6 +14,7 @@ import numpy as np
 import pyvista as pv
 
 from .dump import Trajectory
+from .png import compact
 
 pv.OFF_SCREEN = True
 
@@ -22,12 +23,13 @@ WINDOW = (1400, 420)
 
 
 def screenshot(pl: pv.Plotter, path: Path) -> Path:
-    """Write the plotter's picture to ``path`` (its directory made) and close it."""
+    """Write the plotter's picture to ``path`` (its directory made; a palette PNG,
+    :mod:`postprocess.png`) and close it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     pl.screenshot(str(path))
     pl.close()
-    return path
+    return compact(path)
 
 
 def spheres(points: np.ndarray, radii: np.ndarray) -> pv.PolyData:

@@ -27,6 +27,7 @@ from liggghts_inputs.materials import Pair  # noqa: E402
 from . import thesis, twobody  # noqa: E402
 from .dump import read_dump, read_local_dump, run_dump  # noqa: E402
 from .impact import contact_intervals  # noqa: E402
+from .png import save_figure  # noqa: E402
 
 
 def read_contact_forces(path: Path) -> pd.DataFrame:
@@ -300,7 +301,7 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
         "dotted: the thesis's event times; circles: the project's (per contact episode)",
         fontsize=10,
     )
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
     (pd.concat(series) if series else pd.DataFrame()).to_csv(csv, index=False, float_format="%.6g")
     out = pd.DataFrame(rows)
@@ -333,7 +334,7 @@ def bare_bottom_figure(settings, paths, png: Path, csv: Path):
     ax.set_ylim(0, 1.05)
     ax.set_title("5 mm steel on the bare perspex bottom (0 layers)")
     ax.legend(fontsize=8)
-    fig.savefig(png, dpi=130, bbox_inches="tight")
+    save_figure(fig, png, dpi=130, bbox_inches="tight")
     plt.close(fig)
     two_body = pd.DataFrame({"law": "", "v_mps": vv, "velocity_ratio": tb, "model": "two-body"})
     pd.concat([df.assign(model="DEM"), two_body]).to_csv(csv, index=False, float_format="%.6g")
@@ -399,6 +400,6 @@ def compliant_bottom_figure(settings, inputs: dict, png: Path, csv: Path):
     ax2.set_ylabel("fraction of the incident kinetic energy")
     ax2.legend(fontsize=8)
     fig.suptitle("A compliant bottom under the nylon bed (thesis Fig 3.20/3.21)")
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
     df.to_csv(csv, index=False, float_format="%.6g")

@@ -19,6 +19,7 @@ import pandas as pd  # noqa: E402
 from liggghts_inputs.studies import VARIANTS  # noqa: E402
 
 from . import thesis  # noqa: E402
+from .png import save_figure  # noqa: E402
 
 
 def friction_outputs(paths, csv: Path, png: Path) -> pd.DataFrame:
@@ -71,6 +72,6 @@ def friction_outputs(paths, csv: Path, png: Path) -> pd.DataFrame:
         "Friction and adhesion of the thesis law on the nylon beds (impacts on the pipeline's settled beds)",
         fontsize=10,
     )
-    fig.savefig(png, dpi=130)
+    save_figure(fig, png, dpi=130)
     plt.close(fig)
     return df

@@ -25,7 +25,7 @@ rule settle_bed_run:
         tasks=bed_ranks,
         cpus_per_task=1,
     params:
-        definition=settling_definition,
+        definition=digested(settling_definition),
     run:
         st = SETTINGS.settling(wildcards.law, wildcards.bed)
         log_path = job_log(log[0], f"settling {wildcards.law}/{wildcards.bed} on {resources.tasks} rank(s)")
@@ -69,7 +69,7 @@ rule impact_run:
         tasks=bed_ranks,
         cpus_per_task=1,
     params:
-        definition=impact_definition,
+        definition=digested(impact_definition),
     run:
         run_impact_job(wildcards, input, output, resources, log)
 
@@ -104,7 +104,7 @@ rule sequence_run:
         tasks=bed_ranks,
         cpus_per_task=1,
     params:
-        definition=impact_definition,
+        definition=digested(impact_definition),
     run:
         run_impact_job(wildcards, input, output, resources, log)
 
@@ -159,7 +159,7 @@ for _name, _members in ensembles(impact_figure_targets(), IMPACT_TARGET, ("law",
             cpus_per_task=1,
         params:
             members=[vars(w) for _, w in _members],
-            definition=lambda _w, d=json.dumps([impact_definition(w) for _, w in _members]): d,
+            definition=lambda _w, d=digest(json.dumps([impact_definition(w) for _, w in _members])): d,
         run:
             log_path = job_log(log[0], f"{len(params.members)} impacts on {resources.tasks} rank(s)")
             for w, record in zip(params.members, output.records):

@@ -15,7 +15,7 @@ rule collision_run:
     log:
         "logs/collisions/{law}/{kind}/{a}-{b}/v{v}.run.log",
     params:
-        definition=collision_definition,
+        definition=digested(collision_definition),
     run:
         w = wildcards
         col = SETTINGS.collision(w.law, w.kind, w.a, w.b, w.v)
@@ -73,7 +73,7 @@ for _name, _members in ensembles(collision_figure_targets(), COLLISION_TARGET, (
             f"logs/collisions/{_name}.run.log",
         params:
             members=[vars(w) for _, w in _members],
-            definition=lambda _w, d=json.dumps([collision_definition(w) for _, w in _members]): d,
+            definition=lambda _w, d=digest(json.dumps([collision_definition(w) for _, w in _members])): d,
         run:
             log_path = job_log(log[0], f"{len(params.members)} collisions")
             for w, record in zip(params.members, output.records):

@@ -1,6 +1,7 @@
 # Helpers shared by the rules files; the checked configuration and the target lists.
 # liggghts_inputs/ turns the config into runs and launches them (the simulation jobs);
 # postprocess/ reads their run directories (the analysis jobs, and the figures).
+import hashlib
 import json
 import re
 import sys
@@ -34,6 +35,25 @@ SETTINGS = Settings(config, where="config/config.yaml")
 
 MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
 SPEED = "-?[0-9]+(\\.[0-9]+)?"
+
+
+# A run's params hold its definition as a digest: Snakemake stores a job's params in the metadata
+# record of each of its outputs and reads them back to plan every run, and the full JSON of an
+# ensemble's 20 impacts made each record 41 kB (185 MB of records for the studies' fouling impacts
+# alone). The sha256 of the definition changes whenever the definition does, so a config change
+# still reruns what it changes; the full definition is in each run's run.json (parameters).
+def digest(definition):
+    """The params entry of a run: ``sha256:`` and the hex digest of its definition (a JSON string)."""
+    return "sha256:" + hashlib.sha256(definition.encode()).hexdigest()
+
+
+def digested(definition_function):
+    """A params function returning :func:`digest` of ``definition_function``'s definition."""
+
+    def params(wildcards):
+        return digest(definition_function(wildcards))
+
+    return params
 
 
 def collision_definition(wildcards):

@@ -70,7 +70,7 @@ rule fouling_bed_run:
         tasks=fouling_ranks,
         cpus_per_task=1,
     params:
-        definition=fouling_settling_definition,
+        definition=digested(fouling_settling_definition),
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
         log_path = job_log(
@@ -163,7 +163,7 @@ for _i, (_members, _fvs) in enumerate(_fouling_groups.items()):
             tasks=fouling_ranks,
             cpus_per_task=1,
         params:
-            definition=fouling_ensemble_definition,
+            definition=digested(fouling_ensemble_definition),
         run:
             log_path = job_log(
                 log[0],
@@ -372,7 +372,7 @@ rule fouling_single_contact_run:
         law="|".join(SINGLE_CONTACT_LAWS),
         contact="|".join(single_contact.CONTACTS),
     params:
-        definition=single_contact_definition,
+        definition=digested(single_contact_definition),
     run:
         s = single_contact.locate(
             wildcards.law,

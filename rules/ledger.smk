@@ -56,7 +56,7 @@ rule ledger_bed_run:
         tasks=bed_ranks,
         cpus_per_task=1,
     params:
-        definition=ledger_settling_definition,
+        definition=digested(ledger_settling_definition),
     run:
         st = SETTINGS.entry(wildcards.entry).settling(ledger.LAW, wildcards.bed)
         log_path = job_log(
@@ -103,7 +103,7 @@ rule ledger_impact_run:
         tasks=bed_ranks,
         cpus_per_task=1,
     params:
-        definition=ledger_impact_definition,
+        definition=digested(ledger_impact_definition),
     run:
         w = wildcards
         imp = ledger.impact(SETTINGS, w.entry, w.bed, w.case, w.v)
@@ -128,7 +128,7 @@ rule ledger_impact:
         "logs/ledger/{entry}/impacts/{bed}/case{case}/v{v}.log",
     localrule: True
     params:
-        definition=ledger_impact_definition,
+        definition=digested(ledger_impact_definition),
     run:
         w = wildcards
         imp = ledger.impact(SETTINGS, w.entry, w.bed, w.case, w.v)
@@ -249,7 +249,7 @@ for _i, (_members, _pairs) in enumerate(_own_groups):
             cpus_per_task=1,
         params:
             members=[[c, v] for c, v in _members],
-            definition=lambda w, m=_members: ledger_group_definition(w, m),
+            definition=lambda w, m=_members: digest(ledger_group_definition(w, m)),
         run:
             entry, bed = ledger_pair(wildcards)
             log_path = job_log(
@@ -297,7 +297,7 @@ for _i, (_members, _pairs) in enumerate(_all_groups):
         localrule: True
         params:
             members=[[c, v] for c, v in _members],
-            definition=lambda w, m=_members: ledger_group_definition(w, m),
+            definition=lambda w, m=_members: digest(ledger_group_definition(w, m)),
         run:
             entry, bed = ledger_pair(wildcards)
             lines = []

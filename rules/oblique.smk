@@ -39,7 +39,7 @@ rule oblique_run:
     log:
         "logs/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{theta}.run.log",
     params:
-        definition=oblique_definition,
+        definition=digested(oblique_definition),
     run:
         w = wildcards
         col = SETTINGS.oblique(w.law, w.kind, w.a, w.b, w.v, w.theta)
@@ -96,7 +96,7 @@ for _name, _members in ensembles(oblique_inputs(None), OBLIQUE_TARGET, ("law", "
             f"logs/oblique/{_name}.run.log",
         params:
             members=[vars(w) for _, w in _members],
-            definition=lambda _w, d=json.dumps([oblique_definition(w) for _, w in _members]): d,
+            definition=lambda _w, d=digest(json.dumps([oblique_definition(w) for _, w in _members])): d,
         run:
             log_path = job_log(log[0], f"{len(params.members)} oblique collisions")
             for w, record in zip(params.members, output.records):

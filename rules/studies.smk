@@ -21,7 +21,7 @@ rule study_friction_impact_run:
         tasks=bed_ranks,
         cpus_per_task=1,
     params:
-        definition=study_definition,
+        definition=digested(study_definition),
     run:
         w = wildcards
         imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
@@ -101,7 +101,7 @@ for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, 
             cpus_per_task=1,
         params:
             members=[vars(w) for _, w in _members],
-            definition=lambda _w, d=json.dumps([study_definition(w) for _, w in _members]): d,
+            definition=lambda _w, d=digest(json.dumps([study_definition(w) for _, w in _members])): d,
         run:
             log_path = job_log(log[0], f"{len(params.members)} study impacts on {resources.tasks} rank(s)")
             for w, record in zip(params.members, output.records):
