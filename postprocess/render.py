@@ -23,8 +23,8 @@ WINDOW = (1400, 420)
 
 
 def screenshot(pl: pv.Plotter, path: Path) -> Path:
-    """Write the plotter's picture to ``path`` (its directory made; a palette PNG,
-    :mod:`postprocess.png`) and close it."""
+    """Write the plotter's picture to ``path`` (its directory made; a palette PNG where that shows
+    the same picture, :mod:`postprocess.png`) and close it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     pl.screenshot(str(path))

@@ -39,8 +39,8 @@ SPEED = "-?[0-9]+(\\.[0-9]+)?"
 
 # A run's params hold its definition as a digest: Snakemake stores a job's params in the metadata
 # record of each of its outputs and reads them back to plan every run, and the full JSON of an
-# ensemble's 20 impacts made each record 41 kB (185 MB of records for the studies' fouling impacts
-# alone). The sha256 of the definition changes whenever the definition does, so a config change
+# ensemble's 20 impacts made each record 41 kB (some 60 MB of records for the studies' 1 500 and
+# more fouling impacts alone). The sha256 of the definition changes whenever the definition does, so a config change
 # still reruns what it changes; the full definition is in each run's run.json (parameters).
 def digest(definition):
     """The params entry of a run: ``sha256:`` and the hex digest of its definition (a JSON string)."""
