@@ -15,6 +15,10 @@ def sha256_file(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def sha256_text(text: str) -> str:
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
 def law_source_sha256() -> str:
     """sha256 over the law's headers, in name order (as build_engine.sh computes it)."""
     h = hashlib.sha256()
@@ -50,6 +54,6 @@ def provenance(deck: str, includes: list[str], materials: str | None = None, res
         "deck": deck,
         "deck_sha256": sha256_file(DECKS / deck),
         "includes_sha256": {name: sha256_file(DECKS / name) for name in includes},
-        **({"materials_include_sha256": hashlib.sha256(materials.encode()).hexdigest()} if materials else {}),
+        **({"materials_include_sha256": sha256_text(materials)} if materials else {}),
         **({"bed_restart_sha256": sha256_file(restart)} if restart is not None else {}),
     }

@@ -1,7 +1,6 @@
 # Helpers shared by the rules files; the checked configuration and the target lists.
 # liggghts_inputs/ turns the config into runs and launches them (the simulation jobs);
 # postprocess/ reads their run directories (the analysis jobs, and the figures).
-import hashlib
 import json
 import re
 import sys
@@ -25,6 +24,7 @@ from liggghts_inputs.bed import LABEL_WILDCARD as BED_NAME  # noqa: E402
 from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
 from liggghts_inputs.engine import ENGINE, sweep_scratch  # noqa: E402
 from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
+from liggghts_inputs.provenance import sha256_text  # noqa: E402
 from postprocess.collision import summarise as summarise_collision  # noqa: E402
 from postprocess.impact import summarise_impact, summarise_settling  # noqa: E402
 from postprocess.oblique import summarise as summarise_oblique  # noqa: E402
@@ -44,7 +44,7 @@ SPEED = "-?[0-9]+(\\.[0-9]+)?"
 # still reruns what it changes; the full definition is in each run's run.json (parameters).
 def digest(definition):
     """The params entry of a run: ``sha256:`` and the hex digest of its definition (a JSON string)."""
-    return "sha256:" + hashlib.sha256(definition.encode()).hexdigest()
+    return "sha256:" + sha256_text(definition)
 
 
 def digested(definition_function):
