@@ -10,6 +10,11 @@ from types import SimpleNamespace
 
 sys.path.insert(0, workflow.basedir)
 
+from rules.scheduler import install as install_scheduler_fix  # noqa: E402
+
+# Snakemake's scheduler otherwise wakes once a second for every job that has finished (rules/scheduler.py)
+install_scheduler_fix()
+
 from liggghts_inputs.config import (  # noqa: E402
     KINDS,
     Settings,

@@ -1,0 +1,78 @@
+"""rules/scheduler.py: Snakemake's scheduler keeps one pending re-evaluation, not one per finished job."""
+
+import sys
+import threading
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from rules import scheduler  # noqa: E402
+
+
+class _Scheduler:
+    """What the re-evaluation touches of Snakemake's JobScheduler: its semaphore."""
+
+    def __init__(self):
+        self._open_jobs = threading.Semaphore(0)
+
+    def _schedule_reevalutation(self, delay):  # the method install() replaces
+        raise AssertionError("not replaced")
+
+
+def _permits(sem: threading.Semaphore) -> int:
+    n = 0
+    while sem.acquire(blocking=False):
+        n += 1
+    return n
+
+
+def test_snakemake_scheduler_is_patched():
+    # requirements.txt's Snakemake has the method the workflow replaces (rules/common.smk installs it)
+    from snakemake.scheduling.job_scheduler import JobScheduler
+
+    assert callable(getattr(JobScheduler, "_schedule_reevalutation", None))
+    assert scheduler.install(JobScheduler)
+    assert JobScheduler._schedule_reevalutation is scheduler._schedule_reevaluation
+
+
+def test_many_passes_leave_one_pending_timer():
+    # Snakemake's own version starts a timer at every pass of its loop: 50 passes would leave 50
+    # releases, and so 50 passes a second from then on; coalesced, one release comes
+    assert scheduler.install(_Scheduler)
+    s = _Scheduler()
+    before = threading.active_count()
+    for _ in range(50):
+        s._schedule_reevalutation(0.2)
+    assert threading.active_count() - before <= 1
+    time.sleep(0.5)
+    assert _permits(s._open_jobs) == 1
+    # once it has fired, the next pass starts a new one (the rate limiter's re-check still comes)
+    s._schedule_reevalutation(0.05)
+    time.sleep(0.3)
+    assert _permits(s._open_jobs) == 1
+
+
+def test_an_earlier_reevaluation_is_not_held_back_by_a_later_one():
+    # the queue-input wait asks for 10 s, the rate limiter for 1 s: the earlier one still fires
+    assert scheduler.install(_Scheduler)
+    s = _Scheduler()
+    s._schedule_reevalutation(30.0)
+    s._schedule_reevalutation(0.05)
+    time.sleep(0.3)
+    assert _permits(s._open_jobs) == 1
+
+
+def test_timers_do_not_hold_the_process_at_exit():
+    assert scheduler.install(_Scheduler)
+    s = _Scheduler()
+    s._schedule_reevalutation(30.0)
+    assert all(t.daemon for t in threading.enumerate() if isinstance(t, threading.Timer))
+
+
+def test_a_snakemake_without_the_method_is_left_alone(recwarn):
+    class Other:
+        pass
+
+    assert not scheduler.install(Other)
+    assert "left as it is" in str(recwarn.pop(UserWarning).message)
