@@ -39,9 +39,11 @@ rule all:
 
 rule burn:
     output: "out/{{i}}.txt"
-    shell: "{python} -c 'import time\\nt = time.process_time() + {work}\\nwhile time.process_time() < t: pass' && touch {{output}}"
+    shell: "{python} -c '{burn}' && touch {{output}}"
 """
 
+# a job: spin for `work` seconds of CPU (the shell gets the newlines from the Snakefile's string)
+BURN = "import time\\nt = time.process_time() + {work}\\nwhile time.process_time() < t: pass"
 FIX = f"sys.path.insert(0, {str(ROOT)!r})\nfrom rules.scheduler import install\ninstall()"
 
 
@@ -65,7 +67,7 @@ def run_once(fixed: bool, jobs: int, work: float, cores: int) -> dict:
     work_dir = Path(tempfile.mkdtemp(prefix="bench-scheduler-"))
     try:
         (work_dir / "Snakefile").write_text(
-            SNAKEFILE.format(fix=FIX if fixed else "", jobs=jobs, work=work, python=sys.executable)
+            SNAKEFILE.format(fix=FIX if fixed else "", jobs=jobs, burn=BURN.format(work=work), python=sys.executable)
         )
         cmd = [
             sys.executable,
@@ -130,7 +132,8 @@ def main(argv=None) -> int:
                 flush=True,
             )
     if a.json:
-        a.json.write_text(json.dumps({"jobs": a.jobs, "work_s": a.work, "cores": a.cores, "runs": runs}, indent=1) + "\n")
+        record = {"jobs": a.jobs, "work_s": a.work, "cores": a.cores, "runs": runs}
+        a.json.write_text(json.dumps(record, indent=1) + "\n")
     return 0
 
 
