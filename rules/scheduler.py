@@ -5,9 +5,10 @@ each finished job releases once. With a job rate limiter, which ``--max-jobs-per
 of 100 jobs a second always sets, every pass of its loop ends by starting a ``threading.Timer`` that
 releases the semaphore again after the timespan (``_schedule_reevalutation``). Every pass is started
 by one release and starts one timer, so every job that has finished keeps a chain of passes going,
-one a second, to the end of the workflow: after 340 of ``make studies``' jobs its loop made about
-130 passes a second, each choosing among the ready jobs and re-reading their input sizes, and the
-Snakemake process took a whole core of the two that the engines run on (bench/README.md).
+one a second, to the end of the workflow: after 340 of ``make studies``' jobs about 130 timers were
+pending, so about 130 passes a second, each choosing among the ready jobs and re-reading their input
+sizes, and the Snakemake process's main thread was busy four fifths of the time on one of the two
+cores the engines run on (bench/README.md).
 
 :func:`install` replaces ``_schedule_reevalutation`` by one that starts a timer only if none is
 pending that fires as early: the re-evaluation the rate limiter asks for still comes, once a second
