@@ -1,9 +1,12 @@
 """rules/scheduler.py: Snakemake's scheduler keeps one pending re-evaluation, not one per finished job."""
 
+import subprocess
 import sys
 import threading
 import time
 from pathlib import Path
+
+import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -76,3 +79,17 @@ def test_a_snakemake_without_the_method_is_left_alone(recwarn):
 
     assert not scheduler.install(Other)
     assert "left as it is" in str(recwarn.pop(UserWarning).message)
+
+
+@pytest.mark.workflow
+def test_the_workflow_installs_the_fix():
+    # parsing the Snakefile (rules/common.smk) replaces the method in that Snakemake process
+    code = (
+        "from snakemake.cli import main\n"
+        "from snakemake.scheduling.job_scheduler import JobScheduler\n"
+        "try:\n    main(['--list-rules', '--quiet'])\nexcept SystemExit:\n    pass\n"
+        "print('patched by', JobScheduler._schedule_reevalutation.__module__)\n"
+    )
+    root = Path(__file__).resolve().parents[1]
+    out = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120)
+    assert "patched by rules.scheduler" in out.stdout, out.stdout[-2000:] + out.stderr[-2000:]
