@@ -9,7 +9,7 @@ Each job is a process that spins for ``--work`` seconds of CPU (the engines are 
 same workflow runs with Snakemake as installed (A) and with the workflow's fix installed in its
 Snakefile (B), alternately, in fresh directories, with the project's own profile (greedy scheduler,
 ``scheduler-subsample``, threads). For each run: the wall time, the CPU time of the Snakemake process
-itself (not its jobs; /proc/<pid>/stat, sampled until it exits), its threads at the end, and the
+itself (not its jobs; /proc/<pid>/stat, sampled until it exits), the most threads it held, and the
 jobs' CPU time (the children's). The wall time the jobs' CPU time over the cores would take is
 the floor; what is above it is the scheduler's own cost and the cores it took from the jobs.
 """
@@ -83,11 +83,11 @@ def run_once(fixed: bool, jobs: int, work: float, cores: int) -> dict:
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.monotonic()
         proc = subprocess.Popen(cmd, cwd=work_dir, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        cpu, threads, peak = 0.0, 0, 0
+        cpu, peak = 0.0, 0
         while proc.poll() is None:
             c, n = _own_cpu(proc.pid), _threads(proc.pid)
             if c is not None:
-                cpu, threads, peak = c, n or threads, max(peak, n or 0)
+                cpu, peak = c, max(peak, n or 0)
             time.sleep(0.25)
         wall = time.monotonic() - t0
         err = proc.stderr.read()

@@ -24,23 +24,22 @@ import time
 import warnings
 
 _LOCK = threading.Lock()
-_DUE = "_bed_impact_reevaluation_due"
 
 
 def _schedule_reevaluation(self, delay) -> None:
     """Release the scheduler's semaphore after ``delay`` seconds, unless a pending timer does so
-    no later."""
+    no later (its due time: ``self._reevaluation_due``)."""
     due = time.monotonic() + delay
     with _LOCK:
-        pending = getattr(self, _DUE, None)
+        pending = getattr(self, "_reevaluation_due", None)
         if pending is not None and pending <= due:
             return
-        setattr(self, _DUE, due)
+        self._reevaluation_due = due
 
     def fire():
         with _LOCK:
-            if getattr(self, _DUE, None) == due:
-                setattr(self, _DUE, None)
+            if self._reevaluation_due == due:
+                self._reevaluation_due = None
         self._open_jobs.release()
 
     timer = threading.Timer(delay, fire)

@@ -23,6 +23,13 @@ class _Scheduler:
         raise AssertionError("not replaced")
 
 
+@pytest.fixture
+def sched():
+    """A stand-in scheduler whose class has the fix installed."""
+    assert scheduler.install(_Scheduler)
+    return _Scheduler()
+
+
 def _permits(sem: threading.Semaphore) -> int:
     n = 0
     while sem.acquire(blocking=False):
@@ -39,37 +46,31 @@ def test_snakemake_scheduler_is_patched():
     assert JobScheduler._schedule_reevalutation is scheduler._schedule_reevaluation
 
 
-def test_many_passes_leave_one_pending_timer():
+def test_many_passes_leave_one_pending_timer(sched):
     # Snakemake's own version starts a timer at every pass of its loop: 50 passes would leave 50
     # releases, and so 50 passes a second from then on; coalesced, one release comes
-    assert scheduler.install(_Scheduler)
-    s = _Scheduler()
     before = threading.active_count()
     for _ in range(50):
-        s._schedule_reevalutation(0.2)
+        sched._schedule_reevalutation(0.2)
     assert threading.active_count() - before <= 1
     time.sleep(0.5)
-    assert _permits(s._open_jobs) == 1
+    assert _permits(sched._open_jobs) == 1
     # once it has fired, the next pass starts a new one (the rate limiter's re-check still comes)
-    s._schedule_reevalutation(0.05)
+    sched._schedule_reevalutation(0.05)
     time.sleep(0.3)
-    assert _permits(s._open_jobs) == 1
+    assert _permits(sched._open_jobs) == 1
 
 
-def test_an_earlier_reevaluation_is_not_held_back_by_a_later_one():
+def test_an_earlier_reevaluation_is_not_held_back_by_a_later_one(sched):
     # the queue-input wait asks for 10 s, the rate limiter for 1 s: the earlier one still fires
-    assert scheduler.install(_Scheduler)
-    s = _Scheduler()
-    s._schedule_reevalutation(30.0)
-    s._schedule_reevalutation(0.05)
+    sched._schedule_reevalutation(30.0)
+    sched._schedule_reevalutation(0.05)
     time.sleep(0.3)
-    assert _permits(s._open_jobs) == 1
+    assert _permits(sched._open_jobs) == 1
 
 
-def test_timers_do_not_hold_the_process_at_exit():
-    assert scheduler.install(_Scheduler)
-    s = _Scheduler()
-    s._schedule_reevalutation(30.0)
+def test_timers_do_not_hold_the_process_at_exit(sched):
+    sched._schedule_reevalutation(30.0)
     assert all(t.daemon for t in threading.enumerate() if isinstance(t, threading.Timer))
 
 
