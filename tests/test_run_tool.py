@@ -53,6 +53,42 @@ def test_the_time_left_follows_what_this_run_measured():
     assert t["jobs"] == 2 and abs(t["snakemake_share"] - (1 - 120.0 / 240.0)) < 0.01
 
 
+def test_on_a_cluster_the_time_left_counts_the_jobs_that_waited_at_once():
+    """Through SLURM the jobs are submitted many at a time and a job's duration holds its wait in the
+    queue. Four engine jobs of 10 s submitted together on two cores finish at 10, 10, 20 and 20 s:
+    durations 10, 10, 20, 20 (mean 15 s), 60 s in 20 s, three at a time (Little's law). Left: 6 x 15
+    + 10 x 1 + 0.5 = 100.5 s over 3 = 34 s (the 6 engine jobs alone take 30 s on the two slots); over
+    the two cores it would say 50 s, and the more jobs wait at once, the further off."""
+    p = _progress({"ledger_impacts_run": 30.0, "ledger_impacts": 1.0})
+    p.t_first = p.t0
+    p.durations["ledger_impacts_run__ref"] = [10.0, 10.0, 20.0, 20.0]
+    p.done["ledger_impacts_run__ref"] = 4
+    assert p.at_once(p.t0 + 20.0) == pytest.approx(3.0)
+    p.report(p.t0 + 20.0)
+    assert p.out.getvalue().rstrip().endswith("about 34 s left")
+    # run locally, the jobs cannot overlap more than the cores: the time left is over the cores
+    p.durations["ledger_impacts_run__ref"] = [10.0, 10.0, 10.0, 10.0]
+    assert p.at_once(p.t0 + 20.0) == 2.0
+
+
+def test_the_jobs_of_a_group_job_are_timed_too():
+    """Through SLURM a ledger bed and the impacts on it are one group job, whose block indents its
+    jobs' rule lines: each job is timed from the block to its finished line."""
+    p = _progress({})
+    for s in [
+        "[Tue Dec 22 03:55:17 2026] Group job ledger_bed (jobs in lexicogr. order):",
+        "    [Tue Dec 22 03:55:17 2026]",
+        "    rule ledger_bed_run:",
+        "        jobid: 213",
+        "    rule ledger_impacts_run__ref:",
+        "        jobid: 212",
+    ]:
+        p.line(s + "\n")
+    assert {k: r for k, (r, _) in p.started.items()} == {"213": "ledger_bed_run", "212": "ledger_impacts_run__ref"}
+    p.line("Finished jobid: 212 (Rule: ledger_impacts_run__ref)\n")
+    assert len(p.durations["ledger_impacts_run__ref"]) == 1
+
+
 def test_what_follows_the_double_dash_goes_to_snakemake():
     a = run.parse(["studies", "--cores", "2", "--", "--dry-run", "--profile", "profiles/slurm"])
     assert (a.target, a.cores, a.snakemake_args) == ("studies", 2, ["--dry-run", "--profile", "profiles/slurm"])

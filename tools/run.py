@@ -15,7 +15,8 @@ tangential spring and spin, takes twice as long as one of the studies), so a tar
 takes its own target's measurement first.
 While Snakemake runs it prints, at most every ``--every`` seconds, the jobs and runs done and
 the time left: the jobs still to run, each at what its rule's jobs took in this run so far (the
-measured cost until one has finished), over the cores.
+measured cost until one has finished), over the cores (over more, on a cluster whose jobs wait in
+its queue many at a time: ``Progress.at_once``).
 
 Snakemake's own output goes to ``logs/<target>.snakemake.log``; on a failure its error lines are
 printed too. At the end it writes ``logs/<target>.timing.json``: the wall time against the jobs'
@@ -42,7 +43,8 @@ COSTS = ROOT / "bench" / "job_costs.json"
 LOCAL_COSTS = ROOT / "results" / ".job_costs.json"
 #: a job of a rule the cost table does not know (analysis jobs take milliseconds to a second)
 UNKNOWN_COST = 0.5
-RULE = re.compile(r"^(?:local)?rule (\w+):$")
+#: a job's rule line; indented in a group job's block (on a cluster: rules/ledger.smk's `ledger_bed`)
+RULE = re.compile(r"^\s*(?:local)?rule (\w+):$")
 JOBID = re.compile(r"^\s+jobid: (\d+)$")
 FINISHED = re.compile(r"^Finished jobid: (\d+) \(Rule: (\w+)\)")
 STATS_ROW = re.compile(r"^(\w+)\s+(\d+)$")
@@ -144,6 +146,17 @@ class Progress:
         ]
         return sum(mine) / len(mine) if mine else self.cost(rule)
 
+    def at_once(self, now: float) -> float:
+        """How many jobs' durations the time left is divided by: the cores, or more if the jobs
+        finished so far overlapped more than the cores allow. On a cluster a job's duration, start
+        line to finished line, holds its time in the queue, and the jobs wait there many at a time:
+        their summed durations over the time since the first started is how many were in the
+        system at once (Little's law), and the jobs left at their mean duration over that many is
+        the time they take to go through it."""
+        elapsed = now - (self.t_first if self.t_first is not None else self.t0)
+        job_s = sum(sum(d) for d in self.durations.values())
+        return max(float(self.cores), job_s / elapsed) if elapsed > 0 else float(self.cores)
+
     def report(self, now: float) -> None:
         self.last_report = now
         jobs, done = sum(self.counts.values()), sum(self.done.values())
@@ -152,7 +165,7 @@ class Progress:
         # what is left: each rule's jobs still to run or running, at what its jobs took in this run
         # (the cost table's until one has finished), over the cores
         left_s = sum(max(0, n - self.done.get(r, 0)) * self.expected(r) for r, n in self.counts.items())
-        left = f", about {minutes(left_s / self.cores)} left" if 0 < done < jobs else ""
+        left = f", about {minutes(left_s / self.at_once(now))} left" if 0 < done < jobs else ""
         self.say(f"{done} of {jobs} jobs, {runs_done} of {runs} runs done in {minutes(now - self.t0)}{left}")
 
     def timing(self, now: float) -> dict:
