@@ -56,16 +56,17 @@ def test_the_time_left_follows_what_this_run_measured():
 def test_on_a_cluster_the_time_left_counts_the_jobs_that_waited_at_once():
     """Through SLURM the jobs are submitted many at a time and a job's duration holds its wait in the
     queue. Four engine jobs of 10 s submitted together on two cores finish at 10, 10, 20 and 20 s:
-    durations 10, 10, 20, 20 (mean 15 s), 60 s in 20 s, three at a time (Little's law). Left: 6 x 15
-    + 10 x 1 + 0.5 = 100.5 s over 3 = 34 s (the 6 engine jobs alone take 30 s on the two slots); over
-    the two cores it would say 50 s, and the more jobs wait at once, the further off."""
+    durations 10, 10, 20, 20 (mean 15 s), 60 s in 20 s, three at a time (Little's law). Left: 6 x 15 s
+    over 3 = 30 s (what the 6 engine jobs take on the two slots), and the rules not seen yet at the
+    table's cost over the cores, (10 x 1 + 0.5) / 2 = 5 s: 35 s. Over the two cores alone it would
+    say 50 s, and the more jobs wait at once, the further off."""
     p = _progress({"ledger_impacts_run": 30.0, "ledger_impacts": 1.0})
     p.t_first = p.t0
     p.durations["ledger_impacts_run__ref"] = [10.0, 10.0, 20.0, 20.0]
     p.done["ledger_impacts_run__ref"] = 4
     assert p.at_once(p.t0 + 20.0) == pytest.approx(3.0)
     p.report(p.t0 + 20.0)
-    assert p.out.getvalue().rstrip().endswith("about 34 s left")
+    assert p.out.getvalue().rstrip().endswith("about 35 s left")
     # run locally, the jobs cannot overlap more than the cores: the time left is over the cores
     p.durations["ledger_impacts_run__ref"] = [10.0, 10.0, 10.0, 10.0]
     assert p.at_once(p.t0 + 20.0) == 2.0

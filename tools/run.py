@@ -138,12 +138,16 @@ class Progress:
             if now - self.last_report >= self.every:
                 self.report(now)
 
+    def mine(self, rule: str) -> list[float]:
+        """This run's durations of ``rule``'s finished jobs, or of its family's."""
+        return self.durations.get(rule) or [
+            d for r, ds in self.durations.items() if family(r) == family(rule) for d in ds
+        ]
+
     def expected(self, rule: str) -> float:
         """Seconds one more job of ``rule`` takes: the mean of this run's own jobs of that rule (or of
         its family) once one has finished, else the measured cost table's."""
-        mine = self.durations.get(rule) or [
-            d for r, ds in self.durations.items() if family(r) == family(rule) for d in ds
-        ]
+        mine = self.mine(rule)
         return sum(mine) / len(mine) if mine else self.cost(rule)
 
     def at_once(self, now: float) -> float:
@@ -157,15 +161,25 @@ class Progress:
         job_s = sum(sum(d) for d in self.durations.values())
         return max(float(self.cores), job_s / elapsed) if elapsed > 0 else float(self.cores)
 
+    def left(self, now: float) -> float:
+        """Seconds left: each rule's jobs still to run or running at what its jobs took in this run,
+        over how many ran at once (``at_once``), and the rules none of whose jobs has finished at
+        the cost table's seconds (a run's own time, no queue in it), over the cores."""
+        seen = unseen = 0.0
+        for r, n in self.counts.items():
+            k = max(0, n - self.done.get(r, 0))
+            if self.mine(r):
+                seen += k * self.expected(r)
+            else:
+                unseen += k * self.cost(r)
+        return seen / self.at_once(now) + unseen / self.cores
+
     def report(self, now: float) -> None:
         self.last_report = now
         jobs, done = sum(self.counts.values()), sum(self.done.values())
         runs = sum(n for r, n in self.counts.items() if is_run(r))
         runs_done = sum(n for r, n in self.done.items() if is_run(r))
-        # what is left: each rule's jobs still to run or running, at what its jobs took in this run
-        # (the cost table's until one has finished), over the cores
-        left_s = sum(max(0, n - self.done.get(r, 0)) * self.expected(r) for r, n in self.counts.items())
-        left = f", about {minutes(left_s / self.at_once(now))} left" if 0 < done < jobs else ""
+        left = f", about {minutes(self.left(now))} left" if 0 < done < jobs else ""
         self.say(f"{done} of {jobs} jobs, {runs_done} of {runs} runs done in {minutes(now - self.t0)}{left}")
 
     def timing(self, now: float) -> dict:
