@@ -144,11 +144,9 @@ class Progress:
             d for r, ds in self.durations.items() if family(r) == family(rule) for d in ds
         ]
 
-    def expected(self, rule: str) -> float:
-        """Seconds one more job of ``rule`` takes: the mean of this run's own jobs of that rule (or of
-        its family) once one has finished, else the measured cost table's."""
-        mine = self.mine(rule)
-        return sum(mine) / len(mine) if mine else self.cost(rule)
+    def job_seconds(self) -> float:
+        """The finished jobs' durations, summed [s]."""
+        return sum(sum(d) for d in self.durations.values())
 
     def at_once(self, now: float) -> float:
         """How many jobs' durations the time left is divided by: the cores, or more if the jobs
@@ -158,18 +156,19 @@ class Progress:
         system at once (Little's law), and the jobs left at their mean duration over that many is
         the time they take to go through it."""
         elapsed = now - (self.t_first if self.t_first is not None else self.t0)
-        job_s = sum(sum(d) for d in self.durations.values())
-        return max(float(self.cores), job_s / elapsed) if elapsed > 0 else float(self.cores)
+        return max(float(self.cores), self.job_seconds() / elapsed) if elapsed > 0 else float(self.cores)
 
     def left(self, now: float) -> float:
-        """Seconds left: each rule's jobs still to run or running at what its jobs took in this run,
-        over how many ran at once (``at_once``), and the rules none of whose jobs has finished at
-        the cost table's seconds (a run's own time, no queue in it), over the cores."""
+        """Seconds left: each rule's jobs still to run or running at the mean of what its jobs (or its
+        family's) took in this run, over how many ran at once (``at_once``), and the rules none of
+        whose jobs has finished at the cost table's seconds (a run's own time, no queue in it), over
+        the cores."""
         seen = unseen = 0.0
         for r, n in self.counts.items():
             k = max(0, n - self.done.get(r, 0))
-            if self.mine(r):
-                seen += k * self.expected(r)
+            mine = self.mine(r)
+            if mine:
+                seen += k * sum(mine) / len(mine)
             else:
                 unseen += k * self.cost(r)
         return seen / self.at_once(now) + unseen / self.cores
@@ -187,7 +186,7 @@ class Progress:
         finished line): what of the cores' time the jobs did not fill is Snakemake's own (building the
         DAG, scheduling, starting jobs) or cores left idle."""
         wall = now - self.t0
-        job_s = sum(sum(d) for d in self.durations.values())
+        job_s = self.job_seconds()
         core_s = wall * self.cores
         return {
             "target": self.target,
