@@ -25,26 +25,33 @@ wildcard_constraints:
     kind="|".join(KINDS),
     a=MATERIAL_NAME,
     b=MATERIAL_NAME,
-    v=SPEED,
+    v=TARGET_NUMBER,
     bed=BED_NAME,
     incident=MATERIAL_NAME,
-    case="[0-9]+",
+    case=TARGET_NUMBER,
     seq="[A-Za-z0-9_]+",
     variant="|".join(studies.VARIANTS),
-    spin="[01]",
+    spin=TARGET_NUMBER,
     entry="[A-Za-z][A-Za-z0-9_]*",
-    theta=SPEED,
+    theta=TARGET_NUMBER,
     fbed="[A-Za-z][A-Za-z0-9_]*",
     fvariant="[A-Za-z][A-Za-z0-9_]*",
     batch="[A-Za-z][A-Za-z0-9_]*",
     k="[0-9]+",
+    step=TARGET_NUMBER,
 
 
 onstart:
-    # scratch directories of runs killed by SIGKILL (they had no chance to clean up); no run
-    # is going on now: this workflow holds the lock of the working directory
-    for stale in sweep_scratch(Path("results")):
+    # scratch directories of runs killed by SIGKILL (they had no chance to clean up); a live run's,
+    # of this workflow or another one beside it, is locked by its run and left alone
+    for stale in scratch.sweep(Path("results")):
         print(f"removed the scratch directory of a killed run: {stale}")
+
+
+onerror:
+    # a full disk under results/ said once, plainly, with the path (the failed jobs' errors say it too)
+    if note := scratch.full_disk_note(log, Path("results")):
+        print(note, file=sys.stderr)
 
 
 include: "rules/engine.smk"

@@ -18,6 +18,7 @@ import copy
 import functools
 import json
 import math
+import re
 from pathlib import Path
 
 import dataclasses
@@ -434,6 +435,7 @@ class Settings:
         speed v at theta degrees from the contact normal (normal v cos theta, tangential v sin theta),
         spin and friction as configured."""
         where = f"oblique collision {law}/{kind}/{a}-{b}/v{v}/theta{theta}"
+        check_target_number("theta", theta, f"{self.where}: {where}")
         try:
             theta = float(theta)
         except ValueError:
@@ -569,6 +571,7 @@ class Settings:
         """The impact a result path names: results/impacts/{law}/{bed}/{incident}/case{case}/v{v}."""
         where = f"impact {law}/{label}/{incident}/case{case}/v{v}"
         v = self.speed(v, where)
+        check_target_number("case", case, f"{self.where}: {where}")
         imp = self.cfg["impacts"]
         extra = {}
         if sequence is not None:
@@ -609,9 +612,40 @@ class Settings:
             raise InputError(f"{self.where}: {where}: {err}") from None
 
 
+#: how a target path writes each number it names (the wildcard, what it is, its grammar, valid names);
+#: the workflow's wildcard constraints let any name through, so that one that is not a number gets
+#: this error and not Snakemake's "No rule to produce"
+_DECIMAL = re.compile(r"-?[0-9]+(\.[0-9]+)?")
+_INTEGER = re.compile(r"-?[0-9]+")
+TARGET_NUMBERS = {
+    "v": ("an impact speed in m/s", _DECIMAL, "v0.5, v4.5 or v12"),
+    "theta": ("an incidence angle in degrees", _DECIMAL, "theta0, theta22.5 or theta60"),
+    "case": ("an impact case", _INTEGER, "case1, case2 or case3"),
+    "spin": ("the spin switch", re.compile("[01]"), "spin0 (off) or spin1 (on)"),
+    "step": ("a step of the bisection", _INTEGER, "step0 or step3"),
+}
+
+
+def check_target_number(key: str, token, where: str) -> str:
+    """``token``, the number a target path names after ``key`` (v, theta, case, spin, step: see
+    :data:`TARGET_NUMBERS`), as written there; an InputError that says what a valid name looks like
+    if it is not one (``vabc``, ``vnan``, ``v1e-30``). A number (not a string) passes as it is."""
+    if not isinstance(token, str):
+        return token
+    what, grammar, examples = TARGET_NUMBERS[key]
+    if not grammar.fullmatch(token):
+        raise InputError(
+            f"{where}: {key}{token!s} does not name {what}: a target writes it as a plain decimal "
+            f"number, as in {examples}"
+        )
+    return token
+
+
 def check_speed(v, limit: float, where: str) -> float:
     """``v`` as an impact speed [m/s]: a finite number in (0, ``limit``] (config max_speed), or an
-    InputError that names the bound and ``where`` it was asked for."""
+    InputError that names the bound and ``where`` it was asked for; a speed a target names (a string)
+    must be written as a decimal number (:func:`check_target_number`)."""
+    check_target_number("v", v, where)
     try:
         speed = float(v)
     except (TypeError, ValueError):

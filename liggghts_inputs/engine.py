@@ -1,11 +1,12 @@
 """How a run is launched: running LIGGGHTS on a deck and its includes (written by
 :mod:`liggghts_inputs.includes`).
 
-A run happens in a fresh scratch directory beside its destination; only a
-run that finished is moved into place, so a failed or interrupted run leaves
-nothing half-written behind (a SIGKILLed run's scratch directory is swept when
-the same run, or the workflow, starts again). Serial runs are isolated MPI
-singletons; launch failures outside the run are retried a bounded number of times.
+A run happens in a fresh scratch directory beside its destination, locked by the run for its
+lifetime (:mod:`liggghts_inputs.scratch`); only a run that finished and whose files are whole is
+moved into place, so a failed, interrupted or disk-starved run leaves nothing half-written behind (a
+SIGKILLed run's scratch directory is swept when the same run, or a workflow, starts again; a live
+run's never is). Serial runs are isolated MPI singletons; launch failures outside the run are
+retried a bounded number of times.
 
 A finished run directory holds the engine's own outputs (dumps, gzipped, as
 ``dump.<name>.gz``; restarts, gzipped, as ``<name>.restart.gz``: :func:`staged_restart`), its log
@@ -31,7 +32,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from . import scratch
 from .materials import InputError
+from .scratch import SESSION_NOTE, SESSION_PREFIX, Scratch
 
 ROOT = Path(__file__).resolve().parent.parent
 DECKS = Path(__file__).resolve().parent
@@ -44,6 +47,10 @@ class EngineFailure(RuntimeError):
     def __init__(self, message: str, run_dir: Path | None = None):
         super().__init__(message)
         self.run_dir = run_dir
+
+
+class EngineInterrupted(EngineFailure):
+    """LIGGGHTS was stopped by a signal before the end of its run (nothing of the run is kept)."""
 
 
 def engine_path() -> Path:
@@ -66,14 +73,16 @@ LAUNCH_FAILURE = re.compile(
     re.IGNORECASE,
 )
 ENGINE_ABORT = "MPI_ABORT was invoked"
+#: what LIGGGHTS prints on stdout when it gets SIGINT or SIGTERM (a Ctrl-C, SLURM's end of a job): it
+#: then ends the run early, writes a forced restart into its working directory (the deck directory)
+#: and exits with status 0, so that only these words tell an interrupted run from a finished one
+ENGINE_INTERRUPTED = "SIGINT/SIGTERM caught"
+#: the forced restart it writes then (src/output.cpp), never wanted
+FORCED_RESTART = "restart_forced_liggghts_*.data"
 #: a run that lasts longer than this says how far it has got, this often [s] (env BED_IMPACT_PROGRESS_EVERY)
 PROGRESS_EVERY = float(os.environ.get("BED_IMPACT_PROGRESS_EVERY", "15"))
-#: the prefix of every scratch directory a run works in (swept by :func:`sweep_scratch`)
-SCRATCH_TAG = ".tmp-"
-#: the file in a scratch directory that names the run's private OpenMPI session directory
-SESSION_NOTE = "ompi_session_dir.txt"
-#: the prefix of those session directories (in the system's temp)
-SESSION_PREFIX = "bed-impact-ompi-"
+#: how often [s] a running run's free disk space is sampled (liggghts_inputs.scratch.SpaceWatch)
+WATCH_EVERY = 0.5
 #: the record of a finished run, written last into its directory (the simulation job's output)
 RUN_RECORD = "run.json"
 #: dumps are stored gzipped (a text dump of every step compresses about tenfold)
@@ -158,59 +167,6 @@ def _launch_failed(proc: subprocess.CompletedProcess, screen: Path) -> bool:
     return ENGINE_ABORT not in text and LAUNCH_FAILURE.search(text) is not None
 
 
-def _umask() -> int:
-    """The process's umask, read without changing it (Linux reports it in /proc; elsewhere it is set
-    and restored, which other threads could see for an instant)."""
-    try:
-        for line in Path("/proc/self/status").read_text().splitlines():
-            if line.startswith("Umask:"):
-                return int(line.split()[1], 8)
-    except OSError:
-        pass
-    mask = os.umask(0o077)
-    os.umask(mask)
-    return mask
-
-
-def _scratch(dest: Path) -> Path:
-    """A fresh scratch directory beside ``dest``, as readable as the user's umask says (mkdtemp
-    alone makes it 0700, which a shared cluster filesystem's group could not read)."""
-    work = Path(tempfile.mkdtemp(prefix=f".{dest.name}{SCRATCH_TAG}", dir=dest.parent))
-    work.chmod(0o777 & ~_umask())
-    return work
-
-
-def sweep_scratch(root: Path) -> list[Path]:
-    """Remove the scratch directories of runs that were killed (SIGKILL leaves no chance to clean
-    up) under ``root``. Only call this while no run is going on under ``root`` (the workflow does it
-    on start, holding Snakemake's lock). Returns what it removed."""
-    removed = []
-    root = Path(root)
-    if not root.is_dir():
-        return removed
-    for path in sorted(root.rglob(f".*{SCRATCH_TAG}*")):
-        if path.is_dir() and not path.is_symlink():
-            _remove_scratch(path)
-            removed.append(path)
-    return removed
-
-
-def _remove_scratch(path: Path) -> None:
-    """A killed run's scratch directory, and the private OpenMPI session directory it names."""
-    note = path / SESSION_NOTE
-    if note.exists():
-        session = Path(note.read_text().strip())
-        if session.name.startswith(SESSION_PREFIX):
-            shutil.rmtree(session, ignore_errors=True)
-    shutil.rmtree(path, ignore_errors=True)
-
-
-def sweep_scratch_of(dest: Path) -> None:
-    """Remove the scratch directories a killed run of ``dest`` left (and their OpenMPI sessions)."""
-    for stale in Path(dest).parent.glob(f".{Path(dest).name}{SCRATCH_TAG}*"):
-        _remove_scratch(stale)
-
-
 def _simulated_time(log: Path) -> float | None:
     """The simulated time [s] of the last thermo line in a LIGGGHTS log (decks with a `time` column)."""
     try:
@@ -278,18 +234,47 @@ def _say(message: str, job_log: Path | None) -> None:
 
 
 def _launch(
-    args, env, deck: str, log: Path, total: tuple[float | None, bool], job_log: Path | None = None
+    args,
+    env,
+    deck: str,
+    log: Path,
+    total: tuple[float | None, bool],
+    job_log: Path | None = None,
+    pass_fds: tuple[int, ...] = (),
+    watch: scratch.SpaceWatch | None = None,
 ) -> subprocess.CompletedProcess:
     """Run the engine; a run that lasts longer than PROGRESS_EVERY says on stderr and in the job's
-    log every PROGRESS_EVERY seconds how much time it has simulated and about how long it has left."""
+    log every PROGRESS_EVERY seconds how much time it has simulated and about how long it has left.
+    ``pass_fds``: descriptors the engine inherits (the scratch directory's lock); ``watch`` samples
+    the free space under the run twice a second (:class:`liggghts_inputs.scratch.SpaceWatch`), and
+    the engine is stopped as soon as the disk has run full (it would carry on, dropping its output)."""
     t0 = time.monotonic()
-    proc = subprocess.Popen(args, cwd=DECKS, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    said = t0
+    proc = subprocess.Popen(
+        args,
+        cwd=DECKS,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        pass_fds=pass_fds,
+    )
     while True:
         try:
-            out, err = proc.communicate(timeout=PROGRESS_EVERY)
+            out, err = proc.communicate(timeout=WATCH_EVERY if watch is not None else PROGRESS_EVERY)
+            if watch is not None:
+                watch.check()
             return subprocess.CompletedProcess(args, proc.returncode, out, err)
         except subprocess.TimeoutExpired:
-            _say(_progress(deck, log, total, time.monotonic() - t0), job_log)
+            if watch is not None:
+                watch.check()
+                if watch.ran_full:  # what it writes now is lost: the run cannot be a result
+                    proc.kill()
+                    out, err = proc.communicate()
+                    return subprocess.CompletedProcess(args, proc.returncode, out, err)
+            if time.monotonic() - said >= PROGRESS_EVERY:
+                said = time.monotonic()
+                _say(_progress(deck, log, total, said - t0), job_log)
         except BaseException:
             proc.kill()
             proc.wait()
@@ -311,18 +296,27 @@ def _failure_tail(work: Path, log_name: str, stderr: str) -> str:
 SMALL_DUMP = 1 << 20
 
 
-def _compress_dumps(work: Path) -> None:
+def _compress_dumps(work: Path) -> dict[str, str]:
     """gzip every dump of a run in place (dump.x -> dump.x.gz); the readers open either. A large dump
     (every step of a collision, a picture sequence) at level 1: three times faster than 6, about a
     tenth larger; a small one (a final state, a thinned incident) at level 9: on the studies' 7 662
-    dumps under 1 MB, 147 MB on disk instead of 170, for 5 ms a dump."""
+    dumps under 1 MB, 147 MB on disk instead of 170, for 5 ms a dump. Each dump's lines are counted
+    against its snapshot headers on the way (:class:`liggghts_inputs.scratch.DumpCheck`); returns
+    the dumps that are not whole, with what is wrong with each."""
+    broken = {}
     for path in sorted(work.glob(DUMP_PREFIX + "*")):
         if path.suffix == ".gz" or not path.is_file():
             continue
         level = 9 if path.stat().st_size < SMALL_DUMP else 1
+        check = scratch.DumpCheck()
         with open(path, "rb") as src, gzip.open(path.with_name(path.name + ".gz"), "wb", compresslevel=level) as dst:
-            shutil.copyfileobj(src, dst, 1 << 20)
+            for data in iter(lambda: src.read(1 << 20), b""):
+                check.feed(data)
+                dst.write(data)
         path.unlink()
+        if check.problem():
+            broken[path.name] = check.problem()
+    return broken
 
 
 RESTART_SUFFIX = ".restart"
@@ -401,17 +395,25 @@ def record_only(dest: Path, record: dict) -> Path:
     moved into place as a finished run is: never half-written."""
     dest = Path(dest).resolve()
     dest.parent.mkdir(parents=True, exist_ok=True)
-    sweep_scratch_of(dest)
-    work = _scratch(dest)
+    scratch.sweep_of(dest)
     try:
-        _write_record(work, record)
-        if dest.exists():
-            shutil.rmtree(dest)
-        work.rename(dest)
-    finally:
-        if work.exists():
-            shutil.rmtree(work, ignore_errors=True)
+        with Scratch(dest) as work:
+            _write_record(work.path, record)
+            _move_into_place(work, dest)
+    except OSError as e:
+        if scratch.is_full_error(e):
+            raise scratch.disk_full(dest, "the record of a run", e) from e
+        raise
     return dest
+
+
+def _move_into_place(work: Scratch, dest: Path) -> None:
+    """Rename the finished scratch directory to ``dest`` (replacing an older result); the lock file
+    goes first, so that a result never holds one."""
+    (work.path / scratch.LOCK_NAME).unlink()
+    if dest.exists():
+        shutil.rmtree(dest)
+    work.path.rename(dest)
 
 
 def read_record(run_dir: Path) -> dict:
@@ -477,99 +479,161 @@ def run_deck(
     cmd = engine_command(ranks, launcher)
     dest = Path(dest).resolve()
     dest.parent.mkdir(parents=True, exist_ok=True)
-    sweep_scratch_of(dest)  # this run's own, killed earlier
-    work = _scratch(dest)
+    scratch.sweep_of(dest)  # this run's own, killed earlier
     # a short path in the system's temp (OpenMPI puts sockets there; a results path could be too long)
     session = Path(tempfile.mkdtemp(prefix=SESSION_PREFIX))
-    (work / SESSION_NOTE).write_text(str(session) + "\n")  # so that a sweep after SIGKILL finds it
     try:
-        for name, text in files.items():
-            (work / name).write_text(text)
-        stage_files(work, stage or {})
-        args = cmd + [
-            "-echo",
-            "none",
-            "-screen",
-            str(work / "screen.txt"),
-            "-log",
-            str(work / log_name),
-            "-in",
-            str(DECKS / deck),
-        ]
-        for k, v in {**variables, "out": "{run}"}.items():
-            args += ["-var", k, str(v).replace("{run}", str(work))]
-        (work / "command.txt").write_text(" ".join(args) + "\n")
-        launches = []
-        t_start = time.monotonic()
-        for attempt in range(1, LAUNCH_ATTEMPTS + 1):
-            proc = _launch(
-                args,
-                engine_env(ranks, session_base=session),
-                deck,
-                work / log_name,
-                _run_total_time(variables),
-                job_log,
+        with Scratch(dest) as box:
+            work = box.path
+            (work / SESSION_NOTE).write_text(str(session) + "\n")  # so that a sweep after SIGKILL finds it
+            for name, text in files.items():
+                (work / name).write_text(text)
+            stage_files(work, stage or {})
+            args = cmd + ["-echo", "none", "-screen", str(work / "screen.txt"), "-log", str(work / log_name)]
+            args += ["-in", str(DECKS / deck)]
+            for k, v in {**variables, "out": "{run}"}.items():
+                args += ["-var", k, str(v).replace("{run}", str(work))]
+            (work / "command.txt").write_text(" ".join(args) + "\n")
+            watch = scratch.SpaceWatch(work)
+            proc, launch = _launch_with_retries(
+                args, ranks, session, deck, work / log_name, variables, job_log, box, watch
             )
-            launch_failed = _launch_failed(proc, work / "screen.txt")
-            if not launch_failed:
-                break
-            reason = (proc.stderr.strip().splitlines() or [f"exit {proc.returncode}"])[-1][:300]
-            launches.append({"attempt": attempt, "exit": proc.returncode, "stderr_tail": proc.stderr[-2000:]})
-            _say(
-                f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
-                f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}",
-                job_log,
-            )
-            for name in ("screen.txt", log_name):
+            full = {
+                **(record or {}),
+                "deck": deck,
+                "variables": _public_variables(variables),
+                "mpi_ranks": ranks,
+                "launcher": resolve_launcher(launcher) if ranks > 1 else None,
+                "launch": launch,
+                **({"staged": {k: str(Path(v).resolve()) for k, v in stage.items()}} if stage else {}),
+                "engine_failure": None,
+            }
+            for name in stage or {}:
                 (work / name).unlink(missing_ok=True)
-        launch = {
-            "ranks": ranks,
-            "attempts": attempt,
-            "failed_launches": launches,
-            "wall_s": round(time.monotonic() - t_start, 3),
-        }
-        full = {
-            **(record or {}),
-            "deck": deck,
-            "variables": _public_variables(variables),
-            "mpi_ranks": ranks,
-            "launcher": resolve_launcher(launcher) if ranks > 1 else None,
-            "launch": launch,
-            **({"staged": {k: str(Path(v).resolve()) for k, v in stage.items()}} if stage else {}),
-            "engine_failure": None,
-        }
-        for name in stage or {}:
-            (work / name).unlink(missing_ok=True)
-        if proc.returncode != 0:
-            started = not launch_failed
-            what = "failed" if started else f"could not be launched ({LAUNCH_ATTEMPTS} attempts)"
-            message = f"LIGGGHTS {what} on {deck} (exit {proc.returncode}):\n" + _failure_tail(
-                work, log_name, proc.stderr
-            )
-            if keep_failed and started:
-                (work / SESSION_NOTE).unlink()
-                _compress_dumps(work)
-                _write_record(work, {**full, "engine_failure": message})
-                if dest.exists():
-                    shutil.rmtree(dest)
-                work.rename(dest)
-                raise EngineFailure(message, dest)
-            raise EngineFailure(message)
-        (work / SESSION_NOTE).unlink()
-        if finish is not None:
-            full["engine"] = finish(work)
-        # a finished run keeps its log only: the screen output is the same text (a failed run keeps both)
-        (work / "screen.txt").unlink(missing_ok=True)
-        full["inputs"], full["printed"] = _fold_text_files(work, files, args)
-        _compress_dumps(work)
-        compress_restarts(work)
-        _compress_log(work, log_name)
-        _write_record(work, full)
-        if dest.exists():
-            shutil.rmtree(dest)
-        work.rename(dest)
-        return dest
+            if ENGINE_INTERRUPTED in proc.stdout + proc.stderr:
+                _remove_forced_restarts(launch)
+                raise EngineInterrupted(
+                    f"LIGGGHTS on {deck} was stopped by SIGINT or SIGTERM before its end: nothing of the run "
+                    f"was kept at {dest}; the next workflow runs it again"
+                )
+            if proc.returncode != 0:
+                _failed(box, dest, deck, log_name, proc, launch, full, keep_failed, watch)
+            _check_whole(work, dest, deck, log_name, watch)
+            (work / SESSION_NOTE).unlink()
+            if finish is not None:
+                full["engine"] = finish(work)
+            # a finished run keeps its log only: the screen output is the same text (a failed run keeps both)
+            (work / "screen.txt").unlink(missing_ok=True)
+            full["inputs"], full["printed"] = _fold_text_files(work, files, args)
+            broken = _compress_dumps(work)
+            if broken:
+                raise _incomplete(dest, deck, broken, watch)
+            compress_restarts(work)
+            _compress_log(work, log_name)
+            _write_record(work, full)
+            _move_into_place(box, dest)
+            return dest
+    except OSError as e:
+        if scratch.is_full_error(e):
+            raise scratch.disk_full(dest, f"the run of {deck}", e) from e
+        raise
     finally:
         shutil.rmtree(session, ignore_errors=True)
-        if work.exists():
-            shutil.rmtree(work, ignore_errors=True)
+
+
+def _remove_forced_restarts(launch: dict) -> None:
+    """The forced restarts an interrupted engine wrote into the deck directory during this run."""
+    since = time.time() - launch["wall_s"] - 1.0
+    for path in DECKS.glob(FORCED_RESTART):
+        try:
+            if path.stat().st_mtime >= since:
+                path.unlink()
+        except FileNotFoundError:
+            pass
+
+
+def _launch_with_retries(args, ranks, session, deck, log, variables, job_log, box, watch):
+    """Start the engine, again when the launch failed outside the run (up to LAUNCH_ATTEMPTS in all);
+    the process of the last attempt, and what the launches were (for run.json["launch"])."""
+    launches = []
+    t_start = time.monotonic()
+    for attempt in range(1, LAUNCH_ATTEMPTS + 1):
+        proc = _launch(
+            args,
+            engine_env(ranks, session_base=session),
+            deck,
+            log,
+            _run_total_time(variables),
+            job_log,
+            pass_fds=(box.lock_fd,) if box.lock_fd is not None else (),
+            watch=watch,
+        )
+        proc.launch_failed = _launch_failed(proc, box.path / "screen.txt")
+        if not proc.launch_failed:
+            break
+        reason = (proc.stderr.strip().splitlines() or [f"exit {proc.returncode}"])[-1][:300]
+        launches.append({"attempt": attempt, "exit": proc.returncode, "stderr_tail": proc.stderr[-2000:]})
+        _say(
+            f"[engine] launch of {deck} failed before the engine started (attempt {attempt} of "
+            f"{LAUNCH_ATTEMPTS}, exit {proc.returncode}): {reason}",
+            job_log,
+        )
+        for name in ("screen.txt", log.name):
+            (box.path / name).unlink(missing_ok=True)
+    launch = {
+        "ranks": ranks,
+        "attempts": attempt,
+        "failed_launches": launches,
+        "wall_s": round(time.monotonic() - t_start, 3),
+    }
+    return proc, launch
+
+
+def _failed(box, dest, deck, log_name, proc, launch, full, keep_failed, watch) -> None:
+    """Raise the error of a run whose engine exited with an error; with ``keep_failed`` a run that
+    started is moved to ``dest`` first, its record saying why it failed."""
+    work = box.path
+    if watch.ran_full:
+        raise scratch.disk_full(dest, f"the run of {deck}")
+    started = not proc.launch_failed
+    what = "failed" if started else f"could not be launched ({launch['attempts']} attempts)"
+    message = f"LIGGGHTS {what} on {deck} (exit {proc.returncode}):\n" + _failure_tail(work, log_name, proc.stderr)
+    if keep_failed and started:
+        (work / SESSION_NOTE).unlink()
+        _compress_dumps(work)
+        _write_record(work, {**full, "engine_failure": message})
+        _move_into_place(box, dest)
+        raise EngineFailure(message, dest)
+    raise EngineFailure(message)
+
+
+def _check_whole(work: Path, dest: Path, deck: str, log_name: str, watch: scratch.SpaceWatch) -> None:
+    """A run whose engine exited normally is a result only if the disk never ran full under it and
+    its log and the text it printed end with a whole line (a full disk does not stop the engine: it
+    drops what it cannot write, and a dropped buffer ends a file inside a line). Its dumps are
+    checked as they are compressed (:func:`_compress_dumps`)."""
+    if watch.ran_full:
+        raise scratch.disk_full(dest, f"the run of {deck}")
+    broken = {}
+    for path in [work / log_name, *sorted(work.glob("*.txt"))]:
+        if path.name in ("screen.txt", "command.txt") or not path.is_file() or path.stat().st_size == 0:
+            continue
+        with open(path, "rb") as fh:
+            fh.seek(path.stat().st_size - 1)
+            if fh.read(1) != b"\n":
+                broken[path.name] = "it ends inside a line"
+    if broken:
+        raise _incomplete(dest, deck, broken, watch)
+
+
+def _incomplete(dest: Path, deck: str, broken: dict[str, str], watch: scratch.SpaceWatch) -> Exception:
+    """The error for a run whose engine exited normally but whose files are not whole: a full disk
+    (:class:`DiskFull`) when the disk ran full or is full now, else an :class:`EngineFailure`."""
+    what = "; ".join(f"{name}: {problem}" for name, problem in broken.items())
+    try:
+        full_now = scratch.free_bytes(dest.parent) < scratch.FULL_BELOW
+    except OSError:
+        full_now = False
+    if watch.ran_full or full_now:
+        return scratch.disk_full(dest, f"the run of {deck} ({what})")
+    return EngineFailure(f"LIGGGHTS ended on {deck} but its output is not whole ({what}): nothing was kept")

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import json
 
-from .config import Settings, bed_path, impact_path, run_record_path, speed_token
+from .config import Settings, bed_path, check_target_number, impact_path, run_record_path, speed_token
 from .impact import Impact, Settling
 from .materials import InputError
 
@@ -79,7 +79,14 @@ def settling(settings: Settings, entry: str, label: str) -> Settling:
     return settings.entry(entry).settling(LAW, label, resolve=False)
 
 
+def _check_names(entry: str, label: str, case, v) -> None:
+    where = f"ledger impact {entry}/{label}/case{case}/v{v}"
+    check_target_number("case", case, where)
+    check_target_number("v", v, where)
+
+
 def impact(settings: Settings, entry: str, label: str, case, v) -> Impact:
+    _check_names(entry, label, case, v)
     s = settings.entry(entry)
     return s.impact(LAW, label, s.cfg["beds"]["incident"], case, v)
 
@@ -114,6 +121,7 @@ def bed_run(settings: Settings, entry: str, label: str) -> str:
 def impact_run(settings: Settings, entry: str, label: str, case, v) -> str:
     """The run record of the entry's impact: the pipeline's or an earlier entry's of the same
     definition on the same settled bed, else its own."""
+    _check_names(entry, label, case, v)
     key = (bed_run(settings, entry, label), _impact_key(settings, entry, label, case, v))
     incident = settings.cfg["beds"]["incident"]
     if label in _own_beds(settings, None):

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from .config import Settings, speed_token
+from .config import Settings, check_target_number, speed_token
 from .impact import Impact
 from .materials import InputError
 
@@ -40,8 +40,7 @@ def variant_impact(settings: Settings, bed: str, variant: str, spin, case, v) ->
     """The configured impact on ``bed`` with the variant's materials and spin switch."""
     if variant not in VARIANTS:
         raise InputError(f"study variant {variant!r}: known are {', '.join(VARIANTS)}")
-    if str(spin) not in ("0", "1"):
-        raise InputError(f"study spin {spin!r}: 0 (off, the thesis) or 1 (on)")
+    check_target_number("spin", str(spin), f"study impact {bed}/{variant}/spin{spin}")
     change = VARIANTS[variant][1]
     imp = settings.impact(LAW, bed, settings.cfg["beds"]["incident"], case, v)
     st, b = imp.settling, imp.settling.bed

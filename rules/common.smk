@@ -15,9 +15,18 @@ from rules.scheduler import install as install_scheduler_fix  # noqa: E402
 # Snakemake's scheduler otherwise wakes once a second for every job that has finished (rules/scheduler.py)
 install_scheduler_fix()
 
+from rules import locks  # noqa: E402
+
+# a killed workflow's locks are removed by the next one, and one workflow's end removes only its own
+# (rules/locks.py); before Snakemake checks the locks, which it does once the jobs are planned
+locks.install()
+for _stale in locks.clear_stale():
+    print(f"removed the lock of a killed workflow: {_stale}", file=sys.stderr)
+
 from liggghts_inputs.config import (  # noqa: E402
     KINDS,
     Settings,
+    check_target_number,
     collision_path,
     impact_path,
     oblique_path,
@@ -27,7 +36,8 @@ from liggghts_inputs.config import (  # noqa: E402
 from liggghts_inputs import ledger, studies  # noqa: E402
 from liggghts_inputs.bed import LABEL_WILDCARD as BED_NAME  # noqa: E402
 from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
-from liggghts_inputs.engine import ENGINE, sweep_scratch  # noqa: E402
+from liggghts_inputs import scratch  # noqa: E402
+from liggghts_inputs.engine import ENGINE  # noqa: E402
 from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
 from liggghts_inputs.provenance import sha256_text  # noqa: E402
 from postprocess.collision import summarise as summarise_collision  # noqa: E402
@@ -39,7 +49,10 @@ from postprocess.summary import write_json  # noqa: E402
 SETTINGS = Settings(config, where="config/config.yaml")
 
 MATERIAL_NAME = "[A-Za-z][A-Za-z0-9_]*"
-SPEED = "-?[0-9]+(\\.[0-9]+)?"
+# the numbers a target names (v, theta, case, spin, step): any name passes the wildcard, and the run's
+# definition refuses one that is not a number with what a valid one looks like
+# (liggghts_inputs.config.TARGET_NUMBERS), where a constraint would only give "No rule to produce"
+TARGET_NUMBER = "[^/]+"
 
 
 # A run's params hold its definition as a digest: Snakemake stores a job's params in the metadata
@@ -255,7 +268,12 @@ def positions_inputs(wildcards):
     f = config["figures"]["positions"]
     law = config["beds"]["laws"][0]
     return sequence_path(
-        law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], int(wildcards.case), f["v"], "positions"
+        law,
+        SETTINGS.bed_label(f["layers"]),
+        config["beds"]["incident"],
+        int(check_target_number("case", wildcards.case, "figure bed_positions")),
+        f["v"],
+        "positions",
     )
 
 

@@ -506,6 +506,7 @@ def edge_keys(variant):
 
 
 def fouling_edge_inputs(wildcards):
+    check_target_number("step", wildcards.step, f"fouling edges of {wildcards.fvariant}")
     step = int(wildcards.step)
     if step == 0:
         return {"outcomes": f"results/fouling/{wildcards.fvariant}/outcomes.csv"}
@@ -528,8 +529,6 @@ checkpoint fouling_edge:
         state="results/fouling/{fvariant}/edges/step{step}.json",
     log:
         "logs/fouling/{fvariant}/edges/step{step}.log",
-    wildcard_constraints:
-        step=r"\d+",
     localrule: True
     run:
         if int(wildcards.step) == 0:

@@ -37,9 +37,10 @@ SLURM_MODULES = {"test_slurm"}
 #: xdist would order them by their number of tests), so that no long file starts last
 LONGEST_FIRST = (
     "test_every_target",
+    "test_bad_input",
     "test_slurm",
     "test_poured",
-    "test_bad_input",
+    "test_concurrency",
     "test_fouling",
     "test_workflow_split",
     "test_single_contact",

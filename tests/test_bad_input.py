@@ -183,3 +183,27 @@ def test_a_target_speed_outside_the_configured_bound_is_refused(tmp_path, cfg, t
     out = proc.stderr + proc.stdout
     assert proc.returncode != 0 and message in out, out[-3000:]
     assert not (tmp_path / "work" / "results").exists()
+
+
+@pytest.mark.workflow
+def test_a_target_number_that_is_not_a_number_says_what_a_valid_name_is(tmp_path, cfg):
+    """Every number a target names (v, theta, case, spin, step) written as something else, as a
+    float's other spellings or as a name (vabc, vnan, v1e-30, ...), stops Snakemake before any run
+    with what is wrong and what a valid name looks like, not a generic 'No rule to produce' (a dry
+    run a target: the first error stops a run)."""
+    speed, angle, case = "an impact speed", "an incidence angle", "an impact case"
+    targets = [
+        ("results/collisions/hertz/sphere-sphere/steel-nylon/vabc/summary.json", f"vabc does not name {speed}"),
+        ("results/fouling/main/impacts/w12/b2/v1e-30/k1/summary.json", f"v1e-30 does not name {speed}"),
+        ("results/oblique/gaebler/sphere-wall/steel-steel/v1/thetanan/summary.json", f"thetanan does not name {angle}"),
+        ("results/impacts/gaebler/nylon-42x1x9/steel/casex/v1/summary.json", f"casex does not name {case}"),
+        ("results/figures/bed_positions_casea.png", f"casea does not name {case}"),
+        ("results/studies/friction/nylon-42x1x5/mu0/spin2/case1/v4.5/summary.json", "spin2 does not name the spin"),
+        ("results/fouling/main/edges/stepq.json", "stepq does not name a step of the bisection"),
+    ]
+    for target, message in targets:
+        proc = _snakemake(tmp_path, cfg, target)
+        out = proc.stderr + proc.stdout
+        assert proc.returncode != 0 and message in out and "as in " in out, (target, out[-3000:])
+        assert "No rule to produce" not in out
+    assert not (tmp_path / "work" / "results").exists()

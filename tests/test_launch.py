@@ -12,7 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from liggghts_inputs.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, read_log, run_deck, sweep_scratch
+from liggghts_inputs.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, read_log, run_deck
+from liggghts_inputs.scratch import sweep as sweep_scratch
 
 ROOT = Path(__file__).resolve().parent.parent
 SHORT = {"law": "gaebler", "v": "1.0", "tend": "1e-6"}
@@ -111,7 +112,8 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     assert sweep_scratch(tmp_path) == stale  # ... the workflow's start removes
     assert list(tmp_path.iterdir()) == [] and not session.exists()
     # and a rerun of the same target removes its own killed scratch before it starts
-    (tmp_path / ".run.tmp-killed").mkdir()
+    (tmp_path / ".run.tmp-killed").mkdir()  # (one with no lock file, an hour old: killed before its lock)
+    os.utime(tmp_path / ".run.tmp-killed", (time.time() - 3600, time.time() - 3600))
     run_deck("in.two_spheres", SHORT, {}, dest)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
     assert not (dest / "ompi_session_dir.txt").exists()

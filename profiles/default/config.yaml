@@ -10,3 +10,8 @@ scheduler: greedy
 # and more engine jobs ready (the studies' beds and ensembles), a round re-reads the input sizes of
 # every ready job, and the Snakemake process took a fifth to a third of a core (bench/README.md)
 scheduler-subsample: 16
+# A run is written to a scratch directory and renamed into place when it is whole, and every other
+# output is written by one job and removed by Snakemake if that job fails: an output a stopped
+# workflow left marked incomplete is always safe to make again, so the next workflow does so without
+# asking (docs/running.md, "Interrupted and concurrent workflows")
+rerun-incomplete: true

@@ -19,6 +19,8 @@ latency-wait: 60
 # longer than the interval of the checks); a cluster with sacct may drop this line
 slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 5
+# an interrupted workflow's incomplete outputs are made again (as in profiles/default)
+rerun-incomplete: true
 default-resources:
   runtime: 60
   mem_mb_per_cpu: 1000

@@ -1,0 +1,157 @@
+"""Snakemake's locks of a killed workflow, removed by the next one; one workflow's end removes only its
+own locks (installed by rules/common.smk).
+
+Snakemake locks the files a workflow will read and write (``.snakemake/locks/N.input.lock`` and
+``N.output.lock``: the paths, one a line) and, in Snakemake 9, checks them against those of a new
+workflow, so that two workflows in one directory run side by side only when they touch different
+files. Two defects make that unsafe or unrecoverable:
+
+- A workflow killed with SIGKILL (or whose machine went down) leaves its lock files, and every later
+  workflow that touches one of those files stops with "Directory cannot be locked" until someone runs
+  ``snakemake --unlock``. As soon as Snakemake has written a workflow's lock files, :func:`register`
+  writes ``.snakemake/bed-impact-owners/<host>-<pid>.json`` naming them (with their inode and
+  modification time) and holds an exclusive ``flock`` on it until the workflow removes its locks or
+  its process dies; :func:`clear_stale` (when the Snakefile is parsed, before Snakemake checks the locks)
+  removes the lock files of every registered owner whose ``flock`` can be taken, that is, which is
+  dead, and only the files that are still the ones it wrote.
+- A workflow that ends removes the whole ``.snakemake/locks`` directory
+  (``FilePersistence._delete_locks``: ``shutil.rmtree(self._lockdir)``), the locks of another workflow
+  still running in the same directory with it, which a third workflow could then overlap.
+  :func:`install` replaces it by one that removes this workflow's own lock files and the directory only
+  when it is empty. ``tests/test_concurrency.py`` fails when the pinned Snakemake no longer has the
+  defect, so that the replacement goes with it.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import json
+import os
+import socket
+import warnings
+from pathlib import Path
+
+#: where the registered owners are, under the working directory's .snakemake/
+OWNERS = "bed-impact-owners"
+#: this process's registration: the open file whose flock says it is alive
+_HELD: dict[str, int] = {}
+
+
+def _stamp(path: Path) -> list[int]:
+    st = path.stat()
+    return [st.st_ino, st.st_mtime_ns]
+
+
+def register(persistence) -> Path | None:
+    """Register the workflow whose ``persistence`` (Snakemake's ``FilePersistence``) holds the lock
+    files it names; returns the registration, or None when it holds none."""
+    locks = [Path(p) for p in persistence._lockfile.values()]
+    locks = [p for p in locks if p.exists()]
+    if not locks:
+        return None
+    owners = Path(persistence.path) / OWNERS
+    owners.mkdir(parents=True, exist_ok=True)
+    path = owners / f"{socket.gethostname()}-{os.getpid()}.json"
+    fd = _HELD.get(str(path))
+    if fd is None:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            return None  # no flock on this filesystem: Snakemake's own behaviour (--unlock) stands
+        _HELD[str(path)] = fd  # held until the locks go or the process exits: the flock goes with it
+    record = {"host": socket.gethostname(), "pid": os.getpid(), "locks": {str(p.resolve()): _stamp(p) for p in locks}}
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, (json.dumps(record, indent=1, sort_keys=True) + "\n").encode(), 0)
+    return path
+
+
+def clear_stale(state_dir: Path = Path(".snakemake")) -> list[Path]:
+    """Remove the lock files of registered workflows that are dead; returns the lock files removed."""
+    owners = Path(state_dir) / OWNERS
+    if not owners.is_dir():
+        return []
+    removed = []
+    for reg in sorted(owners.glob("*.json")):
+        if str(reg) in _HELD:
+            continue
+        try:
+            fd = os.open(reg, os.O_RDWR)
+        except FileNotFoundError:
+            continue
+        try:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                continue  # its workflow is alive (or the filesystem cannot tell): leave it
+            try:
+                record = json.loads(reg.read_text())
+            except (OSError, ValueError):
+                record = {"locks": {}}
+            for lock, stamp in record.get("locks", {}).items():
+                lock = Path(lock)
+                try:
+                    if _stamp(lock) == stamp:  # still the file the dead workflow wrote
+                        lock.unlink()
+                        removed.append(lock)
+                except FileNotFoundError:
+                    pass
+            reg.unlink(missing_ok=True)
+        finally:
+            os.close(fd)
+    return removed
+
+
+def unregister(persistence) -> None:
+    """The workflow's registration goes with its locks."""
+    path = Path(persistence.path) / OWNERS / f"{socket.gethostname()}-{os.getpid()}.json"
+    fd = _HELD.pop(str(path), None)
+    path.unlink(missing_ok=True)
+    if fd is not None:
+        os.close(fd)
+
+
+def _write_locks(self, lock_type: str, keys) -> None:
+    """Snakemake's own, then this workflow's lock files registered (:func:`register`)."""
+    _SNAKEMAKE_WRITE_LOCKS(self, lock_type, keys)
+    register(self)
+
+
+def _delete_locks(self) -> None:
+    """This workflow's lock files, and the lock directory only if no other workflow's are in it."""
+    unregister(self)
+    for lockfile in self._lockfile.values():
+        try:
+            os.remove(lockfile)
+        except FileNotFoundError:
+            pass
+    self._lockfile.clear()
+    try:
+        os.rmdir(self._lockdir)
+    except OSError:
+        pass  # another workflow's locks are there (or it is gone already)
+
+
+_SNAKEMAKE_WRITE_LOCKS = None
+
+
+def install(persistence_class=None) -> bool:
+    """Register every workflow's lock files (:func:`_write_locks`) and let it remove only its own
+    (:func:`_delete_locks`), in ``persistence_class`` (Snakemake's ``FilePersistence`` unless given).
+    Returns False, with a warning, for a Snakemake whose persistence has not the methods patched."""
+    global _SNAKEMAKE_WRITE_LOCKS
+    if persistence_class is None:
+        from snakemake.persistence.file import FilePersistence as persistence_class
+    if not all(callable(getattr(persistence_class, n, None)) for n in ("_write_locks", "_delete_locks")):
+        warnings.warn(
+            f"rules/locks.py: {persistence_class.__name__} has no _write_locks or _delete_locks (a Snakemake "
+            "other than requirements.txt's): a killed workflow's locks need `snakemake --unlock`",
+            stacklevel=2,
+        )
+        return False
+    if persistence_class._write_locks is not _write_locks:
+        _SNAKEMAKE_WRITE_LOCKS = persistence_class._write_locks
+        persistence_class._write_locks = _write_locks
+    persistence_class._delete_locks = _delete_locks
+    return True

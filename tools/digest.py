@@ -1,0 +1,119 @@
+"""A digest of every result a workflow wrote, to show that a change (a refactor, a fault and its
+recovery) changed no result.
+
+    .venv/bin/python tools/digest.py results > before.json          # sha256 of every result file
+    .venv/bin/python tools/digest.py --compare before.json after.json  # which differ; exit 1 if any
+
+A file's digest is the sha256 of its content as a reader sees it, without what differs between two
+runs of the same definition in two checkouts: a gzipped file (dumps, logs, restarts) by its
+uncompressed bytes (gzip's header holds a time); a JSON file (summaries, run records) parsed, with the
+checkout's path written as ``<checkout>`` and, in a run record (``run.json``), its ``launch`` (wall
+time and launch attempts) left out; every other text file with the checkout's path replaced; a binary
+file (figures) as it is. Left out are the source stamps (``results/.sources``: hashes of the sources,
+which a refactor changes by design), the engines' logs (``log.*``: they hold the loop's timings; what a
+run printed is in its run record), the HTML reports (timings too) and scratch directories.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+#: paths under the results tree that are not results
+SKIP_PARTS = {".sources"}
+SKIP_SUFFIXES = (".html", ".zip")
+TEXT_SUFFIXES = {".csv", ".txt", ".md", ".vtk", ".vtp", ".vtu", ".pvd", ".in", ".yaml", ".rst", ".svg"}
+
+
+def _normalised(value, checkout: str):
+    if isinstance(value, str):
+        return value.replace(checkout, "<checkout>")
+    if isinstance(value, list):
+        return [_normalised(v, checkout) for v in value]
+    if isinstance(value, dict):
+        return {k: _normalised(v, checkout) for k, v in value.items()}
+    return value
+
+
+def file_digest(path: Path, checkout: str) -> str:
+    """The digest of one result file (see the module's docstring)."""
+    if path.suffix == ".gz":
+        h = hashlib.sha256()
+        with gzip.open(path, "rb") as fh:
+            for chunk in iter(lambda: fh.read(1 << 20), b""):
+                h.update(chunk)
+        return h.hexdigest()
+    if path.suffix == ".json":
+        try:
+            data = json.loads(path.read_text())
+        except ValueError:
+            return hashlib.sha256(path.read_bytes()).hexdigest()
+        if path.name == "run.json" and isinstance(data, dict):
+            data.pop("launch", None)
+        text = json.dumps(_normalised(data, checkout), sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()
+    data = path.read_bytes()
+    if path.suffix in TEXT_SUFFIXES:
+        data = data.replace(checkout.encode(), b"<checkout>")
+    return hashlib.sha256(data).hexdigest()
+
+
+def is_result(rel: Path) -> bool:
+    if SKIP_PARTS & set(rel.parts) or rel.name.endswith(SKIP_SUFFIXES) or rel.name.startswith("log."):
+        return False
+    return not any(".tmp-" in part for part in rel.parts)
+
+
+def digest_tree(results: Path) -> dict[str, str]:
+    """``{path relative to results: digest}`` of every result file under ``results``."""
+    results = Path(results).resolve()
+    checkout = str(results.parent)
+    out = {}
+    for path in sorted(results.rglob("*")):
+        rel = path.relative_to(results)
+        if path.is_file() and not path.is_symlink() and is_result(rel):
+            out[str(rel)] = file_digest(path, checkout)
+    return out
+
+
+def compare(a: dict[str, str], b: dict[str, str]) -> dict[str, list[str]]:
+    """Which paths are only in ``a``, only in ``b``, or in both with another digest."""
+    return {
+        "only_in_first": sorted(set(a) - set(b)),
+        "only_in_second": sorted(set(b) - set(a)),
+        "differ": sorted(k for k in set(a) & set(b) if a[k] != b[k]),
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("paths", nargs="+", type=Path, help="a results tree, or with --compare two digest files")
+    ap.add_argument("--compare", action="store_true", help="compare two digest files written by this tool")
+    args = ap.parse_args(argv)
+    if not args.compare:
+        if len(args.paths) != 1:
+            ap.error("one results tree")
+        json.dump(digest_tree(args.paths[0]), sys.stdout, indent=1, sort_keys=True)
+        print()
+        return 0
+    if len(args.paths) != 2:
+        ap.error("--compare takes two digest files")
+    a, b = (json.loads(p.read_text()) for p in args.paths)
+    diff = compare(a, b)
+    same = len(set(a) & set(b)) - len(diff["differ"])
+    print(
+        f"{same} files identical; {len(diff['differ'])} differ; "
+        f"{len(diff['only_in_first'])} only in the first, {len(diff['only_in_second'])} only in the second"
+    )
+    for kind, paths in diff.items():
+        for p in paths[:50]:
+            print(f"  {kind}: {p}")
+    return 1 if any(diff.values()) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
