@@ -18,8 +18,9 @@ files. Two defects make that unsafe or unrecoverable:
   (``FilePersistence._delete_locks``: ``shutil.rmtree(self._lockdir)``), the locks of another workflow
   still running in the same directory with it, which a third workflow could then overlap.
   :func:`install` replaces it by one that removes this workflow's own lock files and the directory only
-  when it is empty. ``tests/test_concurrency.py`` fails when the pinned Snakemake no longer has the
-  defect, so that the replacement goes with it.
+  when it is empty (``snakemake --unlock`` still removes every lock file).
+  ``tests/test_concurrency.py`` fails when the pinned Snakemake no longer has the defect, so that the
+  replacement goes with it.
 """
 
 from __future__ import annotations
@@ -133,14 +134,19 @@ def _delete_locks(self) -> None:
         pass  # another workflow's locks are there (or it is gone already)
 
 
-_SNAKEMAKE_WRITE_LOCKS = None
+def _cleanup_locks(self) -> None:
+    """``snakemake --unlock``: every lock file, as Snakemake removes them."""
+    _SNAKEMAKE_DELETE_LOCKS(self)
+
+
+_SNAKEMAKE_WRITE_LOCKS = _SNAKEMAKE_DELETE_LOCKS = None
 
 
 def install(persistence_class=None) -> bool:
     """Register every workflow's lock files (:func:`_write_locks`) and let it remove only its own
     (:func:`_delete_locks`), in ``persistence_class`` (Snakemake's ``FilePersistence`` unless given).
     Returns False, with a warning, for a Snakemake whose persistence has not the methods patched."""
-    global _SNAKEMAKE_WRITE_LOCKS
+    global _SNAKEMAKE_WRITE_LOCKS, _SNAKEMAKE_DELETE_LOCKS
     if persistence_class is None:
         from snakemake.persistence.file import FilePersistence as persistence_class
     if not all(callable(getattr(persistence_class, n, None)) for n in ("_write_locks", "_delete_locks")):
@@ -152,6 +158,8 @@ def install(persistence_class=None) -> bool:
         return False
     if persistence_class._write_locks is not _write_locks:
         _SNAKEMAKE_WRITE_LOCKS = persistence_class._write_locks
+        _SNAKEMAKE_DELETE_LOCKS = persistence_class._delete_locks
         persistence_class._write_locks = _write_locks
-    persistence_class._delete_locks = _delete_locks
+        persistence_class._delete_locks = _delete_locks
+        persistence_class.cleanup_locks = _cleanup_locks  # (--unlock still removes them all)
     return True

@@ -173,6 +173,12 @@ def test_snakemake_still_removes_every_workflows_locks_at_its_end(tmp_path):
     from snakemake.persistence.file import FilePersistence
 
     assert FilePersistence._delete_locks is locks._delete_locks
+    # and `snakemake --unlock` (cleanup_locks) still removes every lock file, its own or not
+    lockdir = tmp_path / "unlock"
+    lockdir.mkdir()
+    (lockdir / "0.input.lock").write_text("results/x\n")
+    FilePersistence.cleanup_locks(SimpleNamespace(_lockdir=str(lockdir), _lockfile={}))
+    assert not lockdir.exists()
 
 
 def test_the_profiles_rerun_incomplete_jobs():
@@ -205,9 +211,15 @@ def _run(work: Path, *targets: str) -> subprocess.CompletedProcess:
 
 
 def _start(work: Path, *targets: str, log: Path) -> subprocess.Popen:
-    """A workflow in a session of its own (so that a signal to its group is what Ctrl-C sends)."""
+    """A workflow in a session of its own (so that a signal to its group is what Ctrl-C sends), with
+    SIGINT as a terminal has it (a suite started in the background inherits it ignored)."""
     return subprocess.Popen(
-        _cmd(work, *targets), stdout=open(log, "w"), stderr=subprocess.STDOUT, env=_env(), start_new_session=True
+        _cmd(work, *targets),
+        stdout=open(log, "w"),
+        stderr=subprocess.STDOUT,
+        env=_env(),
+        start_new_session=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
 
 
