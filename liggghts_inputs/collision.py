@@ -14,16 +14,16 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import theory
+from . import laws, theory
 from .engine import run_deck
 from .includes import HOOKE_CHARACTERISTIC_VELOCITY, N_TYPES, materials_include, restitution_matrix
 from .materials import InputError, Pair
 from .provenance import provenance
 
-#: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones
-LAWS = ("gaebler", "hertz", "hooke", "thornton_ning")
+#: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones (the registry, liggghts_inputs.laws)
+LAWS = laws.NAMES
 #: laws that take a coefficient of restitution (thornton_ning for its tangential damping only)
-STOCK_LAWS = ("hertz", "hooke", "thornton_ning")
+STOCK_LAWS = laws.STOCK
 #: the time step must resolve the contact: dt <= MAX_DT_FRACTION * tau (eq 4.4)
 MAX_DT_FRACTION = 0.05
 #: surface gap at the start, in time steps of approach;
@@ -58,9 +58,10 @@ def history_values(law: str, tangential: str, rolling: bool = False) -> int:
     laws' `tangential history` three after their normal model's (hertz, hooke: none; thornton_ning,
     as custom_contact/patches/0005 rewrote it: four, the largest overlap, the detached flag and two
     LIGGGHTS keeps for others)."""
+    normal = laws.law(law).normal_history
     if law == "gaebler":
-        return 4 + (3 if tangential == "history" else 0) + (3 if rolling else 0)
-    return {"hertz": 3, "hooke": 3, "thornton_ning": 7}[law]
+        return normal + (3 if tangential == "history" else 0) + (3 if rolling else 0)
+    return normal + 3  # (a stock law's deck always takes `tangential history`)
 
 
 def check_rolling(law: str, tangential: str, spin: bool, materials, where: str) -> None:

@@ -318,6 +318,19 @@ def _tn_curve(pair: Pair, delta_max: float) -> tuple[float, float]:
     return Rx, delta_max - a_p * a_p / Rx + c * math.sqrt(a_p)
 
 
+def thornton_ning_yield_overlap(pair: Pair) -> float:
+    """The overlap [m] at which a thornton_ning contact of ``pair`` starts to yield: where the JKR
+    contact's mean pressure reaches the limiting pressure p_y = 1.59 sigma_y (patch 0005)."""
+    return _tn_constants(pair)["delta_y"]
+
+
+def thornton_ning_unloading_offset(pair: Pair, delta_max: float) -> float:
+    """The offset [m] of the JKR curve a thornton_ning contact unloads on after a largest overlap
+    ``delta_max`` (its permanent overlap: where the curve's Hertzian part vanishes); 0 while it has not
+    yielded."""
+    return _tn_curve(pair, delta_max)[1]
+
+
 def _tn_pull_off(pair: Pair, Rx: float) -> float:
     """The overlap, relative to its curve's offset, where a JKR curve of radius Rx turns back."""
     c = _tn_constants(pair)["c"]

@@ -7,6 +7,15 @@ the run (``summary.json``), and the time series of overlap, force and energies (
 
 Contact start and end are the zero crossings of the overlap, interpolated
 linearly between the two steps around each crossing.
+
+What a summary says depends on what its law can say (:mod:`liggghts_inputs.laws`): a pair still held
+at the end of the run (its normal force a tension: an adhesive neck or a JKR contact holds on past
+touching) is ``stuck``, with no restitution, contact end or contact time; ``yielded`` and
+``elastic_limit_overlap_m`` follow the law's own yield criterion (the thesis law's eq 4.8,
+thornton_ning's limiting contact pressure) and are None for a law whose contacts cannot yield (hertz,
+hooke); ``plastic_overlap_theory_m`` is the law's permanent overlap (the thesis law's delta_p, eq 4.14;
+thornton_ning's offset of the JKR curve it unloads on), None without plasticity; ``plastic_overlap_m``,
+delta_p measured on the Hertzian unloading branch, exists for the thesis law only.
 """
 
 from __future__ import annotations
@@ -15,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs import theory
+from liggghts_inputs import laws, theory
 from liggghts_inputs.collision import Collision
 from liggghts_inputs.engine import read_record
 
@@ -24,6 +33,8 @@ from .summary import from_record, write_json
 
 #: solid sphere: I = (2/5) m r^2
 INERTIA_FACTOR = 0.4
+#: a pair is free at the end of its run when its normal force is at most this fraction of the largest
+FREE_FORCE = 1e-9
 
 
 def summarise(col: Collision, run_dir: Path, dest: Path | None = None) -> dict:
@@ -107,7 +118,8 @@ def _non_finite_summary(traj: Trajectory, col: Collision):
     summary.update(
         {
             "separated": False,
-            "yielded": False,
+            "stuck": None,
+            "yielded": None,
             "dt_s": col.dt,
             "hertz_contact_time_s": col.tau,
             "engine_failure": f"non-finite values in the dump from t = {t_bad:.6e} s",
@@ -130,7 +142,7 @@ def analyse(traj: Trajectory, col: Collision):
     """Summary dict and time series of one collision dump (see module docstring)."""
     if not all(np.all(np.isfinite(traj[c])) for c in ("x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz")):
         return _non_finite_summary(traj, col)
-    pair = col.pair
+    pair, law = col.pair, laws.law(col.law)
     t = traj.steps * col.dt
     delta, n, vrel = geometry(traj, col)
     m_a = traj["mass"][0, 0]
@@ -149,14 +161,17 @@ def analyse(traj: Trajectory, col: Collision):
     i_start = int(np.argmax(touching))
     t_start = _crossing(t, delta, i_start) if i_start > 0 else t[0]
     ends = np.nonzero(touching[:-1] & ~touching[1:])[0]
-    separated = bool(len(ends)) and not touching[-1]
-    t_end = _crossing(t, delta, ends[-1] + 1) if separated else None
-
     delta_max, i_max = _peak(t, delta)
     F_max = float(np.max(F_n))
-    d_el = theory.elastic_limit_overlap(pair)
-    yielded = bool(delta_max > d_el) if col.law == "gaebler" else False
-    _, R_c, delta_p_theory = theory.unloading_state(pair, delta_max)
+    # apart at the end, and free: an adhesive contact (the thesis law's neck, a JKR contact) holds on
+    # past touching with a tension, so the overlap's sign alone does not say the bond has broken
+    separated = bool(len(ends) and not touching[-1] and abs(F_n[-1]) <= FREE_FORCE * F_max)
+    t_end = _crossing(t, delta, ends[-1] + 1) if separated else None
+
+    # yield as the law's own criterion decides it (None: a law whose contacts cannot yield)
+    d_el = law.yield_overlap(pair)
+    yielded = bool(delta_max > d_el) if d_el is not None else None
+    _, R_c, _ = theory.unloading_state(pair, delta_max)
     F_adh = theory.adhesion_force(pair, R_c) if col.law == "gaebler" else 0.0
 
     # plastic overlap measured on the unloading branch: (F_cn)^(2/3) is linear in delta
@@ -164,7 +179,7 @@ def analyse(traj: Trajectory, col: Collision):
     F_cn = F_n + F_adh
     after = np.arange(len(t)) > i_max
     sel = after & touching & (F_cn > 0.02 * F_max) & (F_cn < 0.2 * F_max)
-    if sel.sum() >= 3:
+    if col.law == "gaebler" and sel.sum() >= 3:  # (a JKR law's net force is not Hertzian on unloading)
         slope, icpt = np.polyfit(delta[sel], np.cbrt(F_cn[sel] ** 2), 1)
         delta_p = float(max(-icpt / slope, 0.0))
     else:
@@ -211,12 +226,13 @@ def analyse(traj: Trajectory, col: Collision):
         "contact_start_s": float(t_start),
         "contact_end_s": t_end,
         "separated": separated,
+        "stuck": not separated,
         "restitution": (-v_out / v_in) if separated and v_in > 0 else None,
         "max_overlap_m": float(delta_max),
         "max_force_N": F_max,
         "max_tension_N": float(max(0.0, -np.min(F_n[touching]))),
         "plastic_overlap_m": delta_p,
-        "plastic_overlap_theory_m": delta_p_theory if col.law == "gaebler" else 0.0,
+        "plastic_overlap_theory_m": law.plastic_overlap_theory(pair, delta_max),
         "yielded": yielded,
         "elastic_limit_overlap_m": d_el,
         "dt_s": col.dt,

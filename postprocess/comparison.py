@@ -20,16 +20,14 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
+from liggghts_inputs import laws  # noqa: E402
+
 from . import thesis, twobody  # noqa: E402
 from .dump import read_dump, run_dump  # noqa: E402
 from .png import save_figure  # noqa: E402
 
-LAW_STYLE = {
-    "gaebler": dict(color="tab:blue", marker="o", label="thesis law (gaebler)"),
-    "hertz": dict(color="tab:orange", marker="s", label="stock hertz"),
-    "hooke": dict(color="tab:green", marker="^", label="stock hooke"),
-    "thornton_ning": dict(color="tab:red", marker="D", label="thornton_ning"),
-}
+#: each law's colour, marker and label (the registry's)
+LAW_STYLE = {name: dict(law.style) for name, law in laws.LAWS.items()}
 
 
 def _json(p):

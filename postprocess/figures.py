@@ -16,16 +16,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from liggghts_inputs import theory  # noqa: E402
+from liggghts_inputs import laws, theory  # noqa: E402
 
 from . import twobody  # noqa: E402
 from .png import save_figure  # noqa: E402
 
+#: each law's points (the registry's marker and label; a stock law's markers open): each pair has its colour
 LAW_STYLE = {
-    "gaebler": dict(marker="o", ls="none", label="DEM, thesis law (gaebler)"),
-    "hertz": dict(marker="s", ls="none", mfc="none", label="DEM, stock hertz"),
-    "hooke": dict(marker="^", ls="none", mfc="none", label="DEM, stock hooke"),
-    "thornton_ning": dict(marker="D", ls="none", mfc="none", label="DEM, thornton_ning"),
+    name: dict(
+        marker=law.style["marker"],
+        ls="none",
+        **({"mfc": "none"} if law.stock else {}),
+        label=f"DEM, {law.label}",
+    )
+    for name, law in laws.LAWS.items()
 }
 PAIR_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
 

@@ -193,3 +193,52 @@ def test_hooke_contact_time_is_its_closed_form(settings, engine, tmp_path, e):
         s = run(Collision("hooke", p, v, restitution=e, characteristic_velocity=V), tmp_path / f"{v}")
         assert s["contact_time_s"] == pytest.approx(t_c, rel=1e-3), v
         assert s["restitution"] == pytest.approx(e, rel=1e-3), v
+
+
+@pytest.mark.parametrize("ratio", [0.8, 0.885])
+def test_a_pair_still_held_at_the_end_is_stuck(settings, engine, tmp_path, ratio):
+    """Two elastic adhesive spheres under thornton_ning just below their sticking velocity, run for the
+    single contact's time (liggghts_inputs.single_contact.collision): at the end the JKR contact still
+    holds them (its normal force not zero: a tension past zero overlap at 0.8 v_s, a compression as the
+    held pair swings back at 0.885 v_s). The summary says so: stuck, not separated, no restitution, no
+    contact end or contact time (by the overlap's sign alone the summary said separated, with e = 0.72
+    and 0.95)."""
+    from liggghts_inputs import single_contact
+
+    p = _elastic_adhesive_pair(settings)
+    s = run(single_contact.collision("thornton_ning", p, ratio * theory.sticking_velocity_jkr(p)), tmp_path / "c")
+    assert s["normal_force_end_N"] != 0  # held by the contact
+    assert s["stuck"] and not s["separated"]
+    assert s["restitution"] is None and s["contact_end_s"] is None and s["contact_time_s"] is None
+
+
+def test_each_law_reports_yield_by_its_own_criterion(settings, engine, tmp_path):
+    """thornton_ning yields where the JKR contact's mean pressure reaches p_y = 1.59 sigma_y
+    (theory.thornton_ning_yield_overlap). Two 29 um bronze spheres at 0.5 m/s go past it: yielded, that
+    overlap reported as their elastic limit, and as their permanent overlap the offset of the JKR curve
+    they unload on (theory.thornton_ning_unloading_offset, > 0, to 1e-9 of the largest overlap at the
+    measured one); the elastic adhesive pair at 3 v_s stays below it and keeps none (0). hertz cannot
+    yield: yielded, its elastic limit and both plastic overlaps are null. (The summaries said
+    yielded: false for every law but the thesis law, gave the thesis law's elastic limit whatever law
+    ran, and fitted a plastic overlap of about 2e-10 m to contacts that never yielded.)"""
+    bronze = Pair(settings.materials["bronze"], settings.materials["bronze"])
+    tau = theory.hertz_contact_time(bronze, 0.5)
+    s = run(Collision("thornton_ning", bronze, 0.5, restitution=0.9, dt_fraction=0.01, tend=20 * tau), tmp_path / "y")
+    d_y = theory.thornton_ning_yield_overlap(bronze)
+    assert s["yielded"] is True and s["max_overlap_m"] > d_y
+    assert s["elastic_limit_overlap_m"] == pytest.approx(d_y, rel=1e-12)
+    offset = theory.thornton_ning_unloading_offset(bronze, s["max_overlap_m"])
+    assert s["plastic_overlap_theory_m"] == pytest.approx(offset, abs=1e-9 * s["max_overlap_m"]) and offset > 0
+    assert s["plastic_overlap_m"] is None
+
+    hard = _elastic_adhesive_pair(settings)
+    v = 3 * theory.sticking_velocity_jkr(hard)
+    tau = theory.hertz_contact_time(hard, v)
+    s = run(Collision("thornton_ning", hard, v, restitution=0.9, dt_fraction=0.01, tend=60 * tau), tmp_path / "e")
+    assert s["yielded"] is False and s["max_overlap_m"] < theory.thornton_ning_yield_overlap(hard)
+    assert s["plastic_overlap_theory_m"] == 0.0 and s["plastic_overlap_m"] is None
+
+    s = run(Collision("hertz", settings.pair("steel-nylon"), 1.0, restitution=0.9), tmp_path / "h")
+    assert s["separated"] and not s["stuck"] and s["restitution"] > 0
+    for key in ("yielded", "elastic_limit_overlap_m", "plastic_overlap_m", "plastic_overlap_theory_m"):
+        assert s[key] is None, key
