@@ -2,7 +2,12 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the bed-impact DEM workflow (config/config.yaml).
 type: object
 additionalProperties: false
+required: [fouling]
 $defs:
+  law:
+    type: string
+    enum: [gaebler, hertz, hooke, thornton_ning]
+    description: "a contact law of the registry (liggghts_inputs/laws): gaebler (the thesis law), stock hertz, hooke, thornton_ning"
   material:
     type: object
     additionalProperties: false
@@ -28,12 +33,12 @@ properties:
     type: object
     description: "material name -> properties (thesis Appendix C); names are letters, digits and '_'"
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
-    additionalProperties: {$ref: "#/$defs/material"}
+    additionalProperties: {$ref: "#/$defs/material", description: "one material: its elastic, plastic, adhesive and frictional properties and its diameter"}
     default: {}
   laws:
     type: array
     description: "contact laws of the single-collision figures: gaebler (the thesis law), stock hertz, hooke, thornton_ning"
-    items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+    items: {$ref: "#/$defs/law"}
     default: [gaebler, hertz]
   stock_restitution:
     description: "restitution given to stock laws: 'calibrated' (the thesis law's at restitution_reference_speed), one number in (0, 1], or a map 'a-b' -> e"
@@ -130,7 +135,7 @@ properties:
         default: [9, 7, 5]
       laws:
         type: array
-        items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+        items: {$ref: "#/$defs/law"}
         description: "contact laws of the bed runs"
         default: [gaebler]
       preparation:
@@ -204,8 +209,8 @@ properties:
         default: {}
         description: "what the velocity ratio is: the incident's rebound after its last separation from the bed (the pipeline's) or its first, its vertical component or its speed, over the impact speed"
         properties:
-          separation: {type: string, enum: [last, first], default: last}
-          component: {type: string, enum: [vertical, speed], default: vertical}
+          separation: {type: string, enum: [last, first], default: last, description: "which separation of the incident from the bed the rebound is taken after: its last or its first"}
+          component: {type: string, enum: [vertical, speed], default: vertical, description: "the rebound's vertical velocity component or its speed"}
       points:
         type: object
         description: "poured beds: chosen impact points, case k -> [x, y] as fractions of the container's width and depth (a case not named here: 0 the middle, k >= 1 the k-th random point)"
@@ -227,6 +232,7 @@ properties:
       impact3d: {every: 5.0e-4, until: 1.5e-3}
     additionalProperties:
       type: object
+      description: "one sequence: its frame interval, its last frame and whether contact forces are dumped"
       additionalProperties: false
       required: [every, until]
       properties:
@@ -260,11 +266,11 @@ properties:
         description: "results/figures/bed3d.png: a bed cut open through the impact point (law, bed label, incident, case, v [m/s], sequence)"
         default: {law: gaebler, bed: nylon-12x12x6, incident: steel, case: 1, v: 4.5, sequence: impact3d}
         properties:
-          law: {type: string, default: gaebler}
+          law: {$ref: "#/$defs/law", default: gaebler}
           bed: {type: string, default: nylon-12x12x6, description: "bed label: any of liggghts_inputs.bed.LABEL"}
-          incident: {type: string, default: steel}
+          incident: {type: string, default: steel, description: "incident material (a key of materials)"}
           case: {type: integer, default: 1, description: "lattice: thesis case 1-3; poured: 0 the middle, k >= 1 a random point"}
-          v: {type: number, default: 4.5}
+          v: {type: number, default: 4.5, description: "impact speed [m/s]"}
           sequence: {type: string, default: impact3d, description: "a key of sequences"}
   steel_bed:
     type: object
@@ -277,7 +283,7 @@ properties:
       v: {type: number, default: 2.7, description: "impact speed [m/s]"}
       laws:
         type: array
-        items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+        items: {$ref: "#/$defs/law"}
         default: [gaebler, hertz, hooke, thornton_ning]
         description: "contact laws to compare"
   mpi:
@@ -332,7 +338,7 @@ properties:
     properties:
       laws:
         type: array
-        items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}
+        items: {$ref: "#/$defs/law"}
         default: [gaebler, hertz, hooke, thornton_ning]
         description: "laws compared"
       restitution_pairs:
@@ -365,15 +371,15 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      laws: {type: array, items: {type: string, enum: [gaebler, hertz, hooke, thornton_ning]}, default: [gaebler], description: "contact laws"}
+      laws: {type: array, items: {$ref: "#/$defs/law"}, default: [gaebler], description: "contact laws"}
       pairs:
         type: object
         additionalProperties: false
         default: {sphere-wall: [steel-perspex], sphere-sphere: [nylon-nylon]}
         description: "kind -> pairs 'a-b' (sphere-wall: b is the wall material)"
         properties:
-          sphere-wall: {type: array, items: {$ref: "#/$defs/pair"}}
-          sphere-sphere: {type: array, items: {$ref: "#/$defs/pair"}}
+          sphere-wall: {type: array, items: {$ref: "#/$defs/pair"}, default: [steel-perspex], description: "sphere-on-wall pairs 'a-b' (b: the wall's material)"}
+          sphere-sphere: {type: array, items: {$ref: "#/$defs/pair"}, default: [nylon-nylon], description: "sphere-on-sphere pairs 'a-b'"}
       v: {type: number, exclusiveMinimum: 0, default: 2.0, description: "impact speed |v| [m/s]"}
       angles: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 90}, default: [5, 10, 20, 30, 40, 50, 60, 70, 80], description: "incidence angles from the normal [deg]"}
   ledger:
@@ -392,21 +398,22 @@ properties:
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
         additionalProperties:
           type: object
+          description: "one ledger entry"
           additionalProperties: false
           required: [item, label, hypothesis, set]
           properties:
-            item: {type: integer, minimum: 0, maximum: 9}
-            label: {type: string}
-            hypothesis: {type: string}
-            set: {type: object}
-            speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "this entry's speeds [m/s] (default: the ledger's), e.g. all eight for the entries that matter"}
+            item: {type: integer, minimum: 0, maximum: 9, description: "the ledger item the entry tests (docs/ledger.md), 0: the reference"}
+            label: {type: string, description: "the entry's name in tables and figures"}
+            hypothesis: {type: string, description: "what the entry is expected to show, written before it runs"}
+            set: {type: object, description: "the config changes of the entry (merged into this config)"}
+            speeds: {type: [array, "null"], items: {type: number, exclusiveMinimum: 0}, default: null, description: "this entry's speeds [m/s] (null: the ledger's), e.g. all eight for the entries that matter"}
   fouling:
     type: object
-    description: "the fouling study (thesis 3.1; liggghts_inputs/fouling.py): micron bronze incidents of sieved batches on a poured powdery bed, regime maps of stick / bounce / removal"
+    description: "the fouling study (thesis 3.1; liggghts_inputs/fouling.py; config/fouling.yaml): micron bronze incidents of sieved batches on a poured powdery bed, regime maps of stick / bounce / removal"
     additionalProperties: false
     required: [law, tangential, friction_load, spin, material, bottom, batches, bed_batch, beds, bed, pour, settle, speeds, ensemble, dt_fraction, dt_speed, impact, classify, calibration, picture]
     properties:
-      law: {type: string, description: "contact law (gaebler: the thesis's)"}
+      law: {$ref: "#/$defs/law", description: "contact law (gaebler: the thesis's)"}
       tangential: {type: string, description: "the thesis law's friction: kinetic_coulomb or history"}
       friction_load: {type: string, description: "load of the Coulomb limit: net (eq 4.18, F_cn + F_adh) or repulsive (F_cn alone)"}
       spin: {type: boolean, description: "integrate rotation"}
@@ -419,11 +426,12 @@ properties:
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
         additionalProperties:
           type: object
+          description: "one sieved batch: its diameter distribution"
           additionalProperties: false
           required: [mean, sd]
           properties:
-            mean: {type: number}
-            sd: {type: number}
+            mean: {type: number, description: "mean diameter [m]"}
+            sd: {type: number, description: "standard deviation of the diameter [m]"}
       bed_batch: {type: string, description: "the batch the bed is poured from"}
       beds:
         type: object
@@ -431,13 +439,14 @@ properties:
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
         additionalProperties:
           type: object
+          description: "one bed: its particles, its periodic cell and its seed"
           additionalProperties: false
           required: [particles, width]
           properties:
-            particles: {type: integer}
-            width: {type: integer}
-            depth: {type: integer}
-            seed: {type: integer}
+            particles: {type: integer, description: "number of bed particles"}
+            width: {type: integer, description: "width of the periodic cell [mean diameters of the bed batch]"}
+            depth: {type: [integer, "null"], default: null, description: "depth of the periodic cell [mean diameters] (null: the width)"}
+            seed: {type: integer, default: 1, description: "seed of the pour's (or the deposition's) random numbers"}
             deposited: {type: boolean, default: false, description: "true: the bed grows by ballistic deposition, each particle stuck where it first touches (liggghts_inputs/deposited.py; the pour's settings are not used)"}
       bed: {type: string, description: "the bed of the regime map (a name in beds)"}
       pour:
@@ -446,18 +455,19 @@ properties:
         required: [gravity, fall_times, damping_fall_times, relax_fall_times, relax_gravity, classes, insert_fraction]
         description: "the pour: gravity [m/s^2], its duration and drag in fall times sqrt(d/gravity), the relaxation under 9.81 m/s^2 after it, size classes, insertion solid fraction"
         properties:
-          gravity: {type: number}
-          fall_times: {type: number}
-          damping_fall_times: {type: number}
-          relax_fall_times: {type: number}
-          relax_gravity: {type: number}
-          classes: {type: integer}
-          insert_fraction: {type: number}
+          gravity: {type: number, description: "gravity of the pour [m/s^2] (above 9.81: a faster pour)"}
+          fall_times: {type: number, description: "duration of the pour [fall times sqrt(d/gravity) of one mean diameter]"}
+          damping_fall_times: {type: number, description: "relaxation time m/c of the pour's drag [fall times]"}
+          relax_fall_times: {type: number, description: "duration of the relaxation under relax_gravity after the pour [fall times]"}
+          relax_gravity: {type: number, description: "gravity of the relaxation [m/s^2]"}
+          classes: {type: integer, description: "diameters standing for the batch's normal size distribution (equal number fractions)"}
+          insert_fraction: {type: number, description: "solid fraction of the random insertion (without overlap) above the plate"}
           mu: {type: [number, "null"], default: null, description: "the friction coefficient of every contact during the pour (null: the materials'): the bed's porosity follows it"}
       settle:
         type: object
         additionalProperties: false
         required: [damping_time, t_settle, t_check, rest_fraction]
+        description: "the settling of the poured bed under the study's law before its impacts"
         properties:
           rest_fraction: {type: number, description: "the bed is at rest below this fraction of the smallest incident kinetic energy of the map"}
           damping_time: {type: number, description: "relaxation time m/c of the settling drag [s]"}
@@ -478,6 +488,7 @@ properties:
         type: object
         additionalProperties: false
         required: [t_free, t_check, t_max, incident_every]
+        description: "how an impact run ends and what it dumps"
         properties:
           t_free: {type: number, description: "contact-free time of the incident that ends a run [s]"}
           t_check: {type: number, description: "interval of the contact check [s]"}
@@ -489,6 +500,7 @@ properties:
         type: object
         additionalProperties: false
         required: [rise]
+        description: "how an impact's outcome (stick, bounce, removal) is decided from its last frame"
         properties:
           rise: {type: number, description: "a body out of contact with the bed has left it if its upward speed lifts it this many bed diameters"}
       calibration:
@@ -497,15 +509,16 @@ properties:
         required: [batch, speed, phenomenon, probability, variants]
         description: "the experiment gamma is calibrated on: the surface energy at which phenomenon's probability for batch at speed is probability"
         properties:
-          batch: {type: string}
-          speed: {type: number}
-          phenomenon: {type: string, enum: [stick, bounce, removal]}
-          probability: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          batch: {type: string, description: "the batch of the observation (a key of batches)"}
+          speed: {type: number, description: "the impact speed of the observation [m/s]"}
+          phenomenon: {type: string, enum: [stick, bounce, removal], description: "the outcome observed"}
+          probability: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "its probability at that speed, in (0, 1)"}
           variants: {type: array, items: {type: string}, description: "the variants that calibrate (each its own gamma)"}
       picture:
         type: object
         additionalProperties: false
         required: [batch]
+        description: "the picture of a removal (results/figures/fouling_removal.png)"
         properties:
           batch: {type: string, description: "the batch whose impact at the highest speed is drawn"}
       bounce_picture:
@@ -514,10 +527,10 @@ properties:
         default: {variant: sintered, batch: b2, frames: 12, window: 3.0e-6}
         description: "the picture of a bounce (results/figures/fouling_bounce.png): the variant's first member of the batch at the speed where most incidents bounced, run again with full-bed frames"
         properties:
-          variant: {type: string}
-          batch: {type: string}
-          frames: {type: integer, minimum: 4}
-          window: {type: number, exclusiveMinimum: 0, description: "how long the picture's run lasts at most [s]"}
+          variant: {type: string, default: sintered, description: "the variant drawn (main: the configured study)"}
+          batch: {type: string, default: b2, description: "the batch drawn"}
+          frames: {type: integer, minimum: 4, default: 12, description: "frames of the picture"}
+          window: {type: number, exclusiveMinimum: 0, default: 3.0e-6, description: "how long the picture's run lasts at most [s]"}
       map_batches:
         type: [array, "null"]
         items: {type: string}
@@ -538,36 +551,36 @@ properties:
         default: {variants: []}
         description: "the sintered-bed figure and table (results/figures/fouling_sintered.png): these variants' maps beside thesis 3.1.4's ranges"
         properties:
-          variants: {type: array, items: {type: string}}
+          variants: {type: array, items: {type: string}, default: [], description: "the variants drawn (names in variants)"}
       mechanisms:
         type: object
         additionalProperties: false
         default: {entries: []}
         description: "the mechanism study of the powdery bed (results/tables/fouling_mechanisms.csv): these variants (main: the configured study) side by side at the speeds each maps"
         properties:
-          speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "the table's speeds (null: every speed the entries other than main map)"}
-          maps: {type: array, items: {type: string}, description: "entries mapped at the main map's speeds: their regime maps beside the configured study's, and their edges located"}
-          entries: {type: array, items: {type: string}}
-          sintered: {type: array, items: {type: string}}
+          speeds: {type: [array, "null"], items: {type: number, exclusiveMinimum: 0}, default: null, description: "the table's speeds [m/s] (null: every speed the entries other than main map)"}
+          maps: {type: array, items: {type: string}, default: [], description: "entries mapped at the main map's speeds: their regime maps beside the configured study's, and their edges located"}
+          entries: {type: array, items: {type: string}, default: [], description: "the variants of the mechanism table (names in variants; main: the configured study)"}
+          sintered: {type: array, items: {type: string}, default: [], description: "the sintered variants the table sets beside them"}
           single_contact:
             type: object
             additionalProperties: false
             default: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
             description: "the single contact (liggghts_inputs/single_contact.py): laws (gaebler, thornton_ning), the batches whose incident hits the plate and a bed particle (null: all), the bisection's relative width and the e(v) grid's points"
             properties:
-              laws: {type: array, items: {type: string, enum: [gaebler, thornton_ning]}}
-              batches: {type: ["array", "null"], items: {type: string}}
-              rel: {type: number, exclusiveMinimum: 0, maximum: 1}
-              grid_points: {type: integer, minimum: 2}
+              laws: {type: array, items: {type: string, enum: [gaebler, thornton_ning]}, default: [gaebler, thornton_ning], description: "the adhesive laws whose single contacts are located"}
+              batches: {type: ["array", "null"], items: {type: string}, default: null, description: "the batches whose incident hits the plate and a bed particle (null: all)"}
+              rel: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01, description: "relative width the bisection locates a sticking speed to"}
+              grid_points: {type: integer, minimum: 2, default: 12, description: "points of the restitution-vs-speed grid"}
       edges:
         type: object
         additionalProperties: false
         default: {variants: [main], kinds: [removal_onset, bounce_low, bounce_high], width: 0.1}
         description: "the thresholds located by bisection (results/tables/fouling_edges.csv): these variants' (main: the configured study) edges of these kinds, to `width` of the speed"
         properties:
-          variants: {type: array, items: {type: string}}
-          kinds: {type: array, items: {type: string, enum: [removal_onset, bounce_low, bounce_high]}}
-          width: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          variants: {type: array, items: {type: string}, default: [main], description: "the variants whose edges are located (main: the configured study)"}
+          kinds: {type: array, items: {type: string, enum: [removal_onset, bounce_low, bounce_high]}, default: [removal_onset, bounce_low, bounce_high], description: "the edges: the lowest speed of removal, the lowest and the highest of bounce"}
+          width: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: "relative width of the speed interval an edge is located to"}
       variants:
         type: object
         default: {}
@@ -575,10 +588,11 @@ properties:
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
         additionalProperties:
           type: object
+          description: "one variant of the fouling study"
           additionalProperties: false
           required: [label, set]
           properties:
-            label: {type: string}
-            purpose: {type: string}
-            hypothesis: {type: string}
-            set: {type: object}
+            label: {type: string, description: "the variant's name in tables and figures"}
+            purpose: {type: ["string", "null"], default: null, description: "what the variant is for, when it tests no hypothesis"}
+            hypothesis: {type: ["string", "null"], default: null, description: "what the variant is expected to show, written before it runs"}
+            set: {type: object, description: "the changes of the materials and fouling keys (merged: maps key by key, everything else replaced)"}

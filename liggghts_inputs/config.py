@@ -38,6 +38,22 @@ CONFIG = ROOT / "config" / "config.yaml"
 #: the config in parts, merged in this order into one (the Snakefile's configfile directives too):
 #: the thesis's study, the gap ledger, the fouling study
 CONFIG_PARTS = (CONFIG, ROOT / "config" / "ledger.yaml", ROOT / "config" / "fouling.yaml")
+#: the part each section is in (every other section: config/config.yaml)
+SECTION_PART = {"ledger": CONFIG_PARTS[1], "fouling": CONFIG_PARTS[2]}
+
+
+def part(section: str, overlays=()) -> str:
+    """The config file an error about ``section`` names: the last of ``overlays`` (a user's
+    --configfile) that sets the section, over the package's part that holds it."""
+    home = SECTION_PART.get(section, CONFIG)
+    home = str(home.relative_to(ROOT)) if home.is_relative_to(ROOT) else str(home)
+    for path in reversed([Path(o) for o in overlays]):
+        try:
+            if section in (yaml.safe_load(path.read_text()) or {}):
+                return f"{path} (over {home})"
+        except (OSError, yaml.YAMLError):
+            continue
+    return home
 
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
@@ -350,7 +366,7 @@ class Settings:
         (:func:`merged`), checked as a whole; an entry's bad change is reported with its name."""
         if name not in self._entries:
             entries = self.cfg["ledger"]["entries"]
-            where = f"{self.where}: ledger.entries.{name}"
+            where = f"{part('ledger')}: ledger.entries.{name}"
             if name not in entries:
                 raise InputError(
                     f"{self.where}: ledger entry {name!r}: not in ledger.entries "

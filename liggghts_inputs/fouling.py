@@ -343,7 +343,7 @@ class Study:
                 self.bottom,
                 particles=spec["particles"],
                 width=spec["width"],
-                depth=spec.get("depth", spec["width"]),
+                depth=spec.get("depth") or spec["width"],
                 size_sd=pb.sd / pb.mean,
                 seed=spec.get("seed", 1),
                 container="periodic",

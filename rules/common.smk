@@ -27,6 +27,7 @@ from liggghts_inputs.config import (  # noqa: E402
     KINDS,
     Settings,
     check_target_number,
+    part as config_part,
     collision_path,
     impact_path,
     oblique_path,

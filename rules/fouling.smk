@@ -13,7 +13,7 @@ fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the 
 fouling_figures = LazyModule("postprocess.fouling_figures")
 
 # bad input in the fouling section (material, batch, speed, ensemble, bed width) stops here
-FOULING = fouling.Study(config, where="config/config.yaml")
+FOULING = fouling.Study(config, where=config_part("fouling", workflow.overwrite_configfiles))
 
 
 def fouling_study(wildcards):

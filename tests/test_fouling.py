@@ -403,7 +403,7 @@ def test_the_calibration_interpolates_between_the_bracketing_variants():
 @pytest.mark.workflow
 def test_snakemake_refuses_a_bad_fouling_section_before_any_run(tmp_path):
     """The workflow checks the fouling section when it starts: a negative speed stops it, with the
-    key, and nothing is written."""
+    file that sets the key and the key, and nothing is written."""
     import os
     import subprocess
     import sys
@@ -436,4 +436,7 @@ def test_snakemake_refuses_a_bad_fouling_section_before_any_run(tmp_path):
     )
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0 and "fouling: speeds[1] = -1.0 m/s: an impact speed must be > 0" in out
+    assert f"{cfgfile} (over config/fouling.yaml): fouling: speeds[1]" in out
+    assert configuration.part("fouling") == "config/fouling.yaml"
+    assert configuration.part("ledger") == "config/ledger.yaml" and configuration.part("beds") == "config/config.yaml"
     assert not (tmp_path / "work" / "results").exists()

@@ -58,6 +58,21 @@ def test_the_config_page_is_the_schema():
         assert f"| `{key}` |" in page, key
 
 
+def test_every_config_key_says_what_it_is_and_its_default():
+    """Every key of config/schema.yaml has a description, and a default or is required (a map's
+    entry and a list's item excepted: they have none of their own)."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "tools"))
+    import config_table
+
+    keys = config_table.keys()
+    assert len(keys) > 150
+    bare = [k for k, node, _ in keys if not node.get("description")]
+    no_default = [k for k, node, required in keys if required is False and "default" not in node]
+    assert not bare and not no_default, (bare, no_default)
+
+
 def test_the_docs_cite_what_a_reader_can_open():
     """Every local link of the README and the docs pages points at a file of the repository."""
     import re

@@ -54,30 +54,45 @@ def _resolve(node: dict, defs: dict) -> dict:
     return {**defs[ref.rsplit("/", 1)[-1]], **{k: v for k, v in node.items() if k != "$ref"}} if ref else node
 
 
-def _rows(node: dict, key: str, defs: dict, out: list) -> None:
-    node = _resolve(node, defs)
+def keys(schema: dict | None = None) -> list[tuple[str, dict, bool]]:
+    """Every key of the schema: its dotted name (``a.*`` a map's entry, ``a[]`` a list's item), its
+    node (references resolved) and whether it is required (None for a map's entry or a list's item,
+    which has no default of its own)."""
+    schema = schema or yaml.safe_load(SCHEMA.read_text())
+    defs = schema.get("$defs", {})
+    out: list = []
+
+    def walk(node: dict, key: str, required: bool) -> None:
+        node = _resolve(node, defs)
+        if key:
+            out.append((key, node, required))
+        need = set(node.get("required", []))
+        for name, child in (node.get("properties") or {}).items():
+            walk(child, f"{key}.{name}" if key else name, name in need)
+        extra = node.get("additionalProperties")
+        if isinstance(extra, dict) and (extra.get("properties") or extra.get("$ref")):
+            walk(extra, f"{key}.*", None)
+        items = node.get("items")
+        if isinstance(items, dict) and (items.get("properties") or items.get("$ref")):
+            walk(items, f"{key}[]", None)
+
+    walk(schema, "", False)
+    return out
+
+
+def _row(key: str, node: dict, required: bool | None) -> tuple[str, str, str, str]:
     desc = " ".join(str(node.get("description", "")).split())
-    if key:
-        unit = UNIT.search(desc)
-        default = json.dumps(node["default"]) if "default" in node else ""
-        if len(default) > 60:
-            default = default[:57] + "…"
-        out.append((key, desc.replace("|", "\\|"), unit.group(1) if unit else "", default.replace("|", "\\|")))
-    for name, child in (node.get("properties") or {}).items():
-        _rows(child, f"{key}.{name}" if key else name, defs, out)
-    extra = node.get("additionalProperties")
-    if isinstance(extra, dict) and (extra.get("properties") or extra.get("$ref")):
-        _rows(extra, f"{key}.*", defs, out)
-    items = node.get("items")
-    if isinstance(items, dict) and (items.get("properties") or items.get("$ref")):
-        _rows(items, f"{key}[]", defs, out)
+    unit = UNIT.search(desc)
+    default = json.dumps(node["default"]) if "default" in node else ""
+    if len(default) > 60:
+        default = default[:57] + "…"
+    default = f"`{default}`" if default else ("required" if required else "")
+    return key, desc.replace("|", "\\|"), unit.group(1) if unit else "", default.replace("|", "\\|")
 
 
 def page() -> str:
-    schema = yaml.safe_load(SCHEMA.read_text())
-    rows: list = []
-    _rows(schema, "", schema.get("$defs", {}), rows)
-    return INTRO + "".join(f"| `{k}` | {d} | {u} | {f'`{v}`' if v else ''} |\n" for k, d, u, v in rows)
+    rows = [_row(*k) for k in keys()]
+    return INTRO + "".join(f"| `{k}` | {d} | {u} | {v} |\n" for k, d, u, v in rows)
 
 
 def main(argv=None) -> int:
