@@ -9,7 +9,7 @@ SNAKE  := $(VENV)/bin/snakemake
 # Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
 RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
 
-.PHONY: figures studies mechanisms test engine venv render-libs report bench clean
+.PHONY: figures studies mechanisms test check engine venv render-libs report bench clean
 
 # every figure and table of the thesis's own study (minutes), then the HTML report
 figures: venv engine render-libs
@@ -33,6 +33,14 @@ test: venv engine
 	$(VENV)/bin/ruff format --check .
 	$(VENV)/bin/snakefmt --check Snakefile rules
 	$(VENV)/bin/pytest -n $(CORES) --dist loadfile --no-loadscope-reorder tests
+
+# the inner loop of a change (CONTRIBUTING.md): lint, the formatters' check and the tests that need
+# neither the engine nor a whole workflow, on every core
+check: venv
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+	$(VENV)/bin/snakefmt --check Snakefile rules
+	$(VENV)/bin/pytest -q -n $(CORES) -m "not engine and not workflow" tests
 
 engine:
 	bash custom_contact/build_engine.sh

@@ -7,11 +7,14 @@ recovery) changed no result.
 A file's digest is the sha256 of its content as a reader sees it, without what differs between two
 runs of the same definition in two checkouts: a gzipped file (dumps, logs, restarts) by its
 uncompressed bytes (gzip's header holds a time); a JSON file (summaries, run records) parsed, with the
-checkout's path written as ``<checkout>`` and, in a run record (``run.json``), its ``launch`` (wall
-time and launch attempts) left out; every other text file with the checkout's path replaced; a binary
-file (figures) as it is. Left out are the source stamps (``results/.sources``: hashes of the sources,
-which a refactor changes by design), the engines' logs (``log.*``: they hold the loop's timings; what a
-run printed is in its run record), the HTML reports (timings too) and scratch directories.
+checkout's path written as ``<checkout>``, the hashes of the deck and its includes
+(``provenance.deck_sha256``, ``includes_sha256``, ``materials_include_sha256``: a change of their
+comments changes them; the dumps show whether the runs changed) left out and, in a run record
+(``run.json``), its ``launch`` (wall time and launch attempts) too; every other text file with the
+checkout's path replaced; a binary file (figures) as it is. Left out are the source stamps
+(``results/.sources``: hashes of the sources, which a refactor changes by design), the engines' logs
+(``log.*``: they hold the loop's timings; what a run printed is in its run record), the HTML reports
+(timings too) and scratch directories.
 """
 
 from __future__ import annotations
@@ -29,13 +32,18 @@ SKIP_SUFFIXES = (".html", ".zip")
 TEXT_SUFFIXES = {".csv", ".txt", ".md", ".vtk", ".vtp", ".vtu", ".pvd", ".in", ".yaml", ".rst", ".svg"}
 
 
-def _normalised(value, checkout: str):
+#: the provenance's hashes of deck texts (see the module's docstring)
+DECK_HASHES = ("deck_sha256", "includes_sha256", "materials_include_sha256")
+
+
+def _normalised(value, checkout: str, key: str = ""):
     if isinstance(value, str):
         return value.replace(checkout, "<checkout>")
     if isinstance(value, list):
         return [_normalised(v, checkout) for v in value]
     if isinstance(value, dict):
-        return {k: _normalised(v, checkout) for k, v in value.items()}
+        drop = DECK_HASHES if key == "provenance" else ()
+        return {k: _normalised(v, checkout, k) for k, v in value.items() if k not in drop}
     return value
 
 
