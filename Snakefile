@@ -30,7 +30,7 @@ wildcard_constraints:
     incident=MATERIAL_NAME,
     case=TARGET_NUMBER,
     seq="[A-Za-z0-9_]+",
-    variant="|".join(studies.VARIANTS),
+    variant="|".join(friction.VARIANTS),
     spin=TARGET_NUMBER,
     entry="[A-Za-z][A-Za-z0-9_]*",
     theta=TARGET_NUMBER,

@@ -7,7 +7,7 @@ every step: the same summaries?
 An impact run dumps the incident every step until its first contact is seen and while it touches
 anything, and every ``free_every`` steps in flight after its first contact (liggghts_inputs/in.bed_impact);
 of that dump it stores, in every stretch of frames touching or not, the first, the last and every
-``keep_every``-th (liggghts_inputs.impact.thin_incident_dump). Every change of contact state stays
+``keep_every``-th (liggghts_inputs.runs.impact.thin_incident_dump). Every change of contact state stays
 exact, so no summary should move. This script reruns every thesis-law impact summary under
 RESULTS_DIR/impacts (a `make figures` tree) twice on its own settled bed, once storing every step
 and once with ``--every`` and ``--keep``, and compares what the summaries say: the velocity ratio
@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.impact import simulate_impact  # noqa: E402
+from liggghts_inputs.runs.impact import simulate_impact  # noqa: E402
 from postprocess.impact import summarise_impact  # noqa: E402
 
 TOLERANCE = 1.0e-9

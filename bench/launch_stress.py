@@ -3,7 +3,7 @@
     .venv/bin/python bench/launch_stress.py [--runs 300] [--parallel 2]
 
 Each run is a real LIGGGHTS run of liggghts_inputs/in.two_spheres (a 1 m/s thesis-law collision,
-200 steps) started by liggghts_inputs.engine.run_deck, as every workflow run is: an isolated MPI
+200 steps) started by liggghts_inputs.engine.launch.run_deck, as every workflow run is: an isolated MPI
 singleton, launch failures retried. Counts runs that failed, and launches that had to be retried.
 Target: zero failures. Writes results/bench/launch_stress.json.
 """
@@ -19,7 +19,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from liggghts_inputs.engine import EngineFailure, run_deck  # noqa: E402
+from liggghts_inputs.engine.launch import EngineFailure, run_deck  # noqa: E402
 
 
 def one(work: Path, i: int):

@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from liggghts_inputs.engine import read_log  # noqa: E402
+from liggghts_inputs.engine.launch import read_log  # noqa: E402
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs")
 

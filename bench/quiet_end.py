@@ -28,7 +28,7 @@ from pathlib import Path
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from liggghts_inputs.engine import read_log  # noqa: E402
+from liggghts_inputs.engine.launch import read_log  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on")

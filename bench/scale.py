@@ -4,7 +4,7 @@ laws on three-dimensional beds of about 4 000, 40 000 and 100 000 spheres.
     .venv/bin/python bench/scale.py [--steps 300] [--sizes 16x16x16 34x34x35 47x47x45] [--ranks 1 2]
                                     [--laws gaebler hertz] [--sort 1000] [--repeats 5] [--order lattice]
 
-Each bed is a hexagonal close packed nylon lattice of the builder (liggghts_inputs.bed), compressed by
+Each bed is a hexagonal close packed nylon lattice of the builder (liggghts_inputs.beds), compressed by
 1e-3 of a diameter so that every sphere touches its twelve neighbours (and the walls), in a perspex
 box under gravity (liggghts_inputs/in.bench_bed, read as a LIGGGHTS data file). LIGGGHTS's own
 "Loop time" and "Memory usage per processor" are read from its log; on 2 ranks the bed is cut in
@@ -42,10 +42,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from liggghts_inputs.bed import Bed  # noqa: E402
+from liggghts_inputs.beds import Bed  # noqa: E402
 from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine import DECKS, engine_command, engine_env  # noqa: E402
-from liggghts_inputs.includes import materials_include  # noqa: E402
+from liggghts_inputs.engine.launch import DECKS, engine_command, engine_env  # noqa: E402
+from liggghts_inputs.engine.includes import materials_include  # noqa: E402
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 MEMORY = re.compile(r"Memory usage per processor = ([0-9.eE+-]+) Mbytes")

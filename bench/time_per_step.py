@@ -21,8 +21,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine import DECKS, engine_path  # noqa: E402
-from liggghts_inputs.includes import materials_include  # noqa: E402
+from liggghts_inputs.engine.launch import DECKS, engine_path  # noqa: E402
+from liggghts_inputs.engine.includes import materials_include  # noqa: E402
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 

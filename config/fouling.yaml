@@ -1,7 +1,7 @@
 # Configuration, part 3 of 3: the fouling study (`make studies`); merged with config/config.yaml
 # and config/ledger.yaml and checked as one config (config/README.md).
 
-# The fouling layer (thesis 3.1, docs/fouling.md; liggghts_inputs/fouling.py, postprocess/fouling.py): micron bronze
+# The fouling layer (thesis 3.1, docs/fouling.md; liggghts_inputs/studies/fouling.py, postprocess/fouling.py): micron bronze
 # particles of three sieved batches hitting a powdery bed poured from batch b1, straight down, an
 # ensemble of random points and drawn diameters at each speed; each impact classified as stick,
 # bounce and removal (results/tables/fouling_*.csv, results/figures/fouling_*.png).
@@ -82,7 +82,7 @@ fouling:
   # back"): the variants below whose purpose is "mechanism", each a hypothesis written before its run,
   # beside the configured study (main), at the main map's two speeds inside every batch's bounce window
   # of the experiment (0.5 and 0.889 m/s; results/tables/fouling_mechanisms.csv), and the single contact of
-  # each batch with the plate and a bed particle (liggghts_inputs/single_contact.py)
+  # each batch with the plate and a bed particle (liggghts_inputs/runs/single_contact.py)
   mechanisms:
     # the speeds of the table (every entry maps at least these)
     speeds: &mechanism_speeds [0.5, 0.889]

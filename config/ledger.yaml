@@ -1,7 +1,7 @@
 # Configuration, part 2 of 3: the gap ledger (`make studies`); merged with config/config.yaml
 # and config/fouling.yaml and checked as one config (config/README.md).
 
-# The gap ledger (liggghts_inputs/ledger.py, docs/ledger.md): each entry is a hypothesis stated before it was run, and `set`: the config
+# The gap ledger (liggghts_inputs/studies/ledger.py, docs/ledger.md): each entry is a hypothesis stated before it was run, and `set`: the config
 # changes that test it (merged into the config: maps key by key, everything else replaced). Its
 # impacts run with the thesis law on 9, 7 and 5 layers; runs an entry does not change are shared
 # with the pipeline. Results: results/tables/ledger.csv, results/figures/ledger.png.

@@ -7,7 +7,7 @@ $defs:
   law:
     type: string
     enum: [gaebler, hertz, hooke, thornton_ning]
-    description: "a contact law of the registry (liggghts_inputs/laws): gaebler (the thesis law), stock hertz, hooke, thornton_ning"
+    description: "a contact law of the registry (liggghts_inputs/physics/laws.py): gaebler (the thesis law), stock hertz, hooke, thornton_ning"
   material:
     type: object
     additionalProperties: false
@@ -267,7 +267,7 @@ properties:
         default: {law: gaebler, bed: nylon-12x12x6, incident: steel, case: 1, v: 4.5, sequence: impact3d}
         properties:
           law: {$ref: "#/$defs/law", default: gaebler}
-          bed: {type: string, default: nylon-12x12x6, description: "bed label: any of liggghts_inputs.bed.LABEL"}
+          bed: {type: string, default: nylon-12x12x6, description: "bed label: any of liggghts_inputs.beds.LABEL"}
           incident: {type: string, default: steel, description: "incident material (a key of materials)"}
           case: {type: integer, default: 1, description: "lattice: thesis case 1-3; poured: 0 the middle, k >= 1 a random point"}
           v: {type: number, default: 4.5, description: "impact speed [m/s]"}
@@ -278,7 +278,7 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      bed: {type: string, default: steel_100Cr6-5x1x3-rect, description: "bed label (liggghts_inputs.bed.LABEL), e.g. <material>-<width>x1x<layers>[-rect][-on-<bottom>]"}
+      bed: {type: string, default: steel_100Cr6-5x1x3-rect, description: "bed label (liggghts_inputs.beds.LABEL), e.g. <material>-<width>x1x<layers>[-rect][-on-<bottom>]"}
       incident: {type: string, default: steel_100Cr6, description: "incident material"}
       v: {type: number, default: 2.7, description: "impact speed [m/s]"}
       laws:
@@ -384,7 +384,7 @@ properties:
       angles: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 90}, default: [5, 10, 20, 30, 40, 50, 60, 70, 80], description: "incidence angles from the normal [deg]"}
   ledger:
     type: object
-    description: "the gap ledger (liggghts_inputs/ledger.py): hypotheses for the difference between the thesis's DEM, its experiment and this package, each an entry of config changes, run on the nylon beds"
+    description: "the gap ledger (liggghts_inputs/studies/ledger.py): hypotheses for the difference between the thesis's DEM, its experiment and this package, each an entry of config changes, run on the nylon beds"
     additionalProperties: false
     default: {}
     properties:
@@ -409,7 +409,7 @@ properties:
             speeds: {type: [array, "null"], items: {type: number, exclusiveMinimum: 0}, default: null, description: "this entry's speeds [m/s] (null: the ledger's), e.g. all eight for the entries that matter"}
   fouling:
     type: object
-    description: "the fouling study (thesis 3.1; liggghts_inputs/fouling.py; config/fouling.yaml): micron bronze incidents of sieved batches on a poured powdery bed, regime maps of stick / bounce / removal"
+    description: "the fouling study (thesis 3.1; liggghts_inputs/studies/fouling.py; config/fouling.yaml): micron bronze incidents of sieved batches on a poured powdery bed, regime maps of stick / bounce / removal"
     additionalProperties: false
     required: [law, tangential, friction_load, spin, material, bottom, batches, bed_batch, beds, bed, pour, settle, speeds, ensemble, dt_fraction, dt_speed, impact, classify, calibration, picture]
     properties:
@@ -447,7 +447,7 @@ properties:
             width: {type: integer, description: "width of the periodic cell [mean diameters of the bed batch]"}
             depth: {type: [integer, "null"], default: null, description: "depth of the periodic cell [mean diameters] (null: the width)"}
             seed: {type: integer, default: 1, description: "seed of the pour's (or the deposition's) random numbers"}
-            deposited: {type: boolean, default: false, description: "true: the bed grows by ballistic deposition, each particle stuck where it first touches (liggghts_inputs/deposited.py; the pour's settings are not used)"}
+            deposited: {type: boolean, default: false, description: "true: the bed grows by ballistic deposition, each particle stuck where it first touches (liggghts_inputs/beds/deposited.py; the pour's settings are not used)"}
       bed: {type: string, description: "the bed of the regime map (a name in beds)"}
       pour:
         type: object
@@ -566,7 +566,7 @@ properties:
             type: object
             additionalProperties: false
             default: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
-            description: "the single contact (liggghts_inputs/single_contact.py): laws (gaebler, thornton_ning), the batches whose incident hits the plate and a bed particle (null: all), the bisection's relative width and the e(v) grid's points"
+            description: "the single contact (liggghts_inputs/runs/single_contact.py): laws (gaebler, thornton_ning), the batches whose incident hits the plate and a bed particle (null: all), the bisection's relative width and the e(v) grid's points"
             properties:
               laws: {type: array, items: {type: string, enum: [gaebler, thornton_ning]}, default: [gaebler, thornton_ning], description: "the adhesive laws whose single contacts are located"}
               batches: {type: ["array", "null"], items: {type: string}, default: null, description: "the batches whose incident hits the plate and a bed particle (null: all)"}

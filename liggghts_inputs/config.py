@@ -2,10 +2,10 @@
 
 The JSON schema (config/schema.yaml) checks types and fills defaults; this
 module adds the physical checks (thesis eqs 4.8-4.20, Appendix C; docs/decisions.md) and turns config entries and result
-paths into :class:`~liggghts_inputs.materials.Material`,
-:class:`~liggghts_inputs.materials.Pair`, :class:`~liggghts_inputs.collision.Collision`,
-:class:`~liggghts_inputs.impact.Settling` and :class:`~liggghts_inputs.impact.Impact`
-plans. Every problem raises :class:`~liggghts_inputs.materials.InputError` naming
+paths into :class:`~liggghts_inputs.physics.materials.Material`,
+:class:`~liggghts_inputs.physics.materials.Pair`, :class:`~liggghts_inputs.runs.collision.Collision`,
+:class:`~liggghts_inputs.runs.impact.Settling` and :class:`~liggghts_inputs.runs.impact.Impact`
+plans. Every problem raises :class:`~liggghts_inputs.physics.materials.InputError` naming
 the config key, before any run starts.
 
 Every run has a run directory, ``<target>/run/`` (the simulation job's output: dumps, log,
@@ -26,11 +26,11 @@ import dataclasses
 import jsonschema
 import yaml
 
-from .bed import LABEL as BED_LABEL
-from .bed import Bed, PouredBed
-from .collision import Collision, LAWS, STOCK_LAWS
-from .impact import MAX_SETTLED_KINETIC_ENERGY, Impact, Settling
-from .materials import InputError, Material, NAME_RE, Pair
+from liggghts_inputs.beds import LABEL as BED_LABEL
+from liggghts_inputs.beds import Bed, PouredBed
+from liggghts_inputs.runs.collision import Collision, LAWS, STOCK_LAWS
+from liggghts_inputs.runs.impact import MAX_SETTLED_KINETIC_ENERGY, Impact, Settling
+from liggghts_inputs.physics.materials import InputError, Material, NAME_RE, Pair
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
@@ -54,6 +54,7 @@ def part(section: str, overlays=()) -> str:
         except (OSError, yaml.YAMLError):
             continue
     return home
+
 
 #: the two kinds of single collision, as they appear in result paths
 KINDS = ("sphere-sphere", "sphere-wall")
@@ -494,7 +495,7 @@ class Settings:
         return [self.bed_label(layers, seed=k) for k in imp["seeds"]]
 
     def bed(self, label: str) -> Bed | PouredBed:
-        """The bed a result path names (:data:`liggghts_inputs.bed.LABEL`)."""
+        """The bed a result path names (:data:`liggghts_inputs.beds.LABEL`)."""
         beds = self.__dict__.setdefault("_beds", {})
         if label not in beds:
             beds[label] = self._bed(label)

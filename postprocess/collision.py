@@ -1,6 +1,6 @@
 """How a single collision is measured: the summary of its dump.
 
-:func:`summarise` reads a collision's run directory (``liggghts_inputs.collision.simulate``)
+:func:`summarise` reads a collision's run directory (``liggghts_inputs.runs.collision.simulate``)
 and writes, beside it, what the figures read: the contact time, normal restitution, maximal
 overlap and force, plastic overlap, yield, time step, an energy ledger, and the provenance of
 the run (``summary.json``), and the time series of overlap, force and energies (``timeseries.csv.gz``).
@@ -8,7 +8,7 @@ the run (``summary.json``), and the time series of overlap, force and energies (
 Contact start and end are the zero crossings of the overlap, interpolated
 linearly between the two steps around each crossing.
 
-What a summary says depends on what its law can say (:mod:`liggghts_inputs.laws`): a pair still held
+What a summary says depends on what its law can say (:mod:`liggghts_inputs.physics.laws`): a pair still held
 at the end of the run (its normal force a tension: an adhesive neck or a JKR contact holds on past
 touching) is ``stuck``, with no restitution, contact end or contact time; ``yielded`` and
 ``elastic_limit_overlap_m`` follow the law's own yield criterion (the thesis law's eq 4.8,
@@ -24,9 +24,10 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs import laws, theory
-from liggghts_inputs.collision import Collision
-from liggghts_inputs.engine import read_record
+from liggghts_inputs.physics import laws
+from liggghts_inputs.physics import theory
+from liggghts_inputs.runs.collision import Collision
+from liggghts_inputs.engine.launch import read_record
 
 from .dump import Trajectory, dump_file, read_dump
 from .summary import from_record, write_json

@@ -20,7 +20,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
-from liggghts_inputs import laws  # noqa: E402
+from liggghts_inputs.physics import laws  # noqa: E402
 
 from . import thesis, twobody  # noqa: E402
 from .dump import read_dump, run_dump  # noqa: E402

@@ -16,7 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from liggghts_inputs import laws, theory  # noqa: E402
+from liggghts_inputs.physics import laws  # noqa: E402
+from liggghts_inputs.physics import theory  # noqa: E402
 
 from . import twobody  # noqa: E402
 from .png import save_figure  # noqa: E402

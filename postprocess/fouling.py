@@ -175,9 +175,9 @@ def final_state(run_dir: Path) -> dict:
 
 
 def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None, reach: float = 0.0) -> dict:
-    """Classify the impact ``imp`` (:class:`liggghts_inputs.fouling.FoulingImpact`) run in
+    """Classify the impact ``imp`` (:class:`liggghts_inputs.studies.fouling.FoulingImpact`) run in
     ``run_dir`` and write ``summary.json`` beside it (default ``dest``: its parent); ``reach``: as
-    :func:`classify`'s (:attr:`liggghts_inputs.fouling.Study.classify_reach`)."""
+    :func:`classify`'s (:attr:`liggghts_inputs.studies.fouling.Study.classify_reach`)."""
     run_dir = Path(run_dir)
     dest = Path(dest) if dest is not None else run_dir.parent
     record = json.loads((run_dir / "run.json").read_text())
@@ -423,7 +423,7 @@ def mechanisms(frames: dict, beds: dict, labels: dict, sintered: set, speeds=Non
 
 # --- the single contact ---------------------------------------------------------------------------
 def single_contact_table(summaries) -> pd.DataFrame:
-    """One row per single-contact summary (liggghts_inputs/single_contact.py): the sticking velocity
+    """One row per single-contact summary (liggghts_inputs/runs/single_contact.py): the sticking velocity
     from the engine (bisection), the ODE and the closed form, their ratios, and the yield velocity."""
     rows = []
     for s in summaries:

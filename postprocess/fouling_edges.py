@@ -27,7 +27,7 @@ import math
 
 import pandas as pd
 
-from liggghts_inputs.fouling import EDGE_KINDS as KINDS, edge_steps as steps_needed  # noqa: F401 (the plan's)
+from liggghts_inputs.studies.fouling import EDGE_KINDS as KINDS, edge_steps as steps_needed  # noqa: F401 (the plan's)
 
 from .fouling import EXPERIMENT_POWDERY, EXPERIMENT_REMOVAL_ENERGY, wilson
 

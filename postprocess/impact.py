@@ -1,6 +1,6 @@
 """How a bed and an impact on it are measured: the summaries of their dumps.
 
-Settled bed (:func:`summarise_settling`, a run of ``liggghts_inputs.impact.simulate_settling``):
+Settled bed (:func:`summarise_settling`, a run of ``liggghts_inputs.runs.impact.simulate_settling``):
 the residual kinetic energy, the largest contact overlap against the law's elastic limit (a
 settled bed must carry no plastic deformation), the wall contacts, and whether impacts ran on it.
 
@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs import theory
-from liggghts_inputs.bed import CASE_ANGLE_DEG
-from liggghts_inputs.engine import read_record
-from liggghts_inputs.impact import CONTACT_FORCE_FRACTION, GRAVITY, Impact, Settling
-from liggghts_inputs.materials import Pair
+from liggghts_inputs.physics import theory
+from liggghts_inputs.beds import CASE_ANGLE_DEG
+from liggghts_inputs.engine.launch import read_record
+from liggghts_inputs.runs.impact import CONTACT_FORCE_FRACTION, GRAVITY, Impact, Settling
+from liggghts_inputs.physics.materials import Pair
 
 from .dump import dump_file, read_dump, read_local_dump
 from .summary import from_record, write_json

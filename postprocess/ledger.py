@@ -1,4 +1,4 @@
-"""The gap ledger's table and figure (its runs are planned by :mod:`liggghts_inputs.ledger`).
+"""The gap ledger's table and figure (its runs are planned by :mod:`liggghts_inputs.studies.ledger`).
 
 ``results/tables/ledger.csv``: one row per entry, bed height, case and speed: the velocity ratio
 (mean, standard deviation and number of beds where an entry is an ensemble), its change against

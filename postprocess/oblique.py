@@ -26,8 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs.collision import Collision
-from liggghts_inputs.engine import read_record
+from liggghts_inputs.runs.collision import Collision
+from liggghts_inputs.engine.launch import read_record
 
 from .collision import analyse
 from .dump import dump_file, read_dump

@@ -21,8 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from liggghts_inputs import theory  # noqa: E402
-from liggghts_inputs.materials import Pair  # noqa: E402
+from liggghts_inputs.physics import theory  # noqa: E402
+from liggghts_inputs.physics.materials import Pair  # noqa: E402
 
 from . import thesis, twobody  # noqa: E402
 from .dump import read_dump, read_local_dump, run_dump  # noqa: E402

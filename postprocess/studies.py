@@ -1,4 +1,4 @@
-"""The studies' tables and figures (their runs are planned by :mod:`liggghts_inputs.studies`).
+"""The studies' tables and figures (their runs are planned by :mod:`liggghts_inputs.studies.friction`).
 
 `friction`: the velocity ratio of impacts on the pipeline's own settled thesis-law beds with friction
 off (mu = 0), adhesion off (gamma = 0) and both off, each with spin off (the thesis) and on:
@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from liggghts_inputs.studies import VARIANTS  # noqa: E402
+from liggghts_inputs.studies.friction import VARIANTS  # noqa: E402
 
 from . import thesis  # noqa: E402
 from .png import save_figure  # noqa: E402

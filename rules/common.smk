@@ -34,13 +34,14 @@ from liggghts_inputs.config import (  # noqa: E402
     run_record_path,
     sequence_path,
 )
-from liggghts_inputs import ledger, studies  # noqa: E402
-from liggghts_inputs.bed import LABEL_WILDCARD as BED_NAME  # noqa: E402
-from liggghts_inputs.collision import simulate as simulate_collision  # noqa: E402
-from liggghts_inputs import scratch  # noqa: E402
-from liggghts_inputs.engine import ENGINE  # noqa: E402
-from liggghts_inputs.impact import simulate_impact, simulate_settling  # noqa: E402
-from liggghts_inputs.provenance import sha256_text  # noqa: E402
+from liggghts_inputs.studies import ledger  # noqa: E402
+from liggghts_inputs.studies import friction  # noqa: E402
+from liggghts_inputs.beds import LABEL_WILDCARD as BED_NAME  # noqa: E402
+from liggghts_inputs.runs.collision import simulate as simulate_collision  # noqa: E402
+from liggghts_inputs.engine import scratch  # noqa: E402
+from liggghts_inputs.engine.launch import ENGINE  # noqa: E402
+from liggghts_inputs.runs.impact import simulate_impact, simulate_settling  # noqa: E402
+from liggghts_inputs.engine.provenance import sha256_text  # noqa: E402
 from postprocess.collision import summarise as summarise_collision  # noqa: E402
 from postprocess.impact import summarise_impact, summarise_settling  # noqa: E402
 from postprocess.oblique import summarise as summarise_oblique  # noqa: E402
@@ -183,7 +184,7 @@ OBLIQUE_TARGET = (
 
 def job_log(path, what):
     """The job's log, begun with what the job does (a simulation's then gets the launcher's progress
-    lines, liggghts_inputs.engine; an analysis's says what it measured)."""
+    lines, liggghts_inputs.engine.launch; an analysis's says what it measured)."""
     log = Path(path)
     log.parent.mkdir(parents=True, exist_ok=True)
     log.write_text(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {what}\n")
@@ -385,14 +386,14 @@ def laws_snapshot_inputs(wildcards):
 
 def study_definition(wildcards):
     """Checks the study impact a target names and returns its full definition."""
-    imp = studies.variant_impact(
+    imp = friction.variant_impact(
         SETTINGS, wildcards.bed, wildcards.variant, wildcards.spin, wildcards.case, wildcards.v
     )
     return json.dumps({"parameters": imp.parameters(), "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
 def study_friction_inputs(wildcards):
-    return studies.study_targets(SETTINGS)
+    return friction.study_targets(SETTINGS)
 
 
 def ledger_inputs(wildcards):

@@ -1,4 +1,4 @@
-# The fouling study (thesis 3.1; liggghts_inputs/fouling.py plans its runs, postprocess/fouling.py
+# The fouling study (thesis 3.1; liggghts_inputs/studies/fouling.py plans its runs, postprocess/fouling.py
 # classifies them): micron bronze incidents on a poured powdery bronze bed.
 #   results/fouling/{fvariant}/beds/{fbed}/run/run.json, summary.json      the settled bed (the run
 #       of the first variant that settles it the same: Study.bed_run)
@@ -7,7 +7,7 @@
 #   results/fouling/{fvariant}/outcomes.csv                                 every impact of the map
 #   results/tables/fouling_*.csv, results/figures/fouling_*.png            the regime maps
 # {fvariant} is `main` (config fouling) or a name of fouling.variants; {fbed} a name of fouling.beds.
-from liggghts_inputs import fouling  # noqa: E402
+from liggghts_inputs.studies import fouling  # noqa: E402
 
 fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the jobs that classify)
 fouling_figures = LazyModule("postprocess.fouling_figures")
@@ -320,9 +320,9 @@ rule fouling_sintered:
         "scripts/fouling.py"
 
 
-# the single contact (liggghts_inputs/single_contact.py): one incident of each batch on the plate and
+# the single contact (liggghts_inputs/runs/single_contact.py): one incident of each batch on the plate and
 # on one bed particle, each law, the sticking velocity by bisection of engine collisions and e(v)
-from liggghts_inputs import single_contact  # noqa: E402
+from liggghts_inputs.runs import single_contact  # noqa: E402
 
 SINGLE_CONTACT = MECHANISMS.get("single_contact") or {}
 SINGLE_CONTACT_LAWS = tuple(SINGLE_CONTACT.get("laws") or single_contact.LAWS_COMPARED)
@@ -363,7 +363,7 @@ def single_contact_definition(wildcards):
 rule fouling_single_contact_run:
     input:
         engine=ENGINE,
-        sources=[RUN_STAMP, SUMMARY_STAMP, str(Path(workflow.basedir, "liggghts_inputs", "single_contact.py"))],
+        sources=[RUN_STAMP, SUMMARY_STAMP, str(Path(workflow.basedir, "liggghts_inputs", "runs", "single_contact.py"))],
     output:
         summary="results/fouling/single_contact/{law}/{batch}-{contact}/summary.json",
     log:
@@ -620,7 +620,7 @@ def bounce_picture_inputs(wildcards):
 
 
 def bounce_impact(choice: dict):
-    """The chosen impact as the picture runs it: a fixed length with frames (liggghts_inputs/impact.py)."""
+    """The chosen impact as the picture runs it: a fixed length with frames (liggghts_inputs/runs/impact.py)."""
     import dataclasses
 
     imp = FOULING.variant_study(choice["variant"]).impact(choice["batch"], choice["v_mps"], choice["member"])

@@ -1,4 +1,4 @@
-# The gap ledger (liggghts_inputs/ledger.py plans its runs, postprocess/ledger.py draws them): each
+# The gap ledger (liggghts_inputs/studies/ledger.py plans its runs, postprocess/ledger.py draws them): each
 # entry of config ledger.entries is the pipeline under a few config changes; it runs only what they
 # change and shares every other run with the pipeline or an earlier entry:
 #   results/ledger/{entry}/beds/{bed}/run/run.json          a bed the entry settles differently

@@ -1,4 +1,4 @@
-# Studies on the pipeline's own settled beds (liggghts_inputs/studies.py plans the runs,
+# Studies on the pipeline's own settled beds (liggghts_inputs/studies/friction.py plans the runs,
 # postprocess/studies.py draws them):
 #   results/studies/friction/{bed}/{variant}/spin{spin}/case{case}/v{v}/run/run.json
 #       one impact on results/beds/gaebler/{bed}/run/ with the variant's materials
@@ -24,7 +24,7 @@ rule study_friction_impact_run:
         definition=digested(study_definition),
     run:
         w = wildcards
-        imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
+        imp = friction.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
         log_path = job_log(log[0], f"study impact {dict(w)} on {resources.tasks} rank(s)")
         simulate_impact(
             imp,
@@ -48,7 +48,7 @@ rule study_friction_impact:
     localrule: True
     run:
         w = wildcards
-        imp = studies.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
+        imp = friction.variant_impact(SETTINGS, w.bed, w.variant, w.spin, w.case, w.v)
         s = summarise_impact(imp, Path(input.record).parent, bed_summary=input.bed)
         job_log(log[0], f"velocity ratio {s['velocity_ratio']}")
 
@@ -79,7 +79,7 @@ STUDY_TARGET = (
     r"results/studies/friction/(?P<bed>[^/]+)/(?P<variant>\w+)/spin(?P<spin>[01])/case(?P<case>[0-9]+)/"
     r"v(?P<v>[0-9.]+)/summary\.json"
 )
-for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, ("bed",)).items():
+for _name, _members in ensembles(friction.study_targets(SETTINGS), STUDY_TARGET, ("bed",)).items():
     _bed = _members[0][1].bed
     _ranks = SETTINGS.ranks_for(_bed)
 
@@ -105,7 +105,7 @@ for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, 
         run:
             log_path = job_log(log[0], f"{len(params.members)} study impacts on {resources.tasks} rank(s)")
             for w, record in zip(params.members, output.records):
-                imp = studies.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
+                imp = friction.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
                 simulate_impact(
                     imp,
                     Path(input.bed).parent,
@@ -132,7 +132,7 @@ for _name, _members in ensembles(studies.study_targets(SETTINGS), STUDY_TARGET, 
         run:
             lines = []
             for w, record in zip(params.members, input.records):
-                imp = studies.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
+                imp = friction.variant_impact(SETTINGS, w["bed"], w["variant"], w["spin"], w["case"], w["v"])
                 s = summarise_impact(imp, Path(record).parent, bed_summary=input.bed)
                 lines.append(f"{w['variant']} spin{w['spin']} v{w['v']}: velocity ratio {s['velocity_ratio']}")
             job_log(log[0], "\n".join(lines))

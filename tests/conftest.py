@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine import engine_path  # noqa: E402
+from liggghts_inputs.engine.launch import engine_path  # noqa: E402
 
 
 @pytest.fixture(scope="session")
@@ -71,7 +71,7 @@ def _engine_only_when_marked(request, monkeypatch):
     """A test not marked `engine` that starts the engine fails, saying so: the marker is what
     `pytest -m "not engine"` selects by, so it must be true."""
     if request.node.get_closest_marker("engine") is None:
-        import liggghts_inputs.engine as launcher
+        import liggghts_inputs.engine.launch as launcher
 
         def refuse(*args, **kwargs):
             raise AssertionError(f"{request.node.nodeid} starts the engine: it must use the engine fixture")

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from liggghts_inputs.collision import simulate as simulate_collision
-from liggghts_inputs.impact import simulate_impact, simulate_settling
+from liggghts_inputs.runs.collision import simulate as simulate_collision
+from liggghts_inputs.runs.impact import simulate_impact, simulate_settling
 from postprocess.collision import summarise as summarise_collision
 from postprocess.dump import dump_file
 from postprocess.impact import summarise_impact, summarise_settling

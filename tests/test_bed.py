@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 
 from helpers import assert_overlap_is_the_geometry, assert_settled, dump, impact, settle
-from liggghts_inputs.bed import Bed
-from liggghts_inputs.impact import GRAVITY, Impact, Settling, simulate_impact
-from liggghts_inputs.provenance import sha256_file
-from liggghts_inputs.materials import InputError, Pair
+from liggghts_inputs.beds import Bed
+from liggghts_inputs.runs.impact import GRAVITY, Impact, Settling, simulate_impact
+from liggghts_inputs.engine.provenance import sha256_file
+from liggghts_inputs.physics.materials import InputError, Pair
 from postprocess.collision import kinetic_energy
 from postprocess.dump import read_dump
-from liggghts_inputs.engine import compress_restarts, read_log
+from liggghts_inputs.engine.launch import compress_restarts, read_log
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -40,7 +40,7 @@ def small(settings, engine, tmp_path_factory):
 )
 def test_the_settled_overlap_is_the_geometry_with_every_history(engine, settings, tmp_path, law, tangential):
     """The bed summary's largest overlap is read from the contact compute's column after the law's
-    history, whose length differs from law to law (liggghts_inputs.collision.history_values):
+    history, whose length differs from law to law (liggghts_inputs.runs.collision.history_values):
     gaebler with LIGGGHTS's sticking friction (7 values), stock hertz (3), thornton_ning (15). It
     must equal the largest overlap of the settled positions (1e-6)."""
     bed = Bed(settings.materials["nylon"], settings.materials["perspex"], layers=2, width=4)

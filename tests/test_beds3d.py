@@ -1,4 +1,4 @@
-"""Beds of any depth and their containers (liggghts_inputs.bed): the lattices' geometry, the naming
+"""Beds of any depth and their containers (liggghts_inputs.beds): the lattices' geometry, the naming
 scheme of result paths, the containers' walls, and real settling and impact runs on them."""
 
 import shutil
@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from helpers import assert_settled, dump, impact, settle
-from liggghts_inputs.impact import Impact, Settling
-from liggghts_inputs.materials import InputError
+from liggghts_inputs.runs.impact import Impact, Settling
+from liggghts_inputs.physics.materials import InputError
 from postprocess.dump import read_dump
-from liggghts_inputs.engine import read_log
+from liggghts_inputs.engine.launch import read_log
 
 
 def _pair_distances(p: np.ndarray, period: tuple[float, float] | None = None) -> np.ndarray:

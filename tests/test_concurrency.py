@@ -1,7 +1,7 @@
 """Two workflows in one checkout, workflows that are interrupted, and a disk that runs full: a live
 run's scratch directory is never removed and a dead run's always is; a stopped workflow's targets
 are made again by the next plain command; a killed workflow's locks do not block the next one; a run
-on a full disk keeps nothing and says where (liggghts_inputs/scratch.py, rules/locks.py)."""
+on a full disk keeps nothing and says where (liggghts_inputs/engine/scratch.py, rules/locks.py)."""
 
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from liggghts_inputs import scratch
+from liggghts_inputs.engine import scratch
 from rules import locks
 from tools.digest import digest_tree
 
@@ -48,7 +48,7 @@ def test_a_live_runs_scratch_is_never_swept_and_a_dead_ones_is(tmp_path):
     and its lock while it is young (kept), and a dead one when old (removed)."""
     dest = tmp_path / "run"
     proc = _hold(
-        f"from liggghts_inputs.scratch import Scratch\nbox = Scratch(__import__('pathlib').Path({str(dest)!r}))"
+        f"from liggghts_inputs.engine.scratch import Scratch\nbox = Scratch(__import__('pathlib').Path({str(dest)!r}))"
     )
     live = list(tmp_path.glob(".run.tmp-*"))
     assert len(live) == 1 and (live[0] / scratch.LOCK_NAME).exists()
@@ -339,7 +339,7 @@ def test_a_run_on_a_full_disk_keeps_nothing_and_says_where(engine, small_disk):
     """A collision whose every-step dump (about 60 MB a second of simulated time) cannot fit in 3 MB:
     the engine carries on regardless, the launcher sees the disk run full, raises DiskFull naming the
     run's path and the free space, and leaves nothing at the destination, nor a scratch directory."""
-    from liggghts_inputs.engine import run_deck
+    from liggghts_inputs.engine.launch import run_deck
 
     dest = small_disk / "run"
     with pytest.raises(scratch.DiskFull) as err:

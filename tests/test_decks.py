@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from postprocess.dump import read_dump
-from liggghts_inputs.engine import DECKS
+from liggghts_inputs.engine.launch import DECKS
 
 
 def _liggghts(engine, deck, out, *var, mpi=0):

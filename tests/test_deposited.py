@@ -1,4 +1,4 @@
-"""Beds grown by deposition (liggghts_inputs/deposited.py): the hit-and-stick growth against the
+"""Beds grown by deposition (liggghts_inputs/beds/deposited.py): the hit-and-stick growth against the
 known structure of ballistic deposits, its bad input, and a small deposited bronze bed settled by the
 real engine under the thesis law, held by its adhesion."""
 
@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from helpers import settle
-from liggghts_inputs import fouling
-from liggghts_inputs.deposited import _grow
-from liggghts_inputs.materials import InputError
+from liggghts_inputs.studies import fouling
+from liggghts_inputs.beds.deposited import _grow
+from liggghts_inputs.physics.materials import InputError
 from postprocess import fouling as pf
 
 from test_fouling import small_config

@@ -1,4 +1,4 @@
-"""The fouling study (liggghts_inputs/fouling.py, postprocess/fouling.py): the classifier on
+"""The fouling study (liggghts_inputs/studies/fouling.py, postprocess/fouling.py): the classifier on
 hand-made states, a small poured bronze bed (pour, settling with the law's adhesion, impacts) run
 by the real engine, and the study's checks of bad input."""
 
@@ -10,12 +10,13 @@ import pytest
 
 from helpers import dump, settle
 from liggghts_inputs import config as configuration
-from liggghts_inputs import fouling, theory
-from liggghts_inputs.impact import simulate_impact
-from liggghts_inputs.materials import InputError, Pair
+from liggghts_inputs.studies import fouling
+from liggghts_inputs.physics import theory
+from liggghts_inputs.runs.impact import simulate_impact
+from liggghts_inputs.physics.materials import InputError, Pair
 from postprocess import fouling as pf
 from postprocess.dump import read_dump
-from liggghts_inputs.engine import read_log
+from liggghts_inputs.engine.launch import read_log
 
 D = 29.0e-6  # the bed's mean diameter (batch b1)
 

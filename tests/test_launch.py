@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from liggghts_inputs.engine import LAUNCH_ATTEMPTS, EngineFailure, engine_env, read_log, run_deck
-from liggghts_inputs.scratch import sweep as sweep_scratch
+from liggghts_inputs.engine.launch import LAUNCH_ATTEMPTS, EngineFailure, engine_env, read_log, run_deck
+from liggghts_inputs.engine.scratch import sweep as sweep_scratch
 
 ROOT = Path(__file__).resolve().parent.parent
 SHORT = {"law": "gaebler", "v": "1.0", "tend": "1e-6"}
@@ -93,7 +93,7 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     dest = tmp_path / "run"
     code = (
         "import sys; sys.path.insert(0, %r)\n"
-        "from liggghts_inputs.engine import run_deck\n"
+        "from liggghts_inputs.engine.launch import run_deck\n"
         "run_deck('in.two_spheres', {'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}, {}, %r)\n" % (str(ROOT), str(dest))
     )
     proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
@@ -122,10 +122,10 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
 def test_long_run_reports_its_progress(engine, tmp_path, monkeypatch, capfd):
     """A run that lasts longer than the progress interval says how much it has simulated and how
     long it has left, on stderr and in the job's log; here every 0.2 s of a bed settling run."""
-    import liggghts_inputs.engine as eng
-    from liggghts_inputs.bed import Bed
+    import liggghts_inputs.engine.launch as eng
+    from liggghts_inputs.beds import Bed
     from liggghts_inputs.config import Settings, load
-    from liggghts_inputs.impact import Settling, simulate_settling
+    from liggghts_inputs.runs.impact import Settling, simulate_settling
 
     monkeypatch.setattr(eng, "PROGRESS_EVERY", 0.2)
     s = Settings(load())

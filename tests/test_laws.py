@@ -9,10 +9,10 @@ import dataclasses
 import pytest
 
 from helpers import run
-from liggghts_inputs import theory
-from liggghts_inputs.collision import Collision
+from liggghts_inputs.physics import theory
+from liggghts_inputs.runs.collision import Collision
 from liggghts_inputs.config import Settings, validate
-from liggghts_inputs.materials import InputError, Pair
+from liggghts_inputs.physics.materials import InputError, Pair
 from postprocess import twobody
 
 
@@ -203,7 +203,7 @@ def test_a_pair_still_held_at_the_end_is_stuck(settings, engine, tmp_path, ratio
     held pair swings back at 0.885 v_s). The summary says so: stuck, not separated, no restitution, no
     contact end or contact time (by the overlap's sign alone the summary said separated, with e = 0.72
     and 0.95)."""
-    from liggghts_inputs import single_contact
+    from liggghts_inputs.runs import single_contact
 
     p = _elastic_adhesive_pair(settings)
     s = run(single_contact.collision("thornton_ning", p, ratio * theory.sticking_velocity_jkr(p)), tmp_path / "c")

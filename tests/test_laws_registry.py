@@ -1,4 +1,4 @@
-"""The law registry (liggghts_inputs/laws) is the one place a contact law is named: the config
+"""The law registry (liggghts_inputs/physics/laws.py) is the one place a contact law is named: the config
 schema's law names, the figures' styles, the deck headers, the laws' includes and the engine's
 whitelist agree with it."""
 
@@ -6,8 +6,8 @@ from pathlib import Path
 
 import yaml
 
-from liggghts_inputs import laws
-from liggghts_inputs.collision import LAWS, STOCK_LAWS
+from liggghts_inputs.physics import laws
+from liggghts_inputs.runs.collision import LAWS, STOCK_LAWS
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -65,4 +65,4 @@ def test_the_decks_point_to_the_registry_for_their_law():
     for deck in decks:
         header = [line for line in deck.read_text().splitlines() if "contact law include" in line]
         assert len(header) == 1, deck.name
-        assert header[0].endswith("a law of liggghts_inputs/laws/__init__.py"), header[0]
+        assert header[0].endswith("a law of liggghts_inputs/physics/laws.py"), header[0]

@@ -26,6 +26,68 @@ def test_the_launching_side_imports_nothing_from_the_analysis_side():
     assert not {k: v for k, v in offenders.items() if v}, offenders
 
 
+#: the simulation side's layers, in order: a module imports only from its own layer and those before it
+LAYERS = ("physics", "beds", "engine", "runs", "config", "studies")
+
+
+def _layer(module: str) -> int | None:
+    parts = module.split(".")
+    if parts[0] != "liggghts_inputs" or len(parts) < 2:
+        return None
+    return LAYERS.index(parts[1])
+
+
+def _absolute_imports(path: Path) -> set[str]:
+    """What ``path`` imports, relative imports resolved against its package."""
+    package = ".".join(path.relative_to(ROOT).with_suffix("").parts[:-1])
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                up = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join(up + ([node.module] if node.module else []))
+            names.add(base)
+            names.update(f"{base}.{a.name}" for a in node.names)
+    return names
+
+
+def test_no_module_imports_from_a_layer_above_its_own():
+    """liggghts_inputs/ is in layers (physics, beds, engine, runs, config, studies): a bed knows
+    nothing of the engine, a run nothing of a study. Every module is in a layer's folder (the config
+    module is a layer of its own)."""
+    offenders = {}
+    for p in sorted((ROOT / "liggghts_inputs").rglob("*.py")):
+        rel = p.relative_to(ROOT / "liggghts_inputs")
+        if rel.parts == ("__init__.py",):
+            continue
+        own = LAYERS.index(rel.parts[0] if len(rel.parts) > 1 else rel.stem)
+        above = sorted(
+            m for m in _absolute_imports(p) if _layer(m) is not None and _layer(m) > own and m.count(".") >= 1
+        )
+        if above:
+            offenders[str(rel)] = above
+    assert not offenders, offenders
+
+
+def test_each_package_names_its_modules():
+    """Each package's docstring lists its modules (``:mod:`package.module```), no more and no fewer
+    than the files of its folder."""
+    import re
+
+    packages = [ROOT / "liggghts_inputs", ROOT / "postprocess"]
+    packages += sorted(d for d in (ROOT / "liggghts_inputs").iterdir() if (d / "__init__.py").is_file())
+    for pkg in packages:
+        dotted = ".".join(pkg.relative_to(ROOT).parts)
+        doc = ast.get_docstring(ast.parse((pkg / "__init__.py").read_text())) or ""
+        named = set(re.findall(rf":mod:`{re.escape(dotted)}\.(\w+)`", doc))
+        files = {p.stem for p in pkg.glob("*.py") if p.name != "__init__.py"}
+        files |= {d.name for d in pkg.iterdir() if (d / "__init__.py").is_file()}
+        assert named == files, (dotted, sorted(named - files), sorted(files - named))
+
+
 LAUNCHERS = {"run_deck", "simulate", "simulate_impact", "simulate_settling", "engine_command", "subprocess"}
 
 

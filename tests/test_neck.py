@@ -4,7 +4,7 @@ Model gaebler's neck (custom_contact/src/normal_model_gaebler.h, header comment)
 starts yielded with the neck's contact radius a_n = (X/D) 2 R*: the unloading curve of eqs 4.15-4.16
 for delta_max = a_n^2 / R*, shifted to rest where it forms, holding on past the geometric contact until
 it breaks at the tension F_adh = 1.5 pi R_c Gamma (eq 4.17 with the neck's R_c).
-:func:`liggghts_inputs.theory.neck_state` is the closed form; each test states its tolerance.
+:func:`liggghts_inputs.physics.theory.neck_state` is the closed form; each test states its tolerance.
 """
 
 import math
@@ -17,9 +17,10 @@ import pytest
 from helpers import run
 from postprocess.dump import read_dump
 from test_decks import _liggghts
-from liggghts_inputs import fouling, theory
-from liggghts_inputs.collision import Collision, check_neck_ratio
-from liggghts_inputs.materials import InputError, Pair
+from liggghts_inputs.studies import fouling
+from liggghts_inputs.physics import theory
+from liggghts_inputs.runs.collision import Collision, check_neck_ratio
+from liggghts_inputs.physics.materials import InputError, Pair
 from test_fouling import small_config
 
 RATIO = 0.24  # X/D of the thesis's sintered bed
@@ -129,7 +130,7 @@ def test_a_neck_across_two_ranks_is_the_serial_one(settings, engine, tmp_path):
 
 
 def test_the_python_neck_reach_is_the_engines():
-    """liggghts_inputs.theory.NECK_REACH (the bad-input check and the closed form) mirrors the law's
+    """liggghts_inputs.physics.theory.NECK_REACH (the bad-input check and the closed form) mirrors the law's
     Gaebler::NECK_REACH (how far past touching the engine computes a neck): they must agree."""
     from conftest import ROOT
 

@@ -11,7 +11,7 @@ import dataclasses
 
 import pytest
 
-from liggghts_inputs.collision import simulate
+from liggghts_inputs.runs.collision import simulate
 from postprocess.oblique import rigid_body, summarise
 
 ANGLES = (5, 15, 30, 45, 60, 80)

@@ -1,5 +1,5 @@
-"""Beds poured at random by LIGGGHTS's own insertion (liggghts_inputs.bed.PouredBed), settled, and
-impacts at chosen or random points of their surface (liggghts_inputs.surface)."""
+"""Beds poured at random by LIGGGHTS's own insertion (liggghts_inputs.beds.PouredBed), settled, and
+impacts at chosen or random points of their surface (liggghts_inputs.beds.surface)."""
 
 import copy
 import math
@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from helpers import assert_settled, dump, impact, settle
-from liggghts_inputs.bed import normal_classes
+from liggghts_inputs.beds import normal_classes
 from liggghts_inputs.config import Settings
-from liggghts_inputs.impact import START_GAP_STEPS
-from liggghts_inputs.materials import InputError
+from liggghts_inputs.runs.impact import START_GAP_STEPS
+from liggghts_inputs.physics.materials import InputError
 from postprocess.dump import read_dump
 
 BED = "nylon-poured40-4x4-sd0.1-seed3"

@@ -1,4 +1,4 @@
-"""The fouling study's single contact (liggghts_inputs/single_contact.py): where one bronze incident
+"""The fouling study's single contact (liggghts_inputs/runs/single_contact.py): where one bronze incident
 sticks to one bed particle or the plate, from the engine, the law integrated as an ODE and Thornton &
 Ning's (1998) closed form."""
 
@@ -7,8 +7,10 @@ import math
 import pytest
 
 from liggghts_inputs import config as configuration
-from liggghts_inputs import fouling, single_contact, theory
-from liggghts_inputs.collision import simulate
+from liggghts_inputs.studies import fouling
+from liggghts_inputs.runs import single_contact
+from liggghts_inputs.physics import theory
+from liggghts_inputs.runs.collision import simulate
 from postprocess.collision import summarise
 
 

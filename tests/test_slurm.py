@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from liggghts_inputs.engine import read_log
+from liggghts_inputs.engine.launch import read_log
 
 ROOT = Path(__file__).resolve().parent.parent
 SCRIPT = ROOT / "profiles" / "slurm" / "local_cluster.sh"

@@ -5,9 +5,9 @@ import math
 
 import pytest
 
-from liggghts_inputs import theory
+from liggghts_inputs.physics import theory
 from postprocess import twobody
-from liggghts_inputs.materials import Material, Pair
+from liggghts_inputs.physics.materials import Material, Pair
 
 
 def test_steel_nylon_reference_values(settings):

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from liggghts_inputs.engine import read_log
+from liggghts_inputs.engine.launch import read_log
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = "results/impacts/gaebler/nylon-7x1x3/steel/case1/v3/summary.json"

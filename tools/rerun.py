@@ -6,7 +6,7 @@
     .venv/bin/python tools/rerun.py RUN_DIR OUT --print            # write the includes, print the command
 
 A finished run keeps its command and the text of every include it read in ``run.json["inputs"]``
-(liggghts_inputs/engine.py). This writes the includes into OUT and runs the recorded command with OUT
+(liggghts_inputs/engine/launch.py). This writes the includes into OUT and runs the recorded command with OUT
 for the run directory, on one rank, with this checkout's engine and decks; a ``-var NAME VALUE`` replaces the
 recorded value of NAME (LIGGGHTS keeps the first value given for an index variable). The engine's
 outputs (log.liggghts, dumps, the lines the deck prints) land in OUT, uncompressed, as LIGGGHTS writes
@@ -24,7 +24,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-from liggghts_inputs.engine import DECKS, stage_files, engine_env, engine_path  # noqa: E402
+from liggghts_inputs.engine.launch import DECKS, stage_files, engine_env, engine_path  # noqa: E402
 
 
 def command(record: dict, out: Path, overrides: dict[str, str]) -> list[str]:

@@ -2,7 +2,7 @@
 
 These are the analytic pieces the summaries and tests compare the engine
 with. Equation numbers are the thesis's (Gaebler 2007); symbols as in docs/decisions.md.
-All functions take SI units and a :class:`~liggghts_inputs.materials.Pair`.
+All functions take SI units and a :class:`~liggghts_inputs.physics.materials.Pair`.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .materials import Pair
+from liggghts_inputs.physics.materials import Pair
 
 #: exact constant of the Hertz contact time, tau = 2.9432 (m*^2/(k_c^2 v))^(1/5) (eq 4.4)
 HERTZ_TIME_CONSTANT = 2.9432

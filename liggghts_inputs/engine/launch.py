@@ -1,8 +1,8 @@
 """How a run is launched: running LIGGGHTS on a deck and its includes (written by
-:mod:`liggghts_inputs.includes`).
+:mod:`liggghts_inputs.engine.includes`).
 
 A run happens in a fresh scratch directory beside its destination, locked by the run for its
-lifetime (:mod:`liggghts_inputs.scratch`); only a run that finished and whose files are whole is
+lifetime (:mod:`liggghts_inputs.engine.scratch`); only a run that finished and whose files are whole is
 moved into place, so a failed, interrupted or disk-starved run leaves nothing half-written behind (a
 SIGKILLed run's scratch directory is swept when the same run, or a workflow, starts again; a live
 run's never is). Serial runs are isolated MPI singletons; launch failures outside the run are
@@ -32,12 +32,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from . import scratch
-from .materials import InputError
-from .scratch import SESSION_NOTE, SESSION_PREFIX, Scratch
+from liggghts_inputs.engine import scratch
+from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.engine.scratch import SESSION_NOTE, SESSION_PREFIX, Scratch
 
-ROOT = Path(__file__).resolve().parent.parent
-DECKS = Path(__file__).resolve().parent
+ROOT = Path(__file__).resolve().parents[2]
+DECKS = Path(__file__).resolve().parents[1]  # (liggghts_inputs/: the decks and their include folders)
 ENGINE = ROOT / "build" / "bin" / "liggghts"
 
 
@@ -81,7 +81,7 @@ ENGINE_INTERRUPTED = "SIGINT/SIGTERM caught"
 FORCED_RESTART = "restart_forced_liggghts_*.data"
 #: a run that lasts longer than this says how far it has got, this often [s] (env BED_IMPACT_PROGRESS_EVERY)
 PROGRESS_EVERY = float(os.environ.get("BED_IMPACT_PROGRESS_EVERY", "15"))
-#: how often [s] a running run's free disk space is sampled (liggghts_inputs.scratch.SpaceWatch)
+#: how often [s] a running run's free disk space is sampled (liggghts_inputs.engine.scratch.SpaceWatch)
 WATCH_EVERY = 0.5
 #: the record of a finished run, written last into its directory (the simulation job's output)
 RUN_RECORD = "run.json"
@@ -246,7 +246,7 @@ def _launch(
     """Run the engine; a run that lasts longer than PROGRESS_EVERY says on stderr and in the job's
     log every PROGRESS_EVERY seconds how much time it has simulated and about how long it has left.
     ``pass_fds``: descriptors the engine inherits (the scratch directory's lock); ``watch`` samples
-    the free space under the run twice a second (:class:`liggghts_inputs.scratch.SpaceWatch`), and
+    the free space under the run twice a second (:class:`liggghts_inputs.engine.scratch.SpaceWatch`), and
     the engine is stopped as soon as the disk has run full (it would carry on, dropping its output)."""
     t0 = time.monotonic()
     said = t0
@@ -301,7 +301,7 @@ def _compress_dumps(work: Path) -> dict[str, str]:
     (every step of a collision, a picture sequence) at level 1: three times faster than 6, about a
     tenth larger; a small one (a final state, a thinned incident) at level 9: on the studies' 7 662
     dumps under 1 MB, 147 MB on disk instead of 170, for 5 ms a dump. Each dump's lines are counted
-    against its snapshot headers on the way (:class:`liggghts_inputs.scratch.DumpCheck`); returns
+    against its snapshot headers on the way (:class:`liggghts_inputs.engine.scratch.DumpCheck`); returns
     the dumps that are not whole, with what is wrong with each."""
     broken = {}
     for path in sorted(work.glob(DUMP_PREFIX + "*")):

@@ -6,7 +6,7 @@ import hashlib
 import json
 from pathlib import Path
 
-from .engine import DECKS, ENGINE, ROOT
+from liggghts_inputs.engine.launch import DECKS, ENGINE, ROOT
 
 LAW_SOURCES = ROOT / "custom_contact" / "src"
 

@@ -1,5 +1,14 @@
 """Beds of particles: geometry, container, impact positions and the LIGGGHTS includes that build them.
 
+- :mod:`liggghts_inputs.beds.container` -- the container: walls, a gap, periodic boundaries
+- :mod:`liggghts_inputs.beds.lattice`   -- lattice beds (orthorhombic, rectangular, close packed), imperfect ones
+- :mod:`liggghts_inputs.beds.poured`    -- beds poured at random with a size distribution
+- :mod:`liggghts_inputs.beds.deposited` -- beds grown by hit-and-stick deposition
+- :mod:`liggghts_inputs.beds.surface`   -- the settled bed's surface: where an incident first touches
+
+This package names the beds (:data:`LABEL`, below) and holds the kinds of bed by name. The ``.in``
+files beside the modules are the includes a deck run by hand takes by default (a run writes its own).
+
 The thesis's numerical beds (thesis 4.2, Fig 4.3) stand in a container of
 perspex (bottom z = 0, side walls x = 0 and x = W):
 
@@ -44,10 +53,10 @@ from __future__ import annotations
 import re
 
 # the three kinds of bed and their container, one module each; imported from here by name
-from .container import CONTAINERS, Container, Wall  # noqa: F401
-from .lattice import CASE_ANGLE_DEG, STACKINGS, Bed  # noqa: F401
-from .poured import MAX_POURED_HEIGHT, PouredBed, normal_classes  # noqa: F401
-from .deposited import DepositedBed  # noqa: F401  (a PouredBed grown by hit-and-stick deposition)
+from liggghts_inputs.beds.container import CONTAINERS, Container, Wall  # noqa: F401
+from liggghts_inputs.beds.lattice import CASE_ANGLE_DEG, STACKINGS, Bed  # noqa: F401
+from liggghts_inputs.beds.poured import MAX_POURED_HEIGHT, PouredBed, normal_classes  # noqa: F401
+from liggghts_inputs.beds.deposited import DepositedBed  # noqa: F401  (a PouredBed grown by hit-and-stick deposition)
 
 #: a bed's name (:attr:`Bed.label`, :attr:`PouredBed.label`): material, then a lattice
 #: (width x depth x layers, stacking) or a pour (particles, container width x depth in mean

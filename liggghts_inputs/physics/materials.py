@@ -151,5 +151,5 @@ class Pair:
 
 def rolling_on(materials) -> bool:
     """Whether any of ``materials`` has rolling resistance (mu_r > 0): the decks then run LIGGGHTS's
-    epsd2 rolling model beside the thesis law (liggghts_inputs.includes.materials_include)."""
+    epsd2 rolling model beside the thesis law (liggghts_inputs.engine.includes.materials_include)."""
     return any(m.mu_r > 0 for m in materials)

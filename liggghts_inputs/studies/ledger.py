@@ -23,9 +23,9 @@ from __future__ import annotations
 
 import json
 
-from .config import Settings, bed_path, check_target_number, impact_path, run_record_path, speed_token
-from .impact import Impact, Settling
-from .materials import InputError
+from liggghts_inputs.config import Settings, bed_path, check_target_number, impact_path, run_record_path, speed_token
+from liggghts_inputs.runs.impact import Impact, Settling
+from liggghts_inputs.physics.materials import InputError
 
 #: the law of the ledger's runs (the thesis's)
 LAW = "gaebler"

@@ -14,13 +14,19 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import laws, theory
-from .engine import run_deck
-from .includes import HOOKE_CHARACTERISTIC_VELOCITY, N_TYPES, materials_include, restitution_matrix
-from .materials import InputError, Pair
-from .provenance import provenance
+from liggghts_inputs.physics import laws
+from liggghts_inputs.physics import theory
+from liggghts_inputs.engine.launch import run_deck
+from liggghts_inputs.engine.includes import (
+    HOOKE_CHARACTERISTIC_VELOCITY,
+    N_TYPES,
+    materials_include,
+    restitution_matrix,
+)
+from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.engine.provenance import provenance
 
-#: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones (the registry, liggghts_inputs.laws)
+#: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones (the registry, liggghts_inputs.physics.laws)
 LAWS = laws.NAMES
 #: laws that take a coefficient of restitution (thornton_ning for its tangential damping only)
 STOCK_LAWS = laws.STOCK
@@ -112,7 +118,7 @@ class Collision:
     tangential : str    the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history'
                         (LIGGGHTS's Coulomb friction with sticking); the stock laws have 'history'
     neck : float        thesis law, sphere-sphere: > 0 starts the spheres joined by a sintered neck
-                        of this X/D (:func:`liggghts_inputs.theory.neck_state`; give a gap < 0)
+                        of this X/D (:func:`liggghts_inputs.physics.theory.neck_state`; give a gap < 0)
     wy : float          sphere-wall, spin: the sphere's initial spin about y [rad/s] (rolling tests)
     """
 

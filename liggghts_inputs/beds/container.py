@@ -1,5 +1,5 @@
 """The container a bed stands in: its walls (bottom, side walls, the quasi-2D container's front and
-back walls), or periodic boundaries, and the LIGGGHTS includes of them (liggghts_inputs/bed.py
+back walls), or periodic boundaries, and the LIGGGHTS includes of them (liggghts_inputs/beds/__init__.py
 names the beds)."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .materials import InputError, Material
+from liggghts_inputs.physics.materials import InputError, Material
 
 #: how a bed is held: side walls, periodic boundaries, or the quasi-2D gap between two walls
 CONTAINERS = ("walls", "periodic", "gap")
@@ -142,7 +142,7 @@ class Container:
 
     def container_include(self) -> str:
         """The wall fixes, for in.bed_settle and in.bed_impact (one ``fix wall/gran`` per wall)."""
-        lines = [f"# {self.label}: the container's walls (liggghts_inputs.bed)"]
+        lines = [f"# {self.label}: the container's walls (liggghts_inputs.beds)"]
         return "\n".join(lines + [w.fix() for w in self.walls()]) + "\n"
 
     def wall_history_dump(self, path_variable: str = "${out}/dump.walls") -> str:

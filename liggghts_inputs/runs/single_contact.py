@@ -27,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import theory
-from .collision import Collision
-from .materials import InputError, Pair
+from liggghts_inputs.physics import theory
+from liggghts_inputs.runs.collision import Collision
+from liggghts_inputs.physics.materials import InputError, Pair
 
 LAWS_COMPARED = ("gaebler", "thornton_ning")
 CONTACTS = ("plate", "particle")
@@ -50,7 +50,7 @@ PLATE_SPHERE = 1000.0
 
 def pair(study, batch: str, contact: str, law: str = "gaebler") -> Pair:
     """The incident of ``batch`` (its mean diameter) and the plate or a bed particle of the bed batch's
-    mean diameter, in the fouling study ``study`` (:class:`liggghts_inputs.fouling.Study`). Under
+    mean diameter, in the fouling study ``study`` (:class:`liggghts_inputs.studies.fouling.Study`). Under
     thornton_ning the plate is a sphere of PLATE_SPHERE incident diameters of the plate's material:
     LIGGGHTS's wall contact ends at zero overlap (fix wall/gran), so a JKR neck cannot form against a
     wall and the snap-in's work is never given back (the engine's e exceeds 1 at low speeds)."""

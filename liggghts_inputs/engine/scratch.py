@@ -2,7 +2,7 @@
 by its run for as long as the run lives, and the checks that a finished run's files are whole.
 
 A run works in ``.<dest name>.tmp-XXXXXXXX`` beside its destination and is renamed into place only when
-it finished (:func:`liggghts_inputs.engine.run_deck`). A run that was killed with SIGKILL leaves its
+it finished (:func:`liggghts_inputs.engine.launch.run_deck`). A run that was killed with SIGKILL leaves its
 scratch directory behind; :func:`sweep` removes such directories, and only those: every run holds an
 exclusive ``flock`` on the file ``run.lock`` in its scratch directory from the moment the directory
 exists to the moment it is gone, and the engine process inherits that lock, so an engine that outlives

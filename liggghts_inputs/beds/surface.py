@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .materials import InputError
+from liggghts_inputs.physics.materials import InputError
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """Lattice beds (:class:`Bed`): the thesis's planar beds (thesis 4.2, Fig 4.3) and lattices of any
 depth, perfect or imperfect, with their impact cases (thesis Figs 3.16, 4.6) and the LIGGGHTS include
-that creates their atoms (liggghts_inputs/bed.py names the beds)."""
+that creates their atoms (liggghts_inputs/beds/__init__.py names the beds)."""
 
 from __future__ import annotations
 
@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .materials import InputError, Material
+from liggghts_inputs.physics.materials import InputError, Material
 
-from .container import Container
+from liggghts_inputs.beds.container import Container
 
 #: impact cases of thesis Fig 3.16 / 4.6: local impact angle alpha [deg]
 CASE_ANGLE_DEG = {1: 90.0, 2: 60.0, 3: 75.0}

@@ -8,7 +8,7 @@ there. What a fast adhesive particle does on arrival (it sticks; thesis 3.1.3: t
 and the DEM of this package finds every incident of the powdery bed sticking) is the limit the model
 takes; no rearrangement follows. The layer is open, its solid fraction about 0.15 in the bulk and most
 particles held by the one or two contacts they landed on, where the fouling study's poured bed
-(``liggghts_inputs/poured.py``) packs to 0.60 with three contacts a particle: docs/fouling.md,
+(``liggghts_inputs/beds/poured.py``) packs to 0.60 with three contacts a particle: docs/fouling.md,
 "What makes a bed give the incident back".
 """
 
@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .materials import InputError
-from .poured import PouredBed
+from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.beds.poured import PouredBed
 
 #: each new contact's overlap at placement, in mean diameters: the settling's contact must exist
 #: (LIGGGHTS sees a contact only at a positive overlap) and start on the elastic part of the law's

@@ -6,7 +6,7 @@ particles and saw them stick, bounce, or knock bed particles out, with overlappi
 Its DEM never reached that scale. This module plans the counterpart runs; what each outcome is,
 is the analysis's (:mod:`postprocess.fouling`).
 
-- The bed (:meth:`Study.bed`): a :class:`~liggghts_inputs.bed.PouredBed` of the bed material,
+- The bed (:meth:`Study.bed`): a :class:`~liggghts_inputs.beds.PouredBed` of the bed material,
   poured from batch ``fouling.bed_batch`` (its mean diameter and relative spread; config
   ``fouling.beds``: particles, container width and depth in mean diameters, seed), periodic in x
   and y (an unbounded layer) on a plate (``fouling.bottom``).
@@ -26,7 +26,7 @@ is the analysis's (:mod:`postprocess.fouling`).
 - A sintered bed (``fouling.sinter``, thesis 3.1.4): the settled bed's contacts become sintered
   necks of X/D = ``neck_ratio`` at the impact's start (model gaebler's neckRatio; ``in.bed_impact``,
   ``sinter.in``), in the whole bed or in its top ``layer`` mean diameters only. The neck is a contact
-  that starts yielded with the neck's contact radius (:func:`liggghts_inputs.theory.neck_state`).
+  that starts yielded with the neck's contact radius (:func:`liggghts_inputs.physics.theory.neck_state`).
 - Variants (``fouling.variants``): config changes (``materials`` and ``fouling`` keys, merged as
   the gap ledger merges them) under a name; the calibration of the surface energy and the
   parameter study are variants. ``main`` is the study as configured.
@@ -42,12 +42,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import theory
-from .bed import DepositedBed, PouredBed
-from .collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
-from .impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
-from .config import check_speed, merged
-from .materials import InputError, Material, Pair
+from liggghts_inputs.physics import theory
+from liggghts_inputs.beds import DepositedBed, PouredBed
+from liggghts_inputs.runs.collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
+from liggghts_inputs.runs.impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
+from liggghts_inputs.config import check_speed, merged
+from liggghts_inputs.physics.materials import InputError, Material, Pair
 
 #: the study as configured (results/fouling/main/...)
 MAIN = "main"
@@ -486,7 +486,7 @@ class Study:
     def classify_reach(self) -> float:
         """How far past touching the classification counts two particles as joined, as a fraction of
         r_i + r_j: 0 on a powdery bed; on a sintered one twice the stretch at which a neck of two mean
-        bed particles breaks (delta_r of :func:`liggghts_inputs.theory.neck_state`; necks between
+        bed particles breaks (delta_r of :func:`liggghts_inputs.physics.theory.neck_state`; necks between
         smaller particles stretch a little farther)."""
         if not self.neck_ratio:
             return 0.0

@@ -1,5 +1,5 @@
 """Beds poured at random (:class:`PouredBed`): LIGGGHTS's own insertion with a seed and a normal size
-distribution (mean and standard deviation), then settled (liggghts_inputs/bed.py names the beds)."""
+distribution (mean and standard deviation), then settled (liggghts_inputs/beds/__init__.py names the beds)."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .materials import InputError, Material
+from liggghts_inputs.physics.materials import InputError, Material
 
-from .container import Container
+from liggghts_inputs.beds.container import Container
 
 
 def _prime_at_least(n: int) -> int:
@@ -130,7 +130,7 @@ class PouredBed(Container):
 
     @property
     def deposition(self) -> dict | None:
-        """How a grown bed was made (:class:`~liggghts_inputs.deposited.DepositedBed`); None: poured."""
+        """How a grown bed was made (:class:`~liggghts_inputs.beds.deposited.DepositedBed`); None: poured."""
         return None
 
     @property
@@ -306,7 +306,7 @@ class PouredBed(Container):
         case k >= 1 over the k-th random point (seeded by the bed's seed and k), uniform over the
         container's floor kept an incident radius from the walls, unless ``chosen`` gives the point
         (fractions of the container's width and depth, each in [0, 1]; config impacts.points). The
-        height follows from the settled surface (:func:`liggghts_inputs.surface.first_touch`)."""
+        height follows from the settled surface (:func:`liggghts_inputs.beds.surface.first_touch`)."""
         if not (isinstance(case, int) and case >= 0):
             raise InputError(
                 f"bed {self.label}: impact point {case!r}: on a poured bed, 0 is the middle and "

@@ -17,11 +17,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import theory
-from ..materials import Pair
+from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import Pair
 
-#: the folder of the laws' deck includes
-INCLUDES = Path(__file__).resolve().parent
+#: the folder of the laws' deck includes (liggghts_inputs/laws/)
+INCLUDES = Path(__file__).resolve().parents[1] / "laws"
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """A particle hitting a bed: the plans of settling a bed and of each impact on it, and launching them.
 
 Settling (``liggghts_inputs/in.bed_settle``): the bed is built on its lattice
-(:mod:`liggghts_inputs.bed`), falls into its static equilibrium under gravity
+(:mod:`liggghts_inputs.beds`), falls into its static equilibrium under gravity
 with a temporary viscous drag (the thesis law has no damping of its own), the
 drag is removed, an undamped stretch follows, and the bed is written as a
 LIGGGHTS restart with its contact histories. The deck prints the residual
@@ -24,9 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import theory
-from .bed import Bed, PouredBed
-from .collision import (
+from liggghts_inputs.physics import theory
+from liggghts_inputs.beds import Bed, PouredBed
+from liggghts_inputs.runs.collision import (
     LAWS,
     MAX_DT_FRACTION,
     check_rolling,
@@ -34,11 +34,16 @@ from .collision import (
     history_values,
     tangential_variables,
 )
-from .engine import EngineFailure, read_record, record_only, run_deck, staged_restart
-from .includes import HOOKE_CHARACTERISTIC_VELOCITY, materials_include, per_pair_line, restitution_matrix
-from .materials import InputError, Material, Pair, rolling_on
-from .provenance import provenance
-from .surface import first_touch, settled_spheres
+from liggghts_inputs.engine.launch import EngineFailure, read_record, record_only, run_deck, staged_restart
+from liggghts_inputs.engine.includes import (
+    HOOKE_CHARACTERISTIC_VELOCITY,
+    materials_include,
+    per_pair_line,
+    restitution_matrix,
+)
+from liggghts_inputs.physics.materials import InputError, Material, Pair, rolling_on
+from liggghts_inputs.engine.provenance import provenance
+from liggghts_inputs.beds.surface import first_touch, settled_spheres
 
 GRAVITY = 9.81
 #: how a lattice bed is prepared for its impacts (Settling.preparation)
@@ -503,7 +508,7 @@ class Impact:
 
     def start(self, touch=None) -> tuple[float, float, float]:
         """The incident's centre at the start: START_GAP_STEPS steps of approach above its first touch
-        (a poured bed's from its settled surface, ``touch``: :func:`liggghts_inputs.surface.first_touch`;
+        (a poured bed's from its settled surface, ``touch``: :func:`liggghts_inputs.beds.surface.first_touch`;
         before the bed has settled its height is None)."""
         x, y, z = self._point()
         if self.settling.bed.from_surface:

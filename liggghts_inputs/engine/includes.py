@@ -1,13 +1,13 @@
 """The material include of a run: the per-type and per-pair properties LIGGGHTS's contact models read
 (``fix property/global``), written from the config's materials, and the stock laws' restitution and
-yield ratio. The decks include it as ``materials.in`` (:func:`liggghts_inputs.engine.run_deck` writes
+yield ratio. The decks include it as ``materials.in`` (:func:`liggghts_inputs.engine.launch.run_deck` writes
 it into the run directory)."""
 
 from __future__ import annotations
 
 import math
 
-from .materials import InputError, Material, rolling_on
+from liggghts_inputs.physics.materials import InputError, Material, rolling_on
 
 #: atom types of the single-collision decks: sphere 1, sphere 2, wall
 N_TYPES = 3
