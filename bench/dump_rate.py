@@ -23,12 +23,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from liggghts_inputs.config import Settings, load
+from liggghts_inputs.runs.impact import simulate_impact
+from postprocess.impact import summarise_impact
 
-from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.runs.impact import simulate_impact  # noqa: E402
-from postprocess.impact import summarise_impact  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 TOLERANCE = 1.0e-9
 

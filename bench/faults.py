@@ -43,10 +43,9 @@ from pathlib import Path
 
 import psutil
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from tools.digest import digest_tree
 
-from tools.digest import digest_tree  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 #: the quick fouling map (config/fouling_quick.yaml) and a part of the thesis's study
 QUICK = ROOT / "config" / "fouling_quick.yaml"

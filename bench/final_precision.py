@@ -26,11 +26,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from liggghts_inputs import config as cfg
+from liggghts_inputs.studies import fouling
+from postprocess import fouling as pf
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
-from liggghts_inputs import config as cfg  # noqa: E402
-from liggghts_inputs.studies import fouling  # noqa: E402
-from postprocess import fouling as pf  # noqa: E402
 
 KEYS = ("outcome", "incident", "removed", "loosened")
 

@@ -16,10 +16,9 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from liggghts_inputs.engine.launch import EngineFailure, run_deck
 
-from liggghts_inputs.engine.launch import EngineFailure, run_deck  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def one(work: Path, i: int):

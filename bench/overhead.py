@@ -19,8 +19,7 @@ import re
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from liggghts_inputs.engine.launch import read_log  # noqa: E402
+from liggghts_inputs.engine.launch import read_log
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs")
 

@@ -27,8 +27,7 @@ from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from liggghts_inputs.engine.launch import read_log  # noqa: E402
+from liggghts_inputs.engine.launch import read_log
 
 ROOT = Path(__file__).resolve().parent.parent
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on")
@@ -97,7 +96,7 @@ def movers(results: Path) -> int:
 
     import numpy as np
 
-    from postprocess.dump import dump_file, _read_text
+    from postprocess.dump import _read_text, dump_file
     from postprocess.fouling import _clusters, final_state
 
     kinds, only_free_rising, runs = Counter(), 0, 0

@@ -33,19 +33,17 @@ import json
 import os
 import re
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from liggghts_inputs.beds import Bed
+from liggghts_inputs.config import Settings, load
+from liggghts_inputs.engine.includes import materials_include
+from liggghts_inputs.engine.launch import DECKS, engine_command, engine_env
 
-from liggghts_inputs.beds import Bed  # noqa: E402
-from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine.launch import DECKS, engine_command, engine_env  # noqa: E402
-from liggghts_inputs.engine.includes import materials_include  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 MEMORY = re.compile(r"Memory usage per processor = ([0-9.eE+-]+) Mbytes")

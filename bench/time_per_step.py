@@ -13,16 +13,14 @@ import json
 import re
 import statistics
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from liggghts_inputs.config import Settings, load
+from liggghts_inputs.engine.includes import materials_include
+from liggghts_inputs.engine.launch import DECKS, engine_path
 
-from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine.launch import DECKS, engine_path  # noqa: E402
-from liggghts_inputs.engine.includes import materials_include  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 

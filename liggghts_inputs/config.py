@@ -15,22 +15,21 @@ Every run has a run directory, ``<target>/run/`` (the simulation job's output: d
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
 import json
 import math
 import re
 from pathlib import Path
 
-import dataclasses
-
 import jsonschema
 import yaml
 
 from liggghts_inputs.beds import LABEL as BED_LABEL
 from liggghts_inputs.beds import Bed, PouredBed
-from liggghts_inputs.runs.collision import Collision, LAWS, STOCK_LAWS
+from liggghts_inputs.physics.materials import NAME_RE, InputError, Material, Pair
+from liggghts_inputs.runs.collision import LAWS, STOCK_LAWS, Collision
 from liggghts_inputs.runs.impact import MAX_SETTLED_KINETIC_ENERGY, Impact, Settling
-from liggghts_inputs.physics.materials import InputError, Material, NAME_RE, Pair
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
@@ -362,7 +361,7 @@ class Settings:
             )
 
     # --- the gap ledger: entries of config changes -------------------------------------------
-    def entry(self, name: str) -> "Settings":
+    def entry(self, name: str) -> Settings:
         """The settings of ledger entry ``name``: this config with the entry's ``set`` merged into it
         (:func:`merged`), checked as a whole; an entry's bad change is reported with its name."""
         if name not in self._entries:

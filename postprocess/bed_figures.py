@@ -14,15 +14,15 @@ import imageio.v2 as imageio
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.collections import PatchCollection  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.collections import PatchCollection
+from matplotlib.patches import Circle
 
-from . import thesis  # noqa: E402
-from .dump import read_dump, run_dump  # noqa: E402
-from .png import save_figure  # noqa: E402
+from . import thesis
+from .dump import read_dump, run_dump
+from .png import save_figure
 
 CASE_STYLE = {
     1: dict(marker="o", color="tab:blue"),

@@ -24,10 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs.physics import laws
-from liggghts_inputs.physics import theory
-from liggghts_inputs.runs.collision import Collision
 from liggghts_inputs.engine.launch import read_record
+from liggghts_inputs.physics import laws, theory
+from liggghts_inputs.runs.collision import Collision
 
 from .dump import Trajectory, dump_file, read_dump
 from .summary import from_record, write_json
@@ -115,7 +114,7 @@ def _non_finite_summary(traj: Trajectory, col: Collision):
         "v_normal_in_mps",
         "v_normal_out_mps",
     )
-    summary = {k: None for k in keys}
+    summary = dict.fromkeys(keys)
     summary.update(
         {
             "separated": False,

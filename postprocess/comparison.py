@@ -14,17 +14,17 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.collections import PatchCollection  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.collections import PatchCollection
+from matplotlib.patches import Circle
 
-from liggghts_inputs.physics import laws  # noqa: E402
+from liggghts_inputs.physics import laws
 
-from . import thesis, twobody  # noqa: E402
-from .dump import read_dump, run_dump  # noqa: E402
-from .png import save_figure  # noqa: E402
+from . import thesis, twobody
+from .dump import read_dump, run_dump
+from .png import save_figure
 
 #: each law's colour, marker and label (the registry's)
 LAW_STYLE = {name: dict(law.style) for name, law in laws.LAWS.items()}

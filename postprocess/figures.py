@@ -12,15 +12,17 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from liggghts_inputs.physics import laws  # noqa: E402
-from liggghts_inputs.physics import theory  # noqa: E402
+from liggghts_inputs.physics import (
+    laws,
+    theory,
+)
 
-from . import twobody  # noqa: E402
-from .png import save_figure  # noqa: E402
+from . import twobody
+from .png import save_figure
 
 #: each law's points (the registry's marker and label; a stock law's markers open): each pair has its colour
 LAW_STYLE = {

@@ -27,7 +27,9 @@ import math
 
 import pandas as pd
 
-from liggghts_inputs.studies.fouling import EDGE_KINDS as KINDS, edge_steps as steps_needed  # noqa: F401 (the plan's)
+# the plan's edge kinds and the steps a bisection needs, named here for the analysis
+from liggghts_inputs.studies.fouling import EDGE_KINDS as KINDS
+from liggghts_inputs.studies.fouling import edge_steps as steps_needed  # noqa: F401
 
 from .fouling import EXPERIMENT_POWDERY, EXPERIMENT_REMOVAL_ENERGY, wilson
 

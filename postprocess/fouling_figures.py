@@ -312,6 +312,7 @@ def render_removal(run_dir: Path, removed_ids, path: Path, title: str = "") -> P
     """The final state of an impact that removed particles (PyVista, off screen): the bed's particles
     grey, the removed ones red, the incident dark; seen from the side, slightly above."""
     import pyvista as pv
+
     from .render import screenshot, spheres
 
     st = final_state(Path(run_dir))

@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs.physics import theory
 from liggghts_inputs.beds import CASE_ANGLE_DEG
 from liggghts_inputs.engine.launch import read_record
-from liggghts_inputs.runs.impact import CONTACT_FORCE_FRACTION, GRAVITY, Impact, Settling
+from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import Pair
+from liggghts_inputs.runs.impact import CONTACT_FORCE_FRACTION, GRAVITY, Impact, Settling
 
 from .dump import dump_file, read_dump, read_local_dump
 from .summary import from_record, write_json

@@ -21,12 +21,12 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from . import thesis  # noqa: E402
-from .png import save_figure  # noqa: E402
+from . import thesis
+from .png import save_figure
 
 #: an entry "reproduces" the thesis's DEM when every quoted value is matched within this
 TOLERANCE = 0.03

@@ -26,13 +26,13 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs.runs.collision import Collision
 from liggghts_inputs.engine.launch import read_record
+from liggghts_inputs.runs.collision import Collision
 
 from .collision import analyse
 from .dump import dump_file, read_dump
-from .summary import from_record, write_json
 from .png import save_figure
+from .summary import from_record, write_json
 
 #: solid spheres: the contact point's tangential compliance with spin, in units of 1/m*
 ROLLING_FACTOR = 3.5

@@ -17,17 +17,17 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from liggghts_inputs.physics import theory  # noqa: E402
-from liggghts_inputs.physics.materials import Pair  # noqa: E402
+from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import Pair
 
-from . import thesis, twobody  # noqa: E402
-from .dump import read_dump, read_local_dump, run_dump  # noqa: E402
-from .impact import contact_intervals  # noqa: E402
-from .png import save_figure  # noqa: E402
+from . import thesis, twobody
+from .dump import read_dump, read_local_dump, run_dump
+from .impact import contact_intervals
+from .png import save_figure
 
 
 def read_contact_forces(path: Path) -> pd.DataFrame:
@@ -270,10 +270,10 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
         ax_f.plot(tm, ts.F_target_incident_N, color="tab:red", lw=1.1, label="target–incident")
         ax_f.plot(tm, ts.F_target_particle2_N, color="tab:green", lw=1.1, label="target–particle 2")
         ax_f.plot(tm, ts.F_particle2_bottom_N, color="tab:purple", lw=1.1, label="particle 2–bottom middle")
-        for ev, tv in thesis.STEEL_BED_EVENTS_MS.items():
+        for tv in thesis.STEEL_BED_EVENTS_MS.values():
             for ax in (ax_v, ax_z, ax_f):
                 ax.axvline(tv, color="grey", ls=":", lw=0.8)
-        for ev, tv in h["events_s"].items():
+        for tv in h["events_s"].values():
             if tv is not None:
                 ax_v.plot(1e3 * tv, 0, "o", mfc="none", color="k", ms=6)
         ax_v.set_title({"gaebler": "thesis law"}.get(law, f"stock {law}"), fontsize=10)

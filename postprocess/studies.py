@@ -13,13 +13,13 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import pandas as pd
 
-from liggghts_inputs.studies.friction import VARIANTS  # noqa: E402
+from liggghts_inputs.studies.friction import VARIANTS
 
-from . import thesis  # noqa: E402
-from .png import save_figure  # noqa: E402
+from . import thesis
+from .png import save_figure
 
 
 def friction_outputs(paths, csv: Path, png: Path) -> pd.DataFrame:

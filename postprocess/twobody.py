@@ -23,8 +23,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from liggghts_inputs.physics.materials import Pair
 from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import Pair
 
 #: constant of the net adhesion energy, eq A.4
 NET_ADHESION_CONSTANT = 7.09

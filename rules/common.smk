@@ -8,14 +8,12 @@ import threading
 import time
 from types import SimpleNamespace
 
-sys.path.insert(0, workflow.basedir)
-
-from rules.scheduler import install as install_scheduler_fix  # noqa: E402
+from rules.scheduler import install as install_scheduler_fix
 
 # Snakemake's scheduler otherwise wakes once a second for every job that has finished (rules/scheduler.py)
 install_scheduler_fix()
 
-from rules import locks  # noqa: E402
+from rules import locks
 
 # a killed workflow's locks are removed by the next one, and one workflow's end removes only its own
 # (rules/locks.py); before Snakemake checks the locks, which it does once the jobs are planned
@@ -23,7 +21,7 @@ locks.install()
 for _stale in locks.clear_stale():
     print(f"removed the lock of a killed workflow: {_stale}", file=sys.stderr)
 
-from liggghts_inputs.config import (  # noqa: E402
+from liggghts_inputs.config import (
     KINDS,
     Settings,
     check_target_number,
@@ -34,18 +32,18 @@ from liggghts_inputs.config import (  # noqa: E402
     run_record_path,
     sequence_path,
 )
-from liggghts_inputs.studies import ledger  # noqa: E402
-from liggghts_inputs.studies import friction  # noqa: E402
-from liggghts_inputs.beds import LABEL_WILDCARD as BED_NAME  # noqa: E402
-from liggghts_inputs.runs.collision import simulate as simulate_collision  # noqa: E402
-from liggghts_inputs.engine import scratch  # noqa: E402
-from liggghts_inputs.engine.launch import ENGINE  # noqa: E402
-from liggghts_inputs.runs.impact import simulate_impact, simulate_settling  # noqa: E402
-from liggghts_inputs.engine.provenance import sha256_text  # noqa: E402
-from postprocess.collision import summarise as summarise_collision  # noqa: E402
-from postprocess.impact import summarise_impact, summarise_settling  # noqa: E402
-from postprocess.oblique import summarise as summarise_oblique  # noqa: E402
-from postprocess.summary import write_json  # noqa: E402
+from liggghts_inputs.studies import ledger
+from liggghts_inputs.studies import friction
+from liggghts_inputs.beds import LABEL_WILDCARD as BED_NAME
+from liggghts_inputs.runs.collision import simulate as simulate_collision
+from liggghts_inputs.engine import scratch
+from liggghts_inputs.engine.launch import ENGINE
+from liggghts_inputs.runs.impact import simulate_impact, simulate_settling
+from liggghts_inputs.engine.provenance import sha256_text
+from postprocess.collision import summarise as summarise_collision
+from postprocess.impact import summarise_impact, summarise_settling
+from postprocess.oblique import summarise as summarise_oblique
+from postprocess.summary import write_json
 
 # physical checks of the configuration (materials, speeds, time step) before any run
 SETTINGS = Settings(config, where="config/config.yaml")

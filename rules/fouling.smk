@@ -7,7 +7,7 @@
 #   results/fouling/{fvariant}/outcomes.csv                                 every impact of the map
 #   results/tables/fouling_*.csv, results/figures/fouling_*.png            the regime maps
 # {fvariant} is `main` (config fouling) or a name of fouling.variants; {fbed} a name of fouling.beds.
-from liggghts_inputs.studies import fouling  # noqa: E402
+from liggghts_inputs.studies import fouling
 
 fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the jobs that classify)
 fouling_figures = LazyModule("postprocess.fouling_figures")
@@ -322,7 +322,7 @@ rule fouling_sintered:
 
 # the single contact (liggghts_inputs/runs/single_contact.py): one incident of each batch on the plate and
 # on one bed particle, each law, the sticking velocity by bisection of engine collisions and e(v)
-from liggghts_inputs.runs import single_contact  # noqa: E402
+from liggghts_inputs.runs import single_contact
 
 SINGLE_CONTACT = MECHANISMS.get("single_contact") or {}
 SINGLE_CONTACT_LAWS = tuple(SINGLE_CONTACT.get("laws") or single_contact.LAWS_COMPARED)

@@ -4,16 +4,14 @@ The engine tests run the real LIGGGHTS at build/bin/liggghts (`make test`
 builds it first); they do not mock it.
 """
 
-import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+from liggghts_inputs.config import Settings, load
+from liggghts_inputs.engine.launch import engine_path
 
-from liggghts_inputs.config import Settings, load  # noqa: E402
-from liggghts_inputs.engine.launch import engine_path  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="session")

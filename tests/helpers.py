@@ -59,6 +59,7 @@ def assert_overlap_is_the_geometry(s: dict) -> None:
     overlap column is the overlap, whatever history the law keeps."""
     import numpy as np
     from scipy.spatial.distance import pdist
+
     from postprocess.dump import read_dump
 
     tr = read_dump(dump_file(Path(s["run_dir"]), "dump.settled"))

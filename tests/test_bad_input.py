@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from liggghts_inputs.runs.collision import Collision
 from liggghts_inputs.config import load, validate
 from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.runs.collision import Collision
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -125,8 +125,8 @@ def test_snakemake_refuses_a_target_with_an_unknown_material(tmp_path, cfg):
 def test_shipped_default_materials_includes_match_the_config(settings):
     """liggghts_inputs/materials/*.in (the decks' defaults for running by hand, stock restitution 1)
     are what the workflow writes from config/config.yaml for those materials."""
-    from liggghts_inputs.engine.launch import DECKS
     from liggghts_inputs.engine.includes import materials_include
+    from liggghts_inputs.engine.launch import DECKS
 
     for name, names in (
         ("steel-nylon-perspex", ("steel", "nylon", "perspex")),

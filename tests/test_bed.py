@@ -2,8 +2,8 @@
 
 import dataclasses
 import gzip
-import json
 import itertools
+import json
 import re
 import shutil
 import subprocess
@@ -12,15 +12,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from helpers import assert_overlap_is_the_geometry, assert_settled, dump, impact, settle
+
 from liggghts_inputs.beds import Bed
-from liggghts_inputs.runs.impact import GRAVITY, Impact, Settling, simulate_impact
+from liggghts_inputs.engine.launch import compress_restarts, read_log
 from liggghts_inputs.engine.provenance import sha256_file
 from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.runs.impact import GRAVITY, Impact, Settling, simulate_impact
 from postprocess.collision import kinetic_energy
 from postprocess.dump import read_dump
-from liggghts_inputs.engine.launch import compress_restarts, read_log
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -303,6 +303,7 @@ def test_picture_sequence_as_a_paraview_time_series(small, tmp_path):
     """A sequence's frames become series.pvd + one .vtu per frame that VTK reads back: the frame times
     of the dump, every particle a vertex with its radius, velocity and type as in the dump."""
     import pyvista as pv
+
     from postprocess.paraview import sequence_series
 
     st, root, _ = small

@@ -5,12 +5,12 @@ import shutil
 
 import numpy as np
 import pytest
-
 from helpers import assert_settled, dump, impact, settle
-from liggghts_inputs.runs.impact import Impact, Settling
-from liggghts_inputs.physics.materials import InputError
-from postprocess.dump import read_dump
+
 from liggghts_inputs.engine.launch import read_log
+from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.runs.impact import Impact, Settling
+from postprocess.dump import read_dump
 
 
 def _pair_distances(p: np.ndarray, period: tuple[float, float] | None = None) -> np.ndarray:

@@ -9,11 +9,11 @@ import math
 
 import numpy as np
 import pytest
-
 from helpers import dump, run
+
 from liggghts_inputs.physics import theory
-from liggghts_inputs.runs.collision import Collision
 from liggghts_inputs.physics.materials import Pair
+from liggghts_inputs.runs.collision import Collision
 from postprocess.collision import analyse
 from postprocess.dump import read_dump
 

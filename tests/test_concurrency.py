@@ -31,7 +31,7 @@ COLLISION = "results/collisions/hertz/sphere-sphere/steel-nylon/v1.234/summary.j
 
 def _hold(code: str) -> subprocess.Popen:
     """A Python process that runs ``code`` and then waits to be killed (it prints 'ready' first)."""
-    prog = f"import sys, time; sys.path.insert(0, {str(ROOT)!r})\n{code}\nprint('ready', flush=True)\ntime.sleep(600)\n"
+    prog = f"import time\n{code}\nprint('ready', flush=True)\ntime.sleep(600)\n"
     proc = subprocess.Popen([sys.executable, "-c", prog], stdout=subprocess.PIPE, text=True)
     assert proc.stdout.readline().strip() == "ready"
     return proc

@@ -7,8 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from postprocess.dump import read_dump
 from liggghts_inputs.engine.launch import DECKS
+from postprocess.dump import read_dump
 
 
 def _liggghts(engine, deck, out, *var, mpi=0):

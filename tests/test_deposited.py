@@ -8,14 +8,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from helpers import settle
-from liggghts_inputs.studies import fouling
+from test_fouling import small_config
+
 from liggghts_inputs.beds.deposited import _grow
 from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.studies import fouling
 from postprocess import fouling as pf
-
-from test_fouling import small_config
 
 
 def _overlaps(g: np.ndarray, lx: float, ly: float) -> np.ndarray:

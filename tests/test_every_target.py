@@ -13,12 +13,10 @@ from pathlib import Path
 
 import pytest
 import yaml
+from helpers import copy_workflow
+from tiny import tiny_config
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from helpers import copy_workflow  # noqa: E402
-from tiny import tiny_config  # noqa: E402
-
-from liggghts_inputs.config import load  # noqa: E402
+from liggghts_inputs.config import load
 
 #: rules of the workflow that neither command needs: the engine rule (the copy's build/ is this
 #: checkout's, already built), and the one-run rules of runs that have an ensemble rule as well (the

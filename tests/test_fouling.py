@@ -7,16 +7,16 @@ import math
 
 import numpy as np
 import pytest
-
 from helpers import dump, settle
+
 from liggghts_inputs import config as configuration
-from liggghts_inputs.studies import fouling
+from liggghts_inputs.engine.launch import read_log
 from liggghts_inputs.physics import theory
-from liggghts_inputs.runs.impact import simulate_impact
 from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.runs.impact import simulate_impact
+from liggghts_inputs.studies import fouling
 from postprocess import fouling as pf
 from postprocess.dump import read_dump
-from liggghts_inputs.engine.launch import read_log
 
 D = 29.0e-6  # the bed's mean diameter (batch b1)
 

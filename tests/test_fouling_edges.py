@@ -6,6 +6,7 @@ import math
 
 import pandas as pd
 import pytest
+
 from postprocess import fouling_edges as fe
 
 SPEEDS = [0.05, 0.0889, 0.158, 0.281, 0.5, 0.889, 1.58, 2.81, 5.0]  # the main map's grid

@@ -92,9 +92,8 @@ def test_sigkill_leaves_no_result_and_no_litter(engine, tmp_path):
     and by the workflow's start (sweep_scratch), after which nothing but the new result is left."""
     dest = tmp_path / "run"
     code = (
-        "import sys; sys.path.insert(0, %r)\n"
         "from liggghts_inputs.engine.launch import run_deck\n"
-        "run_deck('in.two_spheres', {'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}, {}, %r)\n" % (str(ROOT), str(dest))
+        f"run_deck('in.two_spheres', {{'law': 'gaebler', 'v': '1.0', 'tend': '1.0'}}, {{}}, {str(dest)!r})\n"
     )
     proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
     deadline = time.time() + 60

@@ -3,16 +3,17 @@ law's speed dependence, the chapter-2 models in the elastic limit, thornton_ning
 Ning (1998)."""
 
 import copy
+import dataclasses
 import math
 from pathlib import Path
-import dataclasses
-import pytest
 
+import pytest
 from helpers import run
-from liggghts_inputs.physics import theory
-from liggghts_inputs.runs.collision import Collision
+
 from liggghts_inputs.config import Settings, validate
+from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.runs.collision import Collision
 from postprocess import twobody
 
 

@@ -123,10 +123,7 @@ def test_the_config_page_is_the_schema():
 def test_every_config_key_says_what_it_is_and_its_default():
     """Every key of config/schema.yaml has a description, and a default or is required (a map's
     entry and a list's item excepted: they have none of their own)."""
-    import sys
-
-    sys.path.insert(0, str(ROOT / "tools"))
-    import config_table
+    from tools import config_table
 
     keys = config_table.keys()
     assert len(keys) > 150

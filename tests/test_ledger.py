@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from liggghts_inputs.studies import ledger
 from liggghts_inputs.config import Settings, load, merged, validate
 from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.studies import ledger
 from tests.helpers import impact, settle
 
 

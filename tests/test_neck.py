@@ -13,15 +13,15 @@ import shutil
 
 import numpy as np
 import pytest
-
 from helpers import run
-from postprocess.dump import read_dump
 from test_decks import _liggghts
-from liggghts_inputs.studies import fouling
-from liggghts_inputs.physics import theory
-from liggghts_inputs.runs.collision import Collision, check_neck_ratio
-from liggghts_inputs.physics.materials import InputError, Pair
 from test_fouling import small_config
+
+from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.runs.collision import Collision, check_neck_ratio
+from liggghts_inputs.studies import fouling
+from postprocess.dump import read_dump
 
 RATIO = 0.24  # X/D of the thesis's sintered bed
 DELTA_0 = 1.0e-9  # the geometric overlap the neck forms at [m]

@@ -3,11 +3,11 @@
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from PIL import Image  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from PIL import Image
 
-from postprocess.png import COLOURS, palette_fits, save_figure  # noqa: E402
+from postprocess.png import COLOURS, palette_fits, save_figure
 
 
 def _pixels(path):

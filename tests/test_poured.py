@@ -6,12 +6,12 @@ import math
 
 import numpy as np
 import pytest
-
 from helpers import assert_settled, dump, impact, settle
+
 from liggghts_inputs.beds import normal_classes
 from liggghts_inputs.config import Settings
-from liggghts_inputs.runs.impact import START_GAP_STEPS
 from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.runs.impact import START_GAP_STEPS
 from postprocess.dump import read_dump
 
 BED = "nylon-poured40-4x4-sd0.1-seed3"

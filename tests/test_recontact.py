@@ -15,9 +15,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from liggghts_inputs.physics import theory
-from liggghts_inputs.engine.launch import run_deck
 from liggghts_inputs.engine.includes import materials_include
+from liggghts_inputs.engine.launch import run_deck
+from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import Pair
 from postprocess.dump import dump_file, read_dump
 from postprocess.impact import contact_intervals

@@ -5,12 +5,12 @@ import dataclasses
 
 import numpy as np
 import pytest
-
 from helpers import dump, run
-from liggghts_inputs.runs.collision import Collision, history_values
-from liggghts_inputs.runs.impact import GRAVITY, Settling
+
 from liggghts_inputs.beds import Bed
 from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.runs.collision import Collision, history_values
+from liggghts_inputs.runs.impact import GRAVITY, Settling
 from postprocess.dump import read_dump
 
 W0 = 10.0  # initial spin [rad/s]

@@ -2,13 +2,10 @@
 Snakemake's own lines, no engine."""
 
 import io
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
-import run  # noqa: E402
+from tools import run
 
 STATS = """Job stats:
 job                          count

@@ -8,9 +8,7 @@ from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from rules import scheduler  # noqa: E402
+from rules import scheduler
 
 
 class _Scheduler:

@@ -7,10 +7,10 @@ import math
 import pytest
 
 from liggghts_inputs import config as configuration
-from liggghts_inputs.studies import fouling
-from liggghts_inputs.runs import single_contact
 from liggghts_inputs.physics import theory
+from liggghts_inputs.runs import single_contact
 from liggghts_inputs.runs.collision import simulate
+from liggghts_inputs.studies import fouling
 from postprocess.collision import summarise
 
 

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+
 from liggghts_inputs.engine.launch import read_log
 
 ROOT = Path(__file__).resolve().parent.parent

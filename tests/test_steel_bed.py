@@ -3,8 +3,8 @@
 import json
 
 import pytest
-
 from helpers import impact, settle
+
 from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import InputError
 from postprocess.steel_bed import analyse_history

@@ -6,8 +6,8 @@ import math
 import pytest
 
 from liggghts_inputs.physics import theory
-from postprocess import twobody
 from liggghts_inputs.physics.materials import Material, Pair
+from postprocess import twobody
 
 
 def test_steel_nylon_reference_values(settings):

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+
 from liggghts_inputs.engine.launch import read_log
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -22,9 +22,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+from liggghts_inputs.engine.launch import DECKS, engine_env, engine_path, stage_files
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-from liggghts_inputs.engine.launch import DECKS, stage_files, engine_env, engine_path  # noqa: E402
 
 
 def command(record: dict, out: Path, overrides: dict[str, str]) -> list[str]:

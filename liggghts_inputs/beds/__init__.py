@@ -54,9 +54,9 @@ import re
 
 # the three kinds of bed and their container, one module each; imported from here by name
 from liggghts_inputs.beds.container import CONTAINERS, Container, Wall  # noqa: F401
+from liggghts_inputs.beds.deposited import DepositedBed  # noqa: F401  (a PouredBed grown by hit-and-stick deposition)
 from liggghts_inputs.beds.lattice import CASE_ANGLE_DEG, STACKINGS, Bed  # noqa: F401
 from liggghts_inputs.beds.poured import MAX_POURED_HEIGHT, PouredBed, normal_classes  # noqa: F401
-from liggghts_inputs.beds.deposited import DepositedBed  # noqa: F401  (a PouredBed grown by hit-and-stick deposition)
 
 #: a bed's name (:attr:`Bed.label`, :attr:`PouredBed.label`): material, then a lattice
 #: (width x depth x layers, stacking) or a pour (particles, container width x depth in mean

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from liggghts_inputs.physics.materials import InputError
 from liggghts_inputs.beds.poured import PouredBed
+from liggghts_inputs.physics.materials import InputError
 
 #: each new contact's overlap at placement, in mean diameters: the settling's contact must exist
 #: (LIGGGHTS sees a contact only at a positive overlap) and start on the elastic part of the law's

@@ -10,9 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from liggghts_inputs.physics.materials import InputError, Material
-
 from liggghts_inputs.beds.container import Container
+from liggghts_inputs.physics.materials import InputError, Material
 
 #: impact cases of thesis Fig 3.16 / 4.6: local impact angle alpha [deg]
 CASE_ANGLE_DEG = {1: 90.0, 2: 60.0, 3: 75.0}
@@ -96,7 +95,7 @@ class Bed(Container):
             raise InputError(
                 f"{where}: a periodic close-packed bed needs an even depth (its rows alternate), not {self.depth}"
             )
-        self.material.radius  # a bed particle must have a diameter
+        _ = self.material.radius  # a bed particle must have a diameter (InputError otherwise)
 
     # --- names and materials -------------------------------------------------------------
     @property

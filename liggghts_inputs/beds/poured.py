@@ -9,9 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from liggghts_inputs.physics.materials import InputError, Material
-
 from liggghts_inputs.beds.container import Container
+from liggghts_inputs.physics.materials import InputError, Material
 
 
 def _prime_at_least(n: int) -> int:
@@ -33,11 +32,11 @@ def normal_classes(mean: float, sd: float, k: int) -> list[float]:
     return list(_normal_classes(float(mean), float(sd), int(k)))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _normal_classes(mean: float, sd: float, k: int) -> tuple[float, ...]:
     if sd == 0.0:
         return (mean,)
-    from math import erf, exp, sqrt, pi
+    from math import erf, exp, pi, sqrt
 
     lo, hi = -2.5, 2.5
     cdf = lambda x: 0.5 * (1.0 + erf(x / sqrt(2.0)))  # noqa: E731
@@ -116,7 +115,7 @@ class PouredBed(Container):
                 f"{where}: a poured bed between side walls needs a depth of at least 2 diameters "
                 "(or the gap container for a single row)"
             )
-        self.material.radius
+        _ = self.material.radius  # a bed particle must have a diameter (InputError otherwise)
         if self.particles > self.capacity:
             raise InputError(
                 f"{where}: {self.particles} particles do not fit: a {self.width} x {self.depth} "

@@ -33,8 +33,8 @@ import time
 from pathlib import Path
 
 from liggghts_inputs.engine import scratch
-from liggghts_inputs.physics.materials import InputError
 from liggghts_inputs.engine.scratch import SESSION_NOTE, SESSION_PREFIX, Scratch
+from liggghts_inputs.physics.materials import InputError
 
 ROOT = Path(__file__).resolve().parents[2]
 DECKS = Path(__file__).resolve().parents[1]  # (liggghts_inputs/: the decks and their include folders)

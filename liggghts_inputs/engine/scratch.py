@@ -30,7 +30,6 @@ import tempfile
 import time
 from pathlib import Path
 
-
 #: the tag in the name of every scratch directory (``.<dest name>.tmp-XXXXXXXX``)
 SCRATCH_TAG = ".tmp-"
 #: the file in a scratch directory whose lock its run holds for its lifetime

@@ -105,9 +105,9 @@ class Pair:
     mu_override: float | None = None
 
     def __post_init__(self):
-        self.a.radius  # the first body is always a sphere
+        _ = self.a.radius  # the first body is always a sphere (InputError without a diameter)
         if not self.wall:
-            self.b.radius
+            _ = self.b.radius
 
     @property
     def label(self) -> str:

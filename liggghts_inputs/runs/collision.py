@@ -14,17 +14,16 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from liggghts_inputs.physics import laws
-from liggghts_inputs.physics import theory
-from liggghts_inputs.engine.launch import run_deck
 from liggghts_inputs.engine.includes import (
     HOOKE_CHARACTERISTIC_VELOCITY,
     N_TYPES,
     materials_include,
     restitution_matrix,
 )
-from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.engine.launch import run_deck
 from liggghts_inputs.engine.provenance import provenance
+from liggghts_inputs.physics import laws, theory
+from liggghts_inputs.physics.materials import InputError, Pair
 
 #: contact laws the decks can run: the thesis law and LIGGGHTS's stock ones (the registry, liggghts_inputs.physics.laws)
 LAWS = laws.NAMES

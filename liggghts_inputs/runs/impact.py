@@ -24,8 +24,18 @@ from pathlib import Path
 
 import numpy as np
 
-from liggghts_inputs.physics import theory
 from liggghts_inputs.beds import Bed, PouredBed
+from liggghts_inputs.beds.surface import first_touch, settled_spheres
+from liggghts_inputs.engine.includes import (
+    HOOKE_CHARACTERISTIC_VELOCITY,
+    materials_include,
+    per_pair_line,
+    restitution_matrix,
+)
+from liggghts_inputs.engine.launch import EngineFailure, read_record, record_only, run_deck, staged_restart
+from liggghts_inputs.engine.provenance import provenance
+from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import InputError, Material, Pair, rolling_on
 from liggghts_inputs.runs.collision import (
     LAWS,
     MAX_DT_FRACTION,
@@ -34,16 +44,6 @@ from liggghts_inputs.runs.collision import (
     history_values,
     tangential_variables,
 )
-from liggghts_inputs.engine.launch import EngineFailure, read_record, record_only, run_deck, staged_restart
-from liggghts_inputs.engine.includes import (
-    HOOKE_CHARACTERISTIC_VELOCITY,
-    materials_include,
-    per_pair_line,
-    restitution_matrix,
-)
-from liggghts_inputs.physics.materials import InputError, Material, Pair, rolling_on
-from liggghts_inputs.engine.provenance import provenance
-from liggghts_inputs.beds.surface import first_touch, settled_spheres
 
 GRAVITY = 9.81
 #: how a lattice bed is prepared for its impacts (Settling.preparation)
@@ -189,7 +189,7 @@ class Settling:
             check_pour_mu(self.pour_mu, "bed settling: pour_mu")
         if self.pour_mu is not None and not isinstance(self.bed, PouredBed):
             raise InputError(f"bed {self.bed.label}: pour_mu is a poured bed's (a lattice is not poured)")
-        self.incident.radius
+        _ = self.incident.radius  # the incident must have a diameter (InputError otherwise)
 
     @property
     def weight_energy(self) -> float:

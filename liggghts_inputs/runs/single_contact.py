@@ -28,8 +28,8 @@ from pathlib import Path
 import numpy as np
 
 from liggghts_inputs.physics import theory
-from liggghts_inputs.runs.collision import Collision
 from liggghts_inputs.physics.materials import InputError, Pair
+from liggghts_inputs.runs.collision import Collision
 
 LAWS_COMPARED = ("gaebler", "thornton_ning")
 CONTACTS = ("plate", "particle")

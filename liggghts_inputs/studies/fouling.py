@@ -42,12 +42,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from liggghts_inputs.physics import theory
 from liggghts_inputs.beds import DepositedBed, PouredBed
+from liggghts_inputs.config import check_speed, merged
+from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import InputError, Material, Pair
 from liggghts_inputs.runs.collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
 from liggghts_inputs.runs.impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
-from liggghts_inputs.config import check_speed, merged
-from liggghts_inputs.physics.materials import InputError, Material, Pair
 
 #: the study as configured (results/fouling/main/...)
 MAIN = "main"
@@ -379,7 +379,7 @@ class Study:
                 "particles this small cannot be sintered"
             )
 
-    def variant_study(self, name: str) -> "Study":
+    def variant_study(self, name: str) -> Study:
         """The study of variant ``name`` (``fouling.variants``; ``main``: this one)."""
         if name == MAIN or name == self.variant:
             return self

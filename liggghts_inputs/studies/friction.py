@@ -18,8 +18,8 @@ from __future__ import annotations
 import dataclasses
 
 from liggghts_inputs.config import Settings, check_target_number, speed_token
-from liggghts_inputs.runs.impact import Impact
 from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.runs.impact import Impact
 
 #: variant token (in the target path) -> (label, change of every material's properties)
 VARIANTS = {

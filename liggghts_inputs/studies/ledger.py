@@ -24,8 +24,8 @@ from __future__ import annotations
 import json
 
 from liggghts_inputs.config import Settings, bed_path, check_target_number, impact_path, run_record_path, speed_token
-from liggghts_inputs.runs.impact import Impact, Settling
 from liggghts_inputs.physics.materials import InputError
+from liggghts_inputs.runs.impact import Impact, Settling
 
 #: the law of the ledger's runs (the thesis's)
 LAW = "gaebler"

@@ -1,14 +1,11 @@
 """Snakemake script of the bed figure rules: one function of postprocess.bed_figures per rule."""
 
 import logging
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
-
-from postprocess import bed_figures as bf  # noqa: E402
-from postprocess import steel_bed as sbf  # noqa: E402
-from liggghts_inputs.config import Settings  # noqa: E402
+from liggghts_inputs.config import Settings
+from postprocess import bed_figures as bf
+from postprocess import steel_bed as sbf
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 sm = snakemake  # noqa: F821

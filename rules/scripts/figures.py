@@ -1,13 +1,10 @@
 """Snakemake script of the figure rules: one function of postprocess.figures per rule."""
 
 import logging
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
-
-from postprocess import figures  # noqa: E402
-from liggghts_inputs.config import Settings  # noqa: E402
+from liggghts_inputs.config import Settings
+from postprocess import figures
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 settings = Settings(snakemake.config)  # noqa: F821

@@ -2,15 +2,12 @@
 function per rule, each reading only the ensembles its rule names."""
 
 import json
-import sys
 from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821 (Snakemake's object)
-
-from postprocess import fouling as pf  # noqa: E402
-from postprocess import fouling_figures as ff  # noqa: E402
+from postprocess import fouling as pf
+from postprocess import fouling_figures as ff
 
 sm = snakemake  # noqa: F821
 frames = {name: pd.read_csv(path) for name, path in sm.input.items()}

@@ -1,12 +1,9 @@
 """Snakemake script of rule `paraview`: a picture sequence as a ParaView time series."""
 
 import logging
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
-
-from postprocess.paraview import sequence_series  # noqa: E402
+from postprocess.paraview import sequence_series
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 pvd = sequence_series(Path(snakemake.input[0]), Path(snakemake.output[0]))  # noqa: F821

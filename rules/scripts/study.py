@@ -1,12 +1,9 @@
 """Snakemake script of rule `study_friction`: the study's table and figure (postprocess/studies.py)."""
 
 import logging
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1]))  # noqa: F821
-
-from postprocess import studies  # noqa: E402
+from postprocess import studies
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")  # noqa: F821
 sm = snakemake  # noqa: F821

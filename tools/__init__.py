@@ -1,0 +1,7 @@
+"""The package's command-line tools (each runs as ``.venv/bin/python tools/<name>.py``).
+
+- :mod:`tools.config_table` -- config/README.md written from config/schema.yaml
+- :mod:`tools.digest`       -- a digest of every result, to show a change moved none
+- :mod:`tools.rerun`        -- a run again from its run record
+- :mod:`tools.run`          -- a workflow run with its progress and the time it has left
+"""
