@@ -1,6 +1,8 @@
 # Bed dynamics due to a particle impact: DEM workflow (LIGGGHTS + the thesis contact law).
 # Thin entry point in the snakemake-workflows layout: rules live in rules/*.smk,
 # helpers in rules/common.smk, the configuration is checked by config/schema.yaml.
+import os
+
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -41,6 +43,11 @@ wildcard_constraints:
     step=TARGET_NUMBER,
 
 
+# where this workflow's jobs record a disk that ran full, for the note of onerror (each workflow its
+# own file: its jobs inherit the variable, a second workflow beside it sets its own)
+os.environ.setdefault(scratch.DISK_FULL_RECORD, str(Path(".snakemake", f"disk-full-{os.getpid()}.txt").resolve()))
+
+
 onstart:
     # scratch directories of runs killed by SIGKILL (they had no chance to clean up); a live run's,
     # of this workflow or another one beside it, is locked by its run and left alone
@@ -52,6 +59,11 @@ onerror:
     # a full disk under results/ said once, plainly, with the path (the failed jobs' errors say it too)
     if note := scratch.full_disk_note(log, Path("results")):
         print(note, file=sys.stderr)
+    Path(os.environ[scratch.DISK_FULL_RECORD]).unlink(missing_ok=True)
+
+
+onsuccess:
+    Path(os.environ[scratch.DISK_FULL_RECORD]).unlink(missing_ok=True)
 
 
 include: "rules/engine.smk"

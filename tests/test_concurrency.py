@@ -355,3 +355,24 @@ def test_a_run_on_a_full_disk_keeps_nothing_and_says_where(engine, small_disk):
     with gzip.open(out / "dump.collision.gz") as fh:
         check.feed(fh.read())
     assert check.lines > 0 and check.problem() is None
+
+
+def test_the_workflow_says_once_that_the_disk_ran_full(tmp_path, monkeypatch):
+    """The Snakefile's onerror note. Snakemake 9 runs each job in a process of its own and writes a
+    job's error into the workflow's log only after onerror, so a DiskFull records itself in the file
+    the workflow names (scratch.DISK_FULL_RECORD), and the note reads it; the workflow's log (a list
+    of paths in Snakemake 9) is read too. Any other failure gives no note."""
+    record = tmp_path / "disk-full.txt"
+    monkeypatch.setenv(scratch.DISK_FULL_RECORD, str(record))
+    assert scratch.full_disk_note([], tmp_path) is None
+    scratch.DiskFull("no space left for the run of in.bed_settle at x")
+    assert "in.bed_settle at x" in record.read_text()
+    assert f"The disk that holds {tmp_path.resolve()} ran full" in scratch.full_disk_note([], tmp_path)
+    record.unlink()
+    log = tmp_path / "snakemake.log"
+    log.write_text("DiskFull in file rules/fouling.smk, line 81:\nno space left for the run of in.bed_settle at x\n")
+    note = scratch.full_disk_note([str(log)], tmp_path)
+    assert note and f"The disk that holds {tmp_path.resolve()} ran full" in note and "MB free there now" in note
+    assert scratch.full_disk_note(str(log), tmp_path) == note
+    log.write_text("RuntimeError: something else\n")
+    assert scratch.full_disk_note([str(log)], tmp_path) is None

@@ -47,9 +47,26 @@ FULL_BELOW = 64 * 1024
 FULL_ERRNOS = (errno.ENOSPC, errno.EDQUOT)
 
 
+#: the environment variable naming the file a workflow's jobs record their DiskFull errors in
+#: (the Snakefile sets it; its jobs run in processes of their own and inherit it)
+DISK_FULL_RECORD = "BED_IMPACT_DISK_FULL_RECORD"
+
+
 class DiskFull(RuntimeError):
     """The disk under a run ran full: nothing of the run was kept, and a rerun after freeing space
-    is safe."""
+    is safe. Each one is recorded in the file :data:`DISK_FULL_RECORD` names, for the workflow's
+    closing note (:func:`full_disk_note`): Snakemake writes a job's error into the workflow's log
+    only after its ``onerror`` has run."""
+
+    def __init__(self, message: str):
+        super().__init__(message)
+        record = os.environ.get(DISK_FULL_RECORD)
+        if record:
+            try:
+                with open(record, "a") as fh:  # (a line is small: it fits where nothing else does)
+                    fh.write(message.replace("\n", " ") + "\n")
+            except OSError:
+                pass
 
 
 def free_bytes(path: Path) -> int:
@@ -306,14 +323,20 @@ def check_dump(path: Path) -> str | None:
     return check.problem()
 
 
-def full_disk_note(workflow_log: Path, root: Path) -> str | None:
+def full_disk_note(workflow_log, root: Path) -> str | None:
     """What a workflow that failed says when a disk ran full during it (its log holds a
-    :class:`DiskFull` or an ENOSPC error): where, how much is free now, and that a rerun is safe.
+    :class:`DiskFull` or an ENOSPC error, or its jobs recorded a DiskFull): where, how much is free
+    now, and that a rerun is safe. ``workflow_log`` is the log's path or, as Snakemake 9's
+    ``onerror`` gives it, a list of paths.
     None when no job failed for want of space."""
-    try:
-        text = Path(workflow_log).read_text(errors="replace")
-    except (OSError, TypeError):
-        return None
+    logs = [workflow_log] if isinstance(workflow_log, (str, Path)) else list(workflow_log or [])
+    logs += [os.environ[DISK_FULL_RECORD]] if os.environ.get(DISK_FULL_RECORD) else []
+    text = ""
+    for log in logs:
+        try:
+            text += Path(log).read_text(errors="replace")
+        except OSError:
+            continue
     if "No space left on device" not in text and "no space left for" not in text and "Disk quota" not in text:
         return None
     root = Path(root).resolve()
