@@ -4,7 +4,7 @@ half-written looks like one.
 
     .venv/bin/python bench/faults.py [--faults 24] [--seed 1] [--work /tmp/bed-impact-faults]
 
-It runs (as root, for the small tmpfs of the last phase; about 20 minutes on 2 cores):
+It runs (as root, for the small tmpfs of the last phase; about 17 minutes on 2 cores):
 
 1. **reference**: the targets below, uninterrupted, in a fresh working directory; the digest of every
    result (tools/digest.py) is what every recovery must give.

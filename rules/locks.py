@@ -21,6 +21,10 @@ files. Two defects make that unsafe or unrecoverable:
   when it is empty (``snakemake --unlock`` still removes every lock file).
   ``tests/test_concurrency.py`` fails when the pinned Snakemake no longer has the defect, so that the
   replacement goes with it.
+
+And when a workflow's files overlap a live one's, Snakemake refuses it with a message that suggests
+``--unlock``, which would take the live workflow's locks: :func:`overlap_note` says instead which
+workflow is running and to wait for it.
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ import fcntl
 import json
 import os
 import socket
+import sys
 import warnings
 from pathlib import Path
 
@@ -104,6 +109,55 @@ def clear_stale(state_dir: Path = Path(".snakemake")) -> list[Path]:
     return removed
 
 
+def live_owners(state_dir: Path = Path(".snakemake")) -> list[dict]:
+    """The other workflows registered in this working directory that are alive: their host, process
+    id and the lock files they hold."""
+    owners = Path(state_dir) / OWNERS
+    live = []
+    for reg in sorted(owners.glob("*.json")) if owners.is_dir() else []:
+        if str(reg) in _HELD:
+            continue
+        try:
+            fd = os.open(reg, os.O_RDONLY)
+        except FileNotFoundError:
+            continue
+        try:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+                continue  # nobody holds it: a dead workflow's
+            except OSError:
+                pass
+            try:
+                live.append(json.loads(reg.read_text()))
+            except (OSError, ValueError):
+                pass
+        finally:
+            os.close(fd)
+    return live
+
+
+def overlap_note(state_dir: Path = Path(".snakemake")) -> str | None:
+    """What to tell a user whose workflow Snakemake refuses to lock while another one is alive
+    (Snakemake's own message suggests --unlock, which would take a live workflow's locks)."""
+    live = live_owners(state_dir)
+    if not live:
+        return None
+    who = ", ".join(f"process {o.get('pid')} on {o.get('host')}" for o in live)
+    return (
+        f"Another workflow is running in this directory ({who}) and will write some of the files this "
+        "one needs: wait for it to end, or give this one targets whose outputs it does not touch. "
+        "Do not use --unlock while it runs."
+    )
+
+
+def _locked(self) -> bool:
+    """Snakemake's check that another workflow's locks overlap this one's, with :func:`overlap_note`."""
+    locked = _SNAKEMAKE_LOCKED.fget(self)
+    if locked and (note := overlap_note(Path(self.path))):
+        print(note, file=sys.stderr)
+    return locked
+
+
 def unregister(persistence) -> None:
     """The workflow's registration goes with its locks."""
     path = Path(persistence.path) / OWNERS / f"{socket.gethostname()}-{os.getpid()}.json"
@@ -139,14 +193,14 @@ def _cleanup_locks(self) -> None:
     _SNAKEMAKE_DELETE_LOCKS(self)
 
 
-_SNAKEMAKE_WRITE_LOCKS = _SNAKEMAKE_DELETE_LOCKS = None
+_SNAKEMAKE_WRITE_LOCKS = _SNAKEMAKE_DELETE_LOCKS = _SNAKEMAKE_LOCKED = None
 
 
 def install(persistence_class=None) -> bool:
     """Register every workflow's lock files (:func:`_write_locks`) and let it remove only its own
     (:func:`_delete_locks`), in ``persistence_class`` (Snakemake's ``FilePersistence`` unless given).
     Returns False, with a warning, for a Snakemake whose persistence has not the methods patched."""
-    global _SNAKEMAKE_WRITE_LOCKS, _SNAKEMAKE_DELETE_LOCKS
+    global _SNAKEMAKE_WRITE_LOCKS, _SNAKEMAKE_DELETE_LOCKS, _SNAKEMAKE_LOCKED
     if persistence_class is None:
         from snakemake.persistence.file import FilePersistence as persistence_class
     if not all(callable(getattr(persistence_class, n, None)) for n in ("_write_locks", "_delete_locks")):
@@ -162,4 +216,7 @@ def install(persistence_class=None) -> bool:
         persistence_class._write_locks = _write_locks
         persistence_class._delete_locks = _delete_locks
         persistence_class.cleanup_locks = _cleanup_locks  # (--unlock still removes them all)
+        if isinstance(getattr(persistence_class, "locked", None), property):
+            _SNAKEMAKE_LOCKED = persistence_class.locked
+            persistence_class.locked = property(_locked)
     return True

@@ -376,3 +376,20 @@ def test_the_workflow_says_once_that_the_disk_ran_full(tmp_path, monkeypatch):
     assert scratch.full_disk_note(str(log), tmp_path) == note
     log.write_text("RuntimeError: something else\n")
     assert scratch.full_disk_note([str(log)], tmp_path) is None
+
+
+def test_a_refused_workflow_is_told_which_live_one_holds_its_files(tmp_path):
+    """Snakemake refuses a workflow whose files a live one has locked, and suggests --unlock; the
+    note names the live workflow (its registration's flock is held) and says not to unlock, and says
+    nothing once that workflow is dead."""
+    owners = tmp_path / ".snakemake" / locks.OWNERS
+    owners.mkdir(parents=True)
+    reg = owners / "otherhost-4242.json"
+    reg.write_text(json.dumps({"host": "otherhost", "pid": 4242, "locks": {}}))
+    live = _hold(f"import fcntl, os\nfd = os.open({str(reg)!r}, os.O_RDWR)\nfcntl.flock(fd, fcntl.LOCK_EX)")
+    try:
+        note = locks.overlap_note(tmp_path / ".snakemake")
+        assert note and "process 4242 on otherhost" in note and "Do not use --unlock" in note
+    finally:
+        _kill(live)
+    assert locks.overlap_note(tmp_path / ".snakemake") is None
