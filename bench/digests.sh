@@ -23,11 +23,11 @@ export PYTHONPATH="$checkout${PYTHONPATH:+:$PYTHONPATH}"
 "${snake[@]}" --directory "$out/figures" all --quiet rules
 "${snake[@]}" --directory "$out/quick" results/fouling/main/outcomes.csv --quiet rules \
   --configfile "$checkout/config/fouling_quick.yaml"
-"$py" "$here/tools/digest.py" "$out/figures/results" > "$out/figures.json"
-"$py" "$here/tools/digest.py" "$out/quick/results" > "$out/quick.json"
+"$py" "$here/tools/digest.py" "$out/figures/results" --source "$checkout" > "$out/figures.json"
+"$py" "$here/tools/digest.py" "$out/quick/results" --source "$checkout" > "$out/quick.json"
 # the job list of `make -n studies` on an empty tree: every output file with the rule that makes it
 mkdir -p "$out/empty"
 "${snake[@]}" --directory "$out/empty" studies --detailed-summary 2>/dev/null |
-  awk -F'\t' 'NR > 1 {print $1 "\t" $3}' | sort > "$out/studies_jobs.txt"
+  awk -F'\t' 'NR > 1 {print $1 "\t" $3}' | sed "s|$checkout|<source>|g" | sort > "$out/studies_jobs.txt"
 wc -l "$out/studies_jobs.txt"
 echo "digests in $out: figures.json ($(grep -c '": "' "$out/figures.json") files), quick.json ($(grep -c '": "' "$out/quick.json") files), studies_jobs.txt"

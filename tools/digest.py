@@ -9,8 +9,10 @@ runs of the same definition in two checkouts: a gzipped file (dumps, logs, resta
 uncompressed bytes (gzip's header holds a time); a JSON file (summaries, run records) parsed, with the
 checkout's path written as ``<checkout>``, the hashes of the deck and its includes
 (``provenance.deck_sha256``, ``includes_sha256``, ``materials_include_sha256``: a change of their
-comments changes them; the dumps show whether the runs changed) left out and, in a run record
-(``run.json``), its ``launch`` (wall time and launch attempts) too; every other text file with the
+comments changes them; the dumps show whether the runs changed) left out, the include texts a run
+record keeps (``inputs.files``) and ``.in`` files without their comment lines, the path of the code's
+checkout written as ``<source>`` when given (``--source``) and, in a run record (``run.json``), its
+``launch`` (wall time and launch attempts) too; every other text file with the
 checkout's path replaced; a binary file (figures) as it is. Left out are the source stamps
 (``results/.sources``: hashes of the sources, which a refactor changes by design), the engines' logs
 (``log.*``: they hold the loop's timings; what a run printed is in its run record), the HTML reports
@@ -36,18 +38,27 @@ TEXT_SUFFIXES = {".csv", ".txt", ".md", ".vtk", ".vtp", ".vtu", ".pvd", ".in", "
 DECK_HASHES = ("deck_sha256", "includes_sha256", "materials_include_sha256")
 
 
-def _normalised(value, checkout: str, key: str = ""):
+def _uncommented(text: str) -> str:
+    """A LIGGGHTS include's text without its comment lines (what the engine reads of it)."""
+    return "\n".join(line for line in text.split("\n") if not line.lstrip().startswith("#"))
+
+
+def _normalised(value, checkout: str, key: str = "", source: str | None = None):
     if isinstance(value, str):
-        return value.replace(checkout, "<checkout>")
+        value = value.replace(checkout, "<checkout>")
+        return value.replace(source, "<source>") if source else value
     if isinstance(value, list):
-        return [_normalised(v, checkout) for v in value]
+        return [_normalised(v, checkout, source=source) for v in value]
     if isinstance(value, dict):
         drop = DECK_HASHES if key == "provenance" else ()
-        return {k: _normalised(v, checkout, k) for k, v in value.items() if k not in drop}
+        out = {k: _normalised(v, checkout, k, source) for k, v in value.items() if k not in drop}
+        if key == "files":  # a run record's include texts (inputs.files)
+            out = {k: _uncommented(v) if isinstance(v, str) else v for k, v in out.items()}
+        return out
     return value
 
 
-def file_digest(path: Path, checkout: str) -> str:
+def file_digest(path: Path, checkout: str, source: str | None = None) -> str:
     """The digest of one result file (see the module's docstring)."""
     if path.suffix == ".gz":
         h = hashlib.sha256()
@@ -62,11 +73,14 @@ def file_digest(path: Path, checkout: str) -> str:
             return hashlib.sha256(path.read_bytes()).hexdigest()
         if path.name == "run.json" and isinstance(data, dict):
             data.pop("launch", None)
-        text = json.dumps(_normalised(data, checkout), sort_keys=True)
+        text = json.dumps(_normalised(data, checkout, source=source), sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
     data = path.read_bytes()
     if path.suffix in TEXT_SUFFIXES:
         data = data.replace(checkout.encode(), b"<checkout>")
+        data = data.replace(source.encode(), b"<source>") if source else data
+        if path.suffix == ".in":
+            data = _uncommented(data.decode(errors="replace")).encode()
     return hashlib.sha256(data).hexdigest()
 
 
@@ -76,15 +90,18 @@ def is_result(rel: Path) -> bool:
     return not any(".tmp-" in part for part in rel.parts)
 
 
-def digest_tree(results: Path) -> dict[str, str]:
-    """``{path relative to results: digest}`` of every result file under ``results``."""
+def digest_tree(results: Path, source: Path | None = None) -> dict[str, str]:
+    """``{path relative to results: digest}`` of every result file under ``results``; ``source`` is
+    the checkout whose code ran them, when it is not the working directory (its path is written as
+    ``<source>``, so that two checkouts' trees compare)."""
     results = Path(results).resolve()
     checkout = str(results.parent)
+    src = str(Path(source).resolve()) if source else None
     out = {}
     for path in sorted(results.rglob("*")):
         rel = path.relative_to(results)
         if path.is_file() and not path.is_symlink() and is_result(rel):
-            out[str(rel)] = file_digest(path, checkout)
+            out[str(rel)] = file_digest(path, checkout, src)
     return out
 
 
@@ -101,11 +118,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("paths", nargs="+", type=Path, help="a results tree, or with --compare two digest files")
     ap.add_argument("--compare", action="store_true", help="compare two digest files written by this tool")
+    ap.add_argument("--source", type=Path, help="the checkout whose code wrote the tree (its path is left out)")
     args = ap.parse_args(argv)
     if not args.compare:
         if len(args.paths) != 1:
             ap.error("one results tree")
-        json.dump(digest_tree(args.paths[0]), sys.stdout, indent=1, sort_keys=True)
+        json.dump(digest_tree(args.paths[0], args.source), sys.stdout, indent=1, sort_keys=True)
         print()
         return 0
     if len(args.paths) != 2:
