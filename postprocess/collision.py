@@ -34,6 +34,7 @@ from .summary import from_record, write_json
 #: solid sphere: I = (2/5) m r^2
 INERTIA_FACTOR = 0.4
 #: a pair is free at the end of its run when its normal force is at most this fraction of the largest
+#: force of the run (the contact's, or an applied pull's)
 FREE_FORCE = 1e-9
 
 
@@ -165,7 +166,10 @@ def analyse(traj: Trajectory, col: Collision):
     F_max = float(np.max(F_n))
     # apart at the end, and free: an adhesive contact (the thesis law's neck, a JKR contact) holds on
     # past touching with a tension, so the overlap's sign alone does not say the bond has broken
-    separated = bool(len(ends) and not touching[-1] and abs(F_n[-1]) <= FREE_FORCE * F_max)
+    # (free: the normal force at most FREE_FORCE of the largest force of the run, the contact's or the
+    # applied pull's, of which the contact force is what is left after subtracting it)
+    scale = max(float(np.max(np.abs(F_n))), float(np.max(np.abs(applied))))
+    separated = bool(len(ends) and not touching[-1] and abs(F_n[-1]) <= FREE_FORCE * scale)
     t_end = _crossing(t, delta, ends[-1] + 1) if separated else None
 
     # yield as the law's own criterion decides it (None: a law whose contacts cannot yield)
