@@ -4,6 +4,8 @@ The engine tests run the real LIGGGHTS at build/bin/liggghts (`make test`
 builds it first); they do not mock it.
 """
 
+import copy
+import functools
 from pathlib import Path
 
 import pytest
@@ -14,9 +16,20 @@ from liggghts_inputs.engine.launch import engine_path
 ROOT = Path(__file__).resolve().parent.parent
 
 
+@functools.cache
+def _shipped() -> dict:
+    return load()
+
+
+def shipped_config() -> dict:
+    """A copy of the shipped config, loaded and checked (config.load) once a test process: a test
+    that changes it changes its own copy."""
+    return copy.deepcopy(_shipped())
+
+
 @pytest.fixture(scope="session")
 def settings() -> Settings:
-    return Settings(load())
+    return Settings(shipped_config())
 
 
 @pytest.fixture(scope="session")

@@ -8,8 +8,9 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import shipped_config
 
-from liggghts_inputs.config import load, validate
+from liggghts_inputs.config import validate
 from liggghts_inputs.physics.materials import InputError
 from liggghts_inputs.runs.collision import Collision
 
@@ -18,7 +19,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.fixture
 def cfg():
-    return load()
+    return shipped_config()
 
 
 def _bad(cfg, path, value):

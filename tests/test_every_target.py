@@ -13,10 +13,9 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import shipped_config
 from helpers import copy_workflow
 from tiny import tiny_config
-
-from liggghts_inputs.config import load
 
 #: rules of the workflow that neither command needs: the engine rule (the copy's build/ is this
 #: checkout's, already built), and the one-run rules of runs that have an ensemble rule as well (the
@@ -44,7 +43,7 @@ def _snakemake(work: Path, *args, check=True) -> str:
 def tiny(engine, tmp_path_factory):
     work = tmp_path_factory.mktemp("every_target")
     copy_workflow(work)
-    cfg = tiny_config(load())
+    cfg = tiny_config(shipped_config())
     parts = {
         "ledger.yaml": {"ledger": cfg.pop("ledger")},
         "fouling.yaml": {"fouling": cfg.pop("fouling")},

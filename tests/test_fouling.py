@@ -2,11 +2,11 @@
 hand-made states, a small poured bronze bed (pour, settling with the law's adhesion, impacts) run
 by the real engine, and the study's checks of bad input."""
 
-import copy
 import math
 
 import numpy as np
 import pytest
+from conftest import shipped_config
 from helpers import dump, settle
 
 from liggghts_inputs import config as configuration
@@ -24,7 +24,7 @@ D = 29.0e-6  # the bed's mean diameter (batch b1)
 def small_config(gamma=0.01, **fouling_changes):
     """The shipped config with a small bed (100 particles in a 5 x 5 diameter periodic cell), the two
     smaller batches, two speeds and two impacts a speed."""
-    cfg = copy.deepcopy(configuration.load())
+    cfg = shipped_config()
     for m in ("bronze", "bronze_plate"):
         cfg["materials"][m]["gamma"] = gamma
     f = cfg["fouling"]
@@ -412,7 +412,7 @@ def test_snakemake_refuses_a_bad_fouling_section_before_any_run(tmp_path):
     import yaml
     from conftest import ROOT
 
-    cfg = copy.deepcopy(configuration.load())
+    cfg = shipped_config()
     cfg["fouling"]["speeds"] = [0.5, -1.0]
     cfgfile = tmp_path / "config.yaml"
     cfgfile.write_text(yaml.safe_dump(cfg))

@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import shipped_config
 
 from liggghts_inputs.engine.launch import LAUNCH_ATTEMPTS, EngineFailure, engine_env, read_log, run_deck
 from liggghts_inputs.engine.scratch import sweep as sweep_scratch
@@ -123,11 +124,11 @@ def test_long_run_reports_its_progress(engine, tmp_path, monkeypatch, capfd):
     long it has left, on stderr and in the job's log; here every 0.2 s of a bed settling run."""
     import liggghts_inputs.engine.launch as eng
     from liggghts_inputs.beds import Bed
-    from liggghts_inputs.config import Settings, load
+    from liggghts_inputs.config import Settings
     from liggghts_inputs.runs.impact import Settling, simulate_settling
 
     monkeypatch.setattr(eng, "PROGRESS_EVERY", 0.2)
-    s = Settings(load())
+    s = Settings(shipped_config())
     bed = Bed(s.materials["nylon"], s.materials["perspex"], layers=3, width=7)
     job_log = tmp_path / "job.log"
     simulate_settling(

@@ -7,8 +7,9 @@ import math
 
 import numpy as np
 import pytest
+from conftest import shipped_config
 
-from liggghts_inputs.config import Settings, load, merged, validate
+from liggghts_inputs.config import Settings, merged, validate
 from liggghts_inputs.physics.materials import InputError
 from liggghts_inputs.studies import ledger
 from tests.helpers import impact, settle
@@ -16,7 +17,7 @@ from tests.helpers import impact, settle
 
 @pytest.fixture(scope="module")
 def cfg():
-    return load()
+    return shipped_config()
 
 
 def _with_entry(cfg, name, changes, item=9):
@@ -141,7 +142,7 @@ def test_an_imperfect_bed_settles_to_rest_and_its_impact_aims_at_the_settled_tar
     (0.2 s, drag relaxation 3 ms) to rest (valid: kinetic energy < 1e-5 N m g d) with no yielded
     contact; a case-1 impact then comes down on the settled target's centre (local angle 90 deg
     within 0.5 deg) and rebounds."""
-    s = Settings(merged(load(), {"beds": {"settle": {"t_settle": 0.2, "damping_time": 3.0e-3}}}))
+    s = Settings(merged(shipped_config(), {"beds": {"settle": {"t_settle": 0.2, "damping_time": 3.0e-3}}}))
     label = "nylon-9x1x3-sd0.01-seed4"
     st = s.settling("gaebler", label)
     summary = settle(st, tmp_path / "bed")
@@ -158,7 +159,7 @@ def test_a_touching_lattice_runs_without_gravity_and_without_settling(engine, se
     """preparation 'touching': the bed is written as built (no step, no kinetic energy, no contact
     force), and its impact runs without gravity: the incident, free after the rebound, keeps its
     rebound velocity exactly (v_z at the end equals v_z right after the last separation)."""
-    s = Settings(merged(load(), {"beds": {"preparation": "touching"}}))
+    s = Settings(merged(shipped_config(), {"beds": {"preparation": "touching"}}))
     st = s.settling("gaebler", "nylon-7x1x3")
     summary = settle(st, tmp_path / "bed")
     assert summary["kinetic_energy_J"] == 0.0 and summary["max_overlap_m"] < 1e-12
@@ -193,7 +194,7 @@ def test_sticking_friction_holds_a_sphere_on_a_slope_that_kinetic_friction_lets_
     regularized kinetic friction can only slow down."""
     out = {}
     for tangential in ("kinetic_coulomb", "history"):
-        s = Settings(merged(load(), {"tangential": tangential}))
+        s = Settings(merged(shipped_config(), {"tangential": tangential}))
         st = s.settling("gaebler", "nylon-7x1x2")
         assert st.variables()["sticking"] == int(tangential == "history")
         out[tangential] = settle(st, tmp_path / tangential)

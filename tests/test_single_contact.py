@@ -5,8 +5,8 @@ Ning's (1998) closed form."""
 import math
 
 import pytest
+from conftest import shipped_config
 
-from liggghts_inputs import config as configuration
 from liggghts_inputs.physics import theory
 from liggghts_inputs.runs import single_contact
 from liggghts_inputs.runs.collision import simulate
@@ -16,7 +16,7 @@ from postprocess.collision import summarise
 
 @pytest.fixture(scope="module")
 def study():
-    return fouling.Study(configuration.load())
+    return fouling.Study(shipped_config())
 
 
 @pytest.mark.parametrize("contact", ["plate", "particle"])
