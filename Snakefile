@@ -81,22 +81,16 @@ include: "rules/fouling.smk"
 # `make figures`: the thesis's own study, in minutes
 rule all:
     input:
-        thesis_figures(),
+        thesis.targets(SETTINGS),
 
 
 # `make studies`: the gap ledger and the fouling study at full resolution (an hour)
 rule studies:
     input:
-        study_figures(),
+        ledger.targets() + fouling.targets(),
 
 
 # `make mechanisms`: the mechanism study of the fouling study's powdery bed and its single contact (docs/fouling.md)
 rule mechanisms:
     input:
-        "results/tables/fouling_mechanisms.csv",
-        "results/figures/fouling_mechanisms.png",
-        "results/tables/fouling_single_contact.csv",
-        "results/figures/fouling_single_contact.png",
-        "results/tables/fouling_mechanism_edges.csv",
-        "results/figures/fouling_mechanism_maps.png",
-        "results/figures/fouling_mechanism_edges.png",
+        mechanisms.targets(),

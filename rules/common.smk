@@ -32,8 +32,7 @@ from liggghts_inputs.config import (
     run_record_path,
     sequence_path,
 )
-from liggghts_inputs.studies import ledger
-from liggghts_inputs.studies import friction
+from liggghts_inputs.studies import friction, ledger, thesis
 from liggghts_inputs.beds import LABEL_WILDCARD as BED_NAME
 from liggghts_inputs.runs.collision import simulate as simulate_collision
 from liggghts_inputs.engine import scratch
@@ -241,145 +240,69 @@ def impact_definition(wildcards):
     return json.dumps({"parameters": imp.parameters(), "ranks": SETTINGS.ranks_for(wildcards.bed)}, sort_keys=True)
 
 
-def impact_targets(layers_list, cases=None, speeds=None):
-    imp, inc = config["impacts"], config["beds"]["incident"]
-    return [
-        impact_path(law, SETTINGS.bed_label(n), inc, c, v)
-        for law in config["beds"]["laws"]
-        for n in layers_list
-        for c in (cases or imp["cases"])
-        for v in (speeds or imp["speeds"])
-    ]
-
-
+# the runs each figure of the thesis's study reads (liggghts_inputs/studies/thesis.py)
 def fig4_9_inputs(wildcards):
-    return impact_targets([9])
+    return thesis.fig4_9(SETTINGS)
 
 
 def fig4_10_inputs(wildcards):
-    return impact_targets([n for n in config["beds"]["layers"] if n != 9])
+    return thesis.fig4_10(SETTINGS)
 
 
 def ratio_table_inputs(wildcards):
-    return impact_targets(config["beds"]["layers"])
+    return thesis.ratio_table(SETTINGS)
 
 
 def positions_inputs(wildcards):
-    f = config["figures"]["positions"]
-    law = config["beds"]["laws"][0]
-    return sequence_path(
-        law,
-        SETTINGS.bed_label(f["layers"]),
-        config["beds"]["incident"],
-        int(check_target_number("case", wildcards.case, "figure bed_positions")),
-        f["v"],
-        "positions",
-    )
+    return thesis.positions(SETTINGS, wildcards.case)
 
 
 def vectors_inputs(wildcards):
-    f = config["figures"]["vectors"]
-    law = config["beds"]["laws"][0]
-    return sequence_path(law, SETTINGS.bed_label(f["layers"]), config["beds"]["incident"], f["case"], f["v"], "vectors")
+    return thesis.vectors(SETTINGS)
 
 
 def regions_inputs(wildcards):
-    f = config["figures"]["regions"]
-    law = config["beds"]["laws"][0]
-    runs = [(9, v) for v in f["speeds_9_layers"]] + [(n, f["layers_at"]["v"]) for n in f["layers_at"]["layers"]]
-    return [
-        sequence_path(law, SETTINGS.bed_label(n), config["beds"]["incident"], f["case"], v, "at8ms") for n, v in runs
-    ]
+    return thesis.regions(SETTINGS)
 
 
 def bed3d_inputs(wildcards):
-    f = config["figures"]["bed3d"]
-    return sequence_path(f["law"], f["bed"], f["incident"], f["case"], f["v"], f["sequence"])
+    return thesis.bed3d(SETTINGS)
 
 
 def steel_bed_inputs(wildcards):
-    sb = config["steel_bed"]
-    return {
-        f"{law}_{kind}": (
-            impact_path(law, sb["bed"], sb["incident"], 1, sb["v"])
-            if kind == "impact"
-            else sequence_path(law, sb["bed"], sb["incident"], 1, sb["v"], "history")
-        )
-        for law in sb["laws"]
-        for kind in ("impact", "history")
-    }
+    return thesis.steel_bed(SETTINGS)
 
 
 def bare_bottom_inputs(wildcards):
-    b = config["bottom"]["bare"]
-    return [
-        collision_path(law, "sphere-wall", f"{b['incident']}-{b['wall']}", v)
-        for law in config["laws"]
-        for v in b["speeds"]
-    ]
+    return thesis.bare_bottom(SETTINGS)
 
 
 def compliant_bottom_inputs(wildcards):
-    c, inc = config["bottom"]["compliant"], config["beds"]["incident"]
-    law = config["beds"]["laws"][0]
-    return {
-        f"{kind}_{name}": (
-            impact_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"])
-            if kind == "impact"
-            else sequence_path(law, SETTINGS.bed_label(c["layers"], bottom=name), inc, c["case"], c["v"], "bottom")
-        )
-        for name in c["bottoms"]
-        for kind in ("impact", "sequence")
-    }
-
-
-def collision_targets(pairs, speeds, kind="sphere-sphere"):
-    return [collision_path(law, kind, p, v) for law in config["laws"] for p in pairs for v in speeds]
+    return thesis.compliant_bottom(SETTINGS)
 
 
 def fig4_1_inputs(wildcards):
-    c = config["collisions"]
-    return collision_targets(c["contact_time_pairs"], c["speeds"])
+    return thesis.fig4_1(SETTINGS)
 
 
 def restitution_inputs(wildcards):
-    c = config["collisions"]
-    return collision_targets(c["restitution_pairs"], c["restitution_speeds"])
+    return thesis.restitution(SETTINGS)
 
 
 def energy_inputs(wildcards):
-    c = config["collisions"]
-    return [collision_path("gaebler", "sphere-sphere", c["energy_pair"], v) for v in c["energy_speeds"]]
+    return thesis.energy(SETTINGS)
 
 
 def laws_restitution_inputs(wildcards):
-    c = config["comparison"]
-    out = []
-    for label in c["restitution_pairs"]:
-        kind = "sphere-wall" if SETTINGS.is_wall_pair(label) else "sphere-sphere"
-        out += [collision_path(law, kind, label, v) for law in c["laws"] for v in c["restitution_speeds"]]
-    return out
+    return thesis.laws_restitution(SETTINGS)
 
 
 def laws_bed_inputs(wildcards):
-    c, imp, inc = config["comparison"], config["impacts"], config["beds"]["incident"]
-    speeds = sorted(set(imp["speeds"]) | set(c["extra_bed_speeds"]))
-    return [
-        impact_path(law, SETTINGS.bed_label(n), inc, case, v)
-        for law in c["laws"]
-        for n in config["beds"]["layers"]
-        for case in imp["cases"]
-        for v in speeds
-    ]
+    return thesis.laws_bed(SETTINGS)
 
 
 def laws_snapshot_inputs(wildcards):
-    c, inc = config["comparison"], config["beds"]["incident"]
-    snap = c["snapshot"]
-    return {
-        law: sequence_path(law, SETTINGS.bed_label(snap["layers"]), inc, snap["case"], snap["v"], "at8ms")
-        for law in c["laws"]
-    }
+    return thesis.laws_snapshot(SETTINGS)
 
 
 def study_definition(wildcards):
@@ -391,11 +314,11 @@ def study_definition(wildcards):
 
 
 def study_friction_inputs(wildcards):
-    return friction.study_targets(SETTINGS)
+    return friction.impacts(SETTINGS)
 
 
 def ledger_inputs(wildcards):
-    return ledger.targets(SETTINGS)
+    return ledger.impacts(SETTINGS)
 
 
 def add_ledger_entry(summary_path, entry, record):
@@ -413,79 +336,3 @@ def add_ledger_entry(summary_path, entry, record):
         "shared_run": str(Path(record).parent.parent) != str(Path(summary_path).parent),
     }
     write_json(Path(summary_path), s)
-
-
-def paraview_targets():
-    """Every picture sequence the figures use (not `history`, which dumps every step for Fig 4.11's
-    force curves) as a ParaView time series: results/paraview/.../{seq}/series.pvd."""
-    none = SimpleNamespace()  # the input functions below read no wildcard but positions' case
-    seqs = [positions_inputs(SimpleNamespace(case=c)) for c in config["figures"]["positions"]["cases"]]
-    seqs += [vectors_inputs(none)] + regions_inputs(none) + list(laws_snapshot_inputs(none).values())
-    seqs += [p for k, p in compliant_bottom_inputs(none).items() if k.startswith("sequence_")]
-    seqs += [bed3d_inputs(none)]
-    return sorted({str(Path(p).parent).replace("results/sequences/", "results/paraview/", 1) for p in seqs})
-
-
-def thesis_figures():
-    """Every figure and table of the thesis's own study (`make figures`, rule all): single and
-    oblique collisions, the nylon and steel beds, the bottoms, the friction study, the 3D bed, the
-    laws side by side, and the ParaView series of every picture sequence."""
-    names = [
-        "fig4_1_contact_time",
-        "fig4_4_force_overlap",
-        "fig4_5_energies",
-        "restitution_vs_speed",
-        "fig4_9_velocity_ratio_9_layers",
-        "fig4_10_velocity_ratio_7_5_layers",
-    ]
-    cases = config["figures"]["positions"]["cases"]
-    return (
-        [f"results/figures/{n}.png" for n in names + ["fig4_8_velocity_vectors", "fig4_12_regions"]]
-        + [f"results/figures/bed_positions_case{c}.{ext}" for c in cases for ext in ("png", "gif")]
-        + ["results/tables/velocity_ratio_vs_thesis.csv", "results/tables/regions.csv"]
-        + [
-            "results/figures/fig4_11_steel_bed.png",
-            "results/tables/steel_bed.csv",
-            "results/figures/fig3_18d_bare_bottom.png",
-            "results/figures/compliant_bottom.png",
-        ]
-        + ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]
-        + ["results/tables/oblique.csv", "results/figures/oblique.png"]
-        + ["results/figures/bed3d.png"]
-        + paraview_targets()
-        + [
-            "results/figures/laws_restitution.png",
-            "results/figures/laws_velocity_ratio.png",
-            "results/figures/laws_steel_bed.png",
-            "results/figures/laws_bed_8ms.png",
-            "results/tables/law_comparison.csv",
-        ]
-    )
-
-
-#: the fouling study's tables and figures (rules/fouling.smk: one rule each)
-FOULING_PRODUCTS = [
-    "results/figures/fouling_regimes.png",
-    "results/figures/fouling_overview.png",
-    "results/tables/fouling_regimes.csv",
-    "results/tables/fouling_ranges.csv",
-    "results/tables/fouling_removal_energy.csv",
-    "results/tables/fouling_variants.csv",
-    "results/tables/fouling_calibration.csv",
-    "results/figures/fouling_removal.png",
-    "results/figures/fouling_sintered.png",
-    "results/tables/fouling_sintered.csv",
-    "results/tables/fouling_edges.csv",
-    "results/figures/fouling_edges.png",
-    "results/figures/fouling_bounce.png",
-]
-
-
-def study_figures():
-    """The two large studies beyond the thesis (`make studies`, rule studies): the gap ledger and
-    the fouling study (regime maps, their variants, the sintered beds)."""
-    return [
-        "results/tables/ledger.csv",
-        "results/tables/ledger_vs_thesis.csv",
-        "results/figures/ledger.png",
-    ] + FOULING_PRODUCTS

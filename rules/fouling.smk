@@ -7,7 +7,7 @@
 #   results/fouling/{fvariant}/outcomes.csv                                 every impact of the map
 #   results/tables/fouling_*.csv, results/figures/fouling_*.png            the regime maps
 # {fvariant} is `main` (config fouling) or a name of fouling.variants; {fbed} a name of fouling.beds.
-from liggghts_inputs.studies import fouling
+from liggghts_inputs.studies import fouling, mechanisms
 
 fouling_analysis = LazyModule("postprocess.fouling")  # (scipy: imported by the jobs that classify)
 fouling_figures = LazyModule("postprocess.fouling_figures")
@@ -44,7 +44,7 @@ def fouling_impact_definition(wildcards):
 
 
 def fouling_outcome_inputs(wildcards):
-    return fouling_study(wildcards).targets()
+    return fouling_study(wildcards).impacts()
 
 
 #: the mechanism study's own variants (rule fouling_mechanisms, `make mechanisms`): not in the variants table
@@ -412,14 +412,7 @@ rule fouling_single_contact:
 
 
 def fouling_mechanism_outcomes(wildcards):
-    return {v: f"results/fouling/{v}/outcomes.csv" for v in MECHANISMS["entries"]}
-
-
-def fouling_mechanism_speeds():
-    """The speeds of the mechanism study's table: as configured, or every speed its entries other than main map."""
-    if MECHANISMS.get("speeds"):
-        return sorted(float(v) for v in MECHANISMS["speeds"])
-    return sorted({v for e in MECHANISMS["entries"] if e != "main" for v in FOULING.variant_study(e).speeds})
+    return mechanisms.outcomes(FOULING)
 
 
 # the mechanism study of the powdery bed (`make mechanisms`; docs/fouling.md)
@@ -435,12 +428,9 @@ rule fouling_mechanisms:
         "logs/figures/fouling_mechanisms.log",
     localrule: True
     params:
-        labels={
-            v: (FOULING.f["variants"][v].get("label", v) if v != "main" else "as configured")
-            for v in MECHANISMS["entries"]
-        },
+        labels=mechanisms.labels(FOULING),
         sintered=MECHANISMS.get("sintered", []),
-        speeds=fouling_mechanism_speeds(),
+        speeds=mechanisms.speeds(FOULING),
     script:
         "scripts/fouling.py"
 
@@ -697,7 +687,7 @@ rule fouling_bounce_picture:
 # the best entries of the mechanism study mapped at every speed (fouling.mechanisms.maps): their regime
 # maps beside the configured study's, and their edges located as the configured study's are
 def fouling_mechanism_map_inputs(wildcards):
-    maps = ["main"] + [v for v in MECHANISMS.get("maps", []) if v != "main"]
+    maps = mechanisms.maps(FOULING)
     return {
         **{f"outcomes/{v}": f"results/fouling/{v}/outcomes.csv" for v in maps},
         **{f"edges/{k}": p for k, p in edge_finals(maps).items()},
@@ -723,7 +713,7 @@ rule fouling_mechanism_maps:
         "logs/figures/fouling_mechanism_maps.log",
     localrule: True
     params:
-        labels={v: (v if v != "main" else "as configured") for v in ["main"] + MECHANISMS.get("maps", [])},
+        labels={v: (v if v != "main" else "as configured") for v in mechanisms.maps(FOULING)},
     run:
         import pandas as pd
 

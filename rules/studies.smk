@@ -79,7 +79,7 @@ STUDY_TARGET = (
     r"results/studies/friction/(?P<bed>[^/]+)/(?P<variant>\w+)/spin(?P<spin>[01])/case(?P<case>[0-9]+)/"
     r"v(?P<v>[0-9.]+)/summary\.json"
 )
-for _name, _members in ensembles(friction.study_targets(SETTINGS), STUDY_TARGET, ("bed",)).items():
+for _name, _members in ensembles(friction.impacts(SETTINGS), STUDY_TARGET, ("bed",)).items():
     _bed = _members[0][1].bed
     _ranks = SETTINGS.ranks_for(_bed)
 

@@ -63,7 +63,7 @@ def test_every_target_exists_and_is_not_empty(tiny):
     for row in rows:
         path, status = row[0], row[-2] if len(row) > 2 else ""
         assert (work / path).exists(), f"{path}: missing ({status})"
-    # the commands' own targets (rules/common.smk thesis_figures, study_figures)
+    # the commands' own targets (each study's targets(): liggghts_inputs/studies/)
     targets = [r[0] for r in rows if re.match(r"results/(figures|tables|studies|paraview)/", r[0])]
     assert any(t.startswith("results/figures/fouling_") for t in targets)
     assert any(t.startswith("results/figures/ledger") for t in targets)

@@ -108,7 +108,7 @@ def test_entries_run_only_what_they_change(cfg):
         "nylon-42x1x9-sd0.005-seed3",
     ]
     n_grid = len(c["ledger"]["layers"]) * len(c["ledger"]["cases"]) * len(c["ledger"]["speeds"])
-    assert len(ledger.targets(s)) == n_grid * (5 + 3)
+    assert len(ledger.impacts(s)) == n_grid * (5 + 3)
 
 
 # --- imperfect lattices ------------------------------------------------------------------------

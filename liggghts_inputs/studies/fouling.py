@@ -549,7 +549,7 @@ class Study:
     def members(self) -> range:
         return range(1, self.ensemble + 1)
 
-    def targets(self, root: str = "results/fouling") -> list[str]:
+    def impacts(self, root: str = "results/fouling") -> list[str]:
         """Every impact summary of this variant's regime map on its bed."""
         return [
             impact_path(self.variant, self.f["bed"], b, v, k, root)
@@ -593,3 +593,24 @@ def edge_steps(speeds, width: float) -> int:
 
 def impact_path(variant: str, bed: str, batch: str, v: float, k: int, root: str = "results/fouling") -> str:
     return f"{root}/{variant}/impacts/{bed}/{batch}/v{float(v):g}/k{int(k)}/summary.json"
+
+
+def targets() -> list[str]:
+    """What the fouling study makes (`make studies`; rules/fouling.smk, one rule each): the regime
+    maps, the experiment's ranges beside them, the calibration, the variants, the sintered beds, the
+    edges located and the picture of a bounce."""
+    return [
+        "results/figures/fouling_regimes.png",
+        "results/figures/fouling_overview.png",
+        "results/tables/fouling_regimes.csv",
+        "results/tables/fouling_ranges.csv",
+        "results/tables/fouling_removal_energy.csv",
+        "results/tables/fouling_variants.csv",
+        "results/tables/fouling_calibration.csv",
+        "results/figures/fouling_removal.png",
+        "results/figures/fouling_sintered.png",
+        "results/tables/fouling_sintered.csv",
+        "results/tables/fouling_edges.csv",
+        "results/figures/fouling_edges.png",
+        "results/figures/fouling_bounce.png",
+    ]

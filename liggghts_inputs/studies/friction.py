@@ -53,7 +53,8 @@ def variant_impact(settings: Settings, bed: str, variant: str, spin, case, v) ->
     return dataclasses.replace(imp, settling=new_st, incident=vary(imp.projectile))
 
 
-def study_targets(settings: Settings) -> list[str]:
+def impacts(settings: Settings) -> list[str]:
+    """The study's impact summaries: every bed height, variant, spin switch and speed."""
     f = settings.cfg["studies"]["friction"]
     return [
         study_path(settings.bed_label(n), var, spin, f["case"], v)
@@ -62,3 +63,8 @@ def study_targets(settings: Settings) -> list[str]:
         for spin in (0, 1)
         for v in f["speeds"]
     ]
+
+
+def targets() -> list[str]:
+    """What the study makes: its table and figure (:mod:`postprocess.studies`)."""
+    return ["results/studies/friction_adhesion.csv", "results/figures/study_friction_adhesion.png"]

@@ -145,7 +145,8 @@ def speeds(settings: Settings, entry: str) -> list[float]:
     return led["entries"][entry].get("speeds") or led["speeds"]
 
 
-def targets(settings: Settings) -> list[str]:
+def impacts(settings: Settings) -> list[str]:
+    """Every entry's impact summaries: its beds, cases and speeds."""
     led = settings.cfg["ledger"]
     return [
         impact_summary_path(e, label, c, v)
@@ -155,3 +156,9 @@ def targets(settings: Settings) -> list[str]:
         for c in led["cases"]
         for v in speeds(settings, e)
     ]
+
+
+def targets() -> list[str]:
+    """What the ledger makes: its table, the table beside the thesis's and its figure
+    (:mod:`postprocess.ledger`)."""
+    return ["results/tables/ledger.csv", "results/tables/ledger_vs_thesis.csv", "results/figures/ledger.png"]
