@@ -168,15 +168,32 @@ class Study:
     def __init__(self, cfg: dict, where: str = "config", variant: str = MAIN):
         self.cfg = cfg
         self.variant = variant
-        f = cfg["fouling"]
-        self.f = f
+        self.f = cfg["fouling"]
         self.where = f"{where}: fouling" + (f".variants.{variant}" if variant != MAIN else "")
-        w = self.where
+        self._check_physics()
+        self._check_materials()
+        self._check_batches(where)
+        self._check_runs()
+        self._check_names()
+        self._check_sinter()
+        self._check_beds()
+        self._variants: dict[str, Study] = {}
+        if variant == MAIN:  # every variant checked with the study
+            for name in self.f.get("variants", {}):
+                self.variant_study(name)
+
+    def _check_physics(self) -> None:
+        """The law and its switches."""
+        f, w = self.f, self.where
         if f["law"] not in LAWS:
             raise InputError(f"{w}: law {f['law']!r}: unknown contact law (known: {', '.join(LAWS)})")
         check_tangential(f["tangential"])
         if f["friction_load"] not in FRICTION_LOADS:
             raise InputError(f"{w}: friction_load {f['friction_load']!r}: known are {', '.join(FRICTION_LOADS)}")
+
+    def _check_materials(self) -> None:
+        """The bed's material and the plate's (bed_yields: a bed that cannot yield)."""
+        f, w = self.f, self.where
         self.material = self._material(f["material"], "material")
         if self.material.d is None:
             raise InputError(f"{w}: material {self.material.name!r} has no diameter d: the bed's particles need one")
@@ -198,6 +215,10 @@ class Study:
             )
         if not self.bed_yields:
             self.bottom = dataclasses.replace(self.bottom, sigma_y=self.bottom.sigma_y * NO_YIELD_FACTOR)
+
+    def _check_batches(self, where: str) -> None:
+        """The incidents' sieved batches."""
+        f, w = self.f, self.where
         if not f["batches"]:
             raise InputError(f"{w}: batches: no incident batch (at least one is needed)")
         self.batches = {}
@@ -206,6 +227,10 @@ class Study:
                 self.batches[name] = Batch(name, float(b["mean"]), float(b["sd"]))
             except InputError as err:
                 raise InputError(f"{where}: {err}") from None
+
+    def _check_runs(self) -> None:
+        """Speeds, ensemble, time step, how an impact ends, the settling, the pour and the classification."""
+        f, w = self.f, self.where
         self.speeds = self._speeds(f["speeds"])
         n = f["ensemble"]
         if not (isinstance(n, int) and n >= 1):
@@ -249,6 +274,10 @@ class Study:
         c = f["classify"]
         if not c["rise"] >= 0:
             raise InputError(f"{w}: classify.rise = {c['rise']}: a height in bed diameters, >= 0")
+
+    def _check_names(self) -> None:
+        """The batches and variants the calibration, the pictures and the studies name."""
+        f, w = self.f, self.where
         cal = f["calibration"]
         self.batch(cal["batch"])
         if not (math.isfinite(cal["speed"]) and cal["speed"] > 0):
@@ -256,7 +285,7 @@ class Study:
         self.batch(f["picture"]["batch"])
         if f.get("bounce_picture"):
             self.batch(f["bounce_picture"]["batch"])
-        if variant == MAIN:
+        if self.variant == MAIN:
             for key, names in (
                 ("calibration.variants", cal["variants"]),
                 ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
@@ -275,6 +304,10 @@ class Study:
         self.map_batches = list(f.get("map_batches") or self.batches)
         for name in self.map_batches:
             self.batch(name)
+
+    def _check_sinter(self) -> None:
+        """The sintered necks and layer."""
+        f, w = self.f, self.where
         sinter = f.get("sinter") or {}
         self.neck_ratio = 0.0
         if sinter.get("neck_ratio") is not None:
@@ -290,6 +323,10 @@ class Study:
         if layer is not None and not self.neck_ratio:
             raise InputError(f"{w}: sinter.layer = {layer}: a sintered layer needs sinter.neck_ratio")
         self.sinter_layer = float(layer) if layer is not None else None
+
+    def _check_beds(self) -> None:
+        """The ranks and the beds, each fitting its incidents (and its necks)."""
+        f, w = self.f, self.where
         r = f.get("ranks", 1)
         if not (isinstance(r, int) and r >= 1):
             raise InputError(f"{w}: ranks = {r!r}: the number of MPI ranks must be an integer >= 1")
@@ -300,10 +337,6 @@ class Study:
             self._check_fits(name, bed)
             if self.neck_ratio:
                 self._check_necks(name, bed)
-        self._variants: dict[str, Study] = {}
-        if variant == MAIN:
-            for name in f.get("variants", {}):
-                self.variant_study(name)
 
     # --- pieces ---------------------------------------------------------------------------
     def _material(self, name: str, key: str) -> Material:
