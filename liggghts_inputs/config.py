@@ -108,86 +108,59 @@ def schema_checked(cfg: dict, where: str = "config") -> dict:
     return cfg
 
 
-class Settings:
-    """The checked configuration, with the objects the workflow runs."""
+class Materials:
+    """The config's materials and pairs of them, looked up by name and checked (a part of
+    :class:`Settings`)."""
 
-    def __init__(self, cfg: dict, where: str = "config"):
-        self.cfg = cfg
-        self.where = where
-        self.materials: dict[str, Material] = {}
-        for name, props in cfg.get("materials", {}).items():
-            try:
-                self.materials[name] = Material(name=name, **props)
-            except InputError as err:
-                raise InputError(f"{where}: materials.{name}: {err}") from None
-        self._check_restitution()
-        if not 0.0 < cfg["dt_fraction"] <= 0.05:
+    def is_wall_pair(self, label: str) -> bool:
+        """Whether pair label "a-b" names a sphere and a wall (b has no diameter)."""
+        parts = label.split("-")
+        return len(parts) == 2 and parts[1] in self.materials and self.materials[parts[1]].d is None
+
+    def material(self, name: str, where: str = "") -> Material:
+        if not NAME_RE.match(name):
             raise InputError(
-                f"{where}: dt_fraction = {cfg['dt_fraction']}: must lie in (0, 0.05] "
-                "(a time step of at most a twentieth of the Hertz contact time)"
+                f"{self.where}: {where or 'material'}: {name!r} is not a valid material name "
+                "(letters, digits and '_' only)"
             )
-        for label, mu in cfg["friction_pairs"].items():
-            self.pair(label, where=f"friction_pairs.{label}")
-            if not mu >= 0:
-                raise InputError(f"{where}: friction_pairs.{label} = {mu}: must be >= 0")
-        col = cfg["collisions"]
-        for key in ("contact_time_pairs", "restitution_pairs"):
-            for i, label in enumerate(col[key]):
-                self.pair(label, where=f"collisions.{key}[{i}]")
-        self.pair(col["energy_pair"], where="collisions.energy_pair")
-        for key in ("speeds", "restitution_speeds", "energy_speeds"):
-            for i, v in enumerate(col[key]):
-                if not (math.isfinite(v) and v > 0):
-                    raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
-        comp = cfg["comparison"]
-        for i, label in enumerate(comp["restitution_pairs"]):
-            self.pair(label, wall=self.is_wall_pair(label), where=f"comparison.restitution_pairs[{i}]")
-        for i, law in enumerate(comp["laws"]):
-            if law not in LAWS:
-                raise InputError(f"{where}: comparison.laws[{i}]: unknown contact law {law!r}")
-        self._check_beds()
-        self._check_mpi()
-        ob = cfg.get("oblique")
-        if ob:
-            for kind, pairs in ob["pairs"].items():
-                for i, label in enumerate(pairs):
-                    a, b = label.split("-")
-                    for law in ob["laws"]:
-                        for th in ob["angles"]:
-                            try:
-                                self.oblique(law, kind, a, b, ob["v"], th, resolve=False)
-                            except InputError as err:
-                                raise InputError(f"{where}: oblique.pairs.{kind}[{i}]: {err}") from None
-        self._entries: dict[str, Settings] = {}
-        for name in cfg.get("ledger", {}).get("entries", {}):
-            self.entry(name)
-
-    def _check_mpi(self):
-        """Every bed the config names a rank count for must exist and be splittable into that many."""
-        m = self.cfg["mpi"]
-        for label in m["beds"]:
-            self.ranks_for(label)
-        if m["particles_per_rank"] < 0:
-            raise InputError(f"{self.where}: mpi.particles_per_rank = {m['particles_per_rank']}: must be >= 0 (0: off)")
-
-    def ranks_for(self, label: str) -> int:
-        """MPI ranks of a bed's runs (settling, impacts, sequences): ``mpi.beds[label]`` if given, else
-        one rank per ``mpi.particles_per_rank`` particles (0: off) up to ``mpi.max_ranks``, else
-        ``mpi.ranks``. Checked against the bed: too many ranks for its width is an error."""
-        m = self.cfg["mpi"]
-        bed = self.bed(label)
-        if label in m["beds"]:
-            ranks, where = m["beds"][label], f"mpi.beds.{label}"
-        elif m["particles_per_rank"] > 0:
-            ranks = min(m["max_ranks"], max(m["ranks"], math.ceil(bed.n_particles / m["particles_per_rank"])))
-            where = "mpi.particles_per_rank"
-        else:
-            ranks, where = m["ranks"], "mpi.ranks"
         try:
-            bed.processor_grid(ranks)
+            return self.materials[name]
+        except KeyError:
+            raise InputError(
+                f"{self.where}: {where or 'material'}: unknown material {name!r} "
+                f"(defined: {', '.join(sorted(self.materials)) or 'none'})"
+            ) from None
+
+    def pair(self, label: str, wall: bool = False, where: str = "") -> Pair:
+        """'a-b' -> Pair; with ``wall`` the second body is a plane wall of material b."""
+        parts = label.split("-")
+        if len(parts) != 2:
+            raise InputError(f"{self.where}: {where or 'pair'}: {label!r} is not two material names joined by '-'")
+        a, b = (self.material(p, where) for p in parts)
+        override = self.cfg["friction_pairs"].get(label, self.cfg["friction_pairs"].get(f"{b.name}-{a.name}"))
+        try:
+            return Pair(a, b, wall=wall, mu_override=override)
         except InputError as err:
-            raise InputError(f"{self.where}: {where}: {err}") from None
-        return ranks
+            raise InputError(f"{self.where}: {where or 'pair'} {label!r}: {err}") from None
+
+    def speed(self, v, where: str) -> float:
+        """The impact speed ``v`` [m/s] a target or a config list names, checked: a number in
+        (0, max_speed]."""
+        return check_speed(v, self.cfg["max_speed"], f"{self.where}: {where}")
+
+
+class StockRestitution:
+    """The stock laws' coefficients of restitution: configured, or calibrated on the thesis law's
+    own collisions at restitution_reference_speed (a part of :class:`Settings`)."""
+
+    #: atom-type index pairs that touch: single collisions (sphere-sphere, sphere-wall), a settling bed
+    #: (bed-bed, bed-walls) and an impact (also incident-bed, incident-walls); types as in the decks
+    PAIRS = {
+        "sphere-sphere": [(0, 1)],
+        "sphere-wall": [(0, 2)],
+        "settle": [(0, 0), (0, 2), (0, 3)],
+        "impact": [(0, 0), (0, 2), (0, 3), (0, 1), (1, 2), (1, 3)],
+    }
 
     def _check_restitution(self):
         where, mode = self.where, self.cfg["stock_restitution"]
@@ -204,12 +177,6 @@ class Settings:
         if not self.cfg["restitution_reference_speed"] > 0:
             raise InputError(f"{where}: restitution_reference_speed must be > 0")
 
-    def is_wall_pair(self, label: str) -> bool:
-        """Whether pair label "a-b" names a sphere and a wall (b has no diameter)."""
-        parts = label.split("-")
-        return len(parts) == 2 and parts[1] in self.materials and self.materials[parts[1]].d is None
-
-    # --- coefficients of restitution for the stock laws --------------------------------------
     def calibration_pair(self, a: Material, b: Material):
         """(kind, 'a-b') of the thesis-law collision that calibrates the pair; None for two walls."""
         if a.d is None and b.d is None:
@@ -229,15 +196,6 @@ class Settings:
             if cp is None
             else run_record_path(collision_path("gaebler", cp[0], cp[1], self.cfg["restitution_reference_speed"]))
         )
-
-    #: atom-type index pairs that touch: single collisions (sphere-sphere, sphere-wall), a settling bed
-    #: (bed-bed, bed-walls) and an impact (also incident-bed, incident-walls); types as in the decks
-    PAIRS = {
-        "sphere-sphere": [(0, 1)],
-        "sphere-wall": [(0, 2)],
-        "settle": [(0, 0), (0, 2), (0, 3)],
-        "impact": [(0, 0), (0, 2), (0, 3), (0, 1), (1, 2), (1, 3)],
-    }
 
     def calibration_targets(self, law: str, types, pairs) -> list[str]:
         """The thesis-law collisions a stock-law run with these atom types reads its restitutions from."""
@@ -285,186 +243,10 @@ class Settings:
             mat[i][j] = mat[j][i] = float(e)
         return tuple(tuple(r) for r in mat)
 
-    def _check_beds(self):
-        where, beds, imp = self.where, self.cfg["beds"], self.cfg["impacts"]
-        for key in ("material", "wall", "incident"):
-            self.material(beds[key], where=f"beds.{key}")
-        imperfect = beds["imperfect"]
-        for key, top in (("size_sd", 0.1), ("jitter", 1.0)):
-            if not (math.isfinite(imperfect[key]) and 0.0 <= imperfect[key] <= top):
-                raise InputError(
-                    f"{where}: beds.imperfect.{key} = {imperfect[key]}: a tolerance is a fraction of "
-                    f"the diameter in [0, {top:g}] (0: none)"
-                )
-        if len(set(imperfect["seeds"])) != len(imperfect["seeds"]):
-            raise InputError(f"{where}: beds.imperfect.seeds = {imperfect['seeds']}: every seed once (each is one bed)")
-        if beds["gap"] is not None and not (math.isfinite(beds["gap"]) and beds["gap"] >= 1.0):
-            raise InputError(
-                f"{where}: beds.gap = {beds['gap']}: the front and back walls must stand at least one "
-                "particle diameter apart (the experiment's: a little more than one, thesis 3.2.1)"
-            )
-        if beds["bottom"] is not None and self.material(beds["bottom"], where="beds.bottom").d is not None:
-            raise InputError(
-                f"{where}: beds.bottom = {beds['bottom']!r}: a particle material (it has a diameter "
-                "d); a bottom needs d: null"
-            )
-        for i, n in enumerate(beds["layers"]):
-            if n < 1:
-                raise InputError(f"{where}: beds.layers[{i}] = {n}: a bed needs at least one layer")
-        for i, law in enumerate(beds["laws"]):
-            if law not in LAWS:
-                raise InputError(f"{where}: beds.laws[{i}]: unknown contact law {law!r}")
-        for key, val in beds["settle"].items():
-            if key == "until_rest":
-                if not 0 <= val < MAX_SETTLED_KINETIC_ENERGY:
-                    raise InputError(
-                        f"{where}: beds.settle.until_rest = {val}: must be >= 0 (0: off) and below the "
-                        f"settled bed's rest ({MAX_SETTLED_KINETIC_ENERGY} N m g d)"
-                    )
-            elif not val > 0:
-                raise InputError(f"{where}: beds.settle.{key} = {val}: must be > 0")
-        for i, c in enumerate(imp["cases"]):
-            if c not in (1, 2, 3):
-                raise InputError(f"{where}: impacts.cases[{i}] = {c}: the thesis's impact cases are 1, 2 and 3")
-        for i, v in enumerate(imp["speeds"]):
-            if not (math.isfinite(v) and v > 0):
-                raise InputError(f"{where}: impacts.speeds[{i}] = {v}: an impact speed must be > 0")
-        if not 0 < imp["dt_fraction"] <= 0.05:
-            raise InputError(
-                f"{where}: impacts.dt_fraction = {imp['dt_fraction']}: must lie in (0, 0.05] "
-                "(a time step of at most a twentieth of the contact time)"
-            )
-        for key in ("t_free", "t_check"):
-            if not imp[key] > 0:
-                raise InputError(f"{where}: impacts.{key} = {imp[key]}: must be > 0")
-        for name, seq in self.cfg["sequences"].items():
-            if not (seq["every"] >= 0 and seq["until"] > 0 and seq["until"] >= seq["every"]):
-                raise InputError(f"{where}: sequences.{name}: need 0 <= every <= until and until > 0")
-        for n in beds["layers"]:
-            for c in imp["cases"]:
-                try:
-                    self.bed(self.bed_label(n)).impact_point(c, self.materials[beds["incident"]])
-                except InputError as err:
-                    raise InputError(f"{where}: beds/impacts: {err}") from None
-        sb = self.cfg["steel_bed"]
-        self.impact(sb["laws"][0] if sb["laws"] else "gaebler", sb["bed"], sb["incident"], 1, sb["v"])
-        bare = self.cfg["bottom"]["bare"]
-        for v in bare["speeds"]:
-            self.collision(self.cfg["laws"][0], "sphere-wall", bare["incident"], bare["wall"], v)
-        b3 = self.cfg["figures"]["bed3d"]
-        self.impact(b3["law"], b3["bed"], b3["incident"], b3["case"], b3["v"], sequence=b3["sequence"], resolve=False)
-        comp = self.cfg["bottom"]["compliant"]
-        for i, name in enumerate(comp["bottoms"]):
-            self.material(name, where=f"bottom.compliant.bottoms[{i}]")
-            self.impact(
-                "gaebler", self.bed_label(comp["layers"], bottom=name), beds["incident"], comp["case"], comp["v"]
-            )
 
-    # --- the gap ledger: entries of config changes -------------------------------------------
-    def entry(self, name: str) -> Settings:
-        """The settings of ledger entry ``name``: this config with the entry's ``set`` merged into it
-        (:func:`merged`), checked as a whole; an entry's bad change is reported with its name."""
-        if name not in self._entries:
-            entries = self.cfg["ledger"]["entries"]
-            where = f"{part('ledger')}: ledger.entries.{name}"
-            if name not in entries:
-                raise InputError(
-                    f"{self.where}: ledger entry {name!r}: not in ledger.entries "
-                    f"(defined: {', '.join(entries) or 'none'})"
-                )
-            changes = entries[name]["set"]
-            if "ledger" in changes:
-                raise InputError(f"{where}.set: an entry cannot change the ledger itself")
-            cfg = merged({k: v for k, v in self.cfg.items() if k != "ledger"}, changes)
-            settings = Settings(schema_checked(cfg, where=where), where)
-            led = self.cfg["ledger"]
-            for n in led["layers"]:
-                for label in settings.bed_labels(n):
-                    for c in led["cases"]:
-                        try:
-                            settings.impact(
-                                "gaebler", label, settings.cfg["beds"]["incident"], c, led["speeds"][0], resolve=False
-                            )
-                        except InputError as err:
-                            raise InputError(f"{where}: {err}") from None
-            self._entries[name] = settings
-        return self._entries[name]
-
-    def material(self, name: str, where: str = "") -> Material:
-        if not NAME_RE.match(name):
-            raise InputError(
-                f"{self.where}: {where or 'material'}: {name!r} is not a valid material name "
-                "(letters, digits and '_' only)"
-            )
-        try:
-            return self.materials[name]
-        except KeyError:
-            raise InputError(
-                f"{self.where}: {where or 'material'}: unknown material {name!r} "
-                f"(defined: {', '.join(sorted(self.materials)) or 'none'})"
-            ) from None
-
-    def pair(self, label: str, wall: bool = False, where: str = "") -> Pair:
-        """'a-b' -> Pair; with ``wall`` the second body is a plane wall of material b."""
-        parts = label.split("-")
-        if len(parts) != 2:
-            raise InputError(f"{self.where}: {where or 'pair'}: {label!r} is not two material names joined by '-'")
-        a, b = (self.material(p, where) for p in parts)
-        override = self.cfg["friction_pairs"].get(label, self.cfg["friction_pairs"].get(f"{b.name}-{a.name}"))
-        try:
-            return Pair(a, b, wall=wall, mu_override=override)
-        except InputError as err:
-            raise InputError(f"{self.where}: {where or 'pair'} {label!r}: {err}") from None
-
-    def speed(self, v, where: str) -> float:
-        """The impact speed ``v`` [m/s] a target or a config list names, checked: a number in
-        (0, max_speed]."""
-        return check_speed(v, self.cfg["max_speed"], f"{self.where}: {where}")
-
-    def collision(self, law: str, kind: str, a: str, b: str, v: float, resolve: bool = True) -> Collision:
-        """The collision a result path names: results/collisions/{law}/{kind}/{a}-{b}/v{v}."""
-        where = f"collision {law}/{kind}/{a}-{b}/v{v}"
-        v = self.speed(v, where)
-        if law not in LAWS:
-            raise InputError(f"{where}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
-        if kind not in KINDS:
-            raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
-        pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
-        try:
-            col = Collision(
-                law=law,
-                pair=pair,
-                v=float(v),
-                spin=self.cfg["spin"],
-                dt_fraction=self.cfg["dt_fraction"],
-                tangential=self.cfg["tangential"],
-                characteristic_velocity=self.cfg["hooke_characteristic_velocity"],
-            )
-            return dataclasses.replace(
-                col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind], resolve=resolve)
-            )
-        except InputError as err:
-            raise InputError(f"{where}: {err}") from None
-
-    def oblique(self, law: str, kind: str, a: str, b: str, v, theta, resolve: bool = True) -> Collision:
-        """The oblique collision a result path names, results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{deg}:
-        speed v at theta degrees from the contact normal (normal v cos theta, tangential v sin theta),
-        spin and friction as configured."""
-        where = f"oblique collision {law}/{kind}/{a}-{b}/v{v}/theta{theta}"
-        check_target_number("theta", theta, f"{self.where}: {where}")
-        try:
-            theta = float(theta)
-        except ValueError:
-            raise InputError(f"{self.where}: {where}: theta {theta!r} is not a number of degrees") from None
-        if not 0.0 <= theta < 90.0:
-            raise InputError(
-                f"{self.where}: {where}: theta = {theta:g} deg: the incidence angle from the normal must lie in [0, 90)"
-            )
-        col = self.collision(law, kind, a, b, v, resolve=resolve)
-        speed = float(v)
-        return dataclasses.replace(
-            col, v=speed * math.cos(math.radians(theta)), vt=speed * math.sin(math.radians(theta))
-        )
+class BedNames:
+    """The thesis's beds by name: the labels the config gives them, the bed a label names, and the
+    MPI ranks of its runs (a part of :class:`Settings`)."""
 
     def bed_label(
         self, layers: int, width: int | None = None, bottom: str | None = None, seed: int | None = None
@@ -555,6 +337,130 @@ class Settings:
         except InputError as err:
             raise InputError(f"{self.where}: {err}") from None
 
+    def ranks_for(self, label: str) -> int:
+        """MPI ranks of a bed's runs (settling, impacts, sequences): ``mpi.beds[label]`` if given, else
+        one rank per ``mpi.particles_per_rank`` particles (0: off) up to ``mpi.max_ranks``, else
+        ``mpi.ranks``. Checked against the bed: too many ranks for its width is an error."""
+        m = self.cfg["mpi"]
+        bed = self.bed(label)
+        if label in m["beds"]:
+            ranks, where = m["beds"][label], f"mpi.beds.{label}"
+        elif m["particles_per_rank"] > 0:
+            ranks = min(m["max_ranks"], max(m["ranks"], math.ceil(bed.n_particles / m["particles_per_rank"])))
+            where = "mpi.particles_per_rank"
+        else:
+            ranks, where = m["ranks"], "mpi.ranks"
+        try:
+            bed.processor_grid(ranks)
+        except InputError as err:
+            raise InputError(f"{self.where}: {where}: {err}") from None
+        return ranks
+
+    def _check_mpi(self):
+        """Every bed the config names a rank count for must exist and be splittable into that many."""
+        m = self.cfg["mpi"]
+        for label in m["beds"]:
+            self.ranks_for(label)
+        if m["particles_per_rank"] < 0:
+            raise InputError(f"{self.where}: mpi.particles_per_rank = {m['particles_per_rank']}: must be >= 0 (0: off)")
+
+
+class Settings(Materials, StockRestitution, BedNames):
+    """The checked configuration of the thesis's study, with the runs a target path names (a
+    collision, an oblique collision, a settling, an impact) and the gap ledger's entries."""
+
+    def __init__(self, cfg: dict, where: str = "config"):
+        self.cfg = cfg
+        self.where = where
+        self.materials: dict[str, Material] = {}
+        for name, props in cfg.get("materials", {}).items():
+            try:
+                self.materials[name] = Material(name=name, **props)
+            except InputError as err:
+                raise InputError(f"{where}: materials.{name}: {err}") from None
+        self._check_restitution()
+        _check_sections(self)
+        _check_beds(self)
+        self._check_mpi()
+        _check_oblique(self)
+        self._entries: dict[str, Settings] = {}
+        for name in cfg.get("ledger", {}).get("entries", {}):
+            self.entry(name)
+
+    def entry(self, name: str) -> Settings:
+        """The settings of ledger entry ``name``: this config with the entry's ``set`` merged into it
+        (:func:`merged`), checked as a whole; an entry's bad change is reported with its name."""
+        if name not in self._entries:
+            entries = self.cfg["ledger"]["entries"]
+            where = f"{part('ledger')}: ledger.entries.{name}"
+            if name not in entries:
+                raise InputError(
+                    f"{self.where}: ledger entry {name!r}: not in ledger.entries "
+                    f"(defined: {', '.join(entries) or 'none'})"
+                )
+            changes = entries[name]["set"]
+            if "ledger" in changes:
+                raise InputError(f"{where}.set: an entry cannot change the ledger itself")
+            cfg = merged({k: v for k, v in self.cfg.items() if k != "ledger"}, changes)
+            settings = Settings(schema_checked(cfg, where=where), where)
+            led = self.cfg["ledger"]
+            for n in led["layers"]:
+                for label in settings.bed_labels(n):
+                    for c in led["cases"]:
+                        try:
+                            settings.impact(
+                                "gaebler", label, settings.cfg["beds"]["incident"], c, led["speeds"][0], resolve=False
+                            )
+                        except InputError as err:
+                            raise InputError(f"{where}: {err}") from None
+            self._entries[name] = settings
+        return self._entries[name]
+
+    def collision(self, law: str, kind: str, a: str, b: str, v: float, resolve: bool = True) -> Collision:
+        """The collision a result path names: results/collisions/{law}/{kind}/{a}-{b}/v{v}."""
+        where = f"collision {law}/{kind}/{a}-{b}/v{v}"
+        v = self.speed(v, where)
+        if law not in LAWS:
+            raise InputError(f"{where}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
+        if kind not in KINDS:
+            raise InputError(f"{where}: unknown kind {kind!r} (known: {', '.join(KINDS)})")
+        pair = self.pair(f"{a}-{b}", wall=(kind == "sphere-wall"), where=where)
+        try:
+            col = Collision(
+                law=law,
+                pair=pair,
+                v=float(v),
+                spin=self.cfg["spin"],
+                dt_fraction=self.cfg["dt_fraction"],
+                tangential=self.cfg["tangential"],
+                characteristic_velocity=self.cfg["hooke_characteristic_velocity"],
+            )
+            return dataclasses.replace(
+                col, restitution=self.restitution_for(law, col.types(), self.PAIRS[kind], resolve=resolve)
+            )
+        except InputError as err:
+            raise InputError(f"{where}: {err}") from None
+
+    def oblique(self, law: str, kind: str, a: str, b: str, v, theta, resolve: bool = True) -> Collision:
+        """The oblique collision a result path names, results/oblique/{law}/{kind}/{a}-{b}/v{v}/theta{deg}:
+        speed v at theta degrees from the contact normal (normal v cos theta, tangential v sin theta),
+        spin and friction as configured."""
+        where = f"oblique collision {law}/{kind}/{a}-{b}/v{v}/theta{theta}"
+        check_target_number("theta", theta, f"{self.where}: {where}")
+        try:
+            theta = float(theta)
+        except ValueError:
+            raise InputError(f"{self.where}: {where}: theta {theta!r} is not a number of degrees") from None
+        if not 0.0 <= theta < 90.0:
+            raise InputError(
+                f"{self.where}: {where}: theta = {theta:g} deg: the incidence angle from the normal must lie in [0, 90)"
+            )
+        col = self.collision(law, kind, a, b, v, resolve=resolve)
+        speed = float(v)
+        return dataclasses.replace(
+            col, v=speed * math.cos(math.radians(theta)), vt=speed * math.sin(math.radians(theta))
+        )
+
     def settling(self, law: str, label: str, resolve: bool = True) -> Settling:
         if law not in LAWS:
             raise InputError(f"{self.where}: bed {label}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
@@ -626,6 +532,137 @@ class Settings:
             )
         except (InputError, ValueError) as err:
             raise InputError(f"{self.where}: {where}: {err}") from None
+
+
+def _check_sections(settings: Settings) -> None:
+    """The time step, the friction overrides, the collisions and the comparison."""
+    where = settings.where
+    if not 0.0 < settings.cfg["dt_fraction"] <= 0.05:
+        raise InputError(
+            f"{where}: dt_fraction = {settings.cfg['dt_fraction']}: must lie in (0, 0.05] "
+            "(a time step of at most a twentieth of the Hertz contact time)"
+        )
+    for label, mu in settings.cfg["friction_pairs"].items():
+        settings.pair(label, where=f"friction_pairs.{label}")
+        if not mu >= 0:
+            raise InputError(f"{where}: friction_pairs.{label} = {mu}: must be >= 0")
+    col = settings.cfg["collisions"]
+    for key in ("contact_time_pairs", "restitution_pairs"):
+        for i, label in enumerate(col[key]):
+            settings.pair(label, where=f"collisions.{key}[{i}]")
+    settings.pair(col["energy_pair"], where="collisions.energy_pair")
+    for key in ("speeds", "restitution_speeds", "energy_speeds"):
+        for i, v in enumerate(col[key]):
+            if not (math.isfinite(v) and v > 0):
+                raise InputError(f"{where}: collisions.{key}[{i}] = {v}: an impact speed must be > 0")
+    comp = settings.cfg["comparison"]
+    for i, label in enumerate(comp["restitution_pairs"]):
+        settings.pair(label, wall=settings.is_wall_pair(label), where=f"comparison.restitution_pairs[{i}]")
+    for i, law in enumerate(comp["laws"]):
+        if law not in LAWS:
+            raise InputError(f"{where}: comparison.laws[{i}]: unknown contact law {law!r}")
+
+
+def _check_oblique(settings: Settings) -> None:
+    """Every oblique collision the config names."""
+    where = settings.where
+    ob = settings.cfg.get("oblique")
+    if ob:
+        for kind, pairs in ob["pairs"].items():
+            for i, label in enumerate(pairs):
+                a, b = label.split("-")
+                for law in ob["laws"]:
+                    for th in ob["angles"]:
+                        try:
+                            settings.oblique(law, kind, a, b, ob["v"], th, resolve=False)
+                        except InputError as err:
+                            raise InputError(f"{where}: oblique.pairs.{kind}[{i}]: {err}") from None
+
+
+def _check_beds(settings: Settings) -> None:
+    """The beds', the impacts' and the sequences' settings, then the runs they name."""
+    where = settings.where
+    beds, imp = settings.cfg["beds"], settings.cfg["impacts"]
+    for key in ("material", "wall", "incident"):
+        settings.material(beds[key], where=f"beds.{key}")
+    imperfect = beds["imperfect"]
+    for key, top in (("size_sd", 0.1), ("jitter", 1.0)):
+        if not (math.isfinite(imperfect[key]) and 0.0 <= imperfect[key] <= top):
+            raise InputError(
+                f"{where}: beds.imperfect.{key} = {imperfect[key]}: a tolerance is a fraction of "
+                f"the diameter in [0, {top:g}] (0: none)"
+            )
+    if len(set(imperfect["seeds"])) != len(imperfect["seeds"]):
+        raise InputError(f"{where}: beds.imperfect.seeds = {imperfect['seeds']}: every seed once (each is one bed)")
+    if beds["gap"] is not None and not (math.isfinite(beds["gap"]) and beds["gap"] >= 1.0):
+        raise InputError(
+            f"{where}: beds.gap = {beds['gap']}: the front and back walls must stand at least one "
+            "particle diameter apart (the experiment's: a little more than one, thesis 3.2.1)"
+        )
+    if beds["bottom"] is not None and settings.material(beds["bottom"], where="beds.bottom").d is not None:
+        raise InputError(
+            f"{where}: beds.bottom = {beds['bottom']!r}: a particle material (it has a diameter "
+            "d); a bottom needs d: null"
+        )
+    for i, n in enumerate(beds["layers"]):
+        if n < 1:
+            raise InputError(f"{where}: beds.layers[{i}] = {n}: a bed needs at least one layer")
+    for i, law in enumerate(beds["laws"]):
+        if law not in LAWS:
+            raise InputError(f"{where}: beds.laws[{i}]: unknown contact law {law!r}")
+    for key, val in beds["settle"].items():
+        if key == "until_rest":
+            if not 0 <= val < MAX_SETTLED_KINETIC_ENERGY:
+                raise InputError(
+                    f"{where}: beds.settle.until_rest = {val}: must be >= 0 (0: off) and below the "
+                    f"settled bed's rest ({MAX_SETTLED_KINETIC_ENERGY} N m g d)"
+                )
+        elif not val > 0:
+            raise InputError(f"{where}: beds.settle.{key} = {val}: must be > 0")
+    for i, c in enumerate(imp["cases"]):
+        if c not in (1, 2, 3):
+            raise InputError(f"{where}: impacts.cases[{i}] = {c}: the thesis's impact cases are 1, 2 and 3")
+    for i, v in enumerate(imp["speeds"]):
+        if not (math.isfinite(v) and v > 0):
+            raise InputError(f"{where}: impacts.speeds[{i}] = {v}: an impact speed must be > 0")
+    if not 0 < imp["dt_fraction"] <= 0.05:
+        raise InputError(
+            f"{where}: impacts.dt_fraction = {imp['dt_fraction']}: must lie in (0, 0.05] "
+            "(a time step of at most a twentieth of the contact time)"
+        )
+    for key in ("t_free", "t_check"):
+        if not imp[key] > 0:
+            raise InputError(f"{where}: impacts.{key} = {imp[key]}: must be > 0")
+    for name, seq in settings.cfg["sequences"].items():
+        if not (seq["every"] >= 0 and seq["until"] > 0 and seq["until"] >= seq["every"]):
+            raise InputError(f"{where}: sequences.{name}: need 0 <= every <= until and until > 0")
+    _check_bed_runs(settings)
+
+
+def _check_bed_runs(settings: Settings) -> None:
+    """Every bed run the thesis's study names can be built: each case on each bed height, the steel
+    bed, the bare and the compliant bottoms, the 3D bed."""
+    where = settings.where
+    beds, imp = settings.cfg["beds"], settings.cfg["impacts"]
+    for n in beds["layers"]:
+        for c in imp["cases"]:
+            try:
+                settings.bed(settings.bed_label(n)).impact_point(c, settings.materials[beds["incident"]])
+            except InputError as err:
+                raise InputError(f"{where}: beds/impacts: {err}") from None
+    sb = settings.cfg["steel_bed"]
+    settings.impact(sb["laws"][0] if sb["laws"] else "gaebler", sb["bed"], sb["incident"], 1, sb["v"])
+    bare = settings.cfg["bottom"]["bare"]
+    for v in bare["speeds"]:
+        settings.collision(settings.cfg["laws"][0], "sphere-wall", bare["incident"], bare["wall"], v)
+    b3 = settings.cfg["figures"]["bed3d"]
+    settings.impact(b3["law"], b3["bed"], b3["incident"], b3["case"], b3["v"], sequence=b3["sequence"], resolve=False)
+    comp = settings.cfg["bottom"]["compliant"]
+    for i, name in enumerate(comp["bottoms"]):
+        settings.material(name, where=f"bottom.compliant.bottoms[{i}]")
+        settings.impact(
+            "gaebler", settings.bed_label(comp["layers"], bottom=name), beds["incident"], comp["case"], comp["v"]
+        )
 
 
 #: how a target path writes each number it names (the wildcard, what it is, its grammar, valid names);
