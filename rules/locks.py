@@ -73,13 +73,12 @@ def register(persistence) -> Path | None:
     return path
 
 
-def clear_stale(state_dir: Path = Path(".snakemake")) -> list[Path]:
-    """Remove the lock files of registered workflows that are dead; returns the lock files removed."""
+def _others(state_dir: Path):
+    """Each registration of another workflow in this working directory: (its path, its record, and
+    whether it is alive, i.e. its flock is held). A dead one's flock is held by the caller while it
+    works on the entry (the loop's next step releases it)."""
     owners = Path(state_dir) / OWNERS
-    if not owners.is_dir():
-        return []
-    removed = []
-    for reg in sorted(owners.glob("*.json")):
+    for reg in sorted(owners.glob("*.json")) if owners.is_dir() else []:
         if str(reg) in _HELD:
             continue
         try:
@@ -89,51 +88,40 @@ def clear_stale(state_dir: Path = Path(".snakemake")) -> list[Path]:
         try:
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                alive = False
             except OSError:
-                continue  # its workflow is alive (or the filesystem cannot tell): leave it
+                alive = True  # its workflow is alive (or the filesystem cannot tell)
             try:
                 record = json.loads(reg.read_text())
             except (OSError, ValueError):
                 record = {"locks": {}}
-            for lock, stamp in record.get("locks", {}).items():
-                lock = Path(lock)
-                try:
-                    if _stamp(lock) == stamp:  # still the file the dead workflow wrote
-                        lock.unlink()
-                        removed.append(lock)
-                except FileNotFoundError:
-                    pass
-            reg.unlink(missing_ok=True)
+            yield reg, record, alive
         finally:
             os.close(fd)
+
+
+def clear_stale(state_dir: Path = Path(".snakemake")) -> list[Path]:
+    """Remove the lock files of registered workflows that are dead; returns the lock files removed."""
+    removed = []
+    for reg, record, alive in _others(state_dir):
+        if alive:
+            continue  # leave it
+        for lock, stamp in record.get("locks", {}).items():
+            lock = Path(lock)
+            try:
+                if _stamp(lock) == stamp:  # still the file the dead workflow wrote
+                    lock.unlink()
+                    removed.append(lock)
+            except FileNotFoundError:
+                pass
+        reg.unlink(missing_ok=True)
     return removed
 
 
 def live_owners(state_dir: Path = Path(".snakemake")) -> list[dict]:
     """The other workflows registered in this working directory that are alive: their host, process
     id and the lock files they hold."""
-    owners = Path(state_dir) / OWNERS
-    live = []
-    for reg in sorted(owners.glob("*.json")) if owners.is_dir() else []:
-        if str(reg) in _HELD:
-            continue
-        try:
-            fd = os.open(reg, os.O_RDONLY)
-        except FileNotFoundError:
-            continue
-        try:
-            try:
-                fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
-                continue  # nobody holds it: a dead workflow's
-            except OSError:
-                pass
-            try:
-                live.append(json.loads(reg.read_text()))
-            except (OSError, ValueError):
-                pass
-        finally:
-            os.close(fd)
-    return live
+    return [record for _, record, alive in _others(state_dir) if alive]
 
 
 def overlap_note(state_dir: Path = Path(".snakemake")) -> str | None:
