@@ -29,7 +29,7 @@ from liggghts_inputs.beds import LABEL as BED_LABEL
 from liggghts_inputs.beds import Bed, PouredBed
 from liggghts_inputs.physics.materials import NAME_RE, InputError, Material, Pair
 from liggghts_inputs.runs.collision import LAWS, STOCK_LAWS, Collision
-from liggghts_inputs.runs.impact import MAX_SETTLED_KINETIC_ENERGY, Impact, Settling
+from liggghts_inputs.runs.impact import MAX_SETTLED_KINETIC_ENERGY, Impact, Settling, settling_from
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "config" / "schema.yaml"
@@ -464,24 +464,17 @@ class Settings(Materials, StockRestitution, BedNames):
     def settling(self, law: str, label: str, resolve: bool = True) -> Settling:
         if law not in LAWS:
             raise InputError(f"{self.where}: bed {label}: unknown contact law {law!r} (known: {', '.join(LAWS)})")
-        st = self.cfg["beds"]["settle"]
-        bed, parked = self.bed(label), self.material(self.cfg["beds"]["incident"])
+        beds = self.cfg["beds"]
+        bed, parked = self.bed(label), self.material(beds["incident"])
         rest = self.restitution_for(law, bed.atom_types(parked), self.PAIRS["settle"], resolve=resolve)
-        pour = self.cfg["beds"]["pour"]
-        return Settling(
-            law=law,
-            bed=bed,
-            incident=parked,
-            preparation=self.cfg["beds"]["preparation"],
+        return settling_from(
+            law,
+            bed,
+            parked,
+            beds["settle"],
+            beds["pour"],
+            preparation=beds["preparation"],
             tangential=self.cfg["tangential"],
-            dt=st["dt"],
-            damping_time=st["damping_time"],
-            t_settle=st["t_settle"],
-            t_check=st["t_check"],
-            until_rest=st["until_rest"],
-            rest_every=st["rest_every"],
-            pour_fall_times=pour["fall_times"],
-            pour_damping_fall_times=pour["damping_fall_times"],
             spin=self.cfg["spin"],
             restitution=rest,
             characteristic_velocity=self.cfg["hooke_characteristic_velocity"],

@@ -73,6 +73,29 @@ MAX_SETTLED_KINETIC_ENERGY = 1.0e-5
 START_GAP_STEPS = 5.5
 
 
+#: the keys of a config's ``settle`` and ``pour`` sections that are :class:`Settling`'s fields, and
+#: which (the thesis's ``beds`` and the fouling study name them alike; a pour's size classes and
+#: insertion fraction are the bed's, a settle's rest_fraction the study's)
+SETTLE_FIELDS = {k: k for k in ("dt", "damping_time", "t_settle", "t_check", "until_rest", "rest_every")}
+POUR_FIELDS = {
+    "fall_times": "pour_fall_times",
+    "damping_fall_times": "pour_damping_fall_times",
+    "gravity": "pour_gravity",
+    "relax_fall_times": "pour_relax_fall_times",
+    "relax_gravity": "pour_relax_gravity",
+    "mu": "pour_mu",
+}
+
+
+def settling_from(law: str, bed: Bed, incident: Material, settle: dict, pour: dict, **fields) -> Settling:
+    """The :class:`Settling` of ``bed`` that a config's ``settle`` and ``pour`` sections describe
+    (:data:`SETTLE_FIELDS`, :data:`POUR_FIELDS`), with the study's own ``fields`` beside them: every
+    study builds its settlings here."""
+    given = {SETTLE_FIELDS[k]: v for k, v in settle.items() if k in SETTLE_FIELDS}
+    given.update({POUR_FIELDS[k]: v for k, v in pour.items() if k in POUR_FIELDS})
+    return Settling(law=law, bed=bed, incident=incident, **given, **fields)
+
+
 def _materials(bed: Bed, incident: Material, mu_rule):
     """The bed decks' atom types (:meth:`Bed.atom_types`) and their friction matrix."""
     types = bed.atom_types(incident)

@@ -47,7 +47,7 @@ from liggghts_inputs.config import check_speed, merged
 from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import InputError, Material, Pair
 from liggghts_inputs.runs.collision import LAWS, MAX_DT_FRACTION, check_neck_ratio, check_tangential
-from liggghts_inputs.runs.impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu
+from liggghts_inputs.runs.impact import FRICTION_LOADS, GRAVITY, Impact, Settling, check_pour_mu, settling_from
 
 #: the study as configured (results/fouling/main/...)
 MAIN = "main"
@@ -161,211 +161,233 @@ def log_speeds(lo: float, hi: float, n: int) -> list[float]:
 NO_YIELD_FACTOR = 1000.0
 
 
-class Study:
-    """The checked ``fouling`` section of the config (with the ``materials`` it names): the bed, its
-    settling and every impact of the regime map. ``where`` says where a bad value is."""
+def _check_physics(study: Study) -> None:
+    """The law and its switches."""
+    f, w = study.f, study.where
+    if f["law"] not in LAWS:
+        raise InputError(f"{w}: law {f['law']!r}: unknown contact law (known: {', '.join(LAWS)})")
+    check_tangential(f["tangential"])
+    if f["friction_load"] not in FRICTION_LOADS:
+        raise InputError(f"{w}: friction_load {f['friction_load']!r}: known are {', '.join(FRICTION_LOADS)}")
 
-    def __init__(self, cfg: dict, where: str = "config", variant: str = MAIN):
-        self.cfg = cfg
-        self.variant = variant
-        self.f = cfg["fouling"]
-        self.where = f"{where}: fouling" + (f".variants.{variant}" if variant != MAIN else "")
-        self._check_physics()
-        self._check_materials()
-        self._check_batches(where)
-        self._check_runs()
-        self._check_names()
-        self._check_sinter()
-        self._check_beds()
-        self._variants: dict[str, Study] = {}
-        if variant == MAIN:  # every variant checked with the study
-            for name in self.f.get("variants", {}):
-                self.variant_study(name)
 
-    def _check_physics(self) -> None:
-        """The law and its switches."""
-        f, w = self.f, self.where
-        if f["law"] not in LAWS:
-            raise InputError(f"{w}: law {f['law']!r}: unknown contact law (known: {', '.join(LAWS)})")
-        check_tangential(f["tangential"])
-        if f["friction_load"] not in FRICTION_LOADS:
-            raise InputError(f"{w}: friction_load {f['friction_load']!r}: known are {', '.join(FRICTION_LOADS)}")
+def _check_materials(study: Study) -> None:
+    """The bed's material and the plate's (bed_yields: a bed that cannot yield)."""
+    f, w = study.f, study.where
+    study.material = _material(study, f["material"], "material")
+    if study.material.d is None:
+        raise InputError(f"{w}: material {study.material.name!r} has no diameter d: the bed's particles need one")
+    # the incidents keep the material's yield stress when bed_yields is false: a diagnostic bed whose
+    # particle-particle and particle-plate contacts cannot yield (their yield stress NO_YIELD_FACTOR
+    # times higher), hit by incidents that yield as before (a contact yields at the softer
+    # body's 1.59 sigma_y: docs/decisions.md)
+    study.incident_material = study.material
+    study.bed_yields = f.get("bed_yields", True)
+    if not isinstance(study.bed_yields, bool):
+        raise InputError(f"{w}: bed_yields = {study.bed_yields!r}: true or false")
+    if not study.bed_yields:
+        study.material = dataclasses.replace(study.material, sigma_y=study.material.sigma_y * NO_YIELD_FACTOR)
+    study.bottom = _material(study, f["bottom"], "bottom")
+    if study.bottom.d is not None:
+        raise InputError(
+            f"{w}: bottom {study.bottom.name!r} is a particle material (it has a diameter d); "
+            "the plate under the bed needs d: null"
+        )
+    if not study.bed_yields:
+        study.bottom = dataclasses.replace(study.bottom, sigma_y=study.bottom.sigma_y * NO_YIELD_FACTOR)
 
-    def _check_materials(self) -> None:
-        """The bed's material and the plate's (bed_yields: a bed that cannot yield)."""
-        f, w = self.f, self.where
-        self.material = self._material(f["material"], "material")
-        if self.material.d is None:
-            raise InputError(f"{w}: material {self.material.name!r} has no diameter d: the bed's particles need one")
-        # the incidents keep the material's yield stress when bed_yields is false: a diagnostic bed whose
-        # particle-particle and particle-plate contacts cannot yield (their yield stress NO_YIELD_FACTOR
-        # times higher), hit by incidents that yield as before (a contact yields at the softer
-        # body's 1.59 sigma_y: docs/decisions.md)
-        self.incident_material = self.material
-        self.bed_yields = f.get("bed_yields", True)
-        if not isinstance(self.bed_yields, bool):
-            raise InputError(f"{w}: bed_yields = {self.bed_yields!r}: true or false")
-        if not self.bed_yields:
-            self.material = dataclasses.replace(self.material, sigma_y=self.material.sigma_y * NO_YIELD_FACTOR)
-        self.bottom = self._material(f["bottom"], "bottom")
-        if self.bottom.d is not None:
-            raise InputError(
-                f"{w}: bottom {self.bottom.name!r} is a particle material (it has a diameter d); "
-                "the plate under the bed needs d: null"
-            )
-        if not self.bed_yields:
-            self.bottom = dataclasses.replace(self.bottom, sigma_y=self.bottom.sigma_y * NO_YIELD_FACTOR)
 
-    def _check_batches(self, where: str) -> None:
-        """The incidents' sieved batches."""
-        f, w = self.f, self.where
-        if not f["batches"]:
-            raise InputError(f"{w}: batches: no incident batch (at least one is needed)")
-        self.batches = {}
-        for name, b in f["batches"].items():
-            try:
-                self.batches[name] = Batch(name, float(b["mean"]), float(b["sd"]))
-            except InputError as err:
-                raise InputError(f"{where}: {err}") from None
-
-    def _check_runs(self) -> None:
-        """Speeds, ensemble, time step, how an impact ends, the settling, the pour and the classification."""
-        f, w = self.f, self.where
-        self.speeds = self._speeds(f["speeds"])
-        n = f["ensemble"]
-        if not (isinstance(n, int) and n >= 1):
-            raise InputError(f"{w}: ensemble = {n!r}: an ensemble needs at least one impact per speed")
-        self.ensemble = n
-        if not (math.isfinite(f["dt_speed"]) and f["dt_speed"] >= max(self.speeds)):
-            raise InputError(
-                f"{w}: dt_speed = {f['dt_speed']} m/s: the time step must resolve the fastest impact, "
-                f"{max(self.speeds):g} m/s (dt_speed >= it)"
-            )
-        if not 0 < f["dt_fraction"] <= MAX_DT_FRACTION:
-            raise InputError(f"{w}: dt_fraction = {f['dt_fraction']}: must lie in (0, {MAX_DT_FRACTION}]")
-        for key in ("t_free", "t_check", "t_max"):
-            if not f["impact"][key] > 0:
-                raise InputError(f"{w}: impact.{key} = {f['impact'][key]} s: must be > 0")
-        if not f["impact"]["t_max"] > f["impact"]["t_free"]:
-            raise InputError(
-                f"{w}: impact.t_max = {f['impact']['t_max']} s must exceed t_free = {f['impact']['t_free']} s"
-            )
-        for key in ("quiet_fraction", "quiet_time"):
-            val = f["impact"].get(key, 0.0)
-            if not (math.isfinite(val) and val >= 0):
-                raise InputError(
-                    f"{w}: impact.{key} = {val}: must be >= 0 (0: every run goes to t_free after the "
-                    "incident's last contact, or t_max)"
-                )
-        if (f["impact"].get("quiet_time", 0.0) > 0) != (f["impact"].get("quiet_fraction", 0.0) > 0):
-            raise InputError(
-                f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both > 0, or both 0"
-            )
-        for key, val in f["settle"].items():
-            if not val > 0:
-                raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
-        if f["pour"].get("mu") is not None:
-            check_pour_mu(f["pour"]["mu"], f"{w}: pour.mu")
-        if not f["pour"]["gravity"] >= GRAVITY:
-            raise InputError(
-                f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
-                f"least the settling's, {GRAVITY}"
-            )
-        c = f["classify"]
-        if not c["rise"] >= 0:
-            raise InputError(f"{w}: classify.rise = {c['rise']}: a height in bed diameters, >= 0")
-
-    def _check_names(self) -> None:
-        """The batches and variants the calibration, the pictures and the studies name."""
-        f, w = self.f, self.where
-        cal = f["calibration"]
-        self.batch(cal["batch"])
-        if not (math.isfinite(cal["speed"]) and cal["speed"] > 0):
-            raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
-        self.batch(f["picture"]["batch"])
-        if f.get("bounce_picture"):
-            self.batch(f["bounce_picture"]["batch"])
-        if self.variant == MAIN:
-            for key, names in (
-                ("calibration.variants", cal["variants"]),
-                ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
-                ("mechanisms.entries", [e for e in (f.get("mechanisms") or {}).get("entries", []) if e != MAIN]),
-                ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
-                ("mechanisms.maps", (f.get("mechanisms") or {}).get("maps", [])),
-                ("edges.variants", [e for e in (f.get("edges") or {}).get("variants", []) if e != MAIN]),
-                (
-                    "bounce_picture.variant",
-                    [e for e in [(f.get("bounce_picture") or {}).get("variant")] if e and e != MAIN],
-                ),
-            ):
-                for name in names:
-                    if name not in f.get("variants", {}):
-                        raise InputError(f"{w}: {key}: {name!r} is not in fouling.variants")
-        self.map_batches = list(f.get("map_batches") or self.batches)
-        for name in self.map_batches:
-            self.batch(name)
-
-    def _check_sinter(self) -> None:
-        """The sintered necks and layer."""
-        f, w = self.f, self.where
-        sinter = f.get("sinter") or {}
-        self.neck_ratio = 0.0
-        if sinter.get("neck_ratio") is not None:
-            self.neck_ratio = check_neck_ratio(sinter["neck_ratio"], f"{w}: sinter.neck_ratio")
-            if f["law"] != "gaebler":
-                raise InputError(f"{w}: sinter.neck_ratio: sintered necks are model gaebler's; law is {f['law']!r}")
-        layer = sinter.get("layer")
-        if layer is not None and not (isinstance(layer, (int, float)) and math.isfinite(layer) and layer > 0):
-            raise InputError(
-                f"{w}: sinter.layer = {layer!r}: the sintered top layer's thickness in bed "
-                "diameters must be > 0 (null: the whole bed)"
-            )
-        if layer is not None and not self.neck_ratio:
-            raise InputError(f"{w}: sinter.layer = {layer}: a sintered layer needs sinter.neck_ratio")
-        self.sinter_layer = float(layer) if layer is not None else None
-
-    def _check_beds(self) -> None:
-        """The ranks and the beds, each fitting its incidents (and its necks)."""
-        f, w = self.f, self.where
-        r = f.get("ranks", 1)
-        if not (isinstance(r, int) and r >= 1):
-            raise InputError(f"{w}: ranks = {r!r}: the number of MPI ranks must be an integer >= 1")
-        self.beds = {name: self._bed(name, spec) for name, spec in f["beds"].items()}
-        if f["bed"] not in self.beds:
-            raise InputError(f"{w}: bed {f['bed']!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
-        for name, bed in self.beds.items():
-            self._check_fits(name, bed)
-            if self.neck_ratio:
-                self._check_necks(name, bed)
-
-    # --- pieces ---------------------------------------------------------------------------
-    def _material(self, name: str, key: str) -> Material:
-        props = self.cfg["materials"].get(name)
-        if props is None:
-            raise InputError(
-                f"{self.where}: {key}: unknown material {name!r} (defined: {', '.join(sorted(self.cfg['materials']))})"
-            )
+def _check_batches(study: Study, where: str) -> None:
+    """The incidents' sieved batches."""
+    f, w = study.f, study.where
+    if not f["batches"]:
+        raise InputError(f"{w}: batches: no incident batch (at least one is needed)")
+    study.batches = {}
+    for name, b in f["batches"].items():
         try:
-            return Material(name=name, **props)
+            study.batches[name] = Batch(name, float(b["mean"]), float(b["sd"]))
         except InputError as err:
-            raise InputError(f"{self.where}: {key}: {err}") from None
+            raise InputError(f"{where}: {err}") from None
 
-    def _speeds(self, spec) -> list[float]:
-        if isinstance(spec, dict):
-            lo, hi, n = spec["min"], spec["max"], spec["n"]
-            if not (isinstance(n, int) and n >= 1):
-                raise InputError(f"{self.where}: speeds.n = {n!r}: at least one speed")
-            if not (math.isfinite(lo) and lo > 0):
-                raise InputError(f"{self.where}: speeds.min = {lo} m/s: an impact speed must be > 0")
-            if not (math.isfinite(hi) and hi >= lo):
-                raise InputError(f"{self.where}: speeds.max = {hi} m/s: must be >= speeds.min = {lo} m/s")
-            return log_speeds(lo, hi, n)
-        if not spec:
-            raise InputError(f"{self.where}: speeds: no impact speed")
-        for i, v in enumerate(spec):
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise InputError(f"{self.where}: speeds[{i}] = {v} m/s: an impact speed must be > 0")
-        return [float(v) for v in spec]
+
+def _check_runs(study: Study) -> None:
+    """Speeds, ensemble, time step, how an impact ends, the settling, the pour and the classification."""
+    f, w = study.f, study.where
+    study.speeds = _speeds(study, f["speeds"])
+    n = f["ensemble"]
+    if not (isinstance(n, int) and n >= 1):
+        raise InputError(f"{w}: ensemble = {n!r}: an ensemble needs at least one impact per speed")
+    study.ensemble = n
+    if not (math.isfinite(f["dt_speed"]) and f["dt_speed"] >= max(study.speeds)):
+        raise InputError(
+            f"{w}: dt_speed = {f['dt_speed']} m/s: the time step must resolve the fastest impact, "
+            f"{max(study.speeds):g} m/s (dt_speed >= it)"
+        )
+    if not 0 < f["dt_fraction"] <= MAX_DT_FRACTION:
+        raise InputError(f"{w}: dt_fraction = {f['dt_fraction']}: must lie in (0, {MAX_DT_FRACTION}]")
+    for key in ("t_free", "t_check", "t_max"):
+        if not f["impact"][key] > 0:
+            raise InputError(f"{w}: impact.{key} = {f['impact'][key]} s: must be > 0")
+    if not f["impact"]["t_max"] > f["impact"]["t_free"]:
+        raise InputError(f"{w}: impact.t_max = {f['impact']['t_max']} s must exceed t_free = {f['impact']['t_free']} s")
+    for key in ("quiet_fraction", "quiet_time"):
+        val = f["impact"].get(key, 0.0)
+        if not (math.isfinite(val) and val >= 0):
+            raise InputError(
+                f"{w}: impact.{key} = {val}: must be >= 0 (0: every run goes to t_free after the "
+                "incident's last contact, or t_max)"
+            )
+    if (f["impact"].get("quiet_time", 0.0) > 0) != (f["impact"].get("quiet_fraction", 0.0) > 0):
+        raise InputError(
+            f"{w}: impact.quiet_time and impact.quiet_fraction end a quiet run together: set both > 0, or both 0"
+        )
+    for key, val in f["settle"].items():
+        if not val > 0:
+            raise InputError(f"{w}: settle.{key} = {val}: must be > 0")
+    if f["pour"].get("mu") is not None:
+        check_pour_mu(f["pour"]["mu"], f"{w}: pour.mu")
+    if not f["pour"]["gravity"] >= GRAVITY:
+        raise InputError(
+            f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
+            f"least the settling's, {GRAVITY}"
+        )
+    c = f["classify"]
+    if not c["rise"] >= 0:
+        raise InputError(f"{w}: classify.rise = {c['rise']}: a height in bed diameters, >= 0")
+
+
+def _check_names(study: Study) -> None:
+    """The batches and variants the calibration, the pictures and the studies name."""
+    f, w = study.f, study.where
+    cal = f["calibration"]
+    study.batch(cal["batch"])
+    if not (math.isfinite(cal["speed"]) and cal["speed"] > 0):
+        raise InputError(f"{w}: calibration.speed = {cal['speed']} m/s: an impact speed must be > 0")
+    study.batch(f["picture"]["batch"])
+    if f.get("bounce_picture"):
+        study.batch(f["bounce_picture"]["batch"])
+    if study.variant == MAIN:
+        for key, names in (
+            ("calibration.variants", cal["variants"]),
+            ("sintered_figure.variants", (f.get("sintered_figure") or {}).get("variants", [])),
+            ("mechanisms.entries", [e for e in (f.get("mechanisms") or {}).get("entries", []) if e != MAIN]),
+            ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
+            ("mechanisms.maps", (f.get("mechanisms") or {}).get("maps", [])),
+            ("edges.variants", [e for e in (f.get("edges") or {}).get("variants", []) if e != MAIN]),
+            (
+                "bounce_picture.variant",
+                [e for e in [(f.get("bounce_picture") or {}).get("variant")] if e and e != MAIN],
+            ),
+        ):
+            for name in names:
+                if name not in f.get("variants", {}):
+                    raise InputError(f"{w}: {key}: {name!r} is not in fouling.variants")
+    study.map_batches = list(f.get("map_batches") or study.batches)
+    for name in study.map_batches:
+        study.batch(name)
+
+
+def _check_sinter(study: Study) -> None:
+    """The sintered necks and layer."""
+    f, w = study.f, study.where
+    sinter = f.get("sinter") or {}
+    study.neck_ratio = 0.0
+    if sinter.get("neck_ratio") is not None:
+        study.neck_ratio = check_neck_ratio(sinter["neck_ratio"], f"{w}: sinter.neck_ratio")
+        if f["law"] != "gaebler":
+            raise InputError(f"{w}: sinter.neck_ratio: sintered necks are model gaebler's; law is {f['law']!r}")
+    layer = sinter.get("layer")
+    if layer is not None and not (isinstance(layer, (int, float)) and math.isfinite(layer) and layer > 0):
+        raise InputError(
+            f"{w}: sinter.layer = {layer!r}: the sintered top layer's thickness in bed "
+            "diameters must be > 0 (null: the whole bed)"
+        )
+    if layer is not None and not study.neck_ratio:
+        raise InputError(f"{w}: sinter.layer = {layer}: a sintered layer needs sinter.neck_ratio")
+    study.sinter_layer = float(layer) if layer is not None else None
+
+
+def _check_beds(study: Study) -> None:
+    """The ranks and the beds, each fitting its incidents (and its necks)."""
+    f, w = study.f, study.where
+    r = f.get("ranks", 1)
+    if not (isinstance(r, int) and r >= 1):
+        raise InputError(f"{w}: ranks = {r!r}: the number of MPI ranks must be an integer >= 1")
+    study.beds = {name: study._bed(name, spec) for name, spec in f["beds"].items()}
+    if f["bed"] not in study.beds:
+        raise InputError(f"{w}: bed {f['bed']!r}: not in fouling.beds (defined: {', '.join(study.beds)})")
+    for name, bed in study.beds.items():
+        _check_fits(study, name, bed)
+        if study.neck_ratio:
+            _check_necks(study, name, bed)
+
+
+def _check_fits(study: Study, name: str, bed: PouredBed) -> None:
+    """An incident must be smaller than half the periodic cell (it would meet its own image)."""
+    narrow = min(bed.container_width, bed.container_depth)
+    for b in study.batches.values():
+        if b.largest >= 0.5 * narrow:
+            raise InputError(
+                f"{study.where}: beds.{name}: batch {b.name}'s largest incident "
+                f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half "
+                "the bed's "
+                f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
+                "as the incident"
+            )
+
+
+def _check_necks(study: Study, name: str, bed: PouredBed) -> None:
+    """The engine computes a stretched neck out to NECK_REACH (R_i + R_j) past touching: a neck of
+    the bed's smallest particles must break before that (it refuses the run otherwise)."""
+    small = dataclasses.replace(study.material, d=min(bed.diameters()))
+    stretch = theory.neck_state(Pair(small, small), study.neck_ratio)["delta_r"]
+    if stretch >= theory.NECK_REACH * small.d:
+        raise InputError(
+            f"{study.where}: beds.{name}: a neck of X/D {study.neck_ratio} between its smallest "
+            f"particles ({small.d * 1e6:.3g} um) stretches {stretch:.3g} m before it breaks, more "
+            f"than the {theory.NECK_REACH:g} (R_i + R_j) the engine computes necks to: "
+            "particles this small cannot be sintered"
+        )
+
+
+def _material(study: Study, name: str, key: str) -> Material:
+    props = study.cfg["materials"].get(name)
+    if props is None:
+        raise InputError(
+            f"{study.where}: {key}: unknown material {name!r} (defined: {', '.join(sorted(study.cfg['materials']))})"
+        )
+    try:
+        return Material(name=name, **props)
+    except InputError as err:
+        raise InputError(f"{study.where}: {key}: {err}") from None
+
+
+def _speeds(study: Study, spec) -> list[float]:
+    if isinstance(spec, dict):
+        lo, hi, n = spec["min"], spec["max"], spec["n"]
+        if not (isinstance(n, int) and n >= 1):
+            raise InputError(f"{study.where}: speeds.n = {n!r}: at least one speed")
+        if not (math.isfinite(lo) and lo > 0):
+            raise InputError(f"{study.where}: speeds.min = {lo} m/s: an impact speed must be > 0")
+        if not (math.isfinite(hi) and hi >= lo):
+            raise InputError(f"{study.where}: speeds.max = {hi} m/s: must be >= speeds.min = {lo} m/s")
+        return log_speeds(lo, hi, n)
+    if not spec:
+        raise InputError(f"{study.where}: speeds: no impact speed")
+    for i, v in enumerate(spec):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise InputError(f"{study.where}: speeds[{i}] = {v} m/s: an impact speed must be > 0")
+    return [float(v) for v in spec]
+
+
+class _Beds:
+    """The study's beds and their settlings (a part of :class:`Study`)."""
+
+    def bed(self, name: str | None = None) -> PouredBed:
+        name = name or self.f["bed"]
+        if name not in self.beds:
+            raise InputError(f"{self.where}: bed {name!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
+        return self.beds[name]
 
     def _bed(self, name: str, spec: dict) -> PouredBed:
         pb = self.batch(self.f["bed_batch"])
@@ -386,61 +408,6 @@ class Study:
         except InputError as err:
             raise InputError(f"{self.where}: beds.{name}: {err}") from None
 
-    def _check_fits(self, name: str, bed: PouredBed) -> None:
-        """An incident must be smaller than half the periodic cell (it would meet its own image)."""
-        narrow = min(bed.container_width, bed.container_depth)
-        for b in self.batches.values():
-            if b.largest >= 0.5 * narrow:
-                raise InputError(
-                    f"{self.where}: beds.{name}: batch {b.name}'s largest incident "
-                    f"({b.largest * 1e6:.4g} um, mean + {TRUNCATION_SD:g} sd) is larger than half "
-                    "the bed's "
-                    f"width ({narrow * 1e6:.4g} um): the periodic bed must be more than twice as wide "
-                    "as the incident"
-                )
-
-    def _check_necks(self, name: str, bed: PouredBed) -> None:
-        """The engine computes a stretched neck out to NECK_REACH (R_i + R_j) past touching: a neck of
-        the bed's smallest particles must break before that (it refuses the run otherwise)."""
-        small = dataclasses.replace(self.material, d=min(bed.diameters()))
-        stretch = theory.neck_state(Pair(small, small), self.neck_ratio)["delta_r"]
-        if stretch >= theory.NECK_REACH * small.d:
-            raise InputError(
-                f"{self.where}: beds.{name}: a neck of X/D {self.neck_ratio} between its smallest "
-                f"particles ({small.d * 1e6:.3g} um) stretches {stretch:.3g} m before it breaks, more "
-                f"than the {theory.NECK_REACH:g} (R_i + R_j) the engine computes necks to: "
-                "particles this small cannot be sintered"
-            )
-
-    def variant_study(self, name: str) -> Study:
-        """The study of variant ``name`` (``fouling.variants``; ``main``: this one)."""
-        if name == MAIN or name == self.variant:
-            return self
-        if name not in self._variants:
-            variants = self.f.get("variants", {})
-            if name not in variants:
-                raise InputError(
-                    f"{self.where}: variant {name!r}: not in fouling.variants (defined: {', '.join([MAIN, *variants])})"
-                )
-            changes = variants[name]["set"]
-            bad = set(changes) - {"materials", "fouling"}
-            if bad or "variants" in changes.get("fouling", {}):
-                raise InputError(
-                    f"{self.where}: variants.{name}.set: a variant changes materials and fouling "
-                    f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})"
-                )
-            cfg = merged(
-                {"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items() if k != "variants"}},
-                changes,
-            )
-            cfg["max_speed"] = self.cfg["max_speed"]
-            self._variants[name] = Study(cfg, self.where.rsplit(": fouling", 1)[0], variant=name)
-        return self._variants[name]
-
-    @property
-    def variants(self) -> list[str]:
-        return [MAIN, *self.f.get("variants", {})]
-
     def bed_run(self, variant: str, bed: str, root: str = "results/fouling") -> str:
         """The run record of the settled bed ``bed`` that variant ``variant``'s impacts use: the
         first variant's (``main`` first, then in config order) that settles it the same (the same
@@ -460,13 +427,6 @@ class Study:
     def _bed_key(self, variant: str, bed: str) -> str:
         return json.dumps(self.variant_study(variant).settling(bed).parameters(), sort_keys=True)
 
-    # --- what the workflow runs ----------------------------------------------------------------
-    def bed(self, name: str | None = None) -> PouredBed:
-        name = name or self.f["bed"]
-        if name not in self.beds:
-            raise InputError(f"{self.where}: bed {name!r}: not in fouling.beds (defined: {', '.join(self.beds)})")
-        return self.beds[name]
-
     @functools.cached_property
     def time_step(self) -> float:
         """dt_fraction of the Hertz contact time of two of the bed's smallest particles at ``dt_speed``
@@ -483,25 +443,16 @@ class Study:
         return memo[name]
 
     def _settling(self, name: str | None = None) -> Settling:
-        s, p = self.f["settle"], self.f["pour"]
-        bed = self.bed(name)
         parked = self.incident(max(self.batches.values(), key=lambda b: b.mean).mean)
-        return Settling(
-            law=self.f["law"],
-            bed=bed,
-            incident=parked,
+        return settling_from(
+            self.f["law"],
+            self.bed(name),
+            parked,
+            self.f["settle"],
+            self.f["pour"],
             tangential=self.f["tangential"],
             spin=self.f["spin"],
             dt=self.time_step,
-            damping_time=s["damping_time"],
-            t_settle=s["t_settle"],
-            t_check=s["t_check"],
-            pour_fall_times=p["fall_times"],
-            pour_damping_fall_times=p["damping_fall_times"],
-            pour_gravity=p["gravity"],
-            pour_relax_fall_times=p["relax_fall_times"],
-            pour_relax_gravity=p["relax_gravity"],
-            pour_mu=p.get("mu"),
             rest_energy=self.rest_energy,
             friction_load=self.f["friction_load"],
         )
@@ -525,6 +476,19 @@ class Study:
             return 0.0
         mean = dataclasses.replace(self.material, d=self.bed().d)
         return 2.0 * theory.neck_state(Pair(mean, mean), self.neck_ratio)["delta_r"] / self.bed().d
+
+    def ranks(self, name: str | None = None) -> int:
+        """MPI ranks of the study's runs (config fouling.ranks), checked against the bed."""
+        r = self.f.get("ranks", 1)
+        try:
+            self.bed(name).processor_grid(r)
+        except InputError as err:
+            raise InputError(f"{self.where}: ranks: {err}") from None
+        return r
+
+
+class _Impacts:
+    """The study's incidents and impacts (a part of :class:`Study`)."""
 
     def incident(self, d: float) -> Material:
         m = self.incident_material
@@ -591,14 +555,56 @@ class Study:
             for k in self.members()
         ]
 
-    def ranks(self, name: str | None = None) -> int:
-        """MPI ranks of the study's runs (config fouling.ranks), checked against the bed."""
-        r = self.f.get("ranks", 1)
-        try:
-            self.bed(name).processor_grid(r)
-        except InputError as err:
-            raise InputError(f"{self.where}: ranks: {err}") from None
-        return r
+
+class Study(_Beds, _Impacts):
+    """The checked ``fouling`` section of the config (with the ``materials`` it names): the bed, its
+    settling and every impact of the regime map. ``where`` says where a bad value is."""
+
+    def __init__(self, cfg: dict, where: str = "config", variant: str = MAIN):
+        self.cfg = cfg
+        self.variant = variant
+        self.f = cfg["fouling"]
+        self.where = f"{where}: fouling" + (f".variants.{variant}" if variant != MAIN else "")
+        _check_physics(self)
+        _check_materials(self)
+        _check_batches(self, where)
+        _check_runs(self)
+        _check_names(self)
+        _check_sinter(self)
+        _check_beds(self)
+        self._variants: dict[str, Study] = {}
+        if variant == MAIN:  # every variant checked with the study
+            for name in self.f.get("variants", {}):
+                self.variant_study(name)
+
+    def variant_study(self, name: str) -> Study:
+        """The study of variant ``name`` (``fouling.variants``; ``main``: this one)."""
+        if name == MAIN or name == self.variant:
+            return self
+        if name not in self._variants:
+            variants = self.f.get("variants", {})
+            if name not in variants:
+                raise InputError(
+                    f"{self.where}: variant {name!r}: not in fouling.variants (defined: {', '.join([MAIN, *variants])})"
+                )
+            changes = variants[name]["set"]
+            bad = set(changes) - {"materials", "fouling"}
+            if bad or "variants" in changes.get("fouling", {}):
+                raise InputError(
+                    f"{self.where}: variants.{name}.set: a variant changes materials and fouling "
+                    f"keys only (not {', '.join(sorted(bad)) or 'fouling.variants'})"
+                )
+            cfg = merged(
+                {"materials": self.cfg["materials"], "fouling": {k: v for k, v in self.f.items() if k != "variants"}},
+                changes,
+            )
+            cfg["max_speed"] = self.cfg["max_speed"]
+            self._variants[name] = Study(cfg, self.where.rsplit(": fouling", 1)[0], variant=name)
+        return self._variants[name]
+
+    @property
+    def variants(self) -> list[str]:
+        return [MAIN, *self.f.get("variants", {})]
 
 
 def bed_path(variant: str, bed: str, root: str = "results/fouling") -> str:
