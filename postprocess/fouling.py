@@ -225,6 +225,26 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
     return (max(0.0, c - h), min(1.0, c + h))
 
 
+def choose_bounce(outcomes: pd.DataFrame, batch: str) -> tuple[float, int] | None:
+    """The impact the picture of a bounce shows: the speed at which most incidents of ``batch``
+    bounced (the lowest of equal counts) and the first member that bounced there (None: none did)."""
+    g = outcomes[(outcomes["batch"] == batch) & (outcomes["incident"] == "bounce")]
+    if len(g) == 0:
+        return None
+    v = float(g.groupby("v_mps").size().idxmax())
+    return v, int(g.loc[g["v_mps"] == v, "member"].min())
+
+
+def choose_removal(outcomes: pd.DataFrame, batch: str) -> tuple[float, int] | None:
+    """The impact the picture of a removal shows: the highest speed at which an impact of ``batch``
+    removed a bed particle and the first member that did there (None: none did)."""
+    g = outcomes[(outcomes["batch"] == batch) & (outcomes["removed"] > 0)]
+    if len(g) == 0:
+        return None
+    row = g[g["v_mps"] == g["v_mps"].max()].sort_values("member").iloc[0]
+    return float(row["v_mps"]), int(row["member"])
+
+
 def collect(paths) -> pd.DataFrame:
     """One row per impact summary."""
     rows = []

@@ -23,7 +23,9 @@ tried speeds' counts show it.
 
 from __future__ import annotations
 
+import json
 import math
+from pathlib import Path
 
 import pandas as pd
 
@@ -134,6 +136,54 @@ def step(previous: dict, ensemble: pd.DataFrame) -> dict:
     else:
         state["lo_mps"] = v
     return _next(state)
+
+
+def begin(outcomes: pd.DataFrame, keys: list[str], width: float) -> dict:
+    """Step 0 of every edge ``"batch/kind"`` of ``keys``: bracketed on the variant's map (its
+    ``outcomes``)."""
+    return {key: start(outcomes, *key.split("/"), width) for key in keys}
+
+
+def advance(previous: dict, ensemble: pd.DataFrame | None) -> dict:
+    """The step after ``previous`` (edge key -> state) for every edge at once: each edge still
+    narrowing takes the rows of ``ensemble`` (the outcomes of the speeds :func:`next_speeds` asked
+    for) of its own batch and speed."""
+    edges = {}
+    for key, s in previous.items():
+        mine = None
+        if s["next_mps"] is not None:
+            v = s["next_mps"]
+            mine = ensemble[(ensemble["batch"] == s["batch"]) & ((ensemble["v_mps"] - v).abs() <= 1e-9 * v)]
+        edges[key] = step(s, mine)
+    return edges
+
+
+def next_speeds(edges: dict) -> list[tuple[str, float]]:
+    """The (batch, speed) ensembles the step after ``edges`` runs, each once (two edges of a batch
+    may ask for the same speed), in the edges' order."""
+    return list(dict.fromkeys((s["batch"], s["next_mps"]) for s in edges.values() if s["next_mps"] is not None))
+
+
+def describe(edges: dict) -> str:
+    """One line per edge for the job's log: its bracket, its next speed, located or why not."""
+
+    def state(s: dict) -> str:
+        return f"located at {s['edge_mps']:.4g} m/s" if s["located"] else s["not_located"] or "narrowing"
+
+    return "; ".join(
+        f"{key}: {s['lo_mps']}-{s['hi_mps']} m/s, next {s['next_mps']}, {state(s)}" for key, s in edges.items()
+    )
+
+
+def read_table(finals: dict, keys: dict) -> pd.DataFrame:
+    """:func:`table` of the last steps' files ``finals`` (variant -> path), each variant's rows in the
+    order of its ``keys`` (variant -> its edge keys: batch by batch, the kinds in their order; the
+    files' keys are sorted)."""
+    states = {}
+    for variant, path in finals.items():
+        edges = json.loads(Path(path).read_text())["edges"]
+        states[variant] = [edges[key] for key in keys[variant]]
+    return table(states)
 
 
 def table(states: dict) -> pd.DataFrame:

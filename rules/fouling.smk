@@ -451,15 +451,13 @@ rule fouling_picture:
     run:
         import pandas as pd
 
-        df = pd.read_csv(input.csv)
-        g = df[(df["batch"] == params.batch) & (df["removed"] > 0)]
-        if len(g) == 0:
+        chosen = fouling_analysis.choose_removal(pd.read_csv(input.csv), params.batch)
+        if chosen is None:
             raise ValueError(
                 f"no impact of batch {params.batch} removed a particle: nothing to draw "
                 "(config fouling.picture.batch)"
             )
-        row = g[g["v_mps"] == g["v_mps"].max()].sort_values("member").iloc[0]
-        v, k = float(row["v_mps"]), int(row["member"])
+        v, k = chosen
         base = Path(fouling.impact_path("main", params.bed, params.batch, v, k)).parent
         s = json.loads((base / "summary.json").read_text())
         with DRAWING:
@@ -486,10 +484,6 @@ fouling_edges = LazyModule("postprocess.fouling_edges")
 EDGES = FOULING.f["edges"]
 
 
-def fouling_edge_state(variant, step):
-    return f"results/fouling/{variant}/edges/step{step}.json"
-
-
 def edge_keys(variant):
     """The key "batch/edge" of every edge of ``variant``, in the order of its table's rows."""
     return [f"{b}/{e}" for b in FOULING.variant_study(variant).map_batches for e in EDGES["kinds"]]
@@ -501,14 +495,12 @@ def fouling_edge_inputs(wildcards):
     if step == 0:
         return {"outcomes": f"results/fouling/{wildcards.fvariant}/outcomes.csv"}
     previous = checkpoints.fouling_edge.get(fvariant=wildcards.fvariant, step=str(step - 1)).output.state
-    edges = json.loads(Path(previous).read_text())["edges"]
     study = FOULING.variant_study(wildcards.fvariant)
-    members = {}  # (two edges of a batch may ask for the same speed: one ensemble serves both)
-    for s in edges.values():
-        if s["next_mps"] is not None:
-            for k in study.members():
-                members[fouling.impact_path(wildcards.fvariant, study.f["bed"], s["batch"], s["next_mps"], k)] = None
-    return {"previous": previous, "members": list(members)}
+    speeds = fouling_edges.next_speeds(json.loads(Path(previous).read_text())["edges"])
+    members = [
+        fouling.impact_path(wildcards.fvariant, study.f["bed"], b, v, k) for b, v in speeds for k in study.members()
+    ]
+    return {"previous": previous, "members": members}
 
 
 checkpoint fouling_edge:
@@ -524,30 +516,15 @@ checkpoint fouling_edge:
         if int(wildcards.step) == 0:
             import pandas as pd
 
-            outcomes = pd.read_csv(input.outcomes)
-            edges = {
-                key: fouling_edges.start(outcomes, *key.split("/"), EDGES["width"])
-                for key in edge_keys(wildcards.fvariant)
-            }
+            edges = fouling_edges.begin(pd.read_csv(input.outcomes), edge_keys(wildcards.fvariant), EDGES["width"])
         else:
-            previous = json.loads(Path(input.previous).read_text())["edges"]
             members = list(getattr(input, "members", []))
             ensemble = fouling_analysis.collect(members) if members else None
-            edges = {}
-            for key, s in previous.items():
-                mine = None
-                if s["next_mps"] is not None:  # this edge's own speed of the ensembles run
-                    v = s["next_mps"]
-                    mine = ensemble[(ensemble["batch"] == s["batch"]) & ((ensemble["v_mps"] - v).abs() <= 1e-9 * v)]
-                edges[key] = fouling_edges.step(s, mine)
+            edges = fouling_edges.advance(json.loads(Path(input.previous).read_text())["edges"], ensemble)
         write_json(output.state, {"variant": wildcards.fvariant, "step": int(wildcards.step), "edges": edges})
         job_log(
             log[0],
-            "; ".join(
-                f"{key}: {s['lo_mps']}-{s['hi_mps']} m/s, next {s['next_mps']}, "
-                f"{'located at %.4g m/s' % s['edge_mps'] if s['located'] else s['not_located'] or 'narrowing'}"
-                for key, s in edges.items()
-            ),
+            fouling_edges.describe(edges),
         )
 
 
@@ -557,22 +534,12 @@ def edge_finals(variants):
     out = {}
     for v in variants:
         study = FOULING.variant_study(v)
-        out[v] = fouling_edge_state(v, fouling.edge_steps(study.speeds, EDGES["width"]))
+        out[v] = fouling.edge_path(v, fouling.edge_steps(study.speeds, EDGES["width"]))
     return out
 
 
 def fouling_edge_finals(wildcards):
     return edge_finals(EDGES["variants"])
-
-
-def edge_table(states_by_variant):
-    """The edges table of ``input`` items variant -> its last step's file, its rows in the order of
-    edge_keys (batch by batch, the configured kinds in their order; the file's keys are sorted)."""
-    states = {}
-    for variant, path in states_by_variant:
-        edges = json.loads(Path(path).read_text())["edges"]
-        states[variant] = [edges[key] for key in edge_keys(variant)]
-    return fouling_edges.table(states)
 
 
 rule fouling_edges:
@@ -585,7 +552,8 @@ rule fouling_edges:
         "logs/figures/fouling_edges.log",
     localrule: True
     run:
-        table = edge_table(input.items())
+        finals = dict(input.items())
+        table = fouling_edges.read_table(finals, {v: edge_keys(v) for v in finals})
         Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
         table.to_csv(output.csv, index=False)
         with DRAWING:
@@ -609,15 +577,6 @@ def bounce_picture_inputs(wildcards):
     }
 
 
-def bounce_impact(choice: dict):
-    """The chosen impact as the picture runs it: a fixed length with frames (liggghts_inputs/runs/impact.py)."""
-    import dataclasses
-
-    imp = FOULING.variant_study(choice["variant"]).impact(choice["batch"], choice["v_mps"], choice["member"])
-    t = min(choice["t_end_s"], choice["window_s"])
-    return dataclasses.replace(imp, t_end=t, frame_every=t / choice["frames"], frame_until=t)
-
-
 rule fouling_bounce_run:
     input:
         unpack(bounce_picture_inputs),
@@ -633,15 +592,13 @@ rule fouling_bounce_run:
     run:
         import pandas as pd
 
-        df = pd.read_csv(input.outcomes)
-        g = df[(df["batch"] == BOUNCE["batch"]) & (df["incident"] == "bounce")]
-        if len(g) == 0:
+        chosen = fouling_analysis.choose_bounce(pd.read_csv(input.outcomes), BOUNCE["batch"])
+        if chosen is None:
             raise ValueError(
                 f"no incident of batch {BOUNCE['batch']} bounced on variant {BOUNCE['variant']}: nothing to draw "
                 "(config fouling.bounce_picture)"
             )
-        v = float(g.groupby("v_mps").size().idxmax())  # (the lowest of equal counts)
-        k = int(g.loc[g["v_mps"] == v, "member"].min())
+        v, k = chosen
         study = FOULING.variant_study(BOUNCE["variant"])
         original = json.loads(
             Path(fouling.impact_path(BOUNCE["variant"], study.f["bed"], BOUNCE["batch"], v, k)).read_text()
@@ -658,7 +615,12 @@ rule fouling_bounce_run:
             "original_rebound_ratio": original["rebound_ratio"],
         }
         log_path = job_log(log[0], f"bounce picture: {choice}")
-        simulate_impact(bounce_impact(choice), Path(input.bed).parent, Path(output.record).parent, job_log=log_path)
+        simulate_impact(
+            fouling.bounce_impact(FOULING, choice),
+            Path(input.bed).parent,
+            Path(output.record).parent,
+            job_log=log_path,
+        )
         write_json(output.choice, choice)
 
 
@@ -675,7 +637,7 @@ rule fouling_bounce_picture:
     localrule: True
     run:
         choice = json.loads(Path(input.choice).read_text())
-        imp = bounce_impact(choice)
+        imp = fouling.bounce_impact(FOULING, choice)
         study = FOULING.variant_study(choice["variant"])
         run_dir = Path(input.record).parent
         s = fouling_analysis.summarise(imp, run_dir, rise=study.f["classify"]["rise"], reach=study.classify_reach)
@@ -722,7 +684,8 @@ rule fouling_mechanism_maps:
             for k, p in input.items()
             if k.startswith("outcomes/")
         }
-        table = edge_table((k.split("/", 1)[1], p) for k, p in input.items() if k.startswith("edges/"))
+        finals = {k.split("/", 1)[1]: p for k, p in input.items() if k.startswith("edges/")}
+        table = fouling_edges.read_table(finals, {v: edge_keys(v) for v in finals})
         Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
         table.to_csv(output.csv, index=False)
         with DRAWING:

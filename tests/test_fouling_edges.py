@@ -2,11 +2,13 @@
 ensembles whose phenomena switch at known speeds: the bisection must bracket the true edge, narrow it
 to the configured width in the predicted number of steps, and say why where the map brackets nothing."""
 
+import json
 import math
 
 import pandas as pd
 import pytest
 
+from postprocess import fouling as fe_pictures
 from postprocess import fouling_edges as fe
 
 SPEEDS = [0.05, 0.0889, 0.158, 0.281, 0.5, 0.889, 1.58, 2.81, 5.0]  # the main map's grid
@@ -94,3 +96,54 @@ def test_the_probabilities_carry_their_95_percent_intervals():
     by_v = {r["v_mps"]: r for r in s["tried"]}
     assert by_v[0.05]["k"] == 0 and by_v[0.05]["p_hi"] == pytest.approx(0.161, abs=1e-3)
     assert by_v[5.0]["k"] == N and by_v[5.0]["p_lo"] == pytest.approx(0.839, abs=1e-3)
+
+
+def test_every_edge_of_a_variant_moves_in_one_step_as_the_workflow_runs_it(tmp_path):
+    """The workflow's checkpoint (rules/fouling.smk): begin() brackets every edge of a variant on its
+    map, each later step runs the ensembles next_speeds() asks for (once per batch and speed) and
+    advance() halves every bracket at once; read_table() gives the rows in the edges' order. The
+    edges must come out as the one-edge bisection of :func:`locate` finds them, in both batches."""
+    edges_true = {"b1": (0.61, (0.2, 0.43)), "b2": (1.2, (0.12, 0.3))}
+    keys = [f"{b}/{k}" for b in edges_true for k in ("removal_onset", "bounce_low", "bounce_high")]
+
+    def run(batch, v):
+        removal_from, bounce = edges_true[batch]
+        return ensemble(v, removal_from, bounce, batch=batch)
+
+    outcomes = pd.concat([run(b, v) for b in edges_true for v in SPEEDS])
+    edges = fe.begin(outcomes, keys, 0.1)
+    for _ in range(fe.steps_needed(SPEEDS, 0.1)):
+        speeds = fe.next_speeds(edges)
+        assert len(speeds) == len(set(speeds))
+        ensembles = pd.concat([run(b, v) for b, v in speeds]) if speeds else None
+        edges = fe.advance(edges, ensembles)
+    for key, s in edges.items():
+        batch, kind = key.split("/")
+        removal_from, bounce = edges_true[batch]
+        true = {"removal_onset": removal_from, "bounce_low": bounce[0], "bounce_high": bounce[1]}[kind]
+        assert s["located"] and abs(s["edge_mps"] / true - 1) <= 0.1, (key, s)
+    path = tmp_path / "step2.json"
+    path.write_text(json.dumps({"edges": dict(sorted(edges.items()))}))
+    table = fe.read_table({"main": path}, {"main": keys})
+    assert list(table["batch"] + "/" + table["edge"]) == keys
+    assert "located at" in fe.describe(edges)
+
+
+def test_the_pictures_show_the_impact_the_docs_say():
+    """The bounce picture: the speed with the most bounces (the lowest of equal counts), its first
+    member that bounced; the removal picture: the highest speed with a removal, its first remover."""
+    rows = [
+        (0.2, 1, "stick", 0),
+        (0.2, 2, "bounce", 0),
+        (0.3, 1, "bounce", 0),
+        (0.3, 2, "stick", 0),
+        (0.4, 3, "bounce", 0),
+        (0.4, 2, "bounce", 1),
+        (0.5, 2, "stick", 1),
+        (0.5, 1, "stick", 0),
+    ]
+    df = pd.DataFrame(rows, columns=["v_mps", "member", "incident", "removed"]).assign(batch="b1")
+    assert fe_pictures.choose_bounce(df, "b1") == (0.4, 2)
+    assert fe_pictures.choose_removal(df, "b1") == (0.5, 2)
+    assert fe_pictures.choose_bounce(df, "b2") is None
+    assert fe_pictures.choose_removal(df[df["removed"] == 0], "b1") is None

@@ -630,6 +630,20 @@ def edge_steps(speeds, width: float) -> int:
     return max(0, math.ceil(math.log2(math.log(widest) / math.log(target)))) if widest > target else 0
 
 
+def bounce_impact(study: Study, choice: dict) -> FoulingImpact:
+    """The impact the picture of a bounce reruns (``choice``: its variant, batch, speed and member,
+    how long it ran, the picture's window and frames): as it ran, for its first ``window_s`` (or as
+    long as it ran), with full-bed frames."""
+    imp = study.variant_study(choice["variant"]).impact(choice["batch"], choice["v_mps"], choice["member"])
+    t = min(choice["t_end_s"], choice["window_s"])
+    return dataclasses.replace(imp, t_end=t, frame_every=t / choice["frames"], frame_until=t)
+
+
+def edge_path(variant: str, step: int, root: str = "results/fouling") -> str:
+    """The state of every edge of ``variant`` after bisection step ``step`` (postprocess/fouling_edges.py)."""
+    return f"{root}/{variant}/edges/step{step}.json"
+
+
 def impact_path(variant: str, bed: str, batch: str, v: float, k: int, root: str = "results/fouling") -> str:
     return f"{root}/{variant}/impacts/{bed}/{batch}/v{float(v):g}/k{int(k)}/summary.json"
 
