@@ -151,50 +151,8 @@ rule ledger:
         "scripts/ledger.py"
 
 
-def ledger_ensembles():
-    """{entry: {bed: [(case, v), ...]}}: every impact each entry runs itself (not shared with the
-    pipeline or an earlier entry), by bed."""
-    out = {}
-    led = config["ledger"]
-    for e in ledger.entries(SETTINGS):
-        for n in led["layers"]:
-            for label in ledger.beds(SETTINGS, e, n):
-                for c in led["cases"]:
-                    for v in ledger.speeds(SETTINGS, e):
-                        own = run_record_path(ledger.impact_summary_path(e, label, c, v))
-                        if ledger.impact_run(SETTINGS, e, label, c, v) == own:
-                            out.setdefault(e, {}).setdefault(label, []).append((c, v))
-    return out
-
-
-def ledger_groups(ensembles):
-    """[(members, [(entry, bed), ...])]: the ensembles grouped by their members, so that a rule
-    stands for every ensemble of the same cases and speeds (a rule per ensemble would make
-    hundreds of rules, which Snakemake matches every target against)."""
-    groups = {}
-    for entry, beds in ensembles.items():
-        for bed, members in beds.items():
-            groups.setdefault(tuple(members), []).append((entry, bed))
-    return list(groups.items())
-
-
 def ledger_pair(wildcards):
-    """(entry, bed) of a grouped ensemble rule's {eb} wildcard, `<entry>/impacts/<bed>`."""
-    entry, _, bed = wildcards.eb.partition("/impacts/")
-    return entry, bed
-
-
-def ledger_group_template(members, pairs, path):
-    """``path(entry, bed, case, v)`` of each member with `<entry>/impacts/<bed>` as the {eb} wildcard
-    (the same for every pair of the group: its members are)."""
-    e, b = pairs[0]
-    prefix = f"results/ledger/{e}/impacts/{b}/"
-    out = []
-    for c, v in members:
-        p = path(e, b, c, v)
-        assert p.startswith(prefix), p
-        out.append("results/ledger/{eb}/" + p[len(prefix) :])
-    return out
+    return ledger.group_pair(wildcards.eb)
 
 
 def ledger_group_constraint(pairs):
@@ -222,8 +180,8 @@ def ledger_record_path(e, b, c, v):
 # an entry on one bed (its own and those it shares) one analysis job: one rule each for all the
 # ensembles of the same members, `{eb}` = `<entry>/impacts/<bed>`; any other ledger target runs
 # alone (rules above).
-_own_groups = ledger_groups(
-    {e: {b: m for b, m in beds.items() if len(m) >= 2} for e, beds in ledger_ensembles().items()}
+_own_groups = ledger.groups(
+    {e: {b: m for b, m in beds.items() if len(m) >= 2} for e, beds in ledger.own_ensembles(SETTINGS).items()}
 )
 for _i, (_members, _pairs) in enumerate(_own_groups):
 
@@ -235,7 +193,7 @@ for _i, (_members, _pairs) in enumerate(_own_groups):
             sources=RUN_STAMP,
             bed=lambda w: ledger.bed_run(SETTINGS, *ledger_pair(w)),
         output:
-            records=ledger_group_template(_members, _pairs, ledger_record_path),
+            records=ledger.group_template(_members, _pairs, ledger_record_path),
         log:
             "logs/ledger/{eb}.run.log",
         wildcard_constraints:
@@ -269,16 +227,7 @@ for _i, (_members, _pairs) in enumerate(_own_groups):
 
 
 # every impact of an entry on a bed, analysed in one job
-_led = config["ledger"]
-_all_groups = ledger_groups(
-    {
-        e: {
-            b: [(c, v) for c in _led["cases"] for v in ledger.speeds(SETTINGS, e)]
-            for b in sorted({label for n in _led["layers"] for label in ledger.beds(SETTINGS, e, n)})
-        }
-        for e in ledger.entries(SETTINGS)
-    }
-)
+_all_groups = ledger.groups(ledger.all_ensembles(SETTINGS))
 for _i, (_members, _pairs) in enumerate(_all_groups):
 
     rule:
@@ -289,7 +238,7 @@ for _i, (_members, _pairs) in enumerate(_all_groups):
             bed=lambda w: str(Path(ledger.bed_run(SETTINGS, *ledger_pair(w))).parent.parent / "summary.json"),
             sources=SUMMARY_STAMP,
         output:
-            summaries=ledger_group_template(_members, _pairs, ledger.impact_summary_path),
+            summaries=ledger.group_template(_members, _pairs, ledger.impact_summary_path),
         log:
             "logs/ledger/{eb}.log",
         wildcard_constraints:

@@ -158,6 +158,69 @@ def impacts(settings: Settings) -> list[str]:
     ]
 
 
+def own_ensembles(settings: Settings) -> dict[str, dict[str, list]]:
+    """{entry: {bed: [(case, v), ...]}}: every impact each entry runs itself (not shared with the
+    pipeline or an earlier entry), by bed."""
+    out: dict[str, dict[str, list]] = {}
+    led = settings.cfg["ledger"]
+    for e in entries(settings):
+        for n in led["layers"]:
+            for label in beds(settings, e, n):
+                for c in led["cases"]:
+                    for v in speeds(settings, e):
+                        own = run_record_path(impact_summary_path(e, label, c, v))
+                        if impact_run(settings, e, label, c, v) == own:
+                            out.setdefault(e, {}).setdefault(label, []).append((c, v))
+    return out
+
+
+def all_ensembles(settings: Settings) -> dict[str, dict[str, list]]:
+    """{entry: {bed: [(case, v), ...]}}: every impact of each entry, its own and those it shares."""
+    led = settings.cfg["ledger"]
+    return {
+        e: {
+            b: [(c, v) for c in led["cases"] for v in speeds(settings, e)]
+            for b in sorted({label for n in led["layers"] for label in beds(settings, e, n)})
+        }
+        for e in entries(settings)
+    }
+
+
+def groups(ensembles: dict) -> list[tuple[tuple, list[tuple[str, str]]]]:
+    """[(members, [(entry, bed), ...])]: the ensembles grouped by their members, so that one rule
+    stands for every ensemble of the same cases and speeds (a rule per ensemble would make hundreds
+    of rules, which Snakemake matches every target against)."""
+    out: dict[tuple, list] = {}
+    for entry, by_bed in ensembles.items():
+        for bed, members in by_bed.items():
+            out.setdefault(tuple(members), []).append((entry, bed))
+    return list(out.items())
+
+
+#: a grouped rule's wildcard {eb}: `<entry>/impacts/<bed>`
+GROUP_SEPARATOR = "/impacts/"
+
+
+def group_pair(eb: str) -> tuple[str, str]:
+    """(entry, bed) of a grouped rule's {eb} wildcard."""
+    entry, _, bed = eb.partition(GROUP_SEPARATOR)
+    return entry, bed
+
+
+def group_template(members, pairs, path) -> list[str]:
+    """``path(entry, bed, case, v)`` of each member with {eb} standing for `<entry>/impacts/<bed>`
+    (the same for every pair of the group: its members are)."""
+    e, b = pairs[0]
+    prefix = f"results/ledger/{e}{GROUP_SEPARATOR}{b}/"
+    out = []
+    for c, v in members:
+        p = path(e, b, c, v)
+        if not p.startswith(prefix):
+            raise ValueError(f"{p}: not under {prefix}, the group's template cannot name it")
+        out.append("results/ledger/{eb}/" + p[len(prefix) :])
+    return out
+
+
 def targets() -> list[str]:
     """What the ledger makes: its table, the table beside the thesis's and its figure
     (:mod:`postprocess.ledger`)."""
