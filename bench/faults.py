@@ -169,6 +169,7 @@ def reference_run(base: Path) -> dict[str, str]:
     return digest_tree(work / "results")
 
 
+# long: the campaign's interruption loop: a fault, the recovery, the comparison, each logged as one record
 def interruptions(base: Path, reference: dict, n: int, rng: random.Random) -> tuple[list[dict], Path]:
     work = base / "interrupted"
     work.mkdir()

@@ -96,6 +96,7 @@ def write_bed(bed: Bed, work: Path, order: str = "lattice") -> tuple[Path, Path]
     return data, container
 
 
+# long: one benchmark run: the bed, the deck, the timing and its record
 def run(
     law: str, bed: Bed, data: Path, container: Path, materials: Path, steps: int, ranks: int, sort: int, work: Path
 ) -> dict:
@@ -159,6 +160,7 @@ def run(
     }
 
 
+# long: the benchmark's arguments and its interleaved rounds over sizes, ranks and laws
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=300)

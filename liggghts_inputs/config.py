@@ -365,6 +365,7 @@ class BedNames:
             raise InputError(f"{self.where}: mpi.particles_per_rank = {m['particles_per_rank']}: must be >= 0 (0: off)")
 
 
+# long: every run of the thesis's study and the ledger from one config; the parts it shares are its bases
 class Settings(Materials, StockRestitution, BedNames):
     """The checked configuration of the thesis's study, with the runs a target path names (a
     collision, an oblique collision, a settling, an impact) and the gap ledger's entries."""

@@ -94,6 +94,8 @@ def velocity_ratio_figure(settings, paths, png: Path, csv: Path):
     df.to_csv(csv, index=False, float_format="%.6g")
 
 
+# long: the thesis's quoted DEM values, case differences and experimental bands, each a block of rows beside
+#   the project's
 def ratio_table(settings, paths, csv: Path):
     """The project's velocity ratios beside the thesis's DEM values and the experimental bands."""
     df = load_impacts(paths)

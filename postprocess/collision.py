@@ -139,71 +139,102 @@ def _non_finite_summary(traj: Trajectory, col: Collision):
     return summary, series
 
 
-def analyse(traj: Trajectory, col: Collision):
-    """Summary dict and time series of one collision dump (see module docstring)."""
-    if not all(np.all(np.isfinite(traj[c])) for c in ("x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz")):
-        return _non_finite_summary(traj, col)
-    pair, law = col.pair, laws.law(col.law)
+#: what each energy term of a summary is (``energy.definitions``), by whether the law is the thesis's
+ENERGY_DEFINITIONS = {
+    "plastic_J": "closed form at the measured delta_max: loading-unloading loop area of F_cn (eqs 4.9-4.16)",
+    "adhesion_J": "closed form at the measured delta_max: net work of F_adh over approach and separation",
+    "damping_J": "measured (stock laws): integral of F_n v_n dt over the contact",
+    "friction_J": "measured: -integral of F_t . v_t dt",
+    "normal_work_measured_J": "measured: integral of F_n v_n dt (all normal-force losses)",
+    "loading_work_measured_J": "measured: integral of F_n d(delta) from first touch to delta_max",
+    "unloading_work_measured_J": "measured: -integral of F_n d(delta) from delta_max to separation",
+    "loop_measured_J": "measured: loading minus unloading work (= plastic + adhesion for the thesis law)",
+    "loop_closed_form_J": "closed form: plastic_J + adhesion_J",
+    "closure_J": "kinetic in + gravity work - kinetic out - plastic - adhesion - damping - friction",
+}
+ELASTIC_DEFINITION = {
+    True: "closed form at the measured delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2)",
+    False: "measured: -integral of F_n v_n dt after delta_max",
+}
+
+
+def _forces(traj: Trajectory, col: Collision) -> dict:
+    """The contact's time series: time, overlap, normal, relative velocity, the contact force on a
+    (the total less gravity and the applied pull), its normal part (repulsive > 0) and tangential
+    part, the approach speed (> 0) and the applied force."""
     t = traj.steps * col.dt
     delta, n, vrel = geometry(traj, col)
     m_a = traj["mass"][0, 0]
-    # contact force on a: the total less gravity and the applied pull
     applied = np.zeros((len(t), 3))
     applied[:, 2] -= col.gravity * m_a
     applied[:, 0] -= col.pull_rate * t
     f_a = traj.vector("f")[:, 0] - applied
-    F_n = -np.sum(f_a * n, axis=1)  # normal force, repulsive > 0
-    f_t = f_a + F_n[:, None] * n  # tangential part of the force on a
-    v_n = np.sum(vrel * n, axis=1)  # approach speed > 0
+    F_n = -np.sum(f_a * n, axis=1)
+    return {
+        "t": t,
+        "delta": delta,
+        "n": n,
+        "vrel": vrel,
+        "m_a": m_a,
+        "applied": applied,
+        "F_n": F_n,
+        "f_t": f_a + F_n[:, None] * n,
+        "v_n": np.sum(vrel * n, axis=1),
+    }
 
+
+def _episode(fs: dict, label: str) -> dict:
+    """When the contact began and ended: its first touch, its last separation, and whether the bodies
+    are apart and free at the end. An adhesive contact (the thesis law's neck, a JKR contact) holds on
+    past touching with a tension, so the overlap's sign alone does not say the bond has broken: free
+    is the normal force at most FREE_FORCE of the largest force of the run, the contact's or the
+    applied pull's (of which the contact force is what is left after subtracting it)."""
+    t, delta, F_n = fs["t"], fs["delta"], fs["F_n"]
     touching = delta > 0
     if not touching.any():
-        raise RuntimeError(f"{pair.label} at {col.v} m/s: the bodies never touched")
+        raise RuntimeError(f"{label}: the bodies never touched")
     i_start = int(np.argmax(touching))
-    t_start = _crossing(t, delta, i_start) if i_start > 0 else t[0]
     ends = np.nonzero(touching[:-1] & ~touching[1:])[0]
-    delta_max, i_max = _peak(t, delta)
-    F_max = float(np.max(F_n))
-    # apart at the end, and free: an adhesive contact (the thesis law's neck, a JKR contact) holds on
-    # past touching with a tension, so the overlap's sign alone does not say the bond has broken
-    # (free: the normal force at most FREE_FORCE of the largest force of the run, the contact's or the
-    # applied pull's, of which the contact force is what is left after subtracting it)
-    scale = max(float(np.max(np.abs(F_n))), float(np.max(np.abs(applied))))
+    scale = max(float(np.max(np.abs(F_n))), float(np.max(np.abs(fs["applied"]))))
     separated = bool(len(ends) and not touching[-1] and abs(F_n[-1]) <= FREE_FORCE * scale)
-    t_end = _crossing(t, delta, ends[-1] + 1) if separated else None
+    return {
+        "touching": touching,
+        "i_start": i_start,
+        "t_start": _crossing(t, delta, i_start) if i_start > 0 else t[0],
+        "ends": ends,
+        "separated": separated,
+        "t_end": _crossing(t, delta, ends[-1] + 1) if separated else None,
+    }
 
-    # yield as the law's own criterion decides it (None: a law whose contacts cannot yield)
-    d_el = law.yield_overlap(pair)
-    yielded = bool(delta_max > d_el) if d_el is not None else None
-    _, R_c, _ = theory.unloading_state(pair, delta_max)
-    F_adh = theory.adhesion_force(pair, R_c) if col.law == "gaebler" else 0.0
 
-    # plastic overlap measured on the unloading branch: (F_cn)^(2/3) is linear in delta
-    # for a Hertzian unloading curve; extrapolate its last 2-20 % to F_cn = 0
-    F_cn = F_n + F_adh
+def _plastic_overlap(fs: dict, ep: dict, col: Collision, i_max: int, F_adh: float, F_max: float):
+    """The plastic overlap measured on the unloading branch: (F_cn)^(2/3) is linear in delta for a
+    Hertzian unloading curve; its last 2-20 % extrapolated to F_cn = 0 (the thesis law only: a JKR
+    law's net force is not Hertzian on unloading)."""
+    t, delta = fs["t"], fs["delta"]
+    F_cn = fs["F_n"] + F_adh
     after = np.arange(len(t)) > i_max
-    sel = after & touching & (F_cn > 0.02 * F_max) & (F_cn < 0.2 * F_max)
-    if col.law == "gaebler" and sel.sum() >= 3:  # (a JKR law's net force is not Hertzian on unloading)
+    sel = after & ep["touching"] & (F_cn > 0.02 * F_max) & (F_cn < 0.2 * F_max)
+    if col.law == "gaebler" and sel.sum() >= 3:
         slope, icpt = np.polyfit(delta[sel], np.cbrt(F_cn[sel] ** 2), 1)
-        delta_p = float(max(-icpt / slope, 0.0))
-    else:
-        delta_p = None
+        return float(max(-icpt / slope, 0.0))
+    return None
 
-    # energy ledger [J]
+
+def _energy(traj: Trajectory, col: Collision, fs: dict, ep: dict, delta_max: float, i_max: int) -> dict:
+    """The energy ledger [J]: the thesis law's terms in closed form at the measured delta_max, a stock
+    law's measured; the measured work integrals of the first contact; the closure."""
+    pair, t, n, F_n, v_n = col.pair, fs["t"], fs["n"], fs["F_n"], fs["v_n"]
+    thesis = col.law == "gaebler"
     ke_in, ke_out = kinetic_energy(traj, 0), kinetic_energy(traj, -1)
-    omega = traj.vector("omega")
-    if pair.wall:
-        v_contact = vrel + np.cross(omega[:, 0], (traj["radius"][:, 0])[:, None] * n)
-    else:
-        v_contact = (
-            vrel
-            + np.cross(omega[:, 0], (traj["radius"][:, 0])[:, None] * n)
-            + np.cross(omega[:, 1], (traj["radius"][:, 1])[:, None] * n)
-        )
+    omega, radius = traj.vector("omega"), traj["radius"]
+    v_contact = fs["vrel"] + np.cross(omega[:, 0], radius[:, 0][:, None] * n)
+    if not pair.wall:
+        v_contact = v_contact + np.cross(omega[:, 1], radius[:, 1][:, None] * n)
     v_t = v_contact - np.sum(v_contact * n, axis=1)[:, None] * n
-    friction = float(-np.trapezoid(np.sum(f_t * v_t, axis=1), t))
+    friction = float(-np.trapezoid(np.sum(fs["f_t"] * v_t, axis=1), t))
     normal_work = float(np.trapezoid(F_n * v_n, t))  # energy the normal force took out of the motion
-    if col.law == "gaebler":
+    if thesis:
         plastic = theory.plastic_dissipation(pair, delta_max)
         adhesion = theory.adhesion_net_loss(pair, delta_max)
         elastic = theory.elastic_energy_at_max(pair, delta_max)
@@ -211,33 +242,68 @@ def analyse(traj: Trajectory, col: Collision):
         plastic, adhesion = 0.0, 0.0
         back = np.arange(len(t)) >= i_max
         elastic = float(-np.trapezoid((F_n * v_n)[back], t[back]))
-    damping = normal_work if col.law != "gaebler" else 0.0  # all of a stock law's loss
+    damping = normal_work if not thesis else 0.0  # all of a stock law's loss
     # the measured work integrals of the net normal force over the first contact, on the overlap:
     # approach (delta rising to delta_max) and restitution (falling back to 0)
-    first = slice(max(i_start - 1, 0), (ends[0] + 2) if len(ends) else len(t))
-    d1, F1 = np.clip(delta[first], 0.0, None), F_n[first]
+    ends = ep["ends"]
+    first = slice(max(ep["i_start"] - 1, 0), (ends[0] + 2) if len(ends) else len(t))
+    d1, F1 = np.clip(fs["delta"][first], 0.0, None), F_n[first]
     k_max = int(np.argmax(d1))
     w_load = float(np.trapezoid(F1[: k_max + 1], d1[: k_max + 1]))
     w_unload = float(-np.trapezoid(F1[k_max:], d1[k_max:]))
-    gravity_work = float(col.gravity * m_a * (traj["z"][0, 0] - traj["z"][-1, 0])) if pair.wall else 0.0
+    gravity_work = float(col.gravity * fs["m_a"] * (traj["z"][0, 0] - traj["z"][-1, 0])) if pair.wall else 0.0
     closure = ke_in + gravity_work - ke_out - plastic - adhesion - damping - friction
-    if col.pull_rate or not separated:
+    if col.pull_rate or not ep["separated"]:
         closure = None  # external work or a lasting contact: no collision ledger
-    v_in, v_out = float(v_n[0]), float(v_n[-1])
+    return {
+        "kinetic_in_J": ke_in,
+        "kinetic_out_J": ke_out,
+        "gravity_work_J": gravity_work,
+        "elastic_at_max_J": elastic,
+        "plastic_J": plastic,
+        "adhesion_J": adhesion,
+        "damping_J": damping,
+        "friction_J": friction,
+        "normal_work_measured_J": normal_work,
+        "loading_work_measured_J": w_load,
+        "unloading_work_measured_J": w_unload,
+        "loop_measured_J": w_load - w_unload,
+        "loop_closed_form_J": plastic + adhesion if thesis else None,
+        "closure_J": closure,
+        "closure_rel": closure / ke_in if closure is not None and ke_in > 0 else None,
+        "definitions": {"elastic_at_max_J": ELASTIC_DEFINITION[thesis], **ENERGY_DEFINITIONS},
+    }
 
+
+def analyse(traj: Trajectory, col: Collision):
+    """Summary dict and time series of one collision dump (see module docstring)."""
+    if not all(np.all(np.isfinite(traj[c])) for c in ("x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz")):
+        return _non_finite_summary(traj, col)
+    pair, law = col.pair, laws.law(col.law)
+    fs = _forces(traj, col)
+    t, delta, F_n, v_n = fs["t"], fs["delta"], fs["F_n"], fs["v_n"]
+    ep = _episode(fs, f"{pair.label} at {col.v} m/s")
+    separated = ep["separated"]
+    delta_max, i_max = _peak(t, delta)
+    F_max = float(np.max(F_n))
+    # yield as the law's own criterion decides it (None: a law whose contacts cannot yield)
+    d_el = law.yield_overlap(pair)
+    _, R_c, _ = theory.unloading_state(pair, delta_max)
+    F_adh = theory.adhesion_force(pair, R_c) if col.law == "gaebler" else 0.0
+    v_in, v_out = float(v_n[0]), float(v_n[-1])
     summary = {
-        "contact_time_s": (t_end - t_start) if separated else None,
-        "contact_start_s": float(t_start),
-        "contact_end_s": t_end,
+        "contact_time_s": (ep["t_end"] - ep["t_start"]) if separated else None,
+        "contact_start_s": float(ep["t_start"]),
+        "contact_end_s": ep["t_end"],
         "separated": separated,
         "stuck": not separated,
         "restitution": (-v_out / v_in) if separated and v_in > 0 else None,
         "max_overlap_m": float(delta_max),
         "max_force_N": F_max,
-        "max_tension_N": float(max(0.0, -np.min(F_n[touching]))),
-        "plastic_overlap_m": delta_p,
+        "max_tension_N": float(max(0.0, -np.min(F_n[ep["touching"]]))),
+        "plastic_overlap_m": _plastic_overlap(fs, ep, col, i_max, F_adh, F_max),
         "plastic_overlap_theory_m": law.plastic_overlap_theory(pair, delta_max),
-        "yielded": yielded,
+        "yielded": bool(delta_max > d_el) if d_el is not None else None,
         "elastic_limit_overlap_m": d_el,
         "dt_s": col.dt,
         "hertz_contact_time_s": col.tau,
@@ -247,41 +313,7 @@ def analyse(traj: Trajectory, col: Collision):
         # the normal force at the end: 0 once the contact has broken (an adhesive neck holds on past
         # touching, so "separated", the overlap's sign, alone does not say the bodies are free)
         "normal_force_end_N": float(F_n[-1]),
-        "energy": {
-            "kinetic_in_J": ke_in,
-            "kinetic_out_J": ke_out,
-            "gravity_work_J": gravity_work,
-            "elastic_at_max_J": elastic,
-            "plastic_J": plastic,
-            "adhesion_J": adhesion,
-            "damping_J": damping,
-            "friction_J": friction,
-            "normal_work_measured_J": normal_work,
-            "loading_work_measured_J": w_load,
-            "unloading_work_measured_J": w_unload,
-            "loop_measured_J": w_load - w_unload,
-            "loop_closed_form_J": plastic + adhesion if col.law == "gaebler" else None,
-            "closure_J": closure,
-            "closure_rel": closure / ke_in if closure is not None and ke_in > 0 else None,
-            "definitions": {
-                "elastic_at_max_J": (
-                    "closed form at the measured delta_max: (2/5) k(R_c) (delta_max - delta_p)^(5/2)"
-                    if col.law == "gaebler"
-                    else "measured: -integral of F_n v_n dt after delta_max"
-                ),
-                "plastic_J": "closed form at the measured delta_max: loading-unloading loop area of F_cn "
-                "(eqs 4.9-4.16)",
-                "adhesion_J": "closed form at the measured delta_max: net work of F_adh over approach and separation",
-                "damping_J": "measured (stock laws): integral of F_n v_n dt over the contact",
-                "friction_J": "measured: -integral of F_t . v_t dt",
-                "normal_work_measured_J": "measured: integral of F_n v_n dt (all normal-force losses)",
-                "loading_work_measured_J": "measured: integral of F_n d(delta) from first touch to delta_max",
-                "unloading_work_measured_J": "measured: -integral of F_n d(delta) from delta_max to separation",
-                "loop_measured_J": "measured: loading minus unloading work (= plastic + adhesion for the thesis law)",
-                "loop_closed_form_J": "closed form: plastic_J + adhesion_J",
-                "closure_J": "kinetic in + gravity work - kinetic out - plastic - adhesion - damping - friction",
-            },
-        },
+        "energy": _energy(traj, col, fs, ep, delta_max, i_max),
     }
     if col.law == "gaebler":
         el, pl = theory.energy_history(pair, delta)

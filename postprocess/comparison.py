@@ -218,6 +218,8 @@ def snapshot_figure(settings, paths: dict, png: Path):
     plt.close(fig)
 
 
+# long: one block of rows per compared observable (restitution, bed ratios, bed energy, steel bed), then the
+#   wide table and its HTML
 def comparison_table(settings, restitution_csv: Path, ratio_csv: Path, steel_csv: Path, csv: Path, html: Path):
     """law_comparison.csv: every observable per law with the thesis's DEM and experimental values."""
     speeds = settings.cfg["comparison"]["table_speeds"]

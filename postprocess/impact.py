@@ -218,6 +218,8 @@ def printed_bed_energy(out: Path) -> float:
     return float(words[words.index("ke_bed") + 1]) + float(words[words.index("rke_bed") + 1])
 
 
+# long: an impact summary's fields in the order the summary lists them, each from the dump's incident and
+#   contacts
 def analyse(imp: Impact, out: Path) -> dict:
     s = imp.settling
     inc = read_dump(dump_file(out, "dump.incident"))

@@ -134,6 +134,7 @@ def summarise(col: Collision, theta_deg: float, run_dir: Path, dest: Path | None
     return summary
 
 
+# long: the oblique table and its two-panel figure from the same rows
 def outputs(paths, csv: Path, png: Path):
     """The sweep's table and figure: e_t and the rebound angle against theta, DEM and theory."""
     import json

@@ -73,6 +73,8 @@ def render_sequence(
     ]
 
 
+# long: one PyVista scene: the cut, the spheres, the colours, the camera and the frame, in the order VTK needs
+#   them
 def render_cutaway(
     traj: Trajectory,
     frames: list[int],

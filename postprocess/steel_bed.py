@@ -90,6 +90,8 @@ def _zero_in_episode(t, v, episode):
     return tv if tv is not None and (b is None or tv <= b) else None
 
 
+# long: Fig 4.11's event times, each defined per contact episode (EVENT_DEFINITIONS), read off one history
+#   dump
 def analyse_history(settings, summary_path: Path) -> dict:
     """Event times, force maxima and the series behind Fig 4.11 from a `history` sequence."""
     s = json.loads(Path(summary_path).read_text())
@@ -159,103 +161,56 @@ def analyse_history(settings, summary_path: Path) -> dict:
     }
 
 
-def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path):
-    """Fig 4.11 (b velocity, c displacement, d contact force) and the table of numbers.
+def _law_rows(law: str, imp: dict, h: dict, tau: float) -> list[dict]:
+    """The table's rows of one law's run: its events, its contact episodes' ends, the observables the
+    thesis quotes (with its DEM and experiment values), and the scales beside them."""
 
-    One column of three panels per law (the thesis's b, c, d), so that every panel carries the
-    four particles of one run; dotted lines are the thesis's event times, markers the project's
-    (events defined per contact episode: EVENT_DEFINITIONS)."""
-    laws = sorted({k.rsplit("_", 1)[0] for k in inputs}, key=lambda law: (law != "gaebler", law))
-    rows, series, drawn = [], [], []
-    colours = {"incident": "tab:red", "target": "tab:blue", "particle 2": "tab:green", "bottom middle": "tab:purple"}
-    sb = settings.cfg["steel_bed"]
-    pair = Pair(settings.material(sb["incident"]), settings.bed(sb["bed"]).material)
-    tau = theory.hertz_contact_time(pair, sb["v"])
-    for law in laws:
-        imp = json.loads(Path(inputs[f"{law}_impact"]).read_text())
-        hist = json.loads(Path(inputs[f"{law}_history"]).read_text())
-        failed = imp.get("engine_failure") or hist.get("engine_failure")
-        if failed:  # e.g. LIGGGHTS's thornton_ning producing NaN: reported, not drawn
-            rows.append(
-                {
-                    "law": law,
-                    "observable": "engine failure",
-                    "project": None,
-                    "thesis_dem": None,
-                    "experiment": None,
-                    "note": failed.splitlines()[-1][:200],
-                }
-            )
-            continue
-        h = analyse_history(settings, inputs[f"{law}_history"])
-        ts = h["series"]
-        ts = ts[(ts.t_s <= 0.6e-3) & (ts.t_s >= -0.02e-3)]
-        drawn.append((law, h, ts))
-        for ev, tv in h["events_s"].items():
-            rows.append(
-                {
-                    "law": law,
-                    "observable": f"event: {ev} [ms]",
-                    "project": 1e3 * tv if tv is not None else None,
-                    "thesis_dem": thesis.STEEL_BED_EVENTS_MS[ev],
-                    "experiment": None,
-                    "note": EVENT_DEFINITIONS[ev] if tv is not None else "never: " + EVENT_DEFINITIONS[ev],
-                }
-            )
-        for name, tv in h["episode_ends_s"].items():
-            rows.append(
-                {
-                    "law": law,
-                    "observable": f"{name} [ms]",
-                    "project": 1e3 * tv if tv is not None else None,
-                    "thesis_dem": None,
-                    "experiment": None,
-                }
-            )
-        t_c = (imp["last_separation_s"] - imp["first_contact_s"]) if imp["last_separation_s"] else None
-        vals = {
-            "incident contact time [ms]": 1e3 * t_c if t_c else None,
-            "rebound velocity [m/s]": imp["rebound_velocity_mps"],
-            "first force maximum, target-incident [ms]": 1e3 * h["force_max_target_incident_s"],
-            "first force maximum, target-particle 2 [ms]": 1e3 * h["force_max_target_particle2_s"],
-            "force propagation speed [m/s]": h["propagation_speed_mps"],
+    def row(observable, project, thesis_dem=None, experiment=None, **note):
+        return {
+            "law": law,
+            "observable": observable,
+            "project": project,
+            "thesis_dem": thesis_dem,
+            "experiment": experiment,
+            **note,
         }
-        for key, val in vals.items():
-            dem, exp = thesis.STEEL_BED[key]
-            rows.append(
-                {
-                    "law": law,
-                    "observable": key,
-                    "project": val,
-                    "thesis_dem": dem,
-                    "experiment": exp,
-                    "note": "first contact to final separation" if key.startswith("incident contact") else None,
-                }
-            )
-        rows.append(
-            {
-                "law": law,
-                "observable": "incident velocity after its first contact [m/s]",
-                "project": h["incident_velocity_after_first_contact_mps"],
-                "thesis_dem": None,
-                "experiment": None,
-            }
+
+    def ms(tv):
+        return 1e3 * tv if tv is not None else None
+
+    rows = [
+        row(
+            f"event: {ev} [ms]",
+            ms(tv),
+            thesis.STEEL_BED_EVENTS_MS[ev],
+            note=EVENT_DEFINITIONS[ev] if tv is not None else "never: " + EVENT_DEFINITIONS[ev],
         )
-        rows.append(
-            {
-                "law": law,
-                "observable": "steel-steel Hertz contact time at the impact speed, eq 4.4 [ms]",
-                "project": 1e3 * tau,
-                "thesis_dem": None,
-                "experiment": None,
-            }
-        )
-        for key, val in (
-            ("speed of sound in steel, bar sqrt(E/rho) [m/s]", h["sound_speed_bar_mps"]),
-            ("speed of sound in steel, longitudinal [m/s]", h["sound_speed_longitudinal_mps"]),
-        ):
-            rows.append({"law": law, "observable": key, "project": val, "thesis_dem": None, "experiment": None})
-        series.append(ts.assign(law=law))
+        for ev, tv in h["events_s"].items()
+    ]
+    rows += [row(f"{name} [ms]", ms(tv)) for name, tv in h["episode_ends_s"].items()]
+    t_c = (imp["last_separation_s"] - imp["first_contact_s"]) if imp["last_separation_s"] else None
+    quoted = {
+        "incident contact time [ms]": 1e3 * t_c if t_c else None,
+        "rebound velocity [m/s]": imp["rebound_velocity_mps"],
+        "first force maximum, target-incident [ms]": 1e3 * h["force_max_target_incident_s"],
+        "first force maximum, target-particle 2 [ms]": 1e3 * h["force_max_target_particle2_s"],
+        "force propagation speed [m/s]": h["propagation_speed_mps"],
+    }
+    for key, val in quoted.items():
+        note = "first contact to final separation" if key.startswith("incident contact") else None
+        rows.append(row(key, val, *thesis.STEEL_BED[key], note=note))
+    rows += [
+        row("incident velocity after its first contact [m/s]", h["incident_velocity_after_first_contact_mps"]),
+        row("steel-steel Hertz contact time at the impact speed, eq 4.4 [ms]", 1e3 * tau),
+        row("speed of sound in steel, bar sqrt(E/rho) [m/s]", h["sound_speed_bar_mps"]),
+        row("speed of sound in steel, longitudinal [m/s]", h["sound_speed_longitudinal_mps"]),
+    ]
+    return rows
+
+
+def _plot(drawn: list, sb: dict, png: Path) -> None:
+    """Fig 4.11's panels: one column of three (velocity, displacement, contact force) per law drawn."""
+    colours = {"incident": "tab:red", "target": "tab:blue", "particle 2": "tab:green", "bottom middle": "tab:purple"}
     n = max(len(drawn), 1)
     fig, axes = plt.subplots(
         3, n, figsize=(4.2 * n + 1.0, 9.5), sharex=True, sharey="row", layout="constrained", squeeze=False
@@ -303,6 +258,42 @@ def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path)
     )
     save_figure(fig, png, dpi=130)
     plt.close(fig)
+
+
+def steel_bed_outputs(settings, inputs: dict, png: Path, csv: Path, table: Path):
+    """Fig 4.11 (b velocity, c displacement, d contact force) and the table of numbers.
+
+    One column of three panels per law (the thesis's b, c, d), so that every panel carries the
+    four particles of one run; dotted lines are the thesis's event times, markers the project's
+    (events defined per contact episode: EVENT_DEFINITIONS)."""
+    laws = sorted({k.rsplit("_", 1)[0] for k in inputs}, key=lambda law: (law != "gaebler", law))
+    rows, series, drawn = [], [], []
+    sb = settings.cfg["steel_bed"]
+    pair = Pair(settings.material(sb["incident"]), settings.bed(sb["bed"]).material)
+    tau = theory.hertz_contact_time(pair, sb["v"])
+    for law in laws:
+        imp = json.loads(Path(inputs[f"{law}_impact"]).read_text())
+        hist = json.loads(Path(inputs[f"{law}_history"]).read_text())
+        failed = imp.get("engine_failure") or hist.get("engine_failure")
+        if failed:  # e.g. LIGGGHTS's thornton_ning producing NaN: reported, not drawn
+            rows.append(
+                {
+                    "law": law,
+                    "observable": "engine failure",
+                    "project": None,
+                    "thesis_dem": None,
+                    "experiment": None,
+                    "note": failed.splitlines()[-1][:200],
+                }
+            )
+            continue
+        h = analyse_history(settings, inputs[f"{law}_history"])
+        ts = h["series"]
+        ts = ts[(ts.t_s <= 0.6e-3) & (ts.t_s >= -0.02e-3)]
+        drawn.append((law, h, ts))
+        rows += _law_rows(law, imp, h, tau)
+        series.append(ts.assign(law=law))
+    _plot(drawn, sb, png)
     (pd.concat(series) if series else pd.DataFrame()).to_csv(csv, index=False, float_format="%.6g")
     out = pd.DataFrame(rows)
     table.parent.mkdir(parents=True, exist_ok=True)

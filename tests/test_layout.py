@@ -147,3 +147,37 @@ def test_the_docs_cite_what_a_reader_can_open():
             if target.startswith("http"):
                 continue
             assert (page.parent / target).exists(), f"{page.relative_to(ROOT)}: link to {target}"
+
+
+#: the sizes past which a class or a function needs a reason written beside it: a comment
+#: "# long: <why>" in the comment block right above its ``class``/``def`` (or its decorators)
+MAX_CLASS_LINES, MAX_FUNCTION_LINES = 150, 60
+SIZED = ("liggghts_inputs", "postprocess", "tools", "bench", "rules")
+
+
+def _long_without_reason(path: Path) -> list[str]:
+    text = path.read_text()
+    lines = text.splitlines()
+    out = []
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.ClassDef):
+            limit = MAX_CLASS_LINES
+        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            limit = MAX_FUNCTION_LINES
+        else:
+            continue
+        size = node.end_lineno - node.lineno + 1
+        first = min([node.lineno, *(d.lineno for d in node.decorator_list)])
+        above, k = [], first - 2
+        while k >= 0 and lines[k].strip().startswith("#"):  # the comment block right above it
+            above.append(lines[k].strip())
+            k -= 1
+        if size > limit and not any(c.startswith("# long:") for c in above):
+            out.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}: {size} lines (limit {limit})")
+    return out
+
+
+def test_every_long_class_and_function_says_why():
+    """CONTRIBUTING.md: no class over 150 lines and no function over 60 without a reason beside it."""
+    found = [hit for top in SIZED for p in sorted((ROOT / top).rglob("*.py")) for hit in _long_without_reason(p)]
+    assert not found, "long without a '# long:' reason above it:\n" + "\n".join(found)

@@ -260,6 +260,7 @@ def parse(argv) -> argparse.Namespace:
     return a
 
 
+# long: the command's steps in order: the run with its progress ticker, the timing record, the costs kept
 def main(argv=None) -> int:
     a = parse(argv)
     costs = load_costs(Path(a.target).name, (COSTS, LOCAL_COSTS))

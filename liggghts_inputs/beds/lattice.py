@@ -18,6 +18,8 @@ CASE_ANGLE_DEG = {1: 90.0, 2: 60.0, 3: 75.0}
 STACKINGS = ("orthorhombic", "rectangular")
 
 
+# long: one lattice bed's geometry (sizes, sites, targets, impact points, its include) from the same dozen
+#   fields; its methods are short
 @dataclass(frozen=True)
 class Bed(Container):
     """A lattice bed in its container.

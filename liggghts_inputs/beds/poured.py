@@ -58,6 +58,8 @@ def _normal_classes(mean: float, sd: float, k: int) -> tuple[float, ...]:
     return tuple(out)
 
 
+# long: one poured bed's geometry and its pour (classes, capacity, insertion, impact points, its include); its
+#   methods are short
 @dataclass(frozen=True)
 class PouredBed(Container):
     """A bed poured at random by LIGGGHTS's own insertion (``fix insert/pack``) and settled.
@@ -205,6 +207,7 @@ class PouredBed(Container):
             n += 1
         return out
 
+    # long: the pour's include is one LIGGGHTS script, written top to bottom in the order the engine reads it
     def create_atoms_include(
         self,
         atom_type: int = 1,

@@ -429,6 +429,8 @@ def _public_variables(variables: dict) -> dict:
     return {k: str(v) for k, v in variables.items()}
 
 
+# long: one run's life in order (scratch, launch, checks, records, compression, the move into place) under one
+#   scratch lock and one disk-full handler; half of it is the docstring
 def run_deck(
     deck: str,
     variables: dict[str, object],

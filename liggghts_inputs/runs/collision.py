@@ -92,6 +92,7 @@ def tangential_variables(law: str, tangential: str) -> dict:
     return {"sticking": int(tangential == "history")} if law == "gaebler" else {}
 
 
+# long: a collision's checks, its deck variables and its record, each short, from one set of fields
 @dataclass(frozen=True)
 class Collision:
     """One collision to run.

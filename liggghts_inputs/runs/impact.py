@@ -102,6 +102,7 @@ def _materials(bed: Bed, incident: Material, mu_rule):
     return types, [[mu_rule(a, b) for b in types] for a in types]
 
 
+# long: a settling's checks (a third of it), its deck variables and its record, from one set of fields
 @dataclass(frozen=True)
 class Settling:
     """Settling a bed for one law.
@@ -421,6 +422,7 @@ def simulate_settling(
     )
 
 
+# long: an impact's checks, start point, deck variables and record, from one set of fields
 @dataclass(frozen=True)
 class Impact:
     """One impact on a settled bed.
@@ -630,6 +632,8 @@ def thin_incident_dump(path: Path, keep_every: int, gravity: float) -> dict:
     return {"frames": len(frames), "kept": len(keep), "keep_every": keep_every}
 
 
+# long: the impact's run in order: the bed's validity, the start point on its surface, the launch, the thinned
+#   dump
 def simulate_impact(
     imp: Impact,
     bed_run: Path,
