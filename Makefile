@@ -5,6 +5,11 @@ SHELL  := /bin/bash
 VENV   := .venv
 CORES  ?= $(shell nproc)
 SNAKE  := $(VENV)/bin/snakemake
+# the set-up steps of a command (the venv, the engine, the rendering libraries) run side by side, the
+# venv's downloads while the engine compiles (the commands themselves one after another); their
+# apt-get calls take turns on one lock
+SETUP  := @$(MAKE) --no-print-directory -j3
+APT    := flock $${TMPDIR:-/tmp}/bed-impact-dem-apt.lock env DEBIAN_FRONTEND=noninteractive apt-get
 
 # Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
 RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
@@ -12,23 +17,27 @@ RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx
 .PHONY: figures studies mechanisms test check engine venv render-libs report bench clean
 
 # every figure and table of the thesis's own study (minutes), then the HTML report
-figures: venv engine render-libs
+figures:
+	$(SETUP) venv engine render-libs
 	$(VENV)/bin/python tools/run.py all --cores $(CORES)
 	$(SNAKE) --cores $(CORES) --report results/report.html
 
 # the two large studies, the gap ledger and the fouling study (says how long before it starts)
-studies: venv engine render-libs
+studies:
+	$(SETUP) venv engine render-libs
 	$(VENV)/bin/python tools/run.py studies --cores $(CORES)
 	$(SNAKE) studies --cores $(CORES) --report results/report_studies.html
 
 # the mechanism study of the fouling study's powdery bed (says how long before it starts)
-mechanisms: venv engine render-libs
+mechanisms:
+	$(SETUP) venv engine render-libs
 	$(VENV)/bin/python tools/run.py mechanisms --cores $(CORES)
 
 # lint and the formatters' check (ruff for Python, snakefmt for the Snakefile and rules/; settings in
 # pyproject.toml), then the suite on every core, one test file per worker, the longest files first
 # (tests/conftest.py LONGEST_FIRST)
-test: venv engine
+test:
+	$(SETUP) venv engine
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
 	$(VENV)/bin/snakefmt --check Snakefile rules
@@ -49,7 +58,7 @@ venv: $(VENV)/.installed
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	@python3 -c 'import venv, ensurepip' 2>/dev/null || { \
-	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv; \
+	  if [ "$$(id -u)" = 0 ]; then $(APT) update -qq && $(APT) install -y -qq python3-venv; \
 	  else echo "missing Debian package python3-venv (sudo apt-get install python3-venv)"; exit 1; fi; }
 	python3 -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
@@ -60,13 +69,15 @@ $(VENV)/.installed: requirements.txt pyproject.toml
 render-libs:
 	@missing=$$(for p in $(RENDER_PKGS); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
-	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	  if [ "$$(id -u)" = 0 ]; then $(APT) update -qq && $(APT) install -y -qq --no-install-recommends $$missing; \
 	  else echo "missing Debian packages for off-screen rendering: $$missing (sudo apt-get install $$missing)"; exit 1; fi; fi
 
-report: venv engine render-libs
+report:
+	$(SETUP) venv engine render-libs
 	$(SNAKE) --cores $(CORES) --report results/report.html
 
-bench: venv engine
+bench:
+	$(SETUP) venv engine
 	bash bench/run_all.sh
 
 clean:

@@ -43,8 +43,10 @@ ensure_packages() {
   [ ${#missing[@]} -eq 0 ] && return 0
   if [ "$(id -u)" -eq 0 ]; then
     say "installing ${missing[*]}"
-    apt-get update -qq >&2
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+    # one apt-get at a time: the Makefile's other set-up steps may install beside this one
+    local lock="${TMPDIR:-/tmp}/bed-impact-dem-apt.lock"
+    flock "$lock" apt-get update -qq >&2
+    flock "$lock" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
   else
     die "missing Debian packages: ${missing[*]} (run: sudo apt-get install ${missing[*]})"
   fi
