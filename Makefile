@@ -14,7 +14,7 @@ APT    := flock $${TMPDIR:-/tmp}/bed-impact-dem-apt.lock env DEBIAN_FRONTEND=non
 # Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
 RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
 
-.PHONY: figures studies mechanisms test check engine venv render-libs report bench clean
+.PHONY: figures studies mechanisms history test check engine venv render-libs report bench clean
 
 # every figure and table of the thesis's own study (minutes), then the HTML report
 figures:
@@ -32,6 +32,11 @@ studies:
 mechanisms:
 	$(SETUP) venv engine render-libs
 	$(VENV)/bin/python tools/run.py mechanisms --cores $(CORES)
+
+# the bed-history study: fouling beds whose contacts have already yielded (says how long before it starts)
+history:
+	$(SETUP) venv engine render-libs
+	$(VENV)/bin/python tools/run.py history --cores $(CORES)
 
 # lint and the formatters' check (ruff for Python, snakefmt for the Snakefile and rules/; settings in
 # pyproject.toml), then the suite on every core, one test file per worker, the longest files first

@@ -76,6 +76,7 @@ include: "rules/comparison.smk"
 include: "rules/studies.smk"
 include: "rules/ledger.smk"
 include: "rules/fouling.smk"
+include: "rules/history.smk"
 
 
 # `make figures`: the thesis's own study, in minutes
@@ -94,3 +95,9 @@ rule studies:
 rule mechanisms:
     input:
         mechanisms.targets(),
+
+
+# `make history`: the bed-history study, fouling beds whose contacts have already yielded (docs/fouling.md)
+rule history:
+    input:
+        history.targets(),

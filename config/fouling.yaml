@@ -96,6 +96,17 @@ fouling:
     # the single contact: these laws, these batches' incidents (null: all), the engine's bisection of the
     # sticking velocity to `rel` of the speed, and `grid_points` speeds of e(v)
     single_contact: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
+  # the bed-history study (`make history`; docs/fouling.md, "Beds with a history"): beds whose contacts
+  # have already yielded, each an entry of the variants below whose purpose is "bed history", beside
+  # the configured (fresh) bed, at `speeds` for every batch (results/tables/fouling_history.csv), and
+  # the beds' own history (results/tables/fouling_history_beds.csv, results/figures/fouling_history_beds.png)
+  history:
+    speeds: *mechanism_speeds
+    entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k]
+  # how the lid of a pressed bed moves (fouling.beds.<name>.press): LIGGGHTS's servo wall, at most
+  # `speed`, holding the stress for `time` (its approach included), then removed; the bed relaxes,
+  # damped, for `relax` before the settling's undamped check
+  press: {speed: 0.05, time: 1.0e-4, relax: 5.0e-5, gain: 3.0}
   # the thresholds located (results/tables/fouling_edges.csv; postprocess/fouling_edges.py): each
   # variant's removal onset and bounce window edges, bracketed by its map's speeds and bisected with a
   # full ensemble at each new speed until the bracket lies within `width` of its middle
@@ -273,6 +284,56 @@ fouling:
       hypothesis: "velocity Verlet evaluates friction with the half-step velocity and the thesis law's kinetic friction is regularized per step, which can make adhesive grains stick that should not (LAMMPS's synchronized_verlet answers this): if sticking is an integration artefact, halving the step moves the bounce probability"
       set:
         fouling: {dt_fraction: 0.025, speeds: *mechanism_speeds}
+    # --- the bed-history study (fouling.history): the configured bed, pressed after its settling under a
+    # flat lid to a consolidation stress sigma_c and released (the settling's law, adhesion included).
+    # Where yielding starts: a contact of two 29 um bronze spheres yields at F_el = 5.5 uN of repulsive
+    # force (eq 4.20), and adhesion already loads it with F_adh = 1.8 uN at rest (the fresh bed's
+    # largest overlap is 0.90 of the elastic limit), so a load of 3.6 uN more yields it. Under a
+    # stress sigma a contact carries on average pi d^2 sigma / (phi Z) (phi 0.60, Z 3.0: the fresh
+    # bed's), which reaches 3.6 uN at 2.5 kPa; the strongest contacts of a random packing carry about
+    # three times the mean, so the first yield near 1 kPa. The grid: 0.3 kPa (below any yield), 1 and
+    # 3 kPa (the first contacts, then about the mean one), 10, 30 and 100 kPa (4 to 40 times that).
+    # Written before the runs: a contact that has yielded reloads elastically up to its largest past
+    # force and holds its adhesion over the larger unloading radius R_c (eq 4.17), so a pressed bed
+    # should take less of the incident's energy into new yielding (bounce from a lower threshold, more
+    # often) and hold its particles harder (removal later); past some sigma_c the bed is so stiff and
+    # its necks so strong that it behaves as the sintered bed (always a bounce, no removal)
+    pressed300:
+      label: "pressed to 0.3 kPa (below the first yield)"
+      purpose: "bed history"
+      hypothesis: "below the first contact's yield the press only rearranges the bed a little: the outcomes are the fresh bed's within their intervals (the control of the grid)"
+      set:
+        fouling: {beds: {p300: {particles: 1200, width: 12, press: {stress: 300.0}}}, bed: p300, speeds: *mechanism_speeds}
+    pressed1k:
+      label: "pressed to 1 kPa"
+      purpose: "bed history"
+      hypothesis: "the strongest contacts yield: a few per cent of the contacts, not enough to change what the incident meets at the surface"
+      set:
+        fouling: {beds: {p1k: {particles: 1200, width: 12, press: {stress: 1000.0}}}, bed: p1k, speeds: *mechanism_speeds}
+    pressed3k:
+      label: "pressed to 3 kPa"
+      purpose: "bed history"
+      hypothesis: "about the mean contact yields: if yielded contacts give the incident back, bounce appears here for the 29 and 52 um incidents, and removal drops"
+      set:
+        fouling: {beds: {p3k: {particles: 1200, width: 12, press: {stress: 3000.0}}}, bed: p3k, speeds: *mechanism_speeds}
+    pressed10k:
+      label: "pressed to 10 kPa"
+      purpose: "bed history"
+      hypothesis: "most contacts have yielded, with elastic ranges several times the fresh one's: the bed is elastic to an incident whose contact forces stay below the press's, so bounce is more frequent than at 3 kPa"
+      set:
+        fouling: {beds: {p10k: {particles: 1200, width: 12, press: {stress: 10000.0}}}, bed: p10k, speeds: *mechanism_speeds}
+    pressed30k:
+      label: "pressed to 30 kPa"
+      purpose: "bed history"
+      hypothesis: "as 10 kPa, stronger: the bed's necks (adhesion over R_c) hold most of its particles against the incident, so removal needs higher speeds than on the fresh bed"
+      set:
+        fouling: {beds: {p30k: {particles: 1200, width: 12, press: {stress: 30000.0}}}, bed: p30k, speeds: *mechanism_speeds}
+    pressed100k:
+      label: "pressed to 100 kPa"
+      purpose: "bed history"
+      hypothesis: "the bed is a nearly rigid, strongly bonded network, as the sintered one: the incident bounces at both speeds and removes nothing (the upper end of the grid, past the experiment's powdery bed)"
+      set:
+        fouling: {beds: {p100k: {particles: 1200, width: 12, press: {stress: 100000.0}}}, bed: p100k, speeds: *mechanism_speeds}
     # the sintered bed (thesis 3.1.4: it always bounces) under the same changes
     sintered_mech:
       label: "sintered bed (52 um, X/D = 0.24)"

@@ -448,7 +448,25 @@ properties:
             depth: {type: [integer, "null"], default: null, description: "depth of the periodic cell [mean diameters] (null: the width)"}
             seed: {type: integer, default: 1, description: "seed of the pour's (or the deposition's) random numbers"}
             deposited: {type: boolean, default: false, description: "true: the bed grows by ballistic deposition, each particle stuck where it first touches (liggghts_inputs/beds/deposited.py; the pour's settings are not used)"}
+            press:
+              type: [object, "null"]
+              default: null
+              additionalProperties: false
+              description: "a bed with a history: after its settling, pressed under a flat lid to a consolidation stress and released (fouling.press says how the lid moves; null: not pressed)"
+              required: [stress]
+              properties:
+                stress: {type: number, description: "the consolidation stress: the lid's force over the periodic cell's area [Pa]"}
       bed: {type: string, description: "the bed of the regime map (a name in beds)"}
+      press:
+        type: object
+        additionalProperties: false
+        description: "how the lid of a pressed bed (beds.<name>.press) moves: LIGGGHTS's servo wall, with the settling's drag on"
+        default: {}
+        properties:
+          speed: {type: number, default: 0.05, description: "the lid's largest speed [m/s]"}
+          time: {type: number, default: 1.0e-4, description: "how long the servo holds the lid at the stress, its approach included [s]"}
+          relax: {type: number, default: 5.0e-5, description: "the damped stretch after the lid is removed [s]"}
+          gain: {type: number, default: 3.0, description: "the servo's proportional gain: its speed is `speed` times the gain times the force's relative error"}
       pour:
         type: object
         additionalProperties: false
@@ -552,6 +570,14 @@ properties:
         description: "the sintered-bed figure and table (results/figures/fouling_sintered.png): these variants' maps beside thesis 3.1.4's ranges"
         properties:
           variants: {type: array, items: {type: string}, default: [], description: "the variants drawn (names in variants)"}
+      history:
+        type: object
+        additionalProperties: false
+        default: {entries: []}
+        description: "the bed-history study (results/tables/fouling_history.csv): these variants (main: the configured, fresh bed), each a bed with a history, at `speeds` for every batch"
+        properties:
+          speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [0.5, 0.889], description: "the table's speeds [m/s]"}
+          entries: {type: array, items: {type: string}, default: [], description: "the variants of the study (names in variants; main: the configured study)"}
       mechanisms:
         type: object
         additionalProperties: false

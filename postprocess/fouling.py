@@ -22,6 +22,7 @@ incident's last contact or at ``t_max``):
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -162,6 +163,79 @@ def add_connectivity(summary_path: Path, period: tuple, d: float | None = None, 
     if d is not None and period[0] and period[1]:
         s["solid_fraction"] = bulk_solid_fraction(pos[:, 2], st["radius"][bed], period[0] * period[1], 2.0 * d)
         s["coordination_number"] = 2.0 * s["contacts"] / int(bed.sum())
+    write_json(summary_path, s)
+    return s
+
+
+#: the quantiles of the contacts' largest past overlap over their elastic limit that a bed's summary
+#: gives, and the edges of its histogram (in units of the elastic limit)
+HISTORY_QUANTILES = (0.1, 0.5, 0.9, 0.99)
+HISTORY_BINS = (0.0, 0.25, 0.5, 0.75, 0.9, 1.0, 1.5, 2.0, 3.0, 5.0, 10.0, 30.0, 100.0, math.inf)
+
+
+def contact_history(st, run_dir: Path) -> dict:
+    """A settled bed's history, as its particle-particle contacts hold it: each contact's largest past
+    overlap delta_max (the law's history) over the elastic limit of its pair (eq 4.20's overlap for the
+    two radii, :func:`liggghts_inputs.physics.theory.elastic_limit_overlap`); the share of contacts
+    that have yielded (delta_max above it, the thesis law's criterion), the quantiles and a histogram
+    of the ratio; and for a pressed bed (``st.press_stress``) the stress its lid reached: the mean
+    force over the second half of the hold, and the largest, over the cell's area. None where the law's
+    history holds no delta_max (laws other than the thesis's)."""
+    from liggghts_inputs.engine.launch import read_record
+    from liggghts_inputs.physics import theory
+    from liggghts_inputs.physics.materials import Pair
+
+    from .dump import read_local_dump
+
+    if st.law != "gaebler":
+        return {"history": None, "history_not_given_because": f"law {st.law}'s history holds no delta_max"}
+    run_dir = Path(run_dir)
+    contacts = read_local_dump(dump_file(run_dir, "dump.contacts"))
+    tr = read_dump(dump_file(run_dir, "dump.settled"))
+    radius = dict(zip(tr["id"][0].astype(int), tr["radius"][0]))
+    ri = np.array([radius[int(i)] for i in contacts["c_contacts[1]"]])
+    rj = np.array([radius[int(j)] for j in contacts["c_contacts[2]"]])
+    m = st.bed.material
+    limits = {}
+    for a, b in set(zip(ri, rj)):
+        pair = Pair(dataclasses.replace(m, d=float(2.0 * a)), dataclasses.replace(m, d=float(2.0 * b)))
+        limits[(a, b)] = theory.elastic_limit_overlap(pair)
+    d_el = np.array([limits[(a, b)] for a, b in zip(ri, rj)])
+    ratio = contacts["c_contacts[4]"].to_numpy() / d_el
+    counts, _ = np.histogram(ratio, bins=HISTORY_BINS)
+    out = {
+        "history": {
+            "contacts": int(len(ratio)),
+            "yielded_share": float(np.mean(ratio > 1.0)) if len(ratio) else None,
+            "max_overlap_over_elastic_limit": {
+                f"q{round(100 * q)}": float(np.quantile(ratio, q)) if len(ratio) else None for q in HISTORY_QUANTILES
+            },
+            "max_overlap_over_elastic_limit_largest": float(ratio.max()) if len(ratio) else None,
+            "histogram": {"edges": [e if math.isfinite(e) else None for e in HISTORY_BINS], "counts": counts.tolist()},
+            "definition": "per particle-particle contact: delta_max (the law's history) over the elastic "
+            "limit overlap of its pair (eq 4.20); yielded: above 1",
+        }
+    }
+    if st.press_stress:
+        lines = read_record(run_dir)["printed"]["press.txt"].split("\n")
+        log = np.array([[float(x) for x in ln.split()[:2]] for ln in lines if ln.strip()])
+        area = st.press_force / st.press_stress
+        hold = log[len(log) // 2 :, 1]
+        out["press"] = {
+            "target_stress_Pa": st.press_stress,
+            "stress_Pa": float(hold.mean() / area),
+            "largest_stress_Pa": float(log[:, 1].max() / area),
+            "definition": "the lid's force over the cell's area: the mean over the second half of the hold, "
+            "and the largest",
+        }
+    return out
+
+
+def add_history(summary_path: Path, st, run_dir: Path | None = None) -> dict:
+    """Add :func:`contact_history` to a settled bed's summary (``run_dir``: default ``run/`` beside it)."""
+    summary_path = Path(summary_path)
+    s = json.loads(summary_path.read_text())
+    s.update(contact_history(st, Path(run_dir) if run_dir is not None else summary_path.parent / "run"))
     write_json(summary_path, s)
     return s
 
@@ -439,6 +513,44 @@ def mechanisms(frames: dict, beds: dict, labels: dict, sintered: set, speeds=Non
             row["experiment_bounces_here"] = (lo_hi[0] is None or v >= lo_hi[0]) and (lo_hi[1] is None or v <= lo_hi[1])
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+# --- the bed-history study -----------------------------------------------------------------------
+def history_beds(beds: dict, labels: dict, stresses: dict) -> pd.DataFrame:
+    """One row per entry of the bed-history study (``beds``: name -> its bed summary, with
+    :func:`contact_history`'s fields): its consolidation stress (configured and reached), the bed's
+    solid fraction, coordination number and connected fraction, its contacts, the share of them that
+    have yielded and the quantiles of their largest past overlap over the elastic limit."""
+    rows = []
+    for name, s in beds.items():
+        h = s.get("history") or {}
+        q = h.get("max_overlap_over_elastic_limit") or {}
+        rows.append(
+            {
+                "entry": name,
+                "label": labels.get(name, name),
+                "consolidation_stress_Pa": stresses.get(name, 0.0),
+                "reached_stress_Pa": (s.get("press") or {}).get("stress_Pa"),
+                "solid_fraction": s.get("solid_fraction"),
+                "coordination_number": s.get("coordination_number"),
+                "connected_fraction": s.get("connected_fraction"),
+                "contacts": h.get("contacts"),
+                "yielded_share": h.get("yielded_share"),
+                **{f"overlap_over_limit_{k}": v for k, v in q.items()},
+                "overlap_over_limit_largest": h.get("max_overlap_over_elastic_limit_largest"),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def history_table(frames: dict, beds: dict, labels: dict, stresses: dict, speeds) -> pd.DataFrame:
+    """The bed-history study's outcomes: :func:`mechanisms`'s table of its entries at ``speeds``, with
+    each entry's consolidation stress and the share of its bed's contacts that have yielded."""
+    table = mechanisms(frames, beds, labels, set(), speeds=speeds)
+    table.insert(2, "consolidation_stress_Pa", table["entry"].map(stresses))
+    yielded = {k: (v.get("history") or {}).get("yielded_share") for k, v in beds.items()}
+    table.insert(3, "bed_yielded_share", table["entry"].map(yielded))
+    return table
 
 
 # --- the single contact ---------------------------------------------------------------------------

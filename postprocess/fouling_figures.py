@@ -425,3 +425,56 @@ def plot_edges(table: pd.DataFrame, path: Path) -> Path:
     ax.invert_yaxis()
     ax.grid(alpha=0.3, axis="x")
     return _save(fig, path)
+
+
+def plot_history_beds(table: pd.DataFrame, beds: dict, path: Path) -> Path:
+    """The beds of the bed-history study beside the fresh one: the share of contacts that have yielded,
+    the coordination number and the solid fraction against the consolidation stress (the fresh bed at
+    the left edge), and the distribution of the contacts' largest past overlap over their elastic
+    limit (the share of contacts above each ratio; :func:`postprocess.fouling.contact_history`)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_y, ax_c, ax_d) = plt.subplots(1, 3, figsize=(13.5, 4.0), layout="constrained")
+    pressed = table[table["consolidation_stress_Pa"] > 0].sort_values("consolidation_stress_Pa")
+    fresh = table[table["consolidation_stress_Pa"] == 0]
+    for ax, key, name in (
+        (ax_y, "yielded_share", "share of contacts yielded"),
+        (ax_c, "coordination_number", "coordination number"),
+    ):
+        ax.plot(pressed["consolidation_stress_Pa"], pressed[key], "o-", color="k", label="pressed")
+        if len(fresh) and len(pressed):
+            ax.axhline(float(fresh[key].iloc[0]), color="tab:blue", ls="--", label="fresh")
+        ax.set_xscale("log")
+        ax.set_xlabel("consolidation stress [Pa]")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+    ax_s = ax_c.twinx()
+    ax_s.plot(pressed["consolidation_stress_Pa"], pressed["solid_fraction"], "s:", color="tab:green", ms=4)
+    ax_s.set_ylabel("bulk solid fraction (squares)", color="tab:green")
+    ax_y.legend(fontsize=8)
+    cmap = plt.get_cmap("viridis")
+    order = list(fresh["entry"]) + list(pressed["entry"])
+    for i, name in enumerate(order):
+        h = (beds[name].get("history") or {}).get("histogram")
+        if not h:
+            continue
+        edges = np.array([e if e is not None else np.inf for e in h["edges"]])
+        counts = np.array(h["counts"], dtype=float)
+        above = 1.0 - np.cumsum(counts) / max(counts.sum(), 1.0)  # share above each upper edge
+        x, y = edges[1:-1], above[:-1]
+        colour = "tab:blue" if name in set(fresh["entry"]) else cmap(i / max(len(order) - 1, 1))
+        label = table.set_index("entry").loc[name, "label"]
+        ax_d.step(x, y, where="post", color=colour, label=label)
+    ax_d.axvline(1.0, color="grey", ls=":", lw=0.8)
+    ax_d.set_xscale("log")
+    ax_d.set_xlabel("largest past overlap / elastic limit")
+    ax_d.set_ylabel("share of contacts above")
+    ax_d.legend(fontsize=6)
+    ax_d.grid(alpha=0.3)
+    fig.suptitle("Fouling beds with a history: pressed under a lid and released, beside the fresh bed", fontsize=10)
+    save_figure(fig, path, dpi=130)
+    plt.close(fig)
+    return Path(path)

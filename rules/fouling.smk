@@ -47,13 +47,12 @@ def fouling_outcome_inputs(wildcards):
     return fouling_study(wildcards).impacts()
 
 
-#: the mechanism study's own variants (rule fouling_mechanisms, `make mechanisms`): not in the variants table
 MECHANISMS = FOULING.f["mechanisms"]
-FOULING_MECHANISM_VARIANTS = {v for v in MECHANISMS["entries"] if v != "main"}
 
 
+# the variants table: every variant but the entries of the studies of their own (mechanisms, history)
 def fouling_variants_outcomes(wildcards):
-    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.variants if v not in FOULING_MECHANISM_VARIANTS}
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in FOULING.table_variants()}
 
 
 rule fouling_bed_run:
@@ -99,14 +98,16 @@ rule fouling_bed:
     run:
         st = fouling_study(wildcards).settling(wildcards.fbed)
         s = summarise_settling(st, Path(input.record).parent, dest=Path(output.summary).parent)
-        s = fouling_analysis.add_connectivity(
+        fouling_analysis.add_connectivity(
             Path(output.summary), st.bed.period(), st.bed.d, run_dir=Path(input.record).parent
         )
+        s = fouling_analysis.add_history(Path(output.summary), st, run_dir=Path(input.record).parent)
         job_log(
             log[0],
             f"kinetic energy {s['kinetic_energy_J']} J, {s['contacts']} contacts, "
             f"{s['yielded_contacts']} yielded, {s['connected_fraction']:.3f} of the particles "
-            f"on the plate's cluster, solid fraction {s['solid_fraction']:.3f}, valid: {s['valid']}",
+            f"on the plate's cluster, solid fraction {s['solid_fraction']:.3f}, "
+            f"{(s.get('history') or {}).get('yielded_share')} of the contacts yielded, valid: {s['valid']}",
         )
 
 

@@ -1,10 +1,10 @@
 """Every figure and table rule builds, end to end, at tiny settings (tests/tiny.py): `snakemake all
-studies mechanisms` on a copy of the workflow whose config is the tiny one, with the real engine. A rule that no
+studies mechanisms history` on a copy of the workflow whose config is the tiny one, with the real engine. A rule that no
 longer builds (a renamed input, a plot that raises, a deck the engine refuses) fails here.
 
-What it checks beyond Snakemake's own success: every target of the three commands exists and is not
+What it checks beyond Snakemake's own success: every target of the four commands exists and is not
 empty, and every rule of the workflow ran at least once but the ones no target of `make figures`,
-`make studies` or `make mechanisms` needs (listed below with the reason)."""
+`make studies`, `make mechanisms` or `make history` needs (listed below with the reason)."""
 
 import re
 import subprocess
@@ -32,7 +32,7 @@ NOT_NEEDED = {
 
 
 def _snakemake(work: Path, *args, check=True) -> str:
-    cmd = [sys.executable, "-m", "snakemake", "all", "studies", "mechanisms", "-c2", *args]
+    cmd = [sys.executable, "-m", "snakemake", "all", "studies", "mechanisms", "history", "-c2", *args]
     proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
     if check:
         assert proc.returncode == 0, (proc.stdout + proc.stderr)[-4000:]
@@ -68,6 +68,7 @@ def test_every_target_exists_and_is_not_empty(tiny):
     assert any(t.startswith("results/figures/fouling_") for t in targets)
     assert any(t.startswith("results/figures/ledger") for t in targets)
     assert "results/tables/fouling_mechanisms.csv" in targets
+    assert "results/tables/fouling_history_beds.csv" in targets
     for t in targets:
         p = work / t
         size = sum(f.stat().st_size for f in p.rglob("*")) if p.is_dir() else p.stat().st_size
@@ -83,5 +84,5 @@ def test_every_rule_ran(tiny):
     listed = {r for r in proc.stdout.split() if re.fullmatch(r"\w+", r)}
     planned = set(re.findall(r"^(\w+)\s+\d+\s*$", log, flags=re.M)) - {"total"}
     assert planned, log[-2000:]
-    missing = listed - planned - NOT_NEEDED - {"all", "studies", "mechanisms"}
-    assert not missing, f"rules no target of make figures / studies / mechanisms ran: {sorted(missing)}"
+    missing = listed - planned - NOT_NEEDED - {"all", "studies", "mechanisms", "history"}
+    assert not missing, f"rules no target of the four commands ran: {sorted(missing)}"

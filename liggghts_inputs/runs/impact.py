@@ -69,6 +69,10 @@ MAX_SETTLED_OVERLAP = 0.05
 #: a settled bed is at rest: its kinetic energy below this fraction of N m g d (its weight lifted by
 #: one diameter; the pipeline's beds settle to 1e-10 of it, a bed still falling into place is at 1e-2)
 MAX_SETTLED_KINETIC_ENERGY = 1.0e-5
+#: the press's log interval [steps], and its lid's start above the bed's highest point [mean
+#: diameters] (Settling.press_include)
+PRESS_LOG_STEPS = 100
+PRESS_GAP = 0.01
 #: start gap between incident and target surfaces, in steps of approach
 START_GAP_STEPS = 5.5
 
@@ -132,6 +136,14 @@ class Settling:
                       bodies (None: the materials'): the bed's porosity follows it
     tangential : str   the thesis law's friction: 'kinetic_coulomb' (eq 4.18) or 'history' (LIGGGHTS's
                       Coulomb friction with sticking)
+    press_stress : float  > 0: after the damped stage, the bed is pressed under a flat lid over the
+                      periodic cell to this consolidation stress [Pa] and released (a bed with a
+                      history: :meth:`press_include`); 0: not pressed
+    press_speed : float   the lid's largest speed [m/s] (LIGGGHTS's servo wall, vel_max)
+    press_time : float    how long the servo holds the lid at the stress [s], its approach included
+    press_relax : float   the damped stretch after the lid is lifted away [s]
+    press_gain : float    the servo's proportional gain (its speed is press_speed times the gain times
+                      the force's relative error)
     friction_load : str  the thesis law's Coulomb limit mu |F|: 'net' F = F_cn + F_adh (eq 4.18), or
                       'repulsive' F = F_cn (an adhesive contact at rest keeps friction; not the thesis)
     rest_energy : float  > 0: the bed is at rest if its kinetic energy is below this [J] (a micron bed,
@@ -164,6 +176,11 @@ class Settling:
     friction_load: str = "net"
     preparation: str = "settled"
     tangential: str = "kinetic_coulomb"
+    press_stress: float = 0.0
+    press_speed: float = 0.0
+    press_time: float = 0.0
+    press_relax: float = 0.0
+    press_gain: float = 3.0
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
@@ -214,6 +231,79 @@ class Settling:
         if self.pour_mu is not None and not isinstance(self.bed, PouredBed):
             raise InputError(f"bed {self.bed.label}: pour_mu is a poured bed's (a lattice is not poured)")
         _ = self.incident.radius  # the incident must have a diameter (InputError otherwise)
+        self._check_press()
+
+    def _check_press(self) -> None:
+        """A press needs a poured bed periodic in x and y (the lid spans the cell) and a positive speed,
+        time, relaxation and gain."""
+        where = f"bed {self.bed.label}: press"
+        if not (math.isfinite(self.press_stress) and self.press_stress >= 0):
+            raise InputError(f"{where}: stress = {self.press_stress} Pa: a consolidation stress is >= 0 (0: no press)")
+        if not self.press_stress:
+            return
+        if not (isinstance(self.bed, PouredBed) and self.bed.boundary() == ("p", "p")):
+            raise InputError(
+                f"{where}: a lid presses a poured bed periodic in x and y (its container 'periodic'); "
+                f"this bed's container is {self.bed.container!r}"
+            )
+        for name in ("press_speed", "press_time", "press_relax", "press_gain"):
+            val = getattr(self, name)
+            if not (math.isfinite(val) and val > 0):
+                raise InputError(f"{where}: {name.removeprefix('press_')} = {val}: must be > 0")
+        if self.preparation != "settled":
+            raise InputError(f"{where}: only a settled bed is pressed (preparation {self.preparation!r})")
+
+    @property
+    def press_force(self) -> float:
+        """The lid's target force [N]: the consolidation stress over the periodic cell's area."""
+        px, py = self.bed.period()
+        return self.press_stress * px * py
+
+    def press_include(self) -> str:
+        """The press stage (``in.bed_settle``'s ``press``; LIGGGHTS's servo wall, fix
+        mesh/surface/stress/servo): a flat lid over the whole periodic cell, of atom type 3 (a
+        periodic bed has no side walls: its material is the lid's), starts PRESS_GAP mean diameters
+        above the bed's highest point and moves down at most ``press_speed`` until the bed pushes back
+        with ``press_force``, held there by the servo for ``press_time`` with the settling's drag on;
+        then the lid is removed at once and the bed relaxes, damped, for ``press_relax``. The lid's
+        force is logged every ``PRESS_LOG_STEPS`` steps to ``press.txt`` (time [s], force [N], the lid's
+        height [m])."""
+        gap = PRESS_GAP * self.bed.d
+        return "\n".join(
+            [
+                "# the press (liggghts_inputs.runs.impact.Settling.press_include): the lid down to "
+                f"{self.press_stress:g} Pa over the cell, held, removed",
+                "compute        radius bed property/atom radius",
+                "variable       top_atom atom z+c_radius",
+                "compute        top bed reduce max v_top_atom",
+                "thermo_style   custom step time v_ke c_maxov c_top",
+                "run            0 post no",
+                f"variable       lid_z0 equal $(c_top+{gap!r})",
+                "fix            lid all mesh/surface/stress/servo file ${out}/lid.stl type 3 move 0. 0. ${lid_z0} "
+                f"com 0. 0. ${{lid_z0}} ctrlPV force axis 0. 0. -1. target_val {self.press_force!r} "
+                f"vel_max {self.press_speed!r} kp {self.press_gain!r}",
+                "fix            lidwall all wall/gran ${contact_model} mesh n_meshes 1 meshes lid",
+                f'fix            lidlog all print {PRESS_LOG_STEPS} "$(time) $(f_lid[3]) $(f_lid[9])" '
+                "file ${out}/press.txt screen no title none",
+                f"run            {math.ceil(self.press_time / self.dt)}",
+                "unfix          lidlog",
+                "unfix          lidwall",
+                "unfix          lid",
+                f"run            {math.ceil(self.press_relax / self.dt)}",
+                "",
+            ]
+        )
+
+    def lid_stl(self) -> str:
+        """The lid: two triangles over the periodic cell at z = 0 (the press moves it into place)."""
+        xlo, xhi, ylo, yhi = self.bed.box()
+        corners = [(xlo, ylo), (xhi, ylo), (xhi, yhi), (xlo, yhi)]
+        lines = ["solid lid"]
+        for tri in ((0, 1, 2), (0, 2, 3)):
+            lines += ["  facet normal 0 0 -1", "    outer loop"]
+            lines += [f"      vertex {corners[i][0]!r} {corners[i][1]!r} 0.0" for i in tri]
+            lines += ["    endloop", "  endfacet"]
+        return "\n".join([*lines, "endsolid lid", ""])
 
     @property
     def weight_energy(self) -> float:
@@ -261,6 +351,7 @@ class Settling:
             # compute pair/gran/local's columns: ids (3), the history, then the overlap
             "overlap_column": 4 + history_values(self.law, self.tangential, rolling_on(b.atom_types(self.incident))),
             **tangential_variables(self.law, self.tangential),
+            **({"press": "{run}/press.in"} if self.press_stress else {}),
         }
 
     @property
@@ -303,7 +394,9 @@ class Settling:
 
     def includes(self) -> dict[str, str]:
         """The files the settling deck includes, by name in the run directory."""
+        press = {"press.in": self.press_include(), "lid.stl": self.lid_stl()} if self.press_stress else {}
         return {
+            **press,
             "bed.in": self.bed_include(),
             "container.in": self.bed.container_include(),
             "wall_dump.in": (
@@ -352,6 +445,21 @@ class Settling:
             ),
             **({"deposition": b.deposition} if isinstance(b, PouredBed) and b.deposition is not None else {}),
             "hooke_characteristic_velocity_mps": self.characteristic_velocity,
+            **(
+                {
+                    "press": {
+                        "stress_Pa": self.press_stress,
+                        "force_N": self.press_force,
+                        "speed_mps": self.press_speed,
+                        "time_s": self.press_time,
+                        "relax_s": self.press_relax,
+                        "gain": self.press_gain,
+                        "lid": b.wall.as_dict(),
+                    }
+                }
+                if self.press_stress
+                else {}
+            ),
             "deck_variables": self.variables(),
         }
 

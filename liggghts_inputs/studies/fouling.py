@@ -51,6 +51,9 @@ from liggghts_inputs.runs.impact import FRICTION_LOADS, GRAVITY, Impact, Settlin
 
 #: the study as configured (results/fouling/main/...)
 MAIN = "main"
+#: the config sections of the studies built on this one, whose entries are variants of it
+#: (liggghts_inputs.studies.mechanisms, liggghts_inputs.studies.history)
+SUBSTUDIES = ("mechanisms", "history")
 #: a drawn diameter stays within this many standard deviations of the batch's mean
 TRUNCATION_SD = 2.5
 
@@ -273,6 +276,7 @@ def _check_names(study: Study) -> None:
             ("mechanisms.entries", [e for e in (f.get("mechanisms") or {}).get("entries", []) if e != MAIN]),
             ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
             ("mechanisms.maps", (f.get("mechanisms") or {}).get("maps", [])),
+            ("history.entries", [e for e in (f.get("history") or {}).get("entries", []) if e != MAIN]),
             ("edges.variants", [e for e in (f.get("edges") or {}).get("variants", []) if e != MAIN]),
             (
                 "bounce_picture.variant",
@@ -392,10 +396,15 @@ class _Beds:
     def _bed(self, name: str, spec: dict) -> PouredBed:
         pb = self.batch(self.f["bed_batch"])
         kind = DepositedBed if spec.get("deposited") else PouredBed
+        # a pressed bed's atom type 3 is its lid (a periodic bed has no side walls): the plate's
+        # material without adhesion, so that the lid's removal pulls no particle off the bed
+        pressed = (spec.get("press") or {}).get("stress")
+        lid = dataclasses.replace(self.bottom, name=f"{self.bottom.name}_lid", gamma=0.0) if pressed else None
         try:
             return kind(
                 dataclasses.replace(self.material, d=pb.mean),
-                self.bottom,
+                lid or self.bottom,
+                bottom=self.bottom if lid else None,
                 particles=spec["particles"],
                 width=spec["width"],
                 depth=spec.get("depth") or spec["width"],
@@ -455,7 +464,23 @@ class _Beds:
             dt=self.time_step,
             rest_energy=self.rest_energy,
             friction_load=self.f["friction_load"],
+            **self._press(name),
         )
+
+    def _press(self, name: str | None) -> dict:
+        """The press of bed ``name`` (its ``press.stress``; the lid's motion from ``fouling.press``), as
+        :class:`Settling` fields; none for a bed that is not pressed."""
+        stress = (self.f["beds"][name or self.f["bed"]].get("press") or {}).get("stress")
+        if not stress:
+            return {}
+        p = self.f["press"]
+        return {
+            "press_stress": float(stress),
+            "press_speed": p["speed"],
+            "press_time": p["time"],
+            "press_relax": p["relax"],
+            "press_gain": p["gain"],
+        }
 
     @property
     def rest_energy(self) -> float:
@@ -605,6 +630,12 @@ class Study(_Beds, _Impacts):
     @property
     def variants(self) -> list[str]:
         return [MAIN, *self.f.get("variants", {})]
+
+    def table_variants(self) -> list[str]:
+        """The variants of the fouling study's own variants table: every one that is not an entry of
+        a study of its own (:data:`SUBSTUDIES`: their commands run them)."""
+        own = {e for k in SUBSTUDIES for e in (self.f.get(k) or {}).get("entries", []) if e != MAIN}
+        return [v for v in self.variants if v not in own]
 
 
 def bed_path(variant: str, bed: str, root: str = "results/fouling") -> str:
