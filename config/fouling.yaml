@@ -106,7 +106,7 @@ fouling:
   # how the lid of a pressed bed moves (fouling.beds.<name>.press): LIGGGHTS's servo wall, at most
   # `speed`, holding the stress for `time` (its approach included), then removed; the bed relaxes,
   # damped, for `relax` before the settling's undamped check
-  press: {speed: 0.05, time: 1.0e-4, relax: 5.0e-5, gain: 3.0}
+  press: {speed: 0.2, time: 2.0e-4, relax: 5.0e-5, gain: 0.75}
   # the thresholds located (results/tables/fouling_edges.csv; postprocess/fouling_edges.py): each
   # variant's removal onset and bounce window edges, bracketed by its map's speeds and bisected with a
   # full ensemble at each new speed until the bracket lies within `width` of its middle

@@ -463,10 +463,10 @@ properties:
         description: "how the lid of a pressed bed (beds.<name>.press) moves: LIGGGHTS's servo wall, with the settling's drag on"
         default: {}
         properties:
-          speed: {type: number, default: 0.05, description: "the lid's largest speed [m/s]"}
-          time: {type: number, default: 1.0e-4, description: "how long the servo holds the lid at the stress, its approach included [s]"}
+          speed: {type: number, default: 0.2, description: "the lid's largest speed [m/s]"}
+          time: {type: number, default: 2.0e-4, description: "how long the servo holds the lid at the stress, its approach included [s]"}
           relax: {type: number, default: 5.0e-5, description: "the damped stretch after the lid is removed [s]"}
-          gain: {type: number, default: 3.0, description: "the servo's proportional gain: its speed is `speed` times the gain times the force's relative error"}
+          gain: {type: number, default: 0.75, description: "the servo's proportional gain: its speed is `speed` times the gain times the force's relative error"}
       pour:
         type: object
         additionalProperties: false

@@ -180,7 +180,7 @@ class Settling:
     press_speed: float = 0.0
     press_time: float = 0.0
     press_relax: float = 0.0
-    press_gain: float = 3.0
+    press_gain: float = 0.75
 
     def __post_init__(self):
         restitution_matrix(self.restitution, 4)  # each in (0, 1]
