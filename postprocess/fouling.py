@@ -299,6 +299,46 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
     return (max(0.0, c - h), min(1.0, c + h))
 
 
+#: the experiment's camera resolution: 64 pixels a millimetre in the 3D set-up (thesis 3.1.3, the
+#: error analysis of the measured velocities), one pixel 15.6 um
+CAMERA_PIXEL_M = 1.0e-3 / 64
+#: the rise thresholds the classification's uncertainty is shown for [bed mean diameters]
+RISE_THRESHOLDS = (0.25, 0.5, 1.0, 2.0)
+
+
+def bounce_sensitivity(
+    summaries, d_bed: float, thresholds=RISE_THRESHOLDS, pixel: float = CAMERA_PIXEL_M
+) -> pd.DataFrame:
+    """How many incidents bounce under other readings of "the incident left": per batch and speed, the
+    bounces with the rise threshold at each of ``thresholds`` bed diameters ``d_bed`` (the study's is
+    ``classify.rise``), and with a camera-like criterion (the incident's centre seen to rise by more
+    than one ``pixel`` of the experiment's camera above where it turned), each with the probability's
+    95 % Wilson interval. From the summaries alone: an incident bounces at threshold h if its cluster
+    is off the plate's (``incident_in_bed`` false) and can rise ballistically at least h
+    (``incident_rise_m``, from its final upward speed); nothing is run again."""
+    rows = []
+    for p in summaries:
+        s = json.loads(Path(p).read_text())
+        rise = s.get("incident_rise_m")
+        free = not s["incident_in_bed"] and rise is not None
+        row = {"batch": s["batch"], "v_mps": s["v_mps"], "member": s["member"]}
+        for h in thresholds:
+            row[f"rise{h:g}"] = bool(free and rise >= h * d_bed)
+        row["camera"] = bool(free and rise >= pixel)
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    keys = [f"rise{h:g}" for h in thresholds] + ["camera"]
+    out = []
+    for (b, v), g in df.groupby(["batch", "v_mps"]):
+        row = {"batch": b, "v_mps": v, "n": len(g)}
+        for k in keys:
+            n_b = int(g[k].sum())
+            lo, hi = wilson(n_b, len(g))
+            row.update({f"bounces_{k}": n_b, f"p_{k}_lo": lo, f"p_{k}_hi": hi})
+        out.append(row)
+    return pd.DataFrame(out)
+
+
 def choose_bounce(outcomes: pd.DataFrame, batch: str) -> tuple[float, int] | None:
     """The impact the picture of a bounce shows: the speed at which most incidents of ``batch``
     bounced (the lowest of equal counts) and the first member that bounced there (None: none did)."""

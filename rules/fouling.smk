@@ -264,6 +264,25 @@ rule fouling_ranges:
         "scripts/fouling.py"
 
 
+# the classification's own uncertainty (postprocess/fouling.py bounce_sensitivity): the main map's bounce
+# counts under other rise thresholds and a camera-like criterion, from its summaries
+rule fouling_classification:
+    input:
+        summaries=lambda w: FOULING.impacts(),
+    output:
+        csv="results/tables/fouling_classification.csv",
+    log:
+        "logs/figures/fouling_classification.log",
+    localrule: True
+    params:
+        d_bed=FOULING.bed().d,
+    run:
+        table = fouling_analysis.bounce_sensitivity(input.summaries, params.d_bed)
+        Path(output.csv).parent.mkdir(parents=True, exist_ok=True)
+        table.to_csv(output.csv, index=False)
+        job_log(log[0], f"{len(table)} rows")
+
+
 rule fouling_removal_energy:
     input:
         main="results/fouling/main/outcomes.csv",

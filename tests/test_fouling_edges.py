@@ -147,3 +147,25 @@ def test_the_pictures_show_the_impact_the_docs_say():
     assert fe_pictures.choose_removal(df, "b1") == (0.5, 2)
     assert fe_pictures.choose_bounce(df, "b2") is None
     assert fe_pictures.choose_removal(df[df["removed"] == 0], "b1") is None
+
+
+def test_the_bounce_counts_follow_the_threshold_the_classification_reads(tmp_path):
+    """postprocess.fouling.bounce_sensitivity: an incident off the bed bounces at a threshold h
+    (bed diameters) if its cluster can rise ballistically at least h d, and under the camera-like
+    criterion if it can rise one pixel of the experiment's camera (1/64 mm); one in the bed, or
+    moving down, never. Hand-made summaries of known rises."""
+    d = 29e-6
+    cases = [(False, 0.3 * d), (False, 0.8 * d), (False, 1.5 * d), (False, 3.0 * d), (True, 5.0 * d), (False, None)]
+    paths = []
+    for k, (in_bed, rise) in enumerate(cases, start=1):
+        p = tmp_path / f"k{k}.json"
+        p.write_text(
+            json.dumps({"batch": "b1", "v_mps": 0.5, "member": k, "incident_in_bed": in_bed, "incident_rise_m": rise})
+        )
+        paths.append(p)
+    row = fe_pictures.bounce_sensitivity(paths, d).iloc[0]
+    assert row["n"] == 6
+    assert [row[f"bounces_rise{h:g}"] for h in (0.25, 0.5, 1, 2)] == [4, 3, 2, 1]
+    # one pixel, 15.6 um = 0.54 d: the rises of 0.8, 1.5 and 3 d
+    assert row["bounces_camera"] == 3
+    assert 0 <= row["p_rise1_lo"] <= 2 / 6 <= row["p_rise1_hi"] <= 1

@@ -689,6 +689,7 @@ def targets() -> list[str]:
         "results/tables/fouling_regimes.csv",
         "results/tables/fouling_ranges.csv",
         "results/tables/fouling_removal_energy.csv",
+        "results/tables/fouling_classification.csv",
         "results/tables/fouling_variants.csv",
         "results/tables/fouling_calibration.csv",
         "results/figures/fouling_removal.png",
