@@ -99,17 +99,21 @@ def impact_calibration(wildcards):
 
 
 # modules that only decide which runs exist and which they share (a run's definition, its params,
-# holds everything they pass on): editing them reruns no simulation
-PLANNING_ONLY = {"ledger.py", "fouling.py", "single_contact.py"}  # (the last: an input of its own rule)
+# holds everything they pass on): editing them reruns no simulation. The studies (liggghts_inputs/
+# studies/: their targets and plans) and the single contact (an input of its own rule)
+PLANNING_ONLY = {"single_contact.py"}
+PLANNING_PACKAGES = {"studies"}
 # what a simulation depends on besides the engine and its config entries: liggghts_inputs/, its
 # decks and the code that writes their variables and launches them (never the analysis)
+_INPUTS = Path(workflow.basedir, "liggghts_inputs")
 RUN_SOURCES = sorted(
     str(p)
-    for p in Path(workflow.basedir, "liggghts_inputs").rglob("*")
+    for p in _INPUTS.rglob("*")
     if p.is_file()
     and (p.name.startswith("in.") or p.suffix in (".in", ".py"))
     and "__pycache__" not in p.parts
     and p.name not in PLANNING_ONLY
+    and not PLANNING_PACKAGES & set(p.relative_to(_INPUTS).parts)
 )  # (not what a deck run by hand leaves there: log.liggghts, restarts, dumps)
 # what a summary depends on besides its run: the modules that read dumps and measure them (a
 # change here re-analyses every run and plans no simulation; figure code is tracked by Snakemake)

@@ -1,6 +1,6 @@
 """Simulate once, analyse many times: every run is a simulation job (engine, decks -> run directory)
-and an analysis job (run directory -> summary). Changing an analysis module plans no engine run;
-changing a deck does. Run on a copy of the workflow (editing its files leaves this checkout alone).
+and an analysis job (run directory -> summary). Changing an analysis module or a study's plans no
+engine run; changing a deck does. Run on a copy of the workflow (editing its files leaves this checkout alone).
 
 A bare `touch` replans nothing at all with Snakemake 9, which reruns a job for a newer input only if
 the input's checksum changed too; the tests therefore change the content (a comment line)."""
@@ -73,6 +73,15 @@ def test_touching_an_analysis_module_plans_no_simulation(workflow):
     assert not any(rule.endswith("_run") for rule in planned)
     _snakemake(workflow)
     assert (workflow / TARGET).read_text() == before
+
+
+def test_touching_a_study_plans_no_simulation(workflow):
+    """A study's module (liggghts_inputs/studies/) decides which runs exist, not what a run does (its
+    definition is a parameter of its job): editing every one of them plans nothing."""
+    assert _planned(workflow) == set()
+    for module in sorted((workflow / "liggghts_inputs" / "studies").glob("*.py")):
+        _edit(module)
+    assert _planned(workflow) == set()
 
 
 def test_touching_a_deck_plans_its_simulations(workflow):
