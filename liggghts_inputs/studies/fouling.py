@@ -638,6 +638,23 @@ class Study(_Beds, _Impacts):
         return [v for v in self.variants if v not in own]
 
 
+def substudy_entries(study: Study, section: str) -> list[str]:
+    """The entries of a study built on this one (:data:`SUBSTUDIES`, config ``fouling.<section>``):
+    variants, and ``main`` for the configured study."""
+    return list(study.f[section]["entries"])
+
+
+def substudy_outcomes(study: Study, section: str) -> dict[str, str]:
+    """Each entry's regime map (its every impact, classified)."""
+    return {v: f"results/fouling/{v}/outcomes.csv" for v in substudy_entries(study, section)}
+
+
+def substudy_labels(study: Study, section: str, main_label: str) -> dict[str, str]:
+    """The entries' names in a table or a figure (a variant's label; ``main_label`` for main)."""
+    entries = substudy_entries(study, section)
+    return {v: (study.f["variants"][v].get("label", v) if v != MAIN else main_label) for v in entries}
+
+
 def bed_path(variant: str, bed: str, root: str = "results/fouling") -> str:
     return f"{root}/{variant}/beds/{bed}/summary.json"
 

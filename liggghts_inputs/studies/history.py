@@ -18,7 +18,7 @@ import math
 
 from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import Pair
-from liggghts_inputs.studies.fouling import MAIN, Study, bed_path
+from liggghts_inputs.studies.fouling import Study, bed_path, substudy_entries, substudy_labels, substudy_outcomes
 
 
 def config(study: Study) -> dict:
@@ -28,12 +28,12 @@ def config(study: Study) -> dict:
 
 def entries(study: Study) -> list[str]:
     """The variants of the study (``main``: the configured, fresh bed)."""
-    return list(config(study)["entries"])
+    return substudy_entries(study, "history")
 
 
 def outcomes(study: Study) -> dict[str, str]:
     """Each entry's regime map (its every impact, classified)."""
-    return {v: f"results/fouling/{v}/outcomes.csv" for v in entries(study)}
+    return substudy_outcomes(study, "history")
 
 
 def beds(study: Study) -> dict[str, str]:
@@ -48,8 +48,7 @@ def speeds(study: Study) -> list[float]:
 
 def labels(study: Study) -> dict[str, str]:
     """The entries' names in the tables and figures."""
-    names = {v: study.f["variants"][v].get("label", v) for v in entries(study) if v != MAIN}
-    return {v: names.get(v, "fresh (as configured)") for v in entries(study)}
+    return substudy_labels(study, "history", "fresh (as configured)")
 
 
 def stresses(study: Study) -> dict[str, float]:

@@ -10,7 +10,7 @@ it makes (:func:`targets`).
 
 from __future__ import annotations
 
-from liggghts_inputs.studies.fouling import MAIN, Study
+from liggghts_inputs.studies.fouling import MAIN, Study, substudy_entries, substudy_labels, substudy_outcomes
 
 
 def config(study: Study) -> dict:
@@ -20,12 +20,12 @@ def config(study: Study) -> dict:
 
 def entries(study: Study) -> list[str]:
     """The variants of the mechanism table (``main``: the configured study)."""
-    return list(config(study)["entries"])
+    return substudy_entries(study, "mechanisms")
 
 
 def outcomes(study: Study) -> dict[str, str]:
     """Each entry's regime map (its every impact, classified)."""
-    return {v: f"results/fouling/{v}/outcomes.csv" for v in entries(study)}
+    return substudy_outcomes(study, "mechanisms")
 
 
 def speeds(study: Study) -> list[float]:
@@ -37,7 +37,7 @@ def speeds(study: Study) -> list[float]:
 
 def labels(study: Study) -> dict[str, str]:
     """The entries' names in the table and the figure."""
-    return {v: (study.f["variants"][v].get("label", v) if v != MAIN else "as configured") for v in entries(study)}
+    return substudy_labels(study, "mechanisms", "as configured")
 
 
 def maps(study: Study) -> list[str]:
