@@ -276,6 +276,7 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None, reach: 
         "t_end_s": final["step"] * imp.dt,
         "dt_s": imp.dt,
         "steps": final["step"],
+        "time_step_check": time_step_check(record),
         "classification": {
             "rise_bed_diameters": rise,
             "rise_height_m": rise * d_bed,
@@ -285,6 +286,25 @@ def summarise(imp, run_dir: Path, rise: float, dest: Path | None = None, reach: 
     }
     write_json(dest / "summary.json", from_record(summary, record, run_dir))
     return summary
+
+
+def time_step_check(record: dict) -> dict | None:
+    """What LIGGGHTS's time-step check (fix check/timestep/gran, in.bed_impact's ``ts_check``) said at
+    the run's end: the time step over the Rayleigh time of the smallest particle, over the Hertz
+    contact time at the fastest relative speed (at least the impact speed), and the fastest relative
+    motion of a step over the neighbour skin. None for a run without the check."""
+    text = (record.get("printed") or {}).get("timestep.txt")
+    if not text:
+        return None
+    rayleigh, hertz, skin = (float(x) for x in text.split()[:3])
+    return {
+        "rayleigh_fraction": rayleigh,
+        "hertz_fraction": hertz,
+        "skin_fraction": skin,
+        "definition": "LIGGGHTS's fix check/timestep/gran at the run's end: dt / Rayleigh time of the smallest "
+        "particle, dt / Hertz time at the fastest relative speed (at least the impact's), the fastest relative "
+        "motion of a step / the skin",
+    }
 
 
 # --- ensembles --------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 hand-made states, a small poured bronze bed (pour, settling with the law's adhesion, impacts) run
 by the real engine, and the study's checks of bad input."""
 
+import json
 import math
 
 import numpy as np
@@ -222,6 +223,28 @@ def test_slow_impact_sticks_and_fast_one_removes(small):
     assert abs(out[0.05]["incident_vz_mps"]) < quiet
     assert out[5.0]["removed"] >= 1 and "removal" in out[5.0]["outcome"]
     assert out[5.0]["parameters"]["batch"] == "b2" and out[5.0]["provenance"]
+
+
+def test_the_engine_checks_the_time_step_of_every_fouling_impact(small, tmp_path):
+    """LIGGGHTS's fix check/timestep/gran runs in every fouling impact and its fractions reach the
+    run's record and summary. Its Rayleigh time is pi r sqrt(rho / G) / (0.1631 nu + 0.8766) of the
+    smallest particle (G = E / 2(1 + nu)): the fraction must be dt over it, to 1e-6. Its Hertz time
+    is estimated at twice the fastest speed, at least the impact's, for each particle against itself;
+    the study's step is 0.05 of the Hertz contact time (eq 4.4) of the smallest bed pair at 5 m/s, so
+    the check must find a contact resolved by more than ten steps, and no atom moving a skin a step."""
+    study, root, _ = small
+    imp = study.impact("b1", 0.5, 1)
+    run = simulate_impact(imp, root / "bed" / "run", tmp_path / "run")
+    s = pf.summarise(imp, run, rise=study.f["classify"]["rise"])
+    check = s["time_step_check"]
+    assert "timestep.txt" in json.loads((run / "run.json").read_text())["printed"]
+    m = study.material
+    r_min = 0.5 * min(min(study.bed().diameters()), imp.projectile.d)
+    shear = m.E / (2.0 * (1.0 + m.nu))
+    rayleigh = math.pi * r_min * math.sqrt(m.rho / shear) / (0.1631 * m.nu + 0.8766)
+    assert check["rayleigh_fraction"] == pytest.approx(imp.dt / rayleigh, rel=1e-6)
+    assert 0.0 < check["hertz_fraction"] < 0.1
+    assert 0.0 <= check["skin_fraction"] < 1.0
 
 
 def test_sintered_necks_change_the_impact_on_the_same_bed(small, tmp_path):

@@ -114,7 +114,8 @@ class FoulingImpact(Impact):
         return self.time_step
 
     def variables(self, touch=None) -> dict:
-        var = {**super().variables(touch), "incident_every": int(self.incident_every)}
+        # LIGGGHTS's time-step check in every fouling impact (its fractions: the run record's timestep.txt)
+        var = {**super().variables(touch), "incident_every": int(self.incident_every), "ts_check": 1}
         if self.quiet_time > 0:
             var.update(
                 {
