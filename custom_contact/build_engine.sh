@@ -88,7 +88,7 @@ fetch_tarball() {
 
 # --- keys ----------------------------------------------------------------------
 law_files=("$here"/src/*.h)
-tree_key=$( { echo "$TARBALL_SHA256 $CXXFLAGS_ENGINE"; cat "$here"/patches/*.patch "$here/exclude.txt" "$here/engine/CMakeLists.txt"; } | sha256sum | cut -c1-16)
+tree_key=$( { echo "$TARBALL_SHA256 $CXXFLAGS_ENGINE"; cat "$here"/patches/*.patch "$here/exclude.txt" "$here/engine/CMakeLists.txt" "$here/engine/hot_sources.txt"; } | sha256sum | cut -c1-16)
 law_sha256=$(cat "${law_files[@]}" | sha256sum | cut -d' ' -f1)
 engine_key=$( { echo "$tree_key $law_sha256"; cat "$here/style_contact_model.whitelist"; } | sha256sum | cut -c1-16)
 tree="$CACHE/tree-$tree_key"

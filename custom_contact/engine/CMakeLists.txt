@@ -20,3 +20,12 @@ target_include_directories(liggghts PRIVATE "${LIGGGHTS_SRC}")
 target_link_libraries(liggghts PRIVATE MPI::MPI_CXX)
 # gzip'ed dumps go through popen("gzip"), no library needed
 target_compile_definitions(liggghts PRIVATE LAMMPS_GZIP)
+# every source but the hot ones (hot_sources.txt: where the runs spend their time) at -O0: the cold
+# build in about half the time, the same results
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/hot_sources.txt" HOT REGEX "^[A-Za-z0-9_]+$")
+foreach(src ${SOURCES})
+  get_filename_component(name "${src}" NAME_WE)
+  if(NOT name IN_LIST HOT)
+    set_source_files_properties("${src}" PROPERTIES COMPILE_OPTIONS "-O0")
+  endif()
+endforeach()
