@@ -454,8 +454,8 @@ def plot_history_beds(table: pd.DataFrame, beds: dict, path: Path) -> Path:
     ax_s = ax_c.twinx()
     ax_s.plot(pressed["consolidation_stress_Pa"], pressed["solid_fraction"], "s:", color="tab:green", ms=4)
     ax_s.set_ylabel("bulk solid fraction (squares)", color="tab:green")
-    if len(pressed):  # a range of +-0.02 about the beds' mean: a change of the fourth digit reads as none
-        mid = float(table["solid_fraction"].mean())
+    mid = float(pd.to_numeric(table["solid_fraction"], errors="coerce").mean())
+    if len(pressed) and np.isfinite(mid):  # +-0.02 about the beds' mean: a change of the 4th digit reads as none
         ax_s.set_ylim(mid - 0.02, mid + 0.02)
     ax_y.legend(fontsize=8)
     cmap = plt.get_cmap("viridis")
