@@ -102,7 +102,7 @@ fouling:
   # the beds' own history (results/tables/fouling_history_beds.csv, results/figures/fouling_history_beds.png)
   history:
     speeds: *mechanism_speeds
-    entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k]
+    entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M]
   # how the lid of a pressed bed moves (fouling.beds.<name>.press): LIGGGHTS's servo wall, at most
   # `speed`, holding the stress for `time` (its approach included), then removed; the bed relaxes,
   # damped, for `relax` before the settling's undamped check
@@ -334,6 +334,25 @@ fouling:
       hypothesis: "the bed is a nearly rigid, strongly bonded network, as the sintered one: the incident bounces at both speeds and removes nothing (the upper end of the grid, past the experiment's powdery bed)"
       set:
         fouling: {beds: {p100k: {particles: 1200, width: 12, press: {stress: 100000.0}}}, bed: p100k, speeds: *mechanism_speeds}
+    # past the grid above, added after it ran: up to 100 kPa nothing bounced, and the impact's own
+    # elastic Hertz peak force on a bed particle at 0.5-0.889 m/s (0.8-2.6 mN) is about ten times what
+    # 100 kPa puts on the mean contact (pi d^2 sigma / (phi Z), 0.1 mN), so the contacts under the
+    # incident yielded anew. The press's force matches the impact's at 0.5-2 MPa; it yields the bed
+    # more, so the lid holds five times as long
+    pressed1M:
+      label: "pressed to 1 MPa"
+      purpose: "bed history"
+      hypothesis: "the mean contact's past force reaches the impact's elastic peak force: the contacts under the incident reload elastically, and the 29 and 52 um incidents bounce at both speeds"
+      set:
+        fouling: {beds: {p1M: {particles: 1200, width: 12, press: {stress: 1.0e+6}}}, bed: p1M, press: {time: 1.0e-3},
+                  speeds: *mechanism_speeds}
+    pressed3M:
+      label: "pressed to 3 MPa"
+      purpose: "bed history"
+      hypothesis: "past the impact's forces: if a history of past force is what lets the bed give the incident back, bounce is more frequent still than at 1 MPa"
+      set:
+        fouling: {beds: {p3M: {particles: 1200, width: 12, press: {stress: 3.0e+6}}}, bed: p3M, press: {time: 1.0e-3},
+                  speeds: *mechanism_speeds}
     # the sintered bed (thesis 3.1.4: it always bounces) under the same changes
     sintered_mech:
       label: "sintered bed (52 um, X/D = 0.24)"
