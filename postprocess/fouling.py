@@ -33,7 +33,10 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from .dump import dump_file, read_dump
+from liggghts_inputs.physics import theory
+from liggghts_inputs.physics.materials import Pair
+
+from .dump import dump_file, read_dump, read_local_dump
 from .impact import printed_bed_energy
 from .summary import from_record, write_json
 
@@ -181,12 +184,6 @@ def contact_history(st, run_dir: Path) -> dict:
     of the ratio; and for a pressed bed (``st.press_stress``) the stress its lid reached: the mean
     force over the second half of the hold, and the largest, over the cell's area. None where the law's
     history holds no delta_max (laws other than the thesis's)."""
-    from liggghts_inputs.engine.launch import read_record
-    from liggghts_inputs.physics import theory
-    from liggghts_inputs.physics.materials import Pair
-
-    from .dump import read_local_dump
-
     if st.law != "gaebler":
         return {"history": None, "history_not_given_because": f"law {st.law}'s history holds no delta_max"}
     run_dir = Path(run_dir)
@@ -217,7 +214,7 @@ def contact_history(st, run_dir: Path) -> dict:
         }
     }
     if st.press_stress:
-        lines = read_record(run_dir)["printed"]["press.txt"].split("\n")
+        lines = json.loads((run_dir / "run.json").read_text())["printed"]["press.txt"].split("\n")
         log = np.array([[float(x) for x in ln.split()[:2]] for ln in lines if ln.strip()])
         area = st.press_force / st.press_stress
         hold = log[len(log) // 2 :, 1]

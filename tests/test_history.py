@@ -2,6 +2,7 @@
 liggghts_inputs.runs.impact.Settling.press_include): a small poured bronze bed pressed under a lid by
 the real engine, its contacts' yield against the theory of eq 4.20, and the press's bad input."""
 
+import dataclasses
 import math
 
 import pytest
@@ -80,9 +81,7 @@ def test_a_press_needs_a_periodic_poured_bed_and_positive_settings():
         Settling(**{**st.__dict__, "press_stress": -1.0})
     with pytest.raises(InputError, match="press: speed = 0.0: must be > 0"):
         Settling(**{**st.__dict__, "press_speed": 0.0})
-    walled = Settling(**{**st.__dict__, "press_stress": 0.0}).bed.__class__(
-        **{**st.bed.__dict__, "container": "walls", "depth": 5}
-    )
+    walled = dataclasses.replace(st.bed, container="walls", depth=5)
     with pytest.raises(InputError, match="a lid presses a poured bed periodic in x and y"):
         Settling(**{**st.__dict__, "bed": walled})
     assert not math.isnan(st.press_force)
