@@ -38,18 +38,16 @@ history:
 	$(SETUP) venv engine render-libs
 	$(VENV)/bin/python tools/run.py history --cores $(CORES)
 
-# lint and the formatters' check (ruff for Python, snakefmt for the Snakefile and rules/; settings in
-# pyproject.toml), then the suite on every core, one test file per worker, the longest files first
-# (tests/conftest.py LONGEST_FIRST)
+# `make check` (lint, the formatters' check, the tests that need neither the engine nor a whole
+# workflow) while the engine builds, then the rest of the suite on every core, one test file per
+# worker, the longest files first (tests/conftest.py LONGEST_FIRST)
 test:
-	$(SETUP) venv engine
-	$(VENV)/bin/ruff check .
-	$(VENV)/bin/ruff format --check .
-	$(VENV)/bin/snakefmt --check Snakefile rules
-	$(VENV)/bin/pytest -n $(CORES) --dist loadfile --no-loadscope-reorder tests
+	$(SETUP) engine check
+	$(VENV)/bin/pytest -n $(CORES) --dist loadfile --no-loadscope-reorder -m "engine or workflow" tests
 
-# the inner loop of a change (CONTRIBUTING.md): lint, the formatters' check and the tests that need
-# neither the engine nor a whole workflow, on every core
+# the inner loop of a change (CONTRIBUTING.md): lint (ruff for Python, snakefmt for the Snakefile and
+# rules/; settings in pyproject.toml), the formatters' check and the tests that need neither the
+# engine nor a whole workflow, on every core
 check: venv
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .

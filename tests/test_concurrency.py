@@ -5,6 +5,7 @@ on a full disk keeps nothing and says where (liggghts_inputs/engine/scratch.py, 
 
 from __future__ import annotations
 
+import contextlib
 import gzip
 import json
 import os
@@ -238,6 +239,14 @@ def _wait_for_scratch(work: Path, target_dir: str, proc: subprocess.Popen, timeo
     raise AssertionError(f"the run of {target_dir} did not start (workflow exit {proc.poll()})")
 
 
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
 def _bed_digest(work: Path) -> dict:
     return {k: v for k, v in digest_tree(work / "results").items() if k.startswith("beds/")}
 
@@ -314,8 +323,13 @@ def test_an_interrupted_workflow_resumes_with_the_same_command(tmp_path, solo_be
     assert "removed the lock of a killed workflow" in again.stderr
     assert _bed_digest(work) == solo_bed
     assert {s: (work / s).stat().st_mtime_ns for s in STAMPS} == stamps  # finished runs not rerun
-    # the orphaned engine keeps its scratch directory while it runs; once it has ended, a sweep takes it
-    deadline = time.time() + 120
+    # the orphaned engine keeps its scratch directory while it runs; once it has ended (killed here
+    # rather than waited for: its settling has nothing more to show), a sweep takes it
+    if orphan.exists():
+        assert scratch.remove_if_dead(orphan) is False or not _group_alive(proc.pid)
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(proc.pid, signal.SIGKILL)
+    deadline = time.time() + 60
     while time.time() < deadline and scratch.remove_if_dead(orphan) is False:
         time.sleep(0.2)
     assert not orphan.exists()
