@@ -100,4 +100,4 @@ rule mechanisms:
 # `make history`: the bed-history study, fouling beds whose contacts have already yielded (docs/fouling.md)
 rule history:
     input:
-        history.targets(),
+        history.targets(FOULING),

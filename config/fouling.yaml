@@ -28,6 +28,9 @@ fouling:
   beds:
     w12: {particles: 1200, width: 12}
   bed: w12
+  # the incidence: straight down (thesis 3.1.3: "under an angle of ninety degrees"), or tilted at random
+  # (each member's horizontal velocity normal, standard deviation v tan(spread_deg); v stays vertical)
+  incidence: {spread_deg: 0.0}
   # the pour (stock elastic hertz, a drag): gravity [m/s^2], duration and drag relaxation time in fall
   # times sqrt(d / gravity); then relax_fall_times with the gravity lowered geometrically to
   # relax_gravity (the contacts unload quasi-statically, to overlaps below the law's elastic limit but
@@ -102,7 +105,28 @@ fouling:
   # the beds' own history (results/tables/fouling_history_beds.csv, results/figures/fouling_history_beds.png)
   history:
     speeds: *mechanism_speeds
-    entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M]
+    entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M,
+              pressed1M_yield2, pressed1M_yield4, pressed1M_tilted]
+    # the calibration plane (results/tables/fouling_plane.csv, results/figures/fouling_plane.png): the
+    # surface energy (factors of the configured 0.027 J/m^2, of the bed and the incidents) times the
+    # consolidation stress, each batch at the experiment's three observations of it (thesis 3.1.3,
+    # Figs 3.5-3.7: its bounce onset, its removal onset and its bounce window's end), 20 impacts a
+    # speed for the 52 um batch the plane calibrates on, 10 for the two it predicts. The stresses
+    # are where pressing gave bounce (1 and 3 MPa) and one below; the factors lower the adhesion that
+    # held every pressed bed's particles against removal
+    plane:
+      gamma: [0.25, 0.5, 1.0]
+      stress: [3.0e+5, 1.0e+6, 3.0e+6]
+      press: {time: 1.0e-3}
+      level: 0.1
+      calibrate: b2
+      hypothesis: "pressing to 1-3 MPa lets the bed give the incident back but its necks (adhesion over the larger unloading radius) hold every particle; a lower surface energy weakens the necks more than it helps the incident stick, so at some factor below 1 and a stress near 1 MPa the 52 um incident bounces from 0.44 m/s and removes particles from 0.53 m/s"
+      # (b1 first: its slowest incident judges the shared bed at rest by the strictest limit, so the
+      # other batches' variants reuse its bed; liggghts_inputs/studies/fouling.py, Study.bed_run)
+      batches:
+        b1: {speeds: [0.15, 1.45, 2.1], ensemble: 10}
+        b2: {speeds: [0.44, 0.53, 0.96], ensemble: 20}
+        b3: {speeds: [0.25, 0.33, 0.91], ensemble: 10}
   # how the lid of a pressed bed moves (fouling.beds.<name>.press): LIGGGHTS's servo wall, at most
   # `speed`, holding the stress for `time` (its approach included), then removed; the bed relaxes,
   # damped, for `relax` before the settling's undamped check
@@ -353,6 +377,38 @@ fouling:
       set:
         fouling: {beds: {p3M: {particles: 1200, width: 12, press: {stress: 3.0e+6}}}, bed: p3M, press: {time: 1.0e-3},
                   speeds: *mechanism_speeds}
+    # the yield stress of micron bronze: Appendix C's 300 MPa is a bulk value; sieved micron powder is
+    # harder (atomized particles are quenched and work-hardened, and the yield stress of micron metal
+    # volumes rises as their size falls: the indentation size effect, Nix & Gao 1998), and hard-drawn
+    # bronze reaches 500-800 MPa, so 2 and 4 times it span the plausible range. On the 1 MPa bed, the
+    # least pressed that bounced every batch
+    pressed1M_yield2:
+      label: "pressed to 1 MPa, yield stress x 2 (600 MPa)"
+      purpose: "bed history"
+      hypothesis: "a higher yield stress raises the elastic limit (eq 4.20: F_el grows as sigma_y^3): fewer of the incident's contacts yield and the press yields the bed less, so the incident keeps more of its energy and bounces more often than at 300 MPa; removal stays absent, since the necks' adhesion is unchanged"
+      set:
+        materials: {bronze: {sigma_y: 6.0e+8}, bronze_plate: {sigma_y: 6.0e+8}}
+        fouling: {beds: {p1M: {particles: 1200, width: 12, press: {stress: 1.0e+6}}}, bed: p1M, press: {time: 1.0e-3},
+                  speeds: *mechanism_speeds}
+    pressed1M_yield4:
+      label: "pressed to 1 MPa, yield stress x 4 (1.2 GPa)"
+      purpose: "bed history"
+      hypothesis: "as yield x 2, further: at 1.2 GPa the impacts at 0.5 m/s stay nearly elastic and most incidents bounce"
+      set:
+        materials: {bronze: {sigma_y: 1.2e+9}, bronze_plate: {sigma_y: 1.2e+9}}
+        fouling: {beds: {p1M: {particles: 1200, width: 12, press: {stress: 1.0e+6}}}, bed: p1M, press: {time: 1.0e-3},
+                  speeds: *mechanism_speeds}
+    # the incidence's spread: the experiment's particles fall down a column from a feeder that knocks
+    # them out through a small hole, so their incidence is normal only nominally; a spread of 5 degrees
+    # (the angle's mode; its mean 6.3, 95 % of the angles below 12) is assumed as the most that a side
+    # view resolving one particle's fall would not have reported as oblique
+    pressed1M_tilted:
+      label: "pressed to 1 MPa, incidence spread 5 degrees"
+      purpose: "bed history"
+      hypothesis: "a tilted incident meets the bed's particles off their line of centres, so less of its energy comes back along its path: fewer bounces than straight down, and the rebound (a vertical ratio) lower; a spread this small changes the probabilities within their intervals"
+      set:
+        fouling: {beds: {p1M: {particles: 1200, width: 12, press: {stress: 1.0e+6}}}, bed: p1M, press: {time: 1.0e-3},
+                  incidence: {spread_deg: 5.0}, speeds: *mechanism_speeds}
     # the sintered bed (thesis 3.1.4: it always bounces) under the same changes
     sintered_mech:
       label: "sintered bed (52 um, X/D = 0.24)"

@@ -457,6 +457,13 @@ properties:
               properties:
                 stress: {type: number, description: "the consolidation stress: the lid's force over the periodic cell's area [Pa]"}
       bed: {type: string, description: "the bed of the regime map (a name in beds)"}
+      incidence:
+        type: object
+        additionalProperties: false
+        default: {spread_deg: 0.0}
+        description: "the incidence of the impacts: straight down, or tilted at random about the vertical"
+        properties:
+          spread_deg: {type: number, default: 0.0, description: "each member's horizontal velocity components normal with standard deviation v tan(spread_deg), v the map's (vertical) speed, so that its angle from the vertical has a Rayleigh distribution of mode spread_deg [deg] (0: straight down)"}
       press:
         type: object
         additionalProperties: false
@@ -578,6 +585,30 @@ properties:
         properties:
           speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [0.5, 0.889], description: "the table's speeds [m/s]"}
           entries: {type: array, items: {type: string}, default: [], description: "the variants of the study (names in variants; main: the configured study)"}
+          plane:
+            type: [object, "null"]
+            additionalProperties: false
+            default: null
+            description: "the calibration plane (results/tables/fouling_plane.csv, results/figures/fouling_plane.png): every surface energy factor times every consolidation stress, each point and batch a generated variant plane_<batch>_g<factor>_s<stress> (null: none)"
+            required: [gamma, stress, batches, calibrate, hypothesis]
+            properties:
+              calibrate: {type: string, description: "the batch the plane calibrates on (the others are its predictions)"}
+              gamma: {type: array, items: {type: number}, description: "factors of the configured surface energy of the study's material and bottom"}
+              stress: {type: array, items: {type: number}, description: "consolidation stresses of the points' beds [Pa] (the configured bed, pressed)"}
+              press: {type: object, default: {}, description: "the points' press (fouling.press keys over fouling.press)"}
+              level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: "the probability at which an observation is met: an onset where the phenomenon's probability at the experiment's speed reaches it, a bounce window's end where it falls to it"}
+              hypothesis: {type: string, description: "what the plane is expected to show, written before it runs"}
+              batches:
+                type: object
+                description: "the batches mapped at each point: their speeds (the experiment's observations of the batch) and ensemble"
+                additionalProperties:
+                  type: object
+                  additionalProperties: false
+                  required: [speeds, ensemble]
+                  description: "one batch's runs at each point"
+                  properties:
+                    speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "impact speeds [m/s]"}
+                    ensemble: {type: integer, minimum: 1, description: "impacts a speed"}
       mechanisms:
         type: object
         additionalProperties: false

@@ -610,6 +610,59 @@ def history_table(frames: dict, beds: dict, labels: dict, stresses: dict, speeds
     return table
 
 
+#: the experiment's observations a fouling map is held to, per batch (EXPERIMENT_POWDERY): name ->
+#: (phenomenon, which end of its range, whether the phenomenon's probability rises through the
+#: speed (an onset) or falls through it (a range's end))
+OBSERVATIONS = {
+    "bounce_onset": ("bounce", 0, "rises"),
+    "bounce_end": ("bounce", 1, "falls"),
+    "removal_onset": ("removal", 0, "rises"),
+}
+
+
+def plane_table(frames: dict, points: list[dict], level: float) -> pd.DataFrame:
+    """The calibration plane (liggghts_inputs/studies/history.py, ``plane_points``): for each point
+    (surface energy factor, consolidation stress), batch and observation of the experiment
+    (:data:`OBSERVATIONS`), the phenomenon's probability at the observed speed with its 95 % interval.
+    The map meets an onset where that probability reaches ``level`` (the phenomenon starts at the
+    observed speed: above it, the map's onset is lower; below, higher) and a range's end where it
+    falls to it; ``side`` is p - level. ``frames``: each variant's impact table (:func:`collect`)."""
+    rows = []
+    for pt in points:
+        reg = regimes(frames[pt["variant"]]).set_index("v_mps")
+        for obs, (phen, end, _) in OBSERVATIONS.items():
+            v = EXPERIMENT_POWDERY[pt["batch"]][phen][end]
+            match = [u for u in reg.index if math.isclose(u, v, rel_tol=1e-9)]
+            if not match:
+                raise ValueError(
+                    f"plane point {pt['variant']}: no impacts at {v} m/s, the experiment's {obs} of "
+                    f"{pt['batch']} (fouling.history.plane.batches.{pt['batch']}.speeds)"
+                )
+            r = reg.loc[match[0]]
+            p = float(r[f"p_{phen}"])
+            rows.append(
+                {
+                    **{k: pt[k] for k in ("variant", "batch", "gamma_factor", "gamma", "stress_Pa")},
+                    "observation": obs,
+                    "v_mps": v,
+                    "n": int(r["n"]),
+                    "p": p,
+                    "p_lo": float(r[f"p_{phen}_lo"]),
+                    "p_hi": float(r[f"p_{phen}_hi"]),
+                    "side": p - level,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def plane_fit(table: pd.DataFrame, batch: str, level: float) -> pd.DataFrame:
+    """How far each point of the plane is from meeting ``batch``'s observations: the sum over them of
+    (p - level)^2, smallest first (the point the plane calibrates to on that batch)."""
+    g = table[table["batch"] == batch]
+    score = g.assign(sq=(g["p"] - level) ** 2).groupby(["gamma_factor", "stress_Pa"])["sq"].sum()
+    return score.rename("misfit").sort_values().reset_index()
+
+
 # --- the single contact ---------------------------------------------------------------------------
 def single_contact_table(summaries) -> pd.DataFrame:
     """One row per single-contact summary (liggghts_inputs/runs/single_contact.py): the sticking velocity

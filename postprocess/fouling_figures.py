@@ -481,3 +481,112 @@ def plot_history_beds(table: pd.DataFrame, beds: dict, path: Path) -> Path:
     save_figure(fig, path, dpi=130)
     plt.close(fig)
     return Path(path)
+
+
+def _geometric_edges(values) -> np.ndarray:
+    """Cell edges for a log axis through ``values`` (geometric midpoints, the ends mirrored)."""
+    v = np.log(np.sort(np.asarray(values, dtype=float)))
+    if len(v) == 1:
+        return np.exp(np.array([v[0] - 0.35, v[0] + 0.35]))
+    mid = (v[1:] + v[:-1]) / 2
+    return np.exp(np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]]))
+
+
+def _plane_panel(ax, g: pd.DataFrame, gx: list, gy: list, level: float):
+    """One observation of one batch over the plane: the probability in each cell, its count, and the
+    curve where it equals ``level`` (interpolated between the grid's points)."""
+    p = g.pivot(index="stress_Pa", columns="gamma_factor", values="p").reindex(index=gy, columns=gx)
+    n = g.pivot(index="stress_Pa", columns="gamma_factor", values="n").reindex(index=gy, columns=gx)
+    mesh = ax.pcolormesh(_geometric_edges(gx), _geometric_edges(gy), p.values, cmap="magma", vmin=0, vmax=1)
+    for (y, x), val in np.ndenumerate(p.values):
+        if np.isfinite(val):
+            k = int(round(val * n.values[y, x]))
+            colour = "w" if val < 0.6 else "k"
+            ax.text(gx[x], gy[y], f"{k}/{int(n.values[y, x])}", ha="center", va="center", fontsize=7, color=colour)
+    if len(gx) > 1 and len(gy) > 1 and np.isfinite(p.values).all():
+        ax.contour(gx, gy, p.values, levels=[level], colors="c", linewidths=1.5)
+    _plane_axes(ax, gx, gy)
+    return mesh
+
+
+def _plane_axes(ax, gx: list, gy: list) -> None:
+    """Log axes ticked at the plane's grid values only (factor; stress in kPa or MPa)."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xticks(gx, [f"{g:g}" for g in gx])
+    ax.set_yticks(gy, [f"{s / 1e6:g} MPa" if s >= 1e6 else f"{s / 1e3:g} kPa" for s in gy])
+    ax.minorticks_off()
+
+
+def _plane_overlay(ax, colours: dict, styles: dict, gx: list, gy: list, level: float) -> None:
+    """The plane's overlay panel: the legend of its curves (colour: batch; line: observation), the
+    grid's points, and its axes."""
+    for b, colour in colours.items():
+        ax.plot([], [], color=colour, label=b)
+    for o, style in styles.items():
+        ax.plot([], [], color="k", ls=style, label=o.replace("_", " "))
+    gxx, gyy = np.meshgrid(gx, gy)
+    ax.plot(gxx.ravel(), gyy.ravel(), "k.", ms=4)
+    _plane_axes(ax, gx, gy)
+    ex, ey = _geometric_edges(gx), _geometric_edges(gy)
+    ax.set_xlim(ex[0], ex[-1])
+    ax.set_ylim(ey[0], ey[-1])
+    ax.set_xlabel("surface energy / configured")
+    ax.set_ylabel("consolidation stress [Pa]")
+    ax.set_title(f"where each observation is met (probability {level:g})", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+
+
+def plot_plane(table: pd.DataFrame, level: float, path: Path) -> Path:
+    """The calibration plane (:func:`postprocess.fouling.plane_table`): for each batch (rows) and
+    observation of the experiment (columns), the phenomenon's probability at the observed speed over
+    the surface energy factor and the consolidation stress, each cell with its count, and the curve
+    where it equals ``level`` (where the map meets the observation); the right-hand panel draws the
+    curves of all of them in one plane (colour: batch; line: observation)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from postprocess.fouling import OBSERVATIONS
+
+    batches = list(dict.fromkeys(table["batch"]))
+    obs = list(OBSERVATIONS)
+    fig = plt.figure(figsize=(15.0, 3.3 * len(batches) + 0.6), layout="constrained")
+    grid = fig.add_gridspec(len(batches), len(obs) + 2)
+    ax_all = fig.add_subplot(grid[:, len(obs) :])
+    colours = dict(zip(batches, ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"), strict=False))
+    styles = dict(zip(obs, ("-", ":", "--"), strict=False))
+    gx, gy = sorted(set(table["gamma_factor"])), sorted(set(table["stress_Pa"]))
+    mesh, panels = None, []
+    for i, b in enumerate(batches):
+        for j, o in enumerate(obs):
+            ax = fig.add_subplot(grid[i, j])
+            panels.append(ax)
+            g = table[(table["batch"] == b) & (table["observation"] == o)]
+            mesh = _plane_panel(ax, g, gx, gy, level)
+            if len(gx) > 1 and len(gy) > 1 and g["p"].notna().all() and len(g) == len(gx) * len(gy):
+                p = g.pivot(index="stress_Pa", columns="gamma_factor", values="p").reindex(index=gy, columns=gx)
+                ax_all.contour(gx, gy, p.values, levels=[level], colors=[colours[b]], linestyles=styles[o])
+            v = float(g["v_mps"].iloc[0]) if len(g) else float("nan")
+            ax.set_title(f"{b}: {o.replace('_', ' ')} ({v:g} m/s)", fontsize=9)
+            if i == len(batches) - 1:
+                ax.set_xlabel("surface energy / configured")
+            if j == 0:
+                ax.set_ylabel("consolidation stress [Pa]")
+    if mesh is not None:
+        fig.colorbar(
+            mesh,
+            ax=panels,
+            shrink=0.6,
+            label="probability at the experiment's speed",
+        )
+    _plane_overlay(ax_all, colours, styles, gx, gy, level)
+    fig.suptitle(
+        "The calibration plane: surface energy x consolidation stress against the experiment's onsets (thesis 3.1.3)",
+        fontsize=10,
+    )
+    save_figure(fig, path, dpi=120)
+    plt.close(fig)
+    return Path(path)

@@ -66,3 +66,27 @@ rule fouling_history_beds:
         with DRAWING:
             fouling_figures.plot_history_beds(table, beds, output.png)
         job_log(log[0], "; ".join(f"{r.entry}: {r.yielded_share} yielded" for r in table.itertuples()))
+
+
+rule fouling_plane:
+    input:
+        unpack(lambda wildcards: history.plane_outcomes(FOULING)),
+    output:
+        csv="results/tables/fouling_plane.csv",
+        png=report("results/figures/fouling_plane.png", caption="report/fouling_plane.rst", category="Fouling layer"),
+    log:
+        "logs/figures/fouling_plane.log",
+    localrule: True
+    params:
+        points=history.plane_points(FOULING),
+        level=(history.config(FOULING).get("plane") or {}).get("level", 0.1),
+    run:
+        import pandas as pd
+
+        frames = {v: pd.read_csv(p) for v, p in input.items()}
+        table = fouling_analysis.plane_table(frames, params.points, params.level)
+        table.to_csv(output.csv, index=False)
+        with DRAWING:
+            fouling_figures.plot_plane(table, params.level, output.png)
+        best = fouling_analysis.plane_fit(table, history.config(FOULING)["plane"]["calibrate"], params.level)
+        job_log(log[0], f"{len(table)} rows; best on the calibration batch: {best.iloc[0].to_dict()}")

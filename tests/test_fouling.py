@@ -44,7 +44,7 @@ def small_config(gamma=0.01, **fouling_changes):
     f["calibration"] = {**f["calibration"], "variants": []}
     f["sintered_figure"] = {"variants": []}
     f["mechanisms"] = {"entries": [], "sintered": []}
-    f["history"] = {**f["history"], "entries": []}
+    f["history"] = {**f["history"], "entries": [], "plane": None}
     f["bounce_picture"] = {"variant": "main", "batch": "b2", "frames": 4, "window": 3.0e-6}
     f.update(fouling_changes)
     return cfg

@@ -4,16 +4,19 @@ the real engine, its contacts' yield against the theory of eq 4.20, and the pres
 
 import dataclasses
 import math
+from pathlib import Path
 
+import numpy as np
 import pytest
 from helpers import settle
 from test_fouling import small_config
 
 from liggghts_inputs import config as configuration
 from liggghts_inputs.physics.materials import InputError
-from liggghts_inputs.runs.impact import Settling
+from liggghts_inputs.runs.impact import Settling, simulate_impact
 from liggghts_inputs.studies import fouling, history
 from postprocess import fouling as pf
+from postprocess.dump import dump_file, read_dump
 
 
 def pressed(stress: float) -> fouling.Study:
@@ -34,6 +37,27 @@ def pressed_beds(engine, tmp_path_factory):
         s = settle(st, root / f"p{stress:g}")
         out[stress] = (st, s, pf.contact_history(st, s["run_dir"]))
     return out
+
+
+@pytest.mark.engine
+def test_a_tilted_incident_starts_with_its_drawn_velocity(pressed_beds, tmp_path):
+    """The deck sets the incident's velocity to the member's draw: its first dumped step moves with
+    (vx, vy, -v) to the step's gravity and the deck's printed precision (1e-6 relative)."""
+    st, s, _ = pressed_beds[300.0]
+    gamma = configuration.load()["materials"]["bronze"]["gamma"]
+    cfg = small_config(gamma, beds={"small": {"particles": 100, "width": 5, "press": {"stress": 300.0}}})
+    cfg["fouling"]["incidence"] = {"spread_deg": 10.0}
+    cfg["fouling"]["impact"] = {**cfg["fouling"]["impact"], "incident_every": 1, "t_max": 2.0e-6, "t_free": 1.0e-6}
+    study = fouling.Study(cfg)
+    assert study.settling().parameters() == st.parameters()  # the fixture's bed
+    imp = study.impact("b2", 0.5, 1)
+    run_dir = simulate_impact(imp, Path(s["run_dir"]), tmp_path / "run")
+    inc = read_dump(dump_file(run_dir, "dump.incident"))
+    first = {k: float(inc[k][0][0]) for k in ("vx", "vy", "vz")}
+    assert first["vx"] == pytest.approx(imp.lateral[0], rel=1e-6)
+    assert first["vy"] == pytest.approx(imp.lateral[1], rel=1e-6)
+    assert first["vz"] == pytest.approx(-0.5, rel=1e-3)
+    assert 1.0 < imp.incidence_deg < 40.0
 
 
 @pytest.mark.engine
@@ -99,3 +123,113 @@ def test_the_study_names_its_entries_and_keeps_them_out_of_the_variants_table():
     bad["fouling"]["history"]["entries"].append("no_such_entry")
     with pytest.raises(InputError, match="history.entries: 'no_such_entry' is not in fouling.variants"):
         fouling.Study(bad)
+
+
+def test_the_plane_is_a_grid_of_variants_that_share_one_bed_per_stress():
+    """The calibration plane expands into one variant per surface energy factor, stress and batch:
+    each scales the surface energy of the bed's and the bottom's material by its factor and presses
+    the configured bed to its stress; the batches of a point share one bed (the strictest rest
+    limit's first), and none of them is in the variants table."""
+    cfg = configuration.load()
+    plane = cfg["fouling"]["history"]["plane"]
+    study = fouling.Study(cfg)
+    points = history.plane_points(study)
+    assert len(points) == len(plane["gamma"]) * len(plane["stress"]) * len(plane["batches"])
+    assert len(study.generated) == len(points)
+    gamma0 = cfg["materials"]["bronze"]["gamma"]
+    beds = set()
+    for p in points:
+        v = study.variant_study(p["variant"])
+        assert v.material.gamma == pytest.approx(p["gamma_factor"] * gamma0, rel=1e-12)
+        assert v.bottom.gamma == pytest.approx(p["gamma_factor"] * gamma0, rel=1e-12)
+        assert v.settling().press_stress == p["stress_Pa"]
+        assert v.map_batches == [p["batch"]] and v.speeds == sorted(plane["batches"][p["batch"]]["speeds"])
+        beds.add(study.bed_run(p["variant"], v.f["bed"]))
+    assert len(beds) == len(plane["gamma"]) * len(plane["stress"])
+    assert not set(study.generated) & set(study.table_variants())
+    assert history.plane_name("b2", 0.25, 2.5e6) == "plane_b2_g25_s2p5M"
+
+
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"gamma": [0.5, -1.0]}, r"history.plane.gamma = \[0.5, -1.0\]: distinct numbers > 0"),
+        ({"stress": [1e6, 1e6]}, r"history.plane.stress = \[1000000.0, 1000000.0\]: distinct numbers > 0"),
+        ({"calibrate": "b9"}, r"history.plane.calibrate = 'b9': not one of the plane's batches"),
+        ({"batches": {"b9": {"speeds": [0.5], "ensemble": 2}}}, r"history.plane.batches.b9: not in fouling.batches"),
+    ],
+)
+def test_a_bad_plane_is_refused_with_its_key(change, message):
+    cfg = configuration.load()
+    cfg["fouling"]["history"]["plane"].update(change)
+    if "batches" in change:
+        cfg["fouling"]["history"]["plane"]["calibrate"] = "b9"
+    with pytest.raises(InputError, match=message):
+        fouling.Study(cfg)
+
+
+def test_the_plane_table_reads_each_observation_at_the_experiments_speed():
+    """Each point's probability at the experiment's observed speeds (thesis 3.1.3): bounce at its
+    onset and at its range's end, removal at its onset, with the Wilson interval; a plane whose
+    speeds miss an observation is an error naming the key to fix."""
+    import pandas as pd
+
+    def impacts(rows):
+        return pd.DataFrame(
+            [
+                {
+                    "batch": "b2",
+                    "v_mps": v,
+                    "member": k,
+                    "incident_diameter_m": 52e-6,
+                    "incident": inc,
+                    "removed": rem,
+                    "outcome": inc if not rem else f"{inc}+removal",
+                }
+                for k, (v, inc, rem) in enumerate(rows, start=1)
+            ]
+        )
+
+    rows = [(0.44, "bounce", 0)] * 1 + [(0.44, "stick", 0)] * 9 + [(0.53, "stick", 2)] * 5 + [(0.53, "stick", 0)] * 5
+    rows += [(0.96, "bounce", 0)] * 3 + [(0.96, "stick", 0)] * 7
+    point = {"variant": "x", "batch": "b2", "gamma_factor": 0.5, "gamma": 0.0135, "stress_Pa": 1e6}
+    table = pf.plane_table({"x": impacts(rows)}, [point], level=0.1).set_index("observation")
+    assert table.loc["bounce_onset", "p"] == pytest.approx(0.1) and table.loc["bounce_onset", "side"] == pytest.approx(
+        0
+    )
+    assert table.loc["removal_onset", "p"] == pytest.approx(0.5) and table.loc["removal_onset", "v_mps"] == 0.53
+    assert table.loc["bounce_end", "p"] == pytest.approx(0.3) and table.loc["bounce_end", "n"] == 10
+    lo, hi = pf.wilson(3, 10)
+    assert (table.loc["bounce_end", "p_lo"], table.loc["bounce_end", "p_hi"]) == pytest.approx((lo, hi))
+    fit = pf.plane_fit(table.reset_index(), "b2", 0.1)
+    assert fit["misfit"].iloc[0] == pytest.approx(0.0**2 + 0.4**2 + 0.2**2)
+    with pytest.raises(ValueError, match=r"no impacts at 0.96 m/s, the experiment's bounce_end of b2"):
+        pf.plane_table({"x": impacts([r for r in rows if r[0] != 0.96])}, [point], level=0.1)
+
+
+def test_a_spread_incidence_tilts_each_member_by_its_own_draw():
+    """With incidence.spread_deg s, member k's horizontal velocity components are normal with standard
+    deviation v tan(s) (so its angle from the vertical is Rayleigh with mode s), the vertical speed
+    stays the map's, the draw is the member's own (the same each time, other for another member), and
+    the deck receives it; straight down (s = 0) the impact's variables and parameters are those of a
+    study without the key. A spread outside [0, 30) degrees is refused."""
+    cfg = configuration.load()
+    straight = fouling.Study(cfg).variant_study("pressed1M")
+    study = fouling.Study(cfg).variant_study("pressed1M_tilted")
+    spread = study.f["incidence"]["spread_deg"]
+    assert spread > 0
+    v = 0.5
+    lateral = np.array([study.lateral(7, 1, k, v) for k in range(1, 4001)])
+    sd = v * math.tan(math.radians(spread))
+    assert lateral.std(axis=0) == pytest.approx([sd, sd], rel=0.05)  # 4000 draws: the sd to about 2 %
+    assert abs(lateral.mean()) < 4 * sd / math.sqrt(4000)
+    imp = study.impact("b2", v, 3)
+    assert imp.lateral == study.lateral(study.settling().bed.seed, 1, 3, v) != study.impact("b2", v, 4).lateral
+    var = imp.variables()
+    assert (float(var["vx"]), float(var["vy"]), float(var["v"])) == (*imp.lateral, v)
+    assert imp.parameters()["incidence_deg"] == pytest.approx(math.degrees(math.atan(math.hypot(*imp.lateral) / v)))
+    flat = straight.impact("b2", v, 3)
+    assert "vx" not in flat.variables() and "incidence_deg" not in flat.parameters()
+    cfg["fouling"]["incidence"] = {"spread_deg": 30.0}
+    with pytest.raises(InputError, match=r"incidence.spread_deg = 30.0: the spread of a nominally normal incidence"):
+        fouling.Study(cfg)

@@ -6,9 +6,10 @@ particles), one or two speeds, one case and two members per ensemble, and of the
 fouling variants one entry of each kind (an entry that changes the impacts, the beds, the imperfect
 beds; a calibration pair, the reference, a sintered bed; of the mechanism study an elastic bed and a
 sintered bed, and one batch's single contact under thornton_ning; of the bed-history study one
-pressed bed; the main map's edges located to half the speed). Snakemake merges a --configfile
-overlay key by key into the config and cannot remove an entry, so the test writes this, in its three
-parts, as the workflow copy's config/config.yaml, ledger.yaml and fouling.yaml.
+pressed bed and a calibration plane of one point; the main map's edges located to half the speed).
+Snakemake merges a --configfile overlay key by key into the config and cannot remove an entry, so the
+test writes this, in its three parts, as the workflow copy's config/config.yaml, ledger.yaml and
+fouling.yaml.
 """
 
 from __future__ import annotations
@@ -63,7 +64,11 @@ def tiny_config(cfg: dict) -> dict:
         "sintered": ["sintered_mech"],
         "single_contact": {"laws": ["thornton_ning"], "batches": ["b2"], "rel": 0.25, "grid_points": 3},
     }
-    f["history"] = {"entries": ["main", "pressed3k"], "speeds": [0.53]}
+    # the calibration plane: one point (pressed3k's bed), the calibration batch at its three speeds
+    plane = f["history"]["plane"]
+    plane.update(gamma=[1.0], stress=[3000.0], press={})
+    plane["batches"] = {plane["calibrate"]: {**plane["batches"][plane["calibrate"]], "ensemble": 1}}
+    f["history"] = {"entries": ["main", "pressed3k"], "speeds": [0.53], "plane": plane}
     # the edges of the main map's two speeds (0.3, 1 m/s) to half the speed: one bisection step
     f["edges"] = {"variants": ["main"], "kinds": ["removal_onset", "bounce_low"], "width": 0.5}
     for v in f["variants"].values():

@@ -108,10 +108,17 @@ class FoulingImpact(Impact):
     member: int = 0
     neck_ratio: float = 0.0
     neck_layer: float = math.inf
+    lateral: tuple[float, float] = (0.0, 0.0)
 
     @property
     def dt(self) -> float:
         return self.time_step
+
+    @property
+    def incidence_deg(self) -> float:
+        """The incident's angle from the vertical [deg] (its horizontal velocity ``lateral`` over the
+        vertical speed ``v``)."""
+        return math.degrees(math.atan2(math.hypot(*self.lateral), self.v))
 
     def variables(self, touch=None) -> dict:
         # LIGGGHTS's time-step check in every fouling impact (its fractions: the run record's timestep.txt)
@@ -124,6 +131,8 @@ class FoulingImpact(Impact):
                     "z_escape": repr(float(self.settling.bed.d)),
                 }
             )
+        if any(self.lateral):
+            var.update({"vx": repr(float(self.lateral[0])), "vy": repr(float(self.lateral[1]))})
         if self.neck_ratio:
             # the deck's layer is a length; a whole bed's is one no bed reaches (1 m)
             var.update(
@@ -142,6 +151,11 @@ class FoulingImpact(Impact):
             "incident_diameter_m": self.projectile.d,
             "time_step_s": self.time_step,
             **({"quiet_speed_mps": self.quiet_speed, "quiet_time_s": self.quiet_time} if self.quiet_time > 0 else {}),
+            **(
+                {"lateral_velocity_mps": list(self.lateral), "incidence_deg": self.incidence_deg}
+                if any(self.lateral)
+                else {}
+            ),
             **(
                 {
                     "neck_ratio": self.neck_ratio,
@@ -254,6 +268,11 @@ def _check_runs(study: Study) -> None:
         raise InputError(
             f"{w}: pour.gravity = {f['pour']['gravity']} m/s^2: the pour's gravity must be at "
             f"least the settling's, {GRAVITY}"
+        )
+    spread = f["incidence"]["spread_deg"]
+    if not (math.isfinite(spread) and 0 <= spread < 30):
+        raise InputError(
+            f"{w}: incidence.spread_deg = {spread}: the spread of a nominally normal incidence, in [0, 30) degrees"
         )
     c = f["classify"]
     if not c["rise"] >= 0:
@@ -542,6 +561,7 @@ class _Impacts:
         d = b.diameter(st.bed.seed, list(self.batches).index(batch), k)
         imp = self.f["impact"]
         layer = self.sinter_layer * st.bed.d if self.sinter_layer is not None else math.inf
+        lateral = self.lateral(st.bed.seed, list(self.batches).index(batch), k, v)
         try:
             return FoulingImpact(
                 settling=st,
@@ -559,9 +579,22 @@ class _Impacts:
                 quiet_time=imp.get("quiet_time", 0.0),
                 neck_ratio=self.neck_ratio,
                 neck_layer=layer,
+                lateral=lateral,
             )
         except InputError as err:
             raise InputError(f"{where}: {err}") from None
+
+    def lateral(self, seed: int, index: int, k: int, v: float) -> tuple[float, float]:
+        """Member k's horizontal velocity [m/s] at vertical speed ``v``: with ``incidence.spread_deg``
+        s > 0, each component normal with standard deviation v tan(s), drawn from a generator seeded
+        by (bed seed, batch index, k, 1) (so that the angle from the vertical has a Rayleigh
+        distribution of mode s, and the map's speed stays the vertical one, as the thesis measures
+        it); (0, 0) without."""
+        spread = self.f["incidence"]["spread_deg"]
+        if spread == 0:
+            return (0.0, 0.0)
+        vx, vy = v * math.tan(math.radians(spread)) * np.random.default_rng([seed, index, k, 1]).standard_normal(2)
+        return (float(vx), float(vy))
 
     def quiet_speed(self, st) -> float:
         """The speed [m/s] below which an atom is at rest when a run ends early (fouling.impact
@@ -591,6 +624,15 @@ class Study(_Beds, _Impacts):
         self.variant = variant
         self.f = cfg["fouling"]
         self.where = f"{where}: fouling" + (f".variants.{variant}" if variant != MAIN else "")
+        #: the variants a study built on this one generates from a grid of its config (their names)
+        self.generated: list[str] = []
+        if variant == MAIN:
+            grid = generated_variants(cfg, self.where)
+            clash = sorted(set(grid) & set(self.f.get("variants", {})))
+            if clash:
+                raise InputError(f"{self.where}: variants {', '.join(clash)}: names a generated grid uses")
+            self.f = {**self.f, "variants": {**self.f.get("variants", {}), **grid}}
+            self.generated = list(grid)
         _check_physics(self)
         _check_materials(self)
         _check_batches(self, where)
@@ -636,7 +678,17 @@ class Study(_Beds, _Impacts):
         """The variants of the fouling study's own variants table: every one that is not an entry of
         a study of its own (:data:`SUBSTUDIES`: their commands run them)."""
         own = {e for k in SUBSTUDIES for e in (self.f.get(k) or {}).get("entries", []) if e != MAIN}
+        own.update(self.generated)
         return [v for v in self.variants if v not in own]
+
+
+def generated_variants(cfg: dict, where: str) -> dict[str, dict]:
+    """The variants the studies built on this one generate from grids of their config (the
+    bed-history study's calibration plane: :func:`liggghts_inputs.studies.history.plane_variants`),
+    as ``fouling.variants`` entries."""
+    from liggghts_inputs.studies import history  # built on this module: imported when called
+
+    return history.plane_variants(cfg, where)
 
 
 def substudy_entries(study: Study, section: str) -> list[str]:

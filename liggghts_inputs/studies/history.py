@@ -8,6 +8,9 @@ unloading radius (eq 4.17). Each entry is a variant of ``fouling.variants`` whos
 (a ``press``: the settled bed pressed under a flat lid to a consolidation stress and released,
 :meth:`liggghts_inputs.runs.impact.Settling.press_include`), with its hypothesis written in the
 config before it ran; its plans are the fouling study's (:class:`liggghts_inputs.studies.fouling.Study`).
+The study's calibration plane (``fouling.history.plane``) spans the two parameters a fouling layer's
+DEM leaves open, the surface energy and the bed's consolidation stress, on a grid: each point and
+batch a generated variant (:func:`plane_variants`) at the experiment's speeds of that batch.
 This module says which entries and beds the study reads and what it makes (:func:`targets`).
 """
 
@@ -17,7 +20,7 @@ import dataclasses
 import math
 
 from liggghts_inputs.physics import theory
-from liggghts_inputs.physics.materials import Pair
+from liggghts_inputs.physics.materials import InputError, Pair
 from liggghts_inputs.studies.fouling import Study, bed_path, substudy_entries, substudy_labels, substudy_outcomes
 
 
@@ -73,11 +76,103 @@ def yield_stress_estimate(study: Study, solid_fraction: float, coordination: flo
     return load * solid_fraction * coordination / (math.pi * m.d**2)
 
 
-def targets() -> list[str]:
-    """What the study makes: the outcome table and figure of its entries, and the beds' history."""
+def stress_tag(stress: float) -> str:
+    """A consolidation stress [Pa] in a name: 300k, 1M, 2.5M (the plane's beds and variants)."""
+    for unit, scale in (("M", 1e6), ("k", 1e3)):
+        if stress >= scale:
+            return f"{stress / scale:g}{unit}"
+    return f"{stress:g}"
+
+
+def plane_name(batch: str, gamma: float, stress: float) -> str:
+    """The variant of the plane's point (surface energy factor ``gamma``, stress [Pa]) for ``batch``:
+    plane_b2_g50_s1M is 50 % of the configured surface energy and 1 MPa (a decimal point as p)."""
+    return f"plane_{batch}_g{100 * gamma:g}_s{stress_tag(stress)}".replace(".", "p")
+
+
+def _plane_spec(cfg: dict, where: str) -> dict | None:
+    plane = ((cfg["fouling"].get("history") or {}).get("plane")) or None
+    if not plane:
+        return None
+    w = f"{where}.history.plane"
+    for key in ("gamma", "stress"):
+        values = plane[key]
+        if not values or any(not (math.isfinite(x) and x > 0) for x in values) or len(set(values)) != len(values):
+            raise InputError(f"{w}.{key} = {values}: distinct numbers > 0")
+    if plane["calibrate"] not in plane["batches"]:
+        raise InputError(f"{w}.calibrate = {plane['calibrate']!r}: not one of the plane's batches")
+    for name, spec in plane["batches"].items():
+        if name not in cfg["fouling"]["batches"]:
+            raise InputError(f"{w}.batches.{name}: not in fouling.batches")
+        if not spec["speeds"]:
+            raise InputError(f"{w}.batches.{name}.speeds: at least one speed")
+    return plane
+
+
+def plane_variants(cfg: dict, where: str) -> dict[str, dict]:
+    """The plane's points as ``fouling.variants`` entries: for each surface energy factor g (of
+    every material the study names), consolidation stress and batch, the configured bed pressed to
+    that stress (a bed of its own per stress, shared by the batches' variants) under the scaled
+    surface energy, mapped at the batch's speeds with its ensemble."""
+    plane = _plane_spec(cfg, where)
+    if plane is None:
+        return {}
+    f = cfg["fouling"]
+    names = [f["material"], f["bottom"]]
+    bed = {k: v for k, v in f["beds"][f["bed"]].items() if k != "press"}
+    out = {}
+    for g in plane["gamma"]:
+        materials = {m: {"gamma": g * cfg["materials"][m]["gamma"]} for m in names}
+        for s in plane["stress"]:
+            bed_name = f"p{stress_tag(s)}".replace(".", "p")
+            for batch, spec in plane["batches"].items():
+                out[plane_name(batch, g, s)] = {
+                    "label": f"gamma x {g:g}, pressed to {stress_tag(s)}Pa",
+                    "purpose": "calibration plane",
+                    "hypothesis": plane["hypothesis"],
+                    "set": {
+                        "materials": materials,
+                        "fouling": {
+                            "beds": {bed_name: {**bed, "press": {"stress": float(s)}}},
+                            "bed": bed_name,
+                            "press": dict(plane["press"]),
+                            "map_batches": [batch],
+                            "speeds": [float(v) for v in spec["speeds"]],
+                            "ensemble": int(spec["ensemble"]),
+                        },
+                    },
+                }
+    return out
+
+
+def plane_points(study: Study) -> list[dict]:
+    """The plane's variants: name, batch, surface energy factor and absolute value, stress."""
+    plane = config(study).get("plane")
+    if not plane:
+        return []
+    gamma0 = study.material.gamma
     return [
+        {"variant": plane_name(b, g, s), "batch": b, "gamma_factor": g, "gamma": g * gamma0, "stress_Pa": s}
+        for g in plane["gamma"]
+        for s in plane["stress"]
+        for b in plane["batches"]
+    ]
+
+
+def plane_outcomes(study: Study) -> dict[str, str]:
+    """Each of the plane's variants' regime maps."""
+    return {p["variant"]: f"results/fouling/{p['variant']}/outcomes.csv" for p in plane_points(study)}
+
+
+def targets(study: Study) -> list[str]:
+    """What the study makes: the outcome table and figure of its entries, the beds' history, and
+    (if configured) the calibration plane's table and figure."""
+    out = [
         "results/tables/fouling_history.csv",
         "results/figures/fouling_history.png",
         "results/tables/fouling_history_beds.csv",
         "results/figures/fouling_history_beds.png",
     ]
+    if config(study).get("plane"):
+        out += ["results/tables/fouling_plane.csv", "results/figures/fouling_plane.png"]
+    return out
