@@ -77,6 +77,7 @@ include: "rules/studies.smk"
 include: "rules/ledger.smk"
 include: "rules/fouling.smk"
 include: "rules/history.smk"
+include: "rules/kernel.smk"
 
 
 # `make figures`: the thesis's own study, in minutes

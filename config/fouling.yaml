@@ -99,12 +99,28 @@ fouling:
     # the single contact: these laws, these batches' incidents (null: all), the engine's bisection of the
     # sticking velocity to `rel` of the speed, and `grid_points` speeds of e(v)
     single_contact: {laws: [gaebler, thornton_ning], batches: null, rel: 0.01, grid_points: 12}
+  # the deposition kernel (postprocess/kernel.py; docs/fouling.md, "The deposition kernel"): for a
+  # variant's map (main: in `make studies`; the bed-history study's best entry: in `make history`), per
+  # batch and speed P(stick), the removed and the net deposited mass per impact with their intervals
+  # (`bootstrap` resamples), the closed forms fitted to them, and their expectation over `flows` (and,
+  # in the figure, over each batch's sizes at log-normal speeds of `spread` times their mean)
+  kernel:
+    bootstrap: 200
+    draws: 20000
+    spread: 0.3
+    flows:
+      slow_fine: {speeds: {lognormal: {mean: 0.3, sd: 0.1}}, sizes: {lognormal: {mean: 3.0e-5, sd: 8.0e-6}}}
+      fast_fine: {speeds: {lognormal: {mean: 1.5, sd: 0.5}}, sizes: {lognormal: {mean: 3.0e-5, sd: 8.0e-6}}}
+      slow_coarse: {speeds: {lognormal: {mean: 0.3, sd: 0.1}}, sizes: {lognormal: {mean: 7.0e-5, sd: 1.5e-5}}}
+      fast_coarse: {speeds: {lognormal: {mean: 1.5, sd: 0.5}}, sizes: {lognormal: {mean: 7.0e-5, sd: 1.5e-5}}}
   # the bed-history study (`make history`; docs/fouling.md, "Beds with a history"): beds whose contacts
   # have already yielded, each an entry of the variants below whose purpose is "bed history", beside
   # the configured (fresh) bed, at `speeds` for every batch (results/tables/fouling_history.csv), and
   # the beds' own history (results/tables/fouling_history_beds.csv, results/figures/fouling_history_beds.png)
   history:
     speeds: *mechanism_speeds
+    # the entry whose deposition kernel the study writes (the best of the runs; docs/fouling.md)
+    best: pressed3M
     entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M,
               pressed1M_yield2, pressed1M_yield4, pressed1M_tilted]
     # the calibration plane (results/tables/fouling_plane.csv, results/figures/fouling_plane.png): the

@@ -577,6 +577,27 @@ properties:
         description: "the sintered-bed figure and table (results/figures/fouling_sintered.png): these variants' maps beside thesis 3.1.4's ranges"
         properties:
           variants: {type: array, items: {type: string}, default: [], description: "the variants drawn (names in variants)"}
+      kernel:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "the deposition kernel (postprocess/kernel.py; results/tables/fouling_kernel_<variant>.csv, .json, results/figures/fouling_kernel_<variant>.png) and its expectation over flows (results/tables/fouling_flows_<variant>.csv, results/figures/fouling_flows_<variant>.png)"
+        properties:
+          bootstrap: {type: integer, minimum: 10, default: 200, description: "bootstrap resamples of the members for the intervals of the masses and the fits"}
+          draws: {type: integer, minimum: 100, default: 20000, description: "incidents drawn from a flow's distributions"}
+          spread: {type: number, exclusiveMinimum: 0, default: 0.3, description: "the flows figure's log-normal speeds: standard deviation over mean"}
+          flows:
+            type: object
+            default: {}
+            description: "named flows: speeds and sizes, each {lognormal: {mean, sd}}, {normal: {mean, sd}} or {samples: [...]} [m/s, m]"
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [speeds, sizes]
+              description: "one flow"
+              properties:
+                speeds: {type: object, description: "the impact speeds' distribution [m/s]"}
+                sizes: {type: object, description: "the incidents' diameters' distribution [m]"}
       history:
         type: object
         additionalProperties: false
@@ -585,6 +606,7 @@ properties:
         properties:
           speeds: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [0.5, 0.889], description: "the table's speeds [m/s]"}
           entries: {type: array, items: {type: string}, default: [], description: "the variants of the study (names in variants; main: the configured study)"}
+          best: {type: [string, "null"], default: null, description: "the entry whose deposition kernel the study writes (null: none)"}
           plane:
             type: [object, "null"]
             additionalProperties: false

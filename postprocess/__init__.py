@@ -24,4 +24,5 @@ Modules, one concept each:
 - :mod:`postprocess.fouling`     -- the fouling study: each impact classified, the regime maps
 - :mod:`postprocess.fouling_edges`   -- the fouling study's thresholds located by bisection
 - :mod:`postprocess.fouling_figures` -- the fouling study's figures
+- :mod:`postprocess.kernel`      -- the deposition kernel: what stays per impact, its closed forms, over a flow
 """

@@ -590,3 +590,113 @@ def plot_plane(table: pd.DataFrame, level: float, path: Path) -> Path:
     save_figure(fig, path, dpi=120)
     plt.close(fig)
     return Path(path)
+
+
+# long: three panels of one kernel, each batch drawn with its points, intervals and fitted form
+def plot_kernel(table: pd.DataFrame, fits: dict, path: Path) -> Path:
+    """The deposition kernel of one map (:mod:`postprocess.kernel`): P(stick) against the speed per
+    batch with its Wilson intervals and, where the map holds a transition, the fitted logistic; the
+    removed mass per impact against the incident's kinetic energy with its bootstrap intervals and the
+    fitted power law; and the net deposited share of the incident's mass against the speed."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_p, ax_m, ax_n) = plt.subplots(1, 3, figsize=(14.0, 4.2), layout="constrained")
+    for i, (b, g) in enumerate(table.groupby("batch")):
+        colour = f"C{i}"
+        label = f"{b} ({1e6 * g['mean_diameter_m'].mean():.0f} um)"
+        ax_p.errorbar(
+            g["v_mps"],
+            g["p_stick"],
+            yerr=[g["p_stick"] - g["p_stick_lo"], g["p_stick_hi"] - g["p_stick"]],
+            fmt="o",
+            color=colour,
+            ms=4,
+            capsize=2,
+            label=label,
+        )
+        f = fits["batches"].get(b, {})
+        if f.get("sticking"):
+            v = np.geomspace(g["v_mps"].min(), g["v_mps"].max(), 200)
+            s = f["sticking"]
+            ax_p.plot(v, 1 / (1 + np.exp((np.log(v) - np.log(s["v_c_mps"])) / s["width_ln_v"])), color=colour)
+        hit = g[g["mean_removed_mass_kg"] > 0]
+        ax_m.errorbar(
+            hit["mean_kinetic_energy_J"],
+            hit["mean_removed_mass_kg"],
+            yerr=[
+                hit["mean_removed_mass_kg"] - hit["mean_removed_mass_lo_kg"],
+                hit["mean_removed_mass_hi_kg"] - hit["mean_removed_mass_kg"],
+            ],
+            fmt="o",
+            color=colour,
+            ms=4,
+            capsize=2,
+            label=label,
+        )
+        if f.get("removal"):
+            r = f["removal"]
+            e = np.geomspace(r["onset_energy_J"] * 1.01, g["mean_kinetic_energy_J"].max(), 200)
+            ax_m.plot(e, r["prefactor_kg"] * (e - r["onset_energy_J"]) ** r["exponent"], color=colour)
+        ax_n.plot(g["v_mps"], g["net_deposited_fraction"], "o-", color=colour, ms=4, label=label)
+        lo = g["mean_net_deposited_mass_lo_kg"] / g["mean_incident_mass_kg"]
+        hi = g["mean_net_deposited_mass_hi_kg"] / g["mean_incident_mass_kg"]
+        ax_n.fill_between(g["v_mps"], lo, hi, color=colour, alpha=0.2)
+    for ax in (ax_p, ax_m, ax_n):
+        ax.set_xscale("log")
+        ax.grid(alpha=0.3)
+    ax_p.set(xlabel="impact speed [m/s]", ylabel="P(stick): the incident stays", ylim=(-0.05, 1.05))
+    ax_m.set(xlabel="incident kinetic energy [J]", ylabel="removed mass per impact [kg]", yscale="log")
+    ax_n.axhline(0.0, color="grey", lw=0.8)
+    ax_n.set(xlabel="impact speed [m/s]", ylabel="net deposited mass / incident mass")
+    ax_p.legend(fontsize=7)
+    c = fits.get("collapse") or {}
+    note = (
+        "no sticking transition in the map"
+        if not c.get("pooled")
+        else (
+            f"collapse in E_k/(gamma d^2): pooled x_c {c['pooled']['x_c']:.3g}, likelihood ratio "
+            f"{c.get('likelihood_ratio', float('nan')):.1f} on {c.get('degrees_of_freedom', 0)} d.o.f."
+        )
+    )
+    ax_p.set_title(note, fontsize=8)
+    fig.suptitle("Deposition kernel: what stays and what leaves per impact", fontsize=10)
+    save_figure(fig, path, dpi=130)
+    plt.close(fig)
+    return Path(path)
+
+
+def plot_flows(sweep: pd.DataFrame, bands: dict, path: Path) -> Path:
+    """Net deposited share of the arriving mass against the flow's mean impact speed, one curve per
+    batch (its sizes; the speeds log-normal about the mean), with the kernel's 95 % interval, and the
+    experiment's bounce window (shaded) and removal onset (dashed) of each batch (thesis 3.1.3)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.5), layout="constrained")
+    for i, (b, g) in enumerate(sweep.groupby("batch")):
+        colour = f"C{i}"
+        ax.plot(g["mean_speed_mps"], g["net_deposited_fraction"], color=colour, label=b)
+        ax.fill_between(
+            g["mean_speed_mps"], g["net_deposited_fraction_lo"], g["net_deposited_fraction_hi"], color=colour, alpha=0.2
+        )
+        band = bands.get(b, {})
+        lo, hi = band.get("bounce", (None, None))
+        if lo and hi:
+            ax.axvspan(lo, hi, ymin=0.02 + 0.03 * i, ymax=0.05 + 0.03 * i, color=colour, alpha=0.6)
+        onset = band.get("removal", (None, None))[0]
+        if onset:
+            ax.axvline(onset, color=colour, ls="--", lw=1)
+    ax.axhline(0.0, color="grey", lw=0.8)
+    ax.set_xscale("log")
+    ax.set(xlabel="mean impact speed of the flow [m/s]", ylabel="net deposited mass / arriving mass")
+    ax.set_title("bars: the experiment's bounce windows; dashed: its removal onsets", fontsize=8)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save_figure(fig, path, dpi=130)
+    plt.close(fig)
+    return Path(path)

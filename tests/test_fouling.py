@@ -44,7 +44,7 @@ def small_config(gamma=0.01, **fouling_changes):
     f["calibration"] = {**f["calibration"], "variants": []}
     f["sintered_figure"] = {"variants": []}
     f["mechanisms"] = {"entries": [], "sintered": []}
-    f["history"] = {**f["history"], "entries": [], "plane": None}
+    f["history"] = {**f["history"], "entries": [], "plane": None, "best": None}
     f["bounce_picture"] = {"variant": "main", "batch": "b2", "frames": 4, "window": 3.0e-6}
     f.update(fouling_changes)
     return cfg
@@ -105,6 +105,7 @@ def test_a_bed_particle_launched_out_is_removed_and_one_carried_off_too():
         state(BED + [(1, 6 * R, 0.0, 4 * R, R, V_LEAVE), (2, 0.0, 0.0, 3 * R * 0.999, R, 0.0)]), (None, None), G, RISE
     )
     assert out["outcome"] == "stick+removal" and out["removed"] == 1 and out["removed_ids"] == [3]
+    assert out["removed_mass_kg"] == pytest.approx(8960 * 4 / 3 * math.pi * R**3, rel=1e-12)
     # the incident leaving with a bed particle stuck to it: bounce, and that particle removed
     carried = state(BED + [(2, 0.0, 0.0, 6 * R, R, V_LEAVE), (1, 0.0, 0.0, 8 * R * 0.999, R, V_LEAVE)])
     out = pf.classify(carried, (None, None), G, RISE)

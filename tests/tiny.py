@@ -68,7 +68,8 @@ def tiny_config(cfg: dict) -> dict:
     plane = f["history"]["plane"]
     plane.update(gamma=[1.0], stress=[3000.0], press={})
     plane["batches"] = {plane["calibrate"]: {**plane["batches"][plane["calibrate"]], "ensemble": 1}}
-    f["history"] = {"entries": ["main", "pressed3k"], "speeds": [0.53], "plane": plane}
+    f["history"] = {"entries": ["main", "pressed3k"], "speeds": [0.53], "plane": plane, "best": "pressed3k"}
+    f["kernel"].update(bootstrap=10, draws=200)
     # the edges of the main map's two speeds (0.3, 1 m/s) to half the speed: one bisection step
     f["edges"] = {"variants": ["main"], "kinds": ["removal_onset", "bounce_low"], "width": 0.5}
     for v in f["variants"].values():

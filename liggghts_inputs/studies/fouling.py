@@ -297,6 +297,7 @@ def _check_names(study: Study) -> None:
             ("mechanisms.sintered", (f.get("mechanisms") or {}).get("sintered", [])),
             ("mechanisms.maps", (f.get("mechanisms") or {}).get("maps", [])),
             ("history.entries", [e for e in (f.get("history") or {}).get("entries", []) if e != MAIN]),
+            ("history.best", [e for e in [(f.get("history") or {}).get("best")] if e and e != MAIN]),
             ("edges.variants", [e for e in (f.get("edges") or {}).get("variants", []) if e != MAIN]),
             (
                 "bounce_picture.variant",
@@ -768,4 +769,17 @@ def targets() -> list[str]:
         "results/tables/fouling_edges.csv",
         "results/figures/fouling_edges.png",
         "results/figures/fouling_bounce.png",
+        *kernel_targets(MAIN),
+    ]
+
+
+def kernel_targets(variant: str) -> list[str]:
+    """The deposition kernel of a variant's map (rules/kernel.smk): its table, closed forms and figure,
+    and its expectation over the configured flows."""
+    return [
+        f"results/tables/fouling_kernel_{variant}.csv",
+        f"results/tables/fouling_kernel_{variant}.json",
+        f"results/figures/fouling_kernel_{variant}.png",
+        f"results/tables/fouling_flows_{variant}.csv",
+        f"results/figures/fouling_flows_{variant}.png",
     ]

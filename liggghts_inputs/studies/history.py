@@ -21,7 +21,14 @@ import math
 
 from liggghts_inputs.physics import theory
 from liggghts_inputs.physics.materials import InputError, Pair
-from liggghts_inputs.studies.fouling import Study, bed_path, substudy_entries, substudy_labels, substudy_outcomes
+from liggghts_inputs.studies.fouling import (
+    Study,
+    bed_path,
+    kernel_targets,
+    substudy_entries,
+    substudy_labels,
+    substudy_outcomes,
+)
 
 
 def config(study: Study) -> dict:
@@ -175,4 +182,6 @@ def targets(study: Study) -> list[str]:
     ]
     if config(study).get("plane"):
         out += ["results/tables/fouling_plane.csv", "results/figures/fouling_plane.png"]
+    if config(study).get("best"):
+        out += kernel_targets(config(study)["best"])
     return out
