@@ -233,3 +233,19 @@ def test_a_spread_incidence_tilts_each_member_by_its_own_draw():
     cfg["fouling"]["incidence"] = {"spread_deg": 30.0}
     with pytest.raises(InputError, match=r"incidence.spread_deg = 30.0: the spread of a nominally normal incidence"):
         fouling.Study(cfg)
+
+
+def test_a_pressed_beds_progress_counts_its_press(monkeypatch, tmp_path):
+    """The progress line's whole (the time the deck simulates) holds the press and the relaxation,
+    which are in an include the launcher's variables do not show: a 1 ms press would otherwise read
+    as 83 % done before it starts."""
+    from liggghts_inputs.runs import impact as runs
+
+    seen = {}
+    monkeypatch.setattr(runs, "run_deck", lambda *a, **kw: seen.update(kw) or tmp_path)
+    st = pressed(1000.0).settling()
+    runs.simulate_settling(st, tmp_path / "bed")
+    assert seen["simulated"] == pytest.approx(st.t_settle + st.t_check + st.press_time + st.press_relax)
+    fresh = fouling.Study(small_config(0.027)).settling()
+    runs.simulate_settling(fresh, tmp_path / "fresh")
+    assert seen["simulated"] is None

@@ -444,6 +444,7 @@ def run_deck(
     finish=None,
     job_log: Path | None = None,
     stage: dict[str, Path] | None = None,
+    simulated: float | None = None,
 ) -> Path:
     """Run ``liggghts_inputs/<deck>`` with ``-var`` overrides and move the run to ``dest``.
 
@@ -468,6 +469,8 @@ def run_deck(
                       read (name -> source; a ``.gz`` source decompressed) and removed when it has
                       run: a settled bed's gzipped restart (:func:`staged_restart`); recorded as
                       ``run.json["staged"]`` (``tools/rerun.py`` stages them again)
+    simulated : float how long the deck simulates [s], for its progress line, where its variables do
+                      not say it all (a pressed bed's press is in an include); None: from them
 
     Dumps and restarts are gzipped in the scratch directory before the move (:func:`_compress_dumps`,
     :func:`compress_restarts`).
@@ -565,7 +568,7 @@ def _launch_with_retries(args, ranks, session, deck, log, variables, job_log, bo
             engine_env(ranks, session_base=session),
             deck,
             log,
-            _run_total_time(variables),
+            (simulated, False) if simulated else _run_total_time(variables),
             job_log,
             pass_fds=(box.lock_fd,) if box.lock_fd is not None else (),
             watch=watch,

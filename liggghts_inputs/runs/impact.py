@@ -527,6 +527,7 @@ def simulate_settling(
         finish=finish,
         job_log=job_log,
         record={"kind": "settling", "parameters": s.parameters(), "provenance": prov},
+        simulated=s.t_settle + s.t_check + s.press_time + s.press_relax if s.press_stress else None,
     )
 
 
