@@ -602,6 +602,7 @@ def plot_kernel(table: pd.DataFrame, fits: dict, path: Path) -> Path:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from scipy.special import expit
 
     fig, (ax_p, ax_m, ax_n) = plt.subplots(1, 3, figsize=(14.0, 4.2), layout="constrained")
     for i, (b, g) in enumerate(table.groupby("batch")):
@@ -621,7 +622,7 @@ def plot_kernel(table: pd.DataFrame, fits: dict, path: Path) -> Path:
         if f.get("sticking"):
             v = np.geomspace(g["v_mps"].min(), g["v_mps"].max(), 200)
             s = f["sticking"]
-            ax_p.plot(v, 1 / (1 + np.exp((np.log(v) - np.log(s["v_c_mps"])) / s["width_ln_v"])), color=colour)
+            ax_p.plot(v, expit(-(np.log(v) - np.log(s["v_c_mps"])) / s["width_ln_v"]), color=colour)
         hit = g[g["mean_removed_mass_kg"] > 0]
         ax_m.errorbar(
             hit["mean_kinetic_energy_J"],

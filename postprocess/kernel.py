@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from scipy.optimize import minimize
+from scipy.special import expit
 
 from .fouling import wilson
 
@@ -94,22 +95,28 @@ def kernel_table(df: pd.DataFrame, n_boot: int = 2000, seed: int = 1) -> pd.Data
 # --- closed forms ---------------------------------------------------------------------------------
 def _logistic(x: np.ndarray, x_c: float, w: float) -> np.ndarray:
     """P(stick) as a function of ln v (or ln of a dimensionless energy): 1 below x_c, 0 above."""
-    return 1.0 / (1.0 + np.exp((x - x_c) / w))
+    return expit(-(x - x_c) / w)
 
 
 def _fit_logistic(x: np.ndarray, stays: np.ndarray) -> tuple[float, float, float] | None:
     """Maximum likelihood (x_c, w, deviance) of :func:`_logistic` for the 0/1 outcomes ``stays`` at
-    ``x``; None if the data hold no transition (every incident stays, or none)."""
+    ``x``, x_c within the data's range widened by its span and w between a thousandth of the span and
+    ten spans (so that a map whose outcomes separate at one speed, for which the likelihood has no
+    maximum, gets the sharpest step there); None if the data hold no transition (every incident
+    stays, or none)."""
     if stays.all() or not stays.any():
         return None
     lo, hi = float(x.min()), float(x.max())
+    span = max(hi - lo, 1e-3)
 
     def nll(p):
         q = np.clip(_logistic(x, p[0], math.exp(p[1])), 1e-12, 1 - 1e-12)
         return -float(np.sum(stays * np.log(q) + (~stays) * np.log(1 - q)))
 
-    start = [float(np.median(x[stays])) if stays.any() else lo, math.log(max((hi - lo) / 10, 1e-3))]
-    best = minimize(nll, start, method="Nelder-Mead", options={"xatol": 1e-6, "fatol": 1e-9, "maxiter": 4000})
+    start = [0.5 * (float(x[stays].max()) + float(x[~stays].min())), math.log(span / 10)]
+    bounds = [(lo - span, hi + span), (math.log(span / 1000), math.log(10 * span))]
+    start = [min(max(start[0], bounds[0][0]), bounds[0][1]), start[1]]
+    best = minimize(nll, start, method="L-BFGS-B", bounds=bounds)
     return float(best.x[0]), float(math.exp(best.x[1])), 2.0 * float(best.fun)
 
 
