@@ -500,9 +500,8 @@ def run_deck(
                 args += ["-var", k, str(v).replace("{run}", str(work))]
             (work / "command.txt").write_text(" ".join(args) + "\n")
             watch = scratch.SpaceWatch(work)
-            proc, launch = _launch_with_retries(
-                args, ranks, session, deck, work / log_name, variables, job_log, box, watch
-            )
+            total = (simulated, False) if simulated else _run_total_time(variables)
+            proc, launch = _launch_with_retries(args, ranks, session, deck, work / log_name, total, job_log, box, watch)
             full = {
                 **(record or {}),
                 "deck": deck,
@@ -557,7 +556,7 @@ def _remove_forced_restarts(launch: dict) -> None:
             pass
 
 
-def _launch_with_retries(args, ranks, session, deck, log, variables, job_log, box, watch):
+def _launch_with_retries(args, ranks, session, deck, log, total, job_log, box, watch):
     """Start the engine, again when the launch failed outside the run (up to LAUNCH_ATTEMPTS in all);
     the process of the last attempt, and what the launches were (for run.json["launch"])."""
     launches = []
@@ -568,7 +567,7 @@ def _launch_with_retries(args, ranks, session, deck, log, variables, job_log, bo
             engine_env(ranks, session_base=session),
             deck,
             log,
-            (simulated, False) if simulated else _run_total_time(variables),
+            total,
             job_log,
             pass_fds=(box.lock_fd,) if box.lock_fd is not None else (),
             watch=watch,
