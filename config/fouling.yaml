@@ -119,8 +119,9 @@ fouling:
   # the beds' own history (results/tables/fouling_history_beds.csv, results/figures/fouling_history_beds.png)
   history:
     speeds: *mechanism_speeds
-    # the entry whose deposition kernel the study writes (the best of the runs; docs/fouling.md)
-    best: pressed3M
+    # the entry whose deposition kernel the study writes: the first in which incidents both bounce and
+    # remove particles for every batch (docs/fouling.md, "The yield stress and the incidence")
+    best: pressed1M_yield2
     entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M,
               pressed1M_yield2, pressed1M_yield4, pressed1M_tilted]
     # the calibration plane (results/tables/fouling_plane.csv, results/figures/fouling_plane.png): the

@@ -243,6 +243,7 @@ def test_a_pressed_beds_progress_counts_its_press(monkeypatch, tmp_path):
 
     seen = {}
     monkeypatch.setattr(runs, "run_deck", lambda *a, **kw: seen.update(kw) or tmp_path)
+    monkeypatch.setattr(runs, "provenance", lambda *a, **kw: {})  # (the engine's record: not built here)
     st = pressed(1000.0).settling()
     runs.simulate_settling(st, tmp_path / "bed")
     assert seen["simulated"] == pytest.approx(st.t_settle + st.t_check + st.press_time + st.press_relax)
