@@ -619,7 +619,7 @@ def plot_kernel(table: pd.DataFrame, fits: dict, path: Path) -> Path:
             label=label,
         )
         f = fits["batches"].get(b, {})
-        if f.get("sticking"):
+        if f.get("sticking") and not f["sticking"].get("at_bound"):
             v = np.geomspace(g["v_mps"].min(), g["v_mps"].max(), 200)
             s = f["sticking"]
             ax_p.plot(v, expit(-(np.log(v) - np.log(s["v_c_mps"])) / s["width_ln_v"]), color=colour)

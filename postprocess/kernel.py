@@ -120,6 +120,21 @@ def _fit_logistic(x: np.ndarray, stays: np.ndarray) -> tuple[float, float, float
     return float(best.x[0]), float(math.exp(best.x[1])), 2.0 * float(best.fun)
 
 
+def _at_bound(x: np.ndarray, fit: tuple[float, float, float]) -> bool:
+    """Whether a logistic fit (:func:`_fit_logistic`) stopped at a bound of its x_c or w: the map
+    holds no transition it can locate (the half point lies outside the speeds, or the step is sharper
+    than the speeds resolve)."""
+    lo, hi = float(x.min()), float(x.max())
+    span = max(hi - lo, 1e-3)
+    x_c, w = fit[0], fit[1]
+    near = 1e-6 * span
+    return (
+        abs(x_c - (lo - span)) < near
+        or abs(x_c - (hi + span)) < near
+        or not span / 1000 * 1.001 < w < 10 * span * 0.999
+    )
+
+
 def _fit_removal(energy: np.ndarray, mass: np.ndarray) -> dict | None:
     """The removed mass per impact against the incident's kinetic energy: m = A (E - E_0)^b above the
     onset E_0, fitted by least squares in log to the ensembles' means (``energy``, ``mass``: one per
@@ -153,13 +168,19 @@ def _fits(m: pd.DataFrame, gamma: float) -> dict:
     """Every closed form of one sample of members (see :func:`fit_kernel`)."""
     out = {"batches": {}}
     for b, g in m.groupby("batch"):
-        stick = _fit_logistic(np.log(g["v_mps"].to_numpy()), g["stays"].to_numpy())
+        ln_v = np.log(g["v_mps"].to_numpy())
+        stick = _fit_logistic(ln_v, g["stays"].to_numpy())
         means = g.groupby("v_mps").agg(E=("incident_kinetic_energy_J", "mean"), M=("removed_mass_kg", "mean"))
         out["batches"][b] = {
             "mean_diameter_m": float(g["incident_diameter_m"].mean()),
             "sticking": None
             if stick is None
-            else {"v_c_mps": math.exp(stick[0]), "width_ln_v": stick[1], "deviance": stick[2]},
+            else {
+                "v_c_mps": math.exp(stick[0]),
+                "width_ln_v": stick[1],
+                "deviance": stick[2],
+                "at_bound": _at_bound(ln_v, stick),
+            },
             "removal": _fit_removal(means["E"].to_numpy(), means["M"].to_numpy()),
         }
     x = np.log(m["incident_kinetic_energy_J"] / (gamma * m["incident_diameter_m"] ** 2))
@@ -172,7 +193,14 @@ def _fits(m: pd.DataFrame, gamma: float) -> dict:
         )
         per[b] = None if f is None else {"x_c": math.exp(f[0]), "width": f[1], "deviance": f[2]}
     out["collapse"] = {
-        "pooled": None if pooled is None else {"x_c": math.exp(pooled[0]), "width": pooled[1], "deviance": pooled[2]},
+        "pooled": None
+        if pooled is None
+        else {
+            "x_c": math.exp(pooled[0]),
+            "width": pooled[1],
+            "deviance": pooled[2],
+            "at_bound": _at_bound(x.to_numpy(), pooled),
+        },
         "batches": per,
     }
     return out
@@ -214,10 +242,12 @@ def _intervals(best: dict, reps: list[dict]) -> dict:
     paths = []
     for b, f in best["batches"].items():
         for part in ("sticking", "removal"):
-            for k in f[part] or {}:
-                paths.append(("batches", b, part, k))
-    for k in best["collapse"]["pooled"] or {}:
-        paths.append(("collapse", "pooled", k))
+            for k, val in (f[part] or {}).items():
+                if not isinstance(val, bool):
+                    paths.append(("batches", b, part, k))
+    for k, val in (best["collapse"]["pooled"] or {}).items():
+        if not isinstance(val, bool):
+            paths.append(("collapse", "pooled", k))
     out = {}
     tail = 100 * (1 - LEVEL) / 2
     for p in paths:
@@ -343,20 +373,28 @@ def draw(spec: dict, n: int, rng: np.random.Generator) -> np.ndarray:
 
 
 def flow(
-    table: pd.DataFrame, reps: list[pd.DataFrame], speeds: dict, sizes: dict, rho: float, n: int = 20000, seed: int = 1
+    table: pd.DataFrame,
+    reps: list[pd.DataFrame],
+    speeds: dict,
+    sizes: dict,
+    rho: float,
+    n: int = 20000,
+    seed: int = 1,
+    rep_grids: list[dict] | None = None,
 ) -> dict:
     """The kernel over a flow: incidents of diameters drawn from ``sizes`` and speeds from ``speeds``
     (:func:`draw`), independent, ``n`` of them (the generator seeded by ``seed``). The expected P(stick)
     (its bounds: the table's Wilson bounds averaged over the draws, conservative), the net deposited
     mass per impact [kg] and per unit of arriving mass [-] (their intervals: the same averages over
-    the bootstrap's tables), and the share of the draws outside the map (read at its edge)."""
+    the bootstrap's tables), and the share of the draws outside the map (read at its edge).
+    ``rep_grids``: the bootstrap tables' :func:`grids`, if already made (:func:`sweep` makes them once)."""
     rng = np.random.default_rng(seed)
     d, v = draw(sizes, n, rng), draw(speeds, n, rng)
     e = evaluate(table, [], d, v, rho)
     mass = e["incident_mass_kg"]
     out = {k: float(e[k].mean()) for k in ("p_stick", "p_stick_lo", "p_stick_hi", "net_deposited_mass_kg")}
     out["net_deposited_fraction"] = float(e["net_deposited_mass_kg"].sum() / mass.sum())
-    per_rep = [read(grids(r), d, v, rho)["net_deposited_mass_kg"] for r in reps]
+    per_rep = [read(g, d, v, rho)["net_deposited_mass_kg"] for g in (rep_grids or [grids(r) for r in reps])]
     tail = 100 * (1 - LEVEL) / 2
     for k, vals in (
         ("net_deposited_mass_kg", np.array([x.mean() for x in per_rep])),
@@ -379,11 +417,11 @@ def sweep(
 ) -> pd.DataFrame:
     """:func:`flow` for each batch's sizes (``sizes``: batch -> a :func:`draw` spec) and log-normal
     speeds of each mean in ``means`` [m/s] with standard deviation ``spread`` times the mean."""
-    rows = []
+    rows, rep_grids = [], [grids(r) for r in reps]
     for b, spec in sizes.items():
         for m in means:
             speeds = {"lognormal": {"mean": float(m), "sd": spread * float(m)}}
-            rows.append({"batch": b, **flow(table, reps, speeds, spec, rho, n=n)})
+            rows.append({"batch": b, **flow(table, reps, speeds, spec, rho, n=n, rep_grids=rep_grids)})
     return pd.DataFrame(rows)
 
 

@@ -74,16 +74,22 @@ def test_the_closed_forms_recover_the_law_that_made_the_impacts():
     fit = kernel.fit_kernel(impacts(rows), gamma=0.027, n_boot=20)
     s = fit["batches"]["b2"]["sticking"]
     assert s["v_c_mps"] == pytest.approx(0.5, rel=0.05) and s["width_ln_v"] == pytest.approx(0.3, rel=0.15)
+    assert not s["at_bound"]
     iv = fit["intervals"]["batches/b2/sticking/v_c_mps"]
     assert iv["lo"] < 0.5 < iv["hi"]
     r = fit["batches"]["b2"]["removal"]
     assert r["exponent"] == pytest.approx(1.2, rel=0.05)
 
 
-def test_a_map_where_every_incident_stays_has_no_logistic_and_says_so():
+def test_a_map_without_a_transition_has_no_logistic_and_says_so():
+    """Every incident stays: no logistic at all. Four in five stay at both of two speeds: the half
+    point lies beyond the speeds, and the fit says it stopped at its bound."""
     rows = [("b1", v, 29e-6, True, 0, 0.0) for v in (0.1, 0.5, 1.0) for _ in range(5)]
     fit = kernel.fit_kernel(impacts(rows), gamma=0.027, n_boot=5)
     assert fit["batches"]["b1"]["sticking"] is None and fit["collapse"]["pooled"] is None
+    rows = [("b1", v, 29e-6, k < 16, 0, 0.0) for v in (0.5, 0.889) for k in range(20)]
+    fit = kernel.fit_kernel(impacts(rows), gamma=0.027, n_boot=5)
+    assert fit["batches"]["b1"]["sticking"]["at_bound"]
 
 
 def test_the_kernel_between_the_maps_points_is_linear_in_ln_d_and_ln_v():
