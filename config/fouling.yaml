@@ -123,7 +123,7 @@ fouling:
     # remove particles for every batch (docs/fouling.md, "The yield stress and the incidence")
     best: pressed1M_yield2
     entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M,
-              pressed1M_yield2, pressed1M_yield4, pressed1M_tilted]
+              pressed1M_yield2, pressed1M_yield4, pressed1M_tilted, pressed1M_yield2_map]
     # the calibration plane (results/tables/fouling_plane.csv, results/figures/fouling_plane.png): the
     # surface energy (factors of the configured 0.027 J/m^2, of the bed and the incidents) times the
     # consolidation stress, each batch at the experiment's three observations of it (thesis 3.1.3,
@@ -415,6 +415,14 @@ fouling:
         materials: {bronze: {sigma_y: 1.2e+9}, bronze_plate: {sigma_y: 1.2e+9}}
         fouling: {beds: {p1M: {particles: 1200, width: 12, press: {stress: 1.0e+6}}}, bed: p1M, press: {time: 1.0e-3},
                   speeds: *mechanism_speeds}
+    # the best of them mapped at every speed of the main map (the kernel's second row)
+    pressed1M_yield2_map:
+      label: "pressed to 1 MPa, yield stress x 2, every speed of the main map"
+      purpose: "bed history"
+      hypothesis: "the two speeds of pressed1M_yield2 sit inside every batch's bounce window: below them the incidents stick (the single contact's sticking speeds), above them removal grows until it dominates, as on the fresh bed but later"
+      set:
+        materials: {bronze: {sigma_y: 6.0e+8}, bronze_plate: {sigma_y: 6.0e+8}}
+        fouling: {beds: {p1M: {particles: 1200, width: 12, press: {stress: 1.0e+6}}}, bed: p1M, press: {time: 1.0e-3}}
     # the incidence's spread: the experiment's particles fall down a column from a feeder that knocks
     # them out through a small hole, so their incidence is normal only nominally; a spread of 5 degrees
     # (the angle's mode; its mean 6.3, 95 % of the angles below 12) is assumed as the most that a side
