@@ -14,7 +14,7 @@ APT    := flock $${TMPDIR:-/tmp}/bed-impact-dem-apt.lock env DEBIAN_FRONTEND=non
 # Debian libraries VTK (PyVista) renders with off screen: EGL through Mesa's software rasterizer
 RENDER_PKGS := libegl1 libegl-mesa0 libgbm1 libgl1 libgl1-mesa-dri libx11-6 libx11-xcb1 libxrender1
 
-.PHONY: figures studies mechanisms history test check engine venv render-libs report bench clean
+.PHONY: figures studies mechanisms history test check lint engine venv render-libs report bench clean
 
 # every figure and table of the thesis's own study (minutes), then the HTML report
 figures:
@@ -38,20 +38,27 @@ history:
 	$(SETUP) venv engine render-libs
 	$(VENV)/bin/python tools/run.py history --cores $(CORES)
 
-# `make check` (lint, the formatters' check, the tests that need neither the engine nor a whole
-# workflow) while the engine builds, then the rest of the suite on every core, one test file per
-# worker, the longest files first (tests/conftest.py LONGEST_FIRST)
+# the suite on every core, one test file per worker, the longest files first (tests/conftest.py
+# LONGEST_FIRST), after lint and the formatters' check; an engine not yet built builds while
+# `make check` runs (lint, formatters, the tests that need neither the engine nor a whole workflow),
+# and the rest of the suite follows
+PYTEST := $(VENV)/bin/pytest -n $(CORES) --dist loadfile --no-loadscope-reorder
 test:
-	$(SETUP) engine check
-	$(VENV)/bin/pytest -n $(CORES) --dist loadfile --no-loadscope-reorder -m "engine or workflow" tests
+	@if bash custom_contact/build_engine.sh --cached; then \
+	  $(MAKE) --no-print-directory venv engine lint && $(PYTEST) tests; \
+	else \
+	  $(MAKE) --no-print-directory -j3 engine check && $(PYTEST) -m "engine or workflow" tests; \
+	fi
+
+lint: venv
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+	$(VENV)/bin/snakefmt --check Snakefile rules
 
 # the inner loop of a change (CONTRIBUTING.md): lint (ruff for Python, snakefmt for the Snakefile and
 # rules/; settings in pyproject.toml), the formatters' check and the tests that need neither the
 # engine nor a whole workflow, on every core
-check: venv
-	$(VENV)/bin/ruff check .
-	$(VENV)/bin/ruff format --check .
-	$(VENV)/bin/snakefmt --check Snakefile rules
+check: lint
 	$(VENV)/bin/pytest -q -n $(CORES) -m "not engine and not workflow" tests
 
 engine:

@@ -3,6 +3,7 @@
 # project's contact law compiled in, and leave it at build/bin/liggghts.
 #
 #   custom_contact/build_engine.sh            # what `make engine` runs
+#   custom_contact/build_engine.sh --cached   # exit 0 if this engine is built and cached, else 1
 #
 # The source is Debian's `liggghts` source package (orig tarball only; its
 # debian/ part is not served here), checked against a pinned sha256, patched
@@ -103,6 +104,10 @@ link_result() {
   say "engine ready: build/bin/liggghts -> $bindir/liggghts"
 }
 
+if [ "${1:-}" = "--cached" ]; then
+  [ -x "$bindir/liggghts" ] && [ -f "$bindir/engine.json" ]
+  exit $?
+fi
 if [ -x "$bindir/liggghts" ] && [ -f "$bindir/engine.json" ]; then
   link_result
   exit 0
