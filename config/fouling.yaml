@@ -120,8 +120,9 @@ fouling:
   history:
     speeds: *mechanism_speeds
     # the entry whose deposition kernel the study writes: the first in which incidents both bounce and
-    # remove particles for every batch (docs/fouling.md, "The yield stress and the incidence")
-    best: pressed1M_yield2
+    # remove particles for every batch, at every speed of the main map (docs/fouling.md, "The yield
+    # stress and the incidence")
+    best: pressed1M_yield2_map
     entries: [main, pressed300, pressed1k, pressed3k, pressed10k, pressed30k, pressed100k, pressed1M, pressed3M,
               pressed1M_yield2, pressed1M_yield4, pressed1M_tilted, pressed1M_yield2_map]
     # the calibration plane (results/tables/fouling_plane.csv, results/figures/fouling_plane.png): the
