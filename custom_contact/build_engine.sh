@@ -104,11 +104,12 @@ link_result() {
   say "engine ready: build/bin/liggghts -> $bindir/liggghts"
 }
 
+built() { [ -x "$bindir/liggghts" ] && [ -f "$bindir/engine.json" ]; }
 if [ "${1:-}" = "--cached" ]; then
-  [ -x "$bindir/liggghts" ] && [ -f "$bindir/engine.json" ]
+  built
   exit $?
 fi
-if [ -x "$bindir/liggghts" ] && [ -f "$bindir/engine.json" ]; then
+if built; then
   link_result
   exit 0
 fi

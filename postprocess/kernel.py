@@ -11,9 +11,9 @@ and speed, how likely the incident is to stay and how much of the layer it takes
   per impact a power law of the incident's kinetic energy above an onset energy, each with intervals
   from refitting bootstrap resamples of the members (kept, so that anything computed from the fits
   carries them); the dimensionless collapse of the three batches' sticking in E_k / (gamma d^2).
-- :func:`evaluate` and :func:`flow`: the kernel at any diameter and speed (the fits' parameters
-  interpolated in ln d between the batches' means, held beyond them) and over a flow's speed and size
-  distributions, with intervals from the bootstrap's replicates.
+- :func:`evaluate` and :func:`flow`: the kernel at any diameter and speed (the table read linearly in
+  ln d between the batches' means and in ln v between the speeds, held beyond them) and over a flow's
+  speed and size distributions, with intervals from the bootstrap's tables.
 
 Units: SI throughout (m, m/s, kg, J); the tables' column names carry them.
 """
@@ -75,18 +75,14 @@ def kernel_table(df: pd.DataFrame, n_boot: int = 2000, seed: int = 1) -> pd.Data
             k = int(sel.sum())
             lo, hi = wilson(k, n)
             row.update({f"p_{name}": k / n, f"p_{name}_lo": lo, f"p_{name}_hi": hi})
-        for name, col in (
-            ("removed", "removed"),
-            ("removed_mass_kg", "removed_mass_kg"),
-            ("net_deposited_mass_kg", "net_deposited_mass_kg"),
+        for col, prefix, unit in (
+            ("removed", "mean_removed", ""),
+            ("removed_mass_kg", "mean_removed_mass", "_kg"),
+            ("net_deposited_mass_kg", "mean_net_deposited_mass", "_kg"),
         ):
             vals = g[col].to_numpy(dtype=float)
             lo, hi = _bootstrap_mean(vals, rng, n_boot)
-            key = name if name == "removed" else name.removesuffix("_kg")
-            unit = "" if name == "removed" else "_kg"
-            row.update(
-                {f"mean_{key}{unit}": float(vals.mean()), f"mean_{key}_lo{unit}": lo, f"mean_{key}_hi{unit}": hi}
-            )
+            row.update({f"{prefix}{unit}": float(vals.mean()), f"{prefix}_lo{unit}": lo, f"{prefix}_hi{unit}": hi})
         row["net_deposited_fraction"] = row["mean_net_deposited_mass_kg"] / row["mean_incident_mass_kg"]
         rows.append(row)
     return pd.DataFrame(rows)
@@ -98,41 +94,38 @@ def _logistic(x: np.ndarray, x_c: float, w: float) -> np.ndarray:
     return expit(-(x - x_c) / w)
 
 
-def _fit_logistic(x: np.ndarray, stays: np.ndarray) -> tuple[float, float, float] | None:
-    """Maximum likelihood (x_c, w, deviance) of :func:`_logistic` for the 0/1 outcomes ``stays`` at
-    ``x``, x_c within the data's range widened by its span and w between a thousandth of the span and
-    ten spans (so that a map whose outcomes separate at one speed, for which the likelihood has no
-    maximum, gets the sharpest step there); None if the data hold no transition (every incident
-    stays, or none)."""
-    if stays.all() or not stays.any():
-        return None
+def _logistic_bounds(x: np.ndarray) -> tuple[list[tuple[float, float]], float]:
+    """The fit's bounds of x_c (the data's range widened by its span) and of ln w (a thousandth of the
+    span to ten spans), and the span."""
     lo, hi = float(x.min()), float(x.max())
     span = max(hi - lo, 1e-3)
+    return [(lo - span, hi + span), (math.log(span / 1000), math.log(10 * span))], span
+
+
+def _fit_logistic(x: np.ndarray, stays: np.ndarray, centre: str, width: str) -> dict | None:
+    """Maximum likelihood of :func:`_logistic` for the 0/1 outcomes ``stays`` at ``x``, within
+    :func:`_logistic_bounds` (so that a map whose outcomes separate at one speed, for which the
+    likelihood has no maximum, gets the sharpest step there), as ``{centre: exp(x_c), width: w,
+    "deviance": ..., "at_bound": ...}``; ``at_bound``: the fit stopped at a bound, so the map holds no
+    transition it can locate (the half point lies outside the speeds, or the step is sharper than the
+    speeds resolve). None if the data hold no transition (every incident stays, or none)."""
+    if stays.all() or not stays.any():
+        return None
+    bounds, span = _logistic_bounds(x)
 
     def nll(p):
         q = np.clip(_logistic(x, p[0], math.exp(p[1])), 1e-12, 1 - 1e-12)
         return -float(np.sum(stays * np.log(q) + (~stays) * np.log(1 - q)))
 
-    start = [0.5 * (float(x[stays].max()) + float(x[~stays].min())), math.log(span / 10)]
-    bounds = [(lo - span, hi + span), (math.log(span / 1000), math.log(10 * span))]
-    start = [min(max(start[0], bounds[0][0]), bounds[0][1]), start[1]]
+    mid = 0.5 * (float(x[stays].max()) + float(x[~stays].min()))
+    start = [min(max(mid, bounds[0][0]), bounds[0][1]), math.log(span / 10)]
     best = minimize(nll, start, method="L-BFGS-B", bounds=bounds)
-    return float(best.x[0]), float(math.exp(best.x[1])), 2.0 * float(best.fun)
-
-
-def _at_bound(x: np.ndarray, fit: tuple[float, float, float]) -> bool:
-    """Whether a logistic fit (:func:`_fit_logistic`) stopped at a bound of its x_c or w: the map
-    holds no transition it can locate (the half point lies outside the speeds, or the step is sharper
-    than the speeds resolve)."""
-    lo, hi = float(x.min()), float(x.max())
-    span = max(hi - lo, 1e-3)
-    x_c, w = fit[0], fit[1]
+    x_c, ln_w = float(best.x[0]), float(best.x[1])
     near = 1e-6 * span
-    return (
-        abs(x_c - (lo - span)) < near
-        or abs(x_c - (hi + span)) < near
-        or not span / 1000 * 1.001 < w < 10 * span * 0.999
+    at_bound = any(
+        abs(val - edge) < tol for val, bnd, tol in ((x_c, bounds[0], near), (ln_w, bounds[1], 1e-3)) for edge in bnd
     )
+    return {centre: math.exp(x_c), width: math.exp(ln_w), "deviance": 2.0 * float(best.fun), "at_bound": at_bound}
 
 
 def _fit_removal(energy: np.ndarray, mass: np.ndarray) -> dict | None:
@@ -166,43 +159,18 @@ def _resample(df: pd.DataFrame, rng: np.random.Generator) -> pd.DataFrame:
 
 def _fits(m: pd.DataFrame, gamma: float) -> dict:
     """Every closed form of one sample of members (see :func:`fit_kernel`)."""
-    out = {"batches": {}}
+    m = m.assign(ln_x=np.log(m["incident_kinetic_energy_J"] / (gamma * m["incident_diameter_m"] ** 2)))
+    out = {"batches": {}, "collapse": {"batches": {}}}
     for b, g in m.groupby("batch"):
-        ln_v = np.log(g["v_mps"].to_numpy())
-        stick = _fit_logistic(ln_v, g["stays"].to_numpy())
         means = g.groupby("v_mps").agg(E=("incident_kinetic_energy_J", "mean"), M=("removed_mass_kg", "mean"))
+        stays = g["stays"].to_numpy()
         out["batches"][b] = {
             "mean_diameter_m": float(g["incident_diameter_m"].mean()),
-            "sticking": None
-            if stick is None
-            else {
-                "v_c_mps": math.exp(stick[0]),
-                "width_ln_v": stick[1],
-                "deviance": stick[2],
-                "at_bound": _at_bound(ln_v, stick),
-            },
+            "sticking": _fit_logistic(np.log(g["v_mps"].to_numpy()), stays, "v_c_mps", "width_ln_v"),
             "removal": _fit_removal(means["E"].to_numpy(), means["M"].to_numpy()),
         }
-    x = np.log(m["incident_kinetic_energy_J"] / (gamma * m["incident_diameter_m"] ** 2))
-    pooled = _fit_logistic(x.to_numpy(), m["stays"].to_numpy())
-    per = {}
-    for b, g in m.groupby("batch"):
-        f = _fit_logistic(
-            np.log(g["incident_kinetic_energy_J"] / (gamma * g["incident_diameter_m"] ** 2)).to_numpy(),
-            g["stays"].to_numpy(),
-        )
-        per[b] = None if f is None else {"x_c": math.exp(f[0]), "width": f[1], "deviance": f[2]}
-    out["collapse"] = {
-        "pooled": None
-        if pooled is None
-        else {
-            "x_c": math.exp(pooled[0]),
-            "width": pooled[1],
-            "deviance": pooled[2],
-            "at_bound": _at_bound(x.to_numpy(), pooled),
-        },
-        "batches": per,
-    }
+        out["collapse"]["batches"][b] = _fit_logistic(g["ln_x"].to_numpy(), stays, "x_c", "width")
+    out["collapse"]["pooled"] = _fit_logistic(m["ln_x"].to_numpy(), m["stays"].to_numpy(), "x_c", "width")
     return out
 
 

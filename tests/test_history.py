@@ -8,10 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import shipped_config
 from helpers import settle
 from test_fouling import small_config
 
-from liggghts_inputs import config as configuration
 from liggghts_inputs.physics.materials import InputError
 from liggghts_inputs.runs.impact import Settling, simulate_impact
 from liggghts_inputs.studies import fouling, history
@@ -22,7 +22,7 @@ from postprocess.dump import dump_file, read_dump
 def pressed(stress: float) -> fouling.Study:
     """The small bed of the fouling tests (100 particles, 5 x 5 diameters), gamma as configured,
     pressed to ``stress`` [Pa]."""
-    gamma = configuration.load()["materials"]["bronze"]["gamma"]
+    gamma = shipped_config()["materials"]["bronze"]["gamma"]
     return fouling.Study(
         small_config(gamma, beds={"small": {"particles": 100, "width": 5, "press": {"stress": stress}}})
     )
@@ -44,7 +44,7 @@ def test_a_tilted_incident_starts_with_its_drawn_velocity(pressed_beds, tmp_path
     """The deck sets the incident's velocity to the member's draw: its first dumped step moves with
     (vx, vy, -v) to the step's gravity and the deck's printed precision (1e-6 relative)."""
     st, s, _ = pressed_beds[300.0]
-    gamma = configuration.load()["materials"]["bronze"]["gamma"]
+    gamma = shipped_config()["materials"]["bronze"]["gamma"]
     cfg = small_config(gamma, beds={"small": {"particles": 100, "width": 5, "press": {"stress": 300.0}}})
     cfg["fouling"]["incidence"] = {"spread_deg": 10.0}
     cfg["fouling"]["impact"] = {**cfg["fouling"]["impact"], "incident_every": 1, "t_max": 2.0e-6, "t_free": 1.0e-6}
@@ -114,12 +114,12 @@ def test_a_press_needs_a_periodic_poured_bed_and_positive_settings():
 def test_the_study_names_its_entries_and_keeps_them_out_of_the_variants_table():
     """Every entry of fouling.history is a variant with a pressed bed (main excepted), checked with
     the study; none of them is run by the fouling study's own variants table (`make studies`)."""
-    study = fouling.Study(configuration.load())
+    study = fouling.Study(shipped_config())
     stresses = history.stresses(study)
     assert stresses["main"] == 0.0
     assert all(s > 0 for e, s in stresses.items() if e != "main")
     assert not set(history.entries(study)) - {"main"} & set(study.table_variants())
-    bad = configuration.load()
+    bad = shipped_config()
     bad["fouling"]["history"]["entries"].append("no_such_entry")
     with pytest.raises(InputError, match="history.entries: 'no_such_entry' is not in fouling.variants"):
         fouling.Study(bad)
@@ -130,7 +130,7 @@ def test_the_plane_is_a_grid_of_variants_that_share_one_bed_per_stress():
     each scales the surface energy of the bed's and the bottom's material by its factor and presses
     the configured bed to its stress; the batches of a point share one bed (the strictest rest
     limit's first), and none of them is in the variants table."""
-    cfg = configuration.load()
+    cfg = shipped_config()
     plane = cfg["fouling"]["history"]["plane"]
     study = fouling.Study(cfg)
     points = history.plane_points(study)
@@ -160,7 +160,7 @@ def test_the_plane_is_a_grid_of_variants_that_share_one_bed_per_stress():
     ],
 )
 def test_a_bad_plane_is_refused_with_its_key(change, message):
-    cfg = configuration.load()
+    cfg = shipped_config()
     cfg["fouling"]["history"]["plane"].update(change)
     if "batches" in change:
         cfg["fouling"]["history"]["plane"]["calibrate"] = "b9"
@@ -213,7 +213,7 @@ def test_a_spread_incidence_tilts_each_member_by_its_own_draw():
     stays the map's, the draw is the member's own (the same each time, other for another member), and
     the deck receives it; straight down (s = 0) the impact's variables and parameters are those of a
     study without the key. A spread outside [0, 30) degrees is refused."""
-    cfg = configuration.load()
+    cfg = shipped_config()
     straight = fouling.Study(cfg).variant_study("pressed1M")
     study = fouling.Study(cfg).variant_study("pressed1M_tilted")
     spread = study.f["incidence"]["spread_deg"]

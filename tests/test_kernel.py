@@ -148,12 +148,13 @@ def test_the_command_reads_a_maps_kernel_at_a_point_and_over_a_flow(tmp_path, ca
     out = tmp_path / "results" / "fouling" / "main"
     out.mkdir(parents=True)
     impacts(rows).to_csv(out / "outcomes.csv", index=False)
-    assert command.main(["main", "--d", "52e-6", "--v", "0.3", "--root", str(tmp_path)]) == 0
+    fast = ["--bootstrap", "20", "--root"]  # (the intervals' resamples: 20 are enough to read the estimates)
+    assert command.main(["main", "--d", "52e-6", "--v", "0.3", *fast, str(tmp_path)]) == 0
     got = json.loads(capsys.readouterr().out)
     assert got["p_stick"] == pytest.approx(0.8) and got["inside"]
     assert got["net_deposited_mass_kg"] == pytest.approx(0.8 * mass(52e-6), rel=1e-9)
     flow = ["--speeds", "samples:0.3", "--sizes", "samples:52e-6"]
-    assert command.main(["main", *flow, "--root", str(tmp_path)]) == 0
+    assert command.main(["main", *flow, *fast, str(tmp_path)]) == 0
     assert json.loads(capsys.readouterr().out)["p_stick"] == pytest.approx(0.8)
-    assert command.main(["main", "--d", "52e-6", "--v", "0.3", "--root", str(tmp_path / "none")]) == 1
+    assert command.main(["main", "--d", "52e-6", "--v", "0.3", *fast, str(tmp_path / "none")]) == 1
     assert "tools/run.py results/fouling/main/outcomes.csv" in capsys.readouterr().err

@@ -48,6 +48,7 @@ def main(argv=None) -> int:
     ap.add_argument("--speeds", type=distribution, help="a flow's speeds")
     ap.add_argument("--sizes", type=distribution, help="a flow's diameters")
     ap.add_argument("--make", action="store_true", help="build the variant's map first if it is missing")
+    ap.add_argument("--bootstrap", type=int, help="bootstrap resamples of the intervals (default: fouling.kernel)")
     ap.add_argument("--root", type=Path, default=ROOT, help="the workflow's directory (its results/)")
     args = ap.parse_args(argv)
     point, flow = args.d is not None and args.v is not None, args.speeds is not None and args.sizes is not None
@@ -66,7 +67,7 @@ def main(argv=None) -> int:
         subprocess.run([sys.executable, str(ROOT / "tools" / "run.py"), str(target)], cwd=args.root, check=True)
     df = pd.read_csv(outcomes)
     table = kernel.kernel_table(df)
-    reps = kernel.replicates(df, study.f["kernel"]["bootstrap"])
+    reps = kernel.replicates(df, args.bootstrap or study.f["kernel"]["bootstrap"])
     rho = study.incident_material.rho
     if point:
         e = kernel.evaluate(table, reps, args.d, args.v, rho)

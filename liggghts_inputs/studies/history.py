@@ -84,17 +84,18 @@ def yield_stress_estimate(study: Study, solid_fraction: float, coordination: flo
 
 
 def stress_tag(stress: float) -> str:
-    """A consolidation stress [Pa] in a name: 300k, 1M, 2.5M (the plane's beds and variants)."""
+    """A consolidation stress [Pa] in a name: 300k, 1M, 2p5M (the plane's beds and variants; a
+    decimal point as p, as the workflow's names allow)."""
     for unit, scale in (("M", 1e6), ("k", 1e3)):
         if stress >= scale:
-            return f"{stress / scale:g}{unit}"
-    return f"{stress:g}"
+            return f"{stress / scale:g}{unit}".replace(".", "p")
+    return f"{stress:g}".replace(".", "p")
 
 
 def plane_name(batch: str, gamma: float, stress: float) -> str:
     """The variant of the plane's point (surface energy factor ``gamma``, stress [Pa]) for ``batch``:
     plane_b2_g50_s1M is 50 % of the configured surface energy and 1 MPa (a decimal point as p)."""
-    return f"plane_{batch}_g{100 * gamma:g}_s{stress_tag(stress)}".replace(".", "p")
+    return f"plane_{batch}_g{100 * gamma:g}".replace(".", "p") + f"_s{stress_tag(stress)}"
 
 
 def _plane_spec(cfg: dict, where: str) -> dict | None:
@@ -131,10 +132,10 @@ def plane_variants(cfg: dict, where: str) -> dict[str, dict]:
     for g in plane["gamma"]:
         materials = {m: {"gamma": g * cfg["materials"][m]["gamma"]} for m in names}
         for s in plane["stress"]:
-            bed_name = f"p{stress_tag(s)}".replace(".", "p")
+            bed_name = f"p{stress_tag(s)}"
             for batch, spec in plane["batches"].items():
                 out[plane_name(batch, g, s)] = {
-                    "label": f"gamma x {g:g}, pressed to {stress_tag(s)}Pa",
+                    "label": f"gamma x {g:g}, pressed to {s / 1e3:g} kPa",
                     "purpose": "calibration plane",
                     "hypothesis": plane["hypothesis"],
                     "set": {
